@@ -1,0 +1,211 @@
+//! The model-based controller of section 5 (Eqs. 23-24, and Eq. 26 with estimates).
+//!
+//! `tau = J1^T (M_bar x_ddot* + V_bar)` with `x_ddot* = x_ddot_d + K_v e_dot + K_p e`. Since
+//! `J1^T M_bar = M* J1^-1` and `J1^T V_bar = V* - M* J1^-1 J1_dot v_dot`, the law is evaluated as
+//! `tau = M* J1^-1 (x_ddot* - J1_dot v_dot) + V*`: one 4x4 solve, no inverse of `M*`, and the
+//! same value (a test checks it against the `M_bar`, `V_bar` form).
+
+use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
+use serde::{Deserialize, Serialize};
+
+/// What the controller measures of the plant (SPEC §3: the controller's measurement inputs).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measurement {
+    /// Operational coordinates `[x_E, y_E, x_F, y_F]` (m).
+    pub x: V4,
+    /// Their rates (m/s).
+    pub x_dot: V4,
+    /// Platform heading (rad).
+    pub phi: f64,
+    /// Shoulder angle (rad).
+    pub theta_1: f64,
+    /// Elbow angle (rad).
+    pub theta_2: f64,
+    /// Actuator rates `[theta_l_dot, theta_r_dot, theta_1_dot, theta_2_dot]` (rad/s).
+    pub v_dot: V4,
+}
+
+/// The reference the planner gives: `x_d`, `x_dot_d`, `x_ddot_d`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Reference {
+    pub x: V4,
+    pub x_dot: V4,
+    pub x_ddot: V4,
+}
+
+/// What one evaluation of the control law gives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControlOutput {
+    /// `[tau_l, tau_r, tau_1, tau_2]` (N m).
+    pub tau: V4,
+    /// Position error `e = x_d - x` (m).
+    pub e: V4,
+    /// `det J_a` of the estimated model at the measured elbow angle (Eq. 12, m^4).
+    pub det_j_a: f64,
+    /// True when `|sin theta_2|` was below the damping threshold (damped inverse used).
+    pub damped: bool,
+}
+
+/// Why a controller configuration was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ControllerError {
+    #[error(transparent)]
+    Params(#[from] ParamError),
+    #[error("controller setting {field} = {value} is out of range ({reason})")]
+    Setting {
+        field: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+}
+
+/// The model-based controller with its own estimates of the model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Controller {
+    /// The controller's estimates (the plant's truth lives elsewhere).
+    pub params: Params,
+    /// Position gain `k_p` (1/s^2), `K_p = k_p I`.
+    pub k_p: f64,
+    /// Velocity gain `k_v` (1/s), `K_v = k_v I`.
+    pub k_v: f64,
+    /// Below this `|sin theta_2|` the inverse of `J_a` is damped (arm near-singular).
+    pub damping_threshold: f64,
+    /// Damping `mu` (m) of the inverse at `theta_2 = 0`; it fades as `1 - (s/threshold)^2`.
+    pub damping_max: f64,
+}
+
+impl Default for Controller {
+    /// SPEC §3 gains with exact parameters: a double pole at -6 on every axis.
+    fn default() -> Self {
+        Controller {
+            params: Params::default(),
+            k_p: 36.0,
+            k_v: 12.0,
+            damping_threshold: DAMPING_THRESHOLD,
+            damping_max: DAMPING_MAX,
+        }
+    }
+}
+
+/// Default `|sin theta_2|` below which the controller damps its inverse of `J_a`. The paper's
+/// scenario keeps `|sin theta_2| >= 0.26`, so it never damps there.
+pub const DAMPING_THRESHOLD: f64 = 0.05;
+/// Default damping at the singularity (m): about a tenth of the smallest entries of `J_a`.
+pub const DAMPING_MAX: f64 = 0.005;
+
+impl Controller {
+    /// A controller with estimates `params` and SPEC default gains and damping.
+    pub fn new(params: Params) -> Self {
+        Controller {
+            params,
+            ..Self::default()
+        }
+    }
+
+    /// Refuses non-physical estimates, non-positive gains and out-of-range damping settings.
+    pub fn validate(&self) -> Result<(), ControllerError> {
+        self.params.validate()?;
+        let check = |field, value: f64, ok: bool, reason| {
+            if value.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(ControllerError::Setting {
+                    field,
+                    value,
+                    reason,
+                })
+            }
+        };
+        check("k_p", self.k_p, self.k_p > 0.0, "must be > 0")?;
+        check("k_v", self.k_v, self.k_v > 0.0, "must be > 0")?;
+        let t = self.damping_threshold;
+        check("damping_threshold", t, (0.0..1.0).contains(&t), "in [0, 1)")?;
+        check(
+            "damping_max",
+            self.damping_max,
+            self.damping_max >= 0.0,
+            "must be >= 0",
+        )
+    }
+
+    /// The auxiliary acceleration `x_ddot*` of Eq. (24) and the error `e`.
+    pub fn x_ddot_star(&self, m: &Measurement, r: &Reference) -> (V4, V4) {
+        let e = r.x - m.x;
+        let e_dot = r.x_dot - m.x_dot;
+        (r.x_ddot + self.k_v * e_dot + self.k_p * e, e)
+    }
+
+    /// Eqs. (23)-(24) (Eq. 26 when `params` are estimates). Finite for finite inputs, also at
+    /// the arm singularity, where `J_a^-1` becomes the damped `J_a^T (J_a J_a^T + mu^2 I)^-1`.
+    pub fn control(&self, m: &Measurement, r: &Reference) -> ControlOutput {
+        let p = &self.params;
+        let (x_star, e) = self.x_ddot_star(m, r);
+        let q = Q::new(m.x[2], m.x[3], m.phi, m.theta_1, m.theta_2);
+        let j1_dot = diff_drive::j1_dot(&q, &m.v_dot, p);
+        let body = diff_drive::r_matrix(m.phi).transpose() * (x_star - j1_dot * m.v_dot);
+        let (u, damped) = self.solve_j_a(m.theta_1, m.theta_2, &body);
+        let (ms, vs) = dynamics::m_star_v_star(&q, &m.v_dot, p);
+        ControlOutput {
+            tau: ms * u + vs,
+            e,
+            det_j_a: diff_drive::det_j_a(m.theta_2, p),
+            damped,
+        }
+    }
+
+    /// `J_a^-1 y`, damped below the threshold; the flag says whether damping was used.
+    fn solve_j_a(&self, theta_1: f64, theta_2: f64, y: &V4) -> (V4, bool) {
+        let ja = diff_drive::j_a(theta_1, theta_2, &self.params);
+        let s = theta_2.sin().abs();
+        if s >= self.damping_threshold {
+            if let Some(u) = ja.lu().solve(y) {
+                return (u, false);
+            }
+        }
+        let fade = if self.damping_threshold > 0.0 {
+            (1.0 - (s / self.damping_threshold).powi(2)).max(0.0)
+        } else {
+            1.0
+        };
+        let mu2 = self.damping_max * self.damping_max * fade;
+        (damped_solve(&ja, y, mu2), true)
+    }
+}
+
+/// `J^T (J J^T + mu2 I)^-1 y`; with `mu2 = 0` at an exact singularity, the minimum-norm
+/// least-squares answer (by SVD), so the result is finite whatever happens.
+fn damped_solve(j: &M4, y: &V4, mu2: f64) -> V4 {
+    let a = j * j.transpose() + M4::identity() * mu2;
+    match a.cholesky() {
+        Some(c) => j.transpose() * c.solve(y),
+        None => j
+            .svd(true, true)
+            .solve(y, 1e-12)
+            .unwrap_or_else(|_| V4::zeros()),
+    }
+}
+
+/// The disturbance `d` of Eq. (27), in SPEC's corrected form of Eq. (28):
+/// `d = [I - (J1^T M_bar)^-1 J1_hat^T M_bar_hat] x_ddot* - (J1^T M_bar)^-1 (J1_hat^T V_bar_hat -
+/// J1^T V_bar)`, so that the closed loop obeys `e_ddot + K_v e_dot + K_p e = d`.
+///
+/// `q`, `v_dot` are the plant's state, `truth` its parameters, `estimate` the controller's;
+/// `None` at a singularity of either `J1`.
+pub fn error_disturbance(
+    q: &Q,
+    v_dot: &V4,
+    x_star: &V4,
+    truth: &Params,
+    estimate: &Params,
+) -> Option<V4> {
+    let j1 = diff_drive::j1(q, truth);
+    let j1_hat = diff_drive::j1(q, estimate);
+    let jm = j1.transpose() * operational::m_bar(q, truth)?;
+    let jm_hat = j1_hat.transpose() * operational::m_bar(q, estimate)?;
+    let jm_inv = jm.try_inverse()?;
+    let jv = j1.transpose() * operational::v_bar(q, v_dot, truth)?;
+    let jv_hat = j1_hat.transpose() * operational::v_bar(q, v_dot, estimate)?;
+    Some((M4::identity() - jm_inv * jm_hat) * x_star - jm_inv * (jv_hat - jv))
+}

@@ -1,0 +1,164 @@
+//! Differential kinematics of the differential-drive mobile manipulator (section 2a).
+//!
+//! Actuator rates `v_dot = [theta_l_dot, theta_r_dot, theta_1_dot, theta_2_dot]`, operational
+//! coordinates `x = [x_E, y_E, x_F, y_F]`. The left wheel is at `+b/2` along the axle, so
+//! `phi_dot = r (theta_r_dot - theta_l_dot) / b` (third row of Eq. 2).
+
+use crate::{arm, Params, M4, Q, V4};
+use nalgebra::{Matrix2, Matrix3x2, Vector2};
+
+/// Planar rotation by `phi`.
+pub fn rot(phi: f64) -> Matrix2<f64> {
+    let (s, c) = phi.sin_cos();
+    Matrix2::new(c, -s, s, c)
+}
+
+/// Eq. (2): `[x_F_dot, y_F_dot, phi_dot] = W(phi) [theta_l_dot, theta_r_dot]`.
+pub fn platform_jacobian(phi: f64, p: &Params) -> Matrix3x2<f64> {
+    let (s, c) = phi.sin_cos();
+    let (h, g) = (p.r / 2.0, p.l_g * p.r / p.b);
+    Matrix3x2::new(
+        h * c + g * s,
+        h * c - g * s,
+        h * s - g * c,
+        h * s + g * c,
+        -p.r / p.b,
+        p.r / p.b,
+    )
+}
+
+/// Platform rotation rate from the wheel rates (third row of Eq. 2).
+pub fn phi_dot(v_dot: &V4, p: &Params) -> f64 {
+    p.r / p.b * (v_dot[1] - v_dot[0])
+}
+
+/// `J_a` of Eq. (6b): body-frame operational velocities from the actuator rates.
+pub fn j_a(theta_1: f64, theta_2: f64, p: &Params) -> M4 {
+    let j = arm::jacobian(theta_1, theta_2, p.l_1, p.l_2);
+    let k = p.r / p.b;
+    let h = p.r / 2.0;
+    M4::new(
+        h - j[(0, 0)] * k,
+        h + j[(0, 0)] * k,
+        j[(0, 0)],
+        j[(0, 1)],
+        -(p.l_g + j[(1, 0)]) * k,
+        (p.l_g + j[(1, 0)]) * k,
+        j[(1, 0)],
+        j[(1, 1)],
+        h,
+        h,
+        0.0,
+        0.0,
+        -p.l_g * k,
+        p.l_g * k,
+        0.0,
+        0.0,
+    )
+}
+
+/// Time derivative of [`j_a`] at joint rates `theta_1_dot`, `theta_2_dot`.
+pub fn j_a_dot(theta_1: f64, theta_2: f64, theta_1_dot: f64, theta_2_dot: f64, p: &Params) -> M4 {
+    let jd = arm::jacobian_dot(theta_1, theta_2, theta_1_dot, theta_2_dot, p.l_1, p.l_2);
+    let k = p.r / p.b;
+    M4::new(
+        -jd[(0, 0)] * k,
+        jd[(0, 0)] * k,
+        jd[(0, 0)],
+        jd[(0, 1)],
+        -jd[(1, 0)] * k,
+        jd[(1, 0)] * k,
+        jd[(1, 0)],
+        jd[(1, 1)],
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+    )
+}
+
+/// `R` of Eq. (6a): `diag(rot(phi), rot(phi))`.
+pub fn r_matrix(phi: f64) -> M4 {
+    let mut m = M4::zeros();
+    let r = rot(phi);
+    m.fixed_view_mut::<2, 2>(0, 0).copy_from(&r);
+    m.fixed_view_mut::<2, 2>(2, 2).copy_from(&r);
+    m
+}
+
+/// `J1 = R J_a` (Eq. 6b): `x_dot = J1(q) v_dot`.
+pub fn j1(q: &Q, p: &Params) -> M4 {
+    r_matrix(q[2]) * j_a(q[3], q[4], p)
+}
+
+/// `J1_dot = R_dot J_a + R J_a_dot`, so that `x_ddot = J1 v_ddot + J1_dot v_dot`.
+pub fn j1_dot(q: &Q, v_dot: &V4, p: &Params) -> M4 {
+    let w = phi_dot(v_dot, p);
+    let r = r_matrix(q[2]);
+    // d/dt rot(phi) = phi_dot rot(phi) [[0, -1], [1, 0]], block by block.
+    let quarter = M4::new(
+        0.0, -1.0, 0.0, 0.0, //
+        1.0, 0.0, 0.0, 0.0, //
+        0.0, 0.0, 0.0, -1.0, //
+        0.0, 0.0, 1.0, 0.0,
+    );
+    let r_dot = r * quarter * w;
+    r_dot * j_a(q[3], q[4], p) + r * j_a_dot(q[3], q[4], v_dot[2], v_dot[3], p)
+}
+
+/// Eq. (12): `det J_a = l_G l_1 l_2 r^2 sin(theta_2) / b` (m^4).
+pub fn det_j_a(theta_2: f64, p: &Params) -> f64 {
+    p.l_g * p.l_1 * p.l_2 * p.r * p.r * theta_2.sin() / p.b
+}
+
+/// Operational coordinates `x = [x_E, y_E, x_F, y_F]` of configuration `q`.
+pub fn forward_kinematics(q: &Q, p: &Params) -> V4 {
+    let e = Vector2::new(q[0], q[1]) + rot(q[2]) * arm::tip(q[3], q[4], p.l_1, p.l_2);
+    V4::new(e.x, e.y, q[0], q[1])
+}
+
+/// Planar positions of the body points of configuration `q` (all in the world frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyPoints {
+    /// Axle midpoint G, the platform's centre of mass.
+    pub g: Vector2<f64>,
+    /// Arm base F.
+    pub f: Vector2<f64>,
+    /// Upper-arm centre of mass.
+    pub com_1: Vector2<f64>,
+    /// Elbow.
+    pub elbow: Vector2<f64>,
+    /// Forearm centre of mass.
+    pub com_2: Vector2<f64>,
+    /// End effector E.
+    pub e: Vector2<f64>,
+    /// Left and right wheel contact points.
+    pub wheels: [Vector2<f64>; 2],
+}
+
+/// Positions of G, F, both centres of mass, elbow, E and the wheels (SPEC §1 geometry).
+pub fn body_points(q: &Q, p: &Params) -> BodyPoints {
+    let f = Vector2::new(q[0], q[1]);
+    let (s, c) = q[2].sin_cos();
+    let heading = Vector2::new(c, s);
+    let left = Vector2::new(-s, c);
+    let a1 = q[2] + q[3];
+    let a2 = a1 + q[4];
+    let u1 = Vector2::new(a1.cos(), a1.sin());
+    let u2 = Vector2::new(a2.cos(), a2.sin());
+    let g = f - p.l_g * heading;
+    let elbow = f + p.l_1 * u1;
+    BodyPoints {
+        g,
+        f,
+        com_1: f + p.l_c1 * u1,
+        elbow,
+        com_2: elbow + p.l_c2 * u2,
+        e: elbow + p.l_2 * u2,
+        wheels: [g + p.b / 2.0 * left, g - p.b / 2.0 * left],
+    }
+}

@@ -1,0 +1,204 @@
+//! Reduced nonholonomic dynamics of the differential-drive mobile manipulator (section 4).
+//!
+//! The derivation of `M(q)` and `V(q, q_dot)` is in `DYNAMICS.md` beside this crate's
+//! `Cargo.toml`. In short: each body's centre of mass `P_i(q)` has the velocity
+//! `J_i(q) q_dot` with `J_i = dP_i/dq` (2x5), and its absolute angle has the rate `w_i . q_dot`;
+//! then `M = sum m_i J_i^T J_i + J_i w_i w_i^T` and, because `J_i` is a true Jacobian,
+//! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
+
+use crate::{Params, Q, V4};
+use nalgebra::{Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector5, Vector2, Vector5};
+
+/// 1x5 constraint matrix `A(q) = [sin phi, -cos phi, l_G, 0, 0]` of Eq. (14).
+pub fn a_matrix(q: &Q, p: &Params) -> RowVector5<f64> {
+    let (s, c) = q[2].sin_cos();
+    RowVector5::new(s, -c, p.l_g, 0.0, 0.0)
+}
+
+/// Constraint residual `A(q) q_dot` (m/s): the lateral slip velocity of the wheel axle.
+pub fn constraint_residual(q: &Q, q_dot: &Q, p: &Params) -> f64 {
+    (a_matrix(q, p) * q_dot)[0]
+}
+
+/// Null-space basis `S(q)` of Eq. (19): `q_dot = S(q) v_dot`.
+pub fn s_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
+    let (s, c) = q[2].sin_cos();
+    let (h, g, k) = (p.r / 2.0, p.l_g * p.r / p.b, p.r / p.b);
+    let mut m = Matrix5x4::zeros();
+    m[(0, 0)] = h * c + g * s;
+    m[(0, 1)] = h * c - g * s;
+    m[(1, 0)] = h * s - g * c;
+    m[(1, 1)] = h * s + g * c;
+    m[(2, 0)] = -k;
+    m[(2, 1)] = k;
+    m[(3, 2)] = 1.0;
+    m[(4, 3)] = 1.0;
+    m
+}
+
+/// `S_dot = dS/dphi * phi_dot`.
+pub fn s_dot(q: &Q, phi_dot: f64, p: &Params) -> Matrix5x4<f64> {
+    let (s, c) = q[2].sin_cos();
+    let (h, g) = (p.r / 2.0, p.l_g * p.r / p.b);
+    let mut m = Matrix5x4::zeros();
+    m[(0, 0)] = (-h * s + g * c) * phi_dot;
+    m[(0, 1)] = (-h * s - g * c) * phi_dot;
+    m[(1, 0)] = (h * c + g * s) * phi_dot;
+    m[(1, 1)] = (h * c - g * s) * phi_dot;
+    m
+}
+
+/// Input matrix `E(q)` of Eq. (17) (SPEC §1): wheel torques act as traction forces `tau/r` at
+/// the contacts; `S^T E = I`.
+pub fn e_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
+    let (s, c) = q[2].sin_cos();
+    let mut m = Matrix5x4::zeros();
+    m[(0, 0)] = c / p.r;
+    m[(0, 1)] = c / p.r;
+    m[(1, 0)] = s / p.r;
+    m[(1, 1)] = s / p.r;
+    m[(2, 0)] = -p.b / (2.0 * p.r);
+    m[(2, 1)] = p.b / (2.0 * p.r);
+    m[(3, 2)] = 1.0;
+    m[(4, 3)] = 1.0;
+    m
+}
+
+/// Jacobians of the three centres of mass and rate rows of the three absolute angles.
+struct Bodies {
+    /// `dP_i/dq` for the platform (G), upper arm and forearm centres of mass.
+    jv: [Matrix2x5<f64>; 3],
+    /// Absolute angle rates `w_i . q_dot`: platform `phi`, upper arm `phi + theta_1`, forearm.
+    jw: [RowVector5<f64>; 3],
+}
+
+fn unit(a: f64) -> Vector2<f64> {
+    Vector2::new(a.cos(), a.sin())
+}
+
+fn normal(a: f64) -> Vector2<f64> {
+    Vector2::new(-a.sin(), a.cos())
+}
+
+fn bodies(q: &Q, p: &Params) -> Bodies {
+    let (phi, a1) = (q[2], q[2] + q[3]);
+    let a2 = a1 + q[4];
+    let (n0, n1, n2) = (normal(phi), normal(a1), normal(a2));
+    // Column helpers: every centre of mass moves with F (columns x_F, y_F).
+    let base = |c_phi: Vector2<f64>, c_t1: Vector2<f64>, c_t2: Vector2<f64>| {
+        Matrix2x5::from_columns(&[Vector2::x(), Vector2::y(), c_phi, c_t1, c_t2])
+    };
+    let z = Vector2::zeros();
+    // G = F - l_G u(phi)
+    let jg = base(-p.l_g * n0, z, z);
+    // A = F + l_c1 u(phi + theta_1)
+    let ja = base(p.l_c1 * n1, p.l_c1 * n1, z);
+    // B = F + l_1 u(phi + theta_1) + l_c2 u(phi + theta_1 + theta_2)
+    let b12 = p.l_1 * n1 + p.l_c2 * n2;
+    let jb = base(b12, b12, p.l_c2 * n2);
+    Bodies {
+        jv: [jg, ja, jb],
+        jw: [
+            RowVector5::new(0.0, 0.0, 1.0, 0.0, 0.0),
+            RowVector5::new(0.0, 0.0, 1.0, 1.0, 0.0),
+            RowVector5::new(0.0, 0.0, 1.0, 1.0, 1.0),
+        ],
+    }
+}
+
+fn masses(p: &Params) -> ([f64; 3], [f64; 3]) {
+    ([p.m_0, p.m_1, p.m_2], [p.J_0, p.J_1, p.J_2])
+}
+
+/// Unconstrained 5x5 inertia matrix `M(q)` of the Lagrangian Eq. (15).
+pub fn mass_matrix(q: &Q, p: &Params) -> Matrix5<f64> {
+    let b = bodies(q, p);
+    let (m, j) = masses(p);
+    let mut mm = Matrix5::zeros();
+    for i in 0..3 {
+        mm += m[i] * b.jv[i].transpose() * b.jv[i] + j[i] * b.jw[i].transpose() * b.jw[i];
+    }
+    mm
+}
+
+/// Velocity-dependent forces `V(q, q_dot) = M_dot q_dot - dT/dq` of Eq. (17).
+pub fn v_vector(q: &Q, q_dot: &Q, p: &Params) -> Q {
+    let b = bodies(q, p);
+    let (m, _) = masses(p);
+    let (phi, a1) = (q[2], q[2] + q[3]);
+    let a2 = a1 + q[4];
+    let (w0, w1) = (q_dot[2], q_dot[2] + q_dot[3]);
+    let w2 = w1 + q_dot[4];
+    // Centripetal accelerations J_i_dot q_dot of G, A, B.
+    let acc = [
+        p.l_g * w0 * w0 * unit(phi),
+        -p.l_c1 * w1 * w1 * unit(a1),
+        -p.l_1 * w1 * w1 * unit(a1) - p.l_c2 * w2 * w2 * unit(a2),
+    ];
+    let mut v = Vector5::zeros();
+    for i in 0..3 {
+        v += m[i] * b.jv[i].transpose() * acc[i];
+    }
+    v
+}
+
+/// Reduced inertia `M* = S^T M S` (Eq. 21), symmetric positive definite.
+pub fn m_star(q: &Q, p: &Params) -> Matrix4<f64> {
+    let s = s_matrix(q, p);
+    s.transpose() * mass_matrix(q, p) * s
+}
+
+/// Reduced velocity forces `V* = S^T (M S_dot v_dot + V)` (Eq. 21, with the `S` Eq. 20 lacks).
+pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
+    let s = s_matrix(q, p);
+    let q_dot = s * v_dot;
+    let sd = s_dot(q, q_dot[2], p);
+    s.transpose() * (mass_matrix(q, p) * (sd * v_dot) + v_vector(q, &q_dot, p))
+}
+
+/// `M*` and `V*` together, sharing `S`, `M` and the body Jacobians.
+pub fn m_star_v_star(q: &Q, v_dot: &V4, p: &Params) -> (Matrix4<f64>, V4) {
+    let s = s_matrix(q, p);
+    let st = s.transpose();
+    let m = mass_matrix(q, p);
+    let q_dot = s * v_dot;
+    let sd = s_dot(q, q_dot[2], p);
+    let ms = st * m;
+    (ms * s, ms * (sd * v_dot) + st * v_vector(q, &q_dot, p))
+}
+
+/// Why the reduced dynamics have no answer.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DynamicsError {
+    #[error("M* is not positive definite (parameters out of range?)")]
+    NotPositiveDefinite,
+    #[error("the state or the torque is not finite")]
+    NonFinite,
+}
+
+/// Forward dynamics `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`), by Cholesky.
+pub fn forward_dynamics(q: &Q, v_dot: &V4, tau: &V4, p: &Params) -> Result<V4, DynamicsError> {
+    let (ms, vs) = m_star_v_star(q, v_dot, p);
+    let chol = ms.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
+    Ok(chol.solve(&(tau - vs)))
+}
+
+/// Kinetic energy `1/2 v_dot^T M* v_dot` (J).
+pub fn kinetic_energy(q: &Q, v_dot: &V4, p: &Params) -> f64 {
+    0.5 * v_dot.dot(&(m_star(q, p) * v_dot))
+}
+
+/// Lagrange multiplier `lambda` of Eq. (17): the lateral force (N) the wheels exert so as not
+/// to slip, given the reduced acceleration `v_ddot` that goes with `tau`.
+///
+/// From `M q_ddot + V = E tau - A^T lambda` with `q_ddot = S v_ddot + S_dot v_dot`, premultiplied
+/// by `A`: `lambda = A (E tau - M q_ddot - V) / (A A^T)`.
+pub fn constraint_force(q: &Q, v_dot: &V4, v_ddot: &V4, tau: &V4, p: &Params) -> f64 {
+    let s = s_matrix(q, p);
+    let q_dot = s * v_dot;
+    let q_ddot = s * v_ddot + s_dot(q, q_dot[2], p) * v_dot;
+    let a = a_matrix(q, p);
+    let rhs = e_matrix(q, p) * tau - mass_matrix(q, p) * q_ddot - v_vector(q, &q_dot, p);
+    (a * rhs)[0] / (a * a.transpose())[0]
+}

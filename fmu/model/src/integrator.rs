@@ -1,0 +1,192 @@
+//! Time integration of the plant state `(q, v_dot)` over one communication step.
+//!
+//! Method: Butcher's explicit 7-stage Runge-Kutta method of order 6 on fixed substeps of equal
+//! length `h / n`, `n = ceil(h / max_step)`. Why this one:
+//! - the right-hand side (`q_dot = S v_dot`, `v_ddot = M*^-1 (tau - V*)`) is smooth within a
+//!   step (the torques are held), so a high-order one-step method reaches 1e-10 with few
+//!   evaluations, and being one-step it restarts for free at every communication point;
+//! - fixed substeps make the result a pure function of `(state, t, h, tau)`: no step-size
+//!   controller whose history would make a restored or re-run instance drift;
+//! - order 6 was measured against classical RK4 and order 8 for the paper's closed loop: RK4
+//!   needs about four times more evaluations for the same 1e-10, order 8 costs more per step
+//!   than it saves at these step sizes (README, benchmarks).
+//!
+//! The constraint `A(q) q_dot = 0` holds by construction: `q_dot = S(q) v_dot` for any state.
+
+use crate::dynamics::{self, DynamicsError};
+use crate::{Params, Q, V4};
+use serde::{Deserialize, Serialize};
+
+/// The 9 plant states: configuration `q` and independent velocities `v_dot`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct PlantState {
+    pub q: Q,
+    pub v_dot: V4,
+}
+
+impl PlantState {
+    /// At rest in configuration `q`.
+    pub fn at_rest(q: Q) -> Self {
+        PlantState {
+            q,
+            v_dot: V4::zeros(),
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        self.q
+            .iter()
+            .chain(self.v_dot.iter())
+            .all(|v| v.is_finite())
+    }
+}
+
+/// Default largest substep (s): the paper's figures hold with it at any communication step
+/// from 1e-4 s to 0.1 s (tests `integrator.rs`, `closed_loop.rs`).
+pub const DEFAULT_MAX_STEP: f64 = 0.002;
+
+/// Time derivative of the state under torques `tau`.
+pub fn rhs(x: &PlantState, tau: &V4, p: &Params) -> Result<PlantState, DynamicsError> {
+    let q_dot = dynamics::s_matrix(&x.q, p) * x.v_dot;
+    let v_ddot = dynamics::forward_dynamics(&x.q, &x.v_dot, tau, p)?;
+    Ok(PlantState {
+        q: q_dot,
+        v_dot: v_ddot,
+    })
+}
+
+// Butcher (1964), 7 stages, order 6; the order conditions are checked by `tests/integrator.rs`
+// through the observed convergence rate.
+const C: [f64; 7] = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0 / 3.0, 0.5, 0.5, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.0, 2.0 / 3.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0 / 12.0, 1.0 / 3.0, -1.0 / 12.0, 0.0, 0.0, 0.0],
+    [-1.0 / 16.0, 9.0 / 8.0, -3.0 / 16.0, -3.0 / 8.0, 0.0, 0.0],
+    [0.0, 9.0 / 8.0, -3.0 / 8.0, -3.0 / 4.0, 0.5, 0.0],
+    [
+        9.0 / 44.0,
+        -9.0 / 11.0,
+        63.0 / 44.0,
+        18.0 / 11.0,
+        0.0,
+        -16.0 / 11.0,
+    ],
+];
+const B: [f64; 7] = [
+    11.0 / 120.0,
+    0.0,
+    27.0 / 40.0,
+    27.0 / 40.0,
+    -4.0 / 15.0,
+    -4.0 / 15.0,
+    11.0 / 120.0,
+];
+
+/// What [`rk6_step`] can integrate: a vector space over `f64`.
+pub trait OdeState: Copy {
+    /// `self + h d`.
+    fn axpy(&self, h: f64, d: &Self) -> Self;
+}
+
+impl OdeState for f64 {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        self + h * d
+    }
+}
+
+impl OdeState for PlantState {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        PlantState {
+            q: self.q + d.q * h,
+            v_dot: self.v_dot + d.v_dot * h,
+        }
+    }
+}
+
+/// One step of Butcher's order-6 method for `y' = f(t, y)` from `(t, y)` over `h`.
+pub fn rk6_step<S, E, F>(y: &S, t: f64, h: f64, f: &mut F) -> Result<S, E>
+where
+    S: OdeState,
+    F: FnMut(f64, &S) -> Result<S, E>,
+{
+    let mut k = [*y; 7];
+    for i in 0..7 {
+        let mut yi = *y;
+        for (j, a) in A[i].iter().enumerate().take(i) {
+            if *a != 0.0 {
+                yi = yi.axpy(h * a, &k[j]);
+            }
+        }
+        k[i] = f(t + C[i] * h, &yi)?;
+    }
+    let mut out = *y;
+    for (ki, b) in k.iter().zip(B) {
+        if b != 0.0 {
+            out = out.axpy(h * b, ki);
+        }
+    }
+    Ok(out)
+}
+
+/// One step of length `h` of the plant from `(t, x)`; `tau(t, x)` gives the torques.
+pub fn plant_step<F>(
+    x: &PlantState,
+    t: f64,
+    h: f64,
+    p: &Params,
+    tau: &mut F,
+) -> Result<PlantState, DynamicsError>
+where
+    F: FnMut(f64, &PlantState) -> V4,
+{
+    let out = rk6_step(x, t, h, &mut |ti, xi: &PlantState| rhs(xi, &tau(ti, xi), p))?;
+    if out.is_finite() {
+        Ok(out)
+    } else {
+        Err(DynamicsError::NonFinite)
+    }
+}
+
+/// Number of equal substeps for a step `h` with substeps at most `max_step` (rounding-tolerant:
+/// `0.1 / 0.01` gives 10, not 11).
+pub fn substeps(h: f64, max_step: f64) -> usize {
+    ((h / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+}
+
+/// Advances `x` from `t` over `h`, in [`substeps`] equal substeps; `tau(t, x)` gives the torques
+/// (a constant for a co-simulation step, the control law for continuous-time control).
+pub fn advance<F>(
+    x: &PlantState,
+    t: f64,
+    h: f64,
+    max_step: f64,
+    p: &Params,
+    mut tau: F,
+) -> Result<PlantState, DynamicsError>
+where
+    F: FnMut(f64, &PlantState) -> V4,
+{
+    let n = substeps(h, max_step);
+    let dt = h / n as f64;
+    let mut y = *x;
+    for i in 0..n {
+        y = plant_step(&y, t + i as f64 * dt, dt, p, &mut tau)?;
+    }
+    Ok(y)
+}
+
+/// [`advance`] with torques held constant over the step (a co-simulation step).
+pub fn advance_held(
+    x: &PlantState,
+    h: f64,
+    max_step: f64,
+    tau: &V4,
+    p: &Params,
+) -> Result<PlantState, DynamicsError> {
+    if !tau.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite);
+    }
+    advance(x, 0.0, h, max_step, p, |_, _| *tau)
+}

@@ -1,0 +1,191 @@
+//! Differential kinematics of both platforms (Eqs. 2-13) against independent derivations.
+
+mod common;
+
+use common::{params, rel_err, Rng};
+use mobman_model::car_like::{self, CarGeometry};
+use mobman_model::{diff_drive, dynamics, Q, V4};
+use nalgebra::Vector2;
+
+const N: usize = 200;
+
+/// The configuration after moving for `dt` with constant `v_dot` to first order, and the
+/// derivative of `x(q)` along it by central differences.
+fn fd_velocity(q: &Q, q_dot: &Q, dt: f64, f: impl Fn(&Q) -> V4) -> V4 {
+    (f(&(q + q_dot * dt)) - f(&(q - q_dot * dt))) / (2.0 * dt)
+}
+
+#[test]
+fn constraint_annihilates_s_and_s_t_e_is_identity() {
+    let p = params();
+    let mut rng = Rng::new(1);
+    for _ in 0..N {
+        let q = rng.q();
+        let a_s = dynamics::a_matrix(&q, &p) * dynamics::s_matrix(&q, &p);
+        assert!(a_s.amax() < 1e-15, "A S = {a_s}");
+        let ste = dynamics::s_matrix(&q, &p).transpose() * dynamics::e_matrix(&q, &p);
+        assert!(
+            (ste - nalgebra::Matrix4::identity()).amax() < 1e-14,
+            "S^T E = {ste}"
+        );
+    }
+}
+
+#[test]
+fn det_s_t_s_is_the_corrected_eq_19() {
+    let p = params();
+    let mut rng = Rng::new(2);
+    let expected = (1.0 + p.l_g * p.l_g) * p.r.powi(4) / (p.b * p.b);
+    for _ in 0..N {
+        let s = dynamics::s_matrix(&rng.q(), &p);
+        let d = (s.transpose() * s).determinant();
+        assert!((d / expected - 1.0).abs() < 1e-12, "{d} vs {expected}");
+    }
+}
+
+#[test]
+fn det_j_a_and_det_j_b_are_eqs_12_and_13() {
+    let p = params();
+    let g = CarGeometry {
+        r: p.r,
+        l_1: p.l_1,
+        l_2: p.l_2,
+        l: 0.5,
+    };
+    let mut rng = Rng::new(3);
+    for _ in 0..N {
+        let q = rng.q();
+        let da = diff_drive::j_a(q[3], q[4], &p).determinant();
+        let db = car_like::j_b(q[3], q[4], &g).determinant();
+        let (ea, eb) = (diff_drive::det_j_a(q[4], &p), car_like::det_j_b(q[4], &g));
+        let ea_paper = p.l_g * p.l_1 * p.l_2 * p.r * p.r * q[4].sin() / p.b;
+        assert!(
+            (da - ea).abs() < 1e-15 && (ea - ea_paper).abs() < 1e-18,
+            "{da} {ea}"
+        );
+        assert!((db - eb).abs() < 1e-15, "{db} {eb}");
+        // R is a rotation: J1 and J2 have the same determinants.
+        assert!((diff_drive::j1(&q, &p).determinant() - da).abs() < 1e-15);
+        assert!((car_like::j2(&q, &g).determinant() - db).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn j1_is_the_derivative_of_the_forward_kinematics_along_s() {
+    let p = params();
+    let mut rng = Rng::new(4);
+    for _ in 0..N {
+        let (q, v) = (rng.q(), rng.v_dot());
+        let q_dot = dynamics::s_matrix(&q, &p) * v;
+        let fd = fd_velocity(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
+        let x_dot = diff_drive::j1(&q, &p) * v;
+        assert!(rel_err(&x_dot, &fd) < 1e-8, "J1 v = {x_dot}, fd = {fd}");
+        // Eq. (2) gives the same platform rates as S.
+        let w = diff_drive::platform_jacobian(q[2], &p) * nalgebra::Vector2::new(v[0], v[1]);
+        assert!((w - q_dot.fixed_rows::<3>(0)).amax() < 1e-14);
+        assert!((diff_drive::phi_dot(&v, &p) - q_dot[2]).abs() < 1e-14);
+    }
+}
+
+#[test]
+fn j1_dot_is_the_time_derivative_of_j1() {
+    let p = params();
+    let mut rng = Rng::new(5);
+    for _ in 0..N {
+        let (q, v) = (rng.q(), rng.v_dot());
+        let q_dot = dynamics::s_matrix(&q, &p) * v;
+        let dt = 1e-6;
+        let fd = (diff_drive::j1(&(q + q_dot * dt), &p) - diff_drive::j1(&(q - q_dot * dt), &p))
+            / (2.0 * dt);
+        let an = diff_drive::j1_dot(&q, &v, &p);
+        assert!(rel_err(&an, &fd) < 1e-7, "J1_dot = {an}, fd = {fd}");
+    }
+}
+
+#[test]
+fn body_points_agree_with_the_forward_kinematics_and_the_geometry() {
+    let p = params();
+    let mut rng = Rng::new(6);
+    for _ in 0..N {
+        let q = rng.q();
+        let b = diff_drive::body_points(&q, &p);
+        let x = diff_drive::forward_kinematics(&q, &p);
+        assert!((b.e - Vector2::new(x[0], x[1])).amax() < 1e-14);
+        assert!(((b.f - b.g).norm() - p.l_g).abs() < 1e-14);
+        assert!(((b.elbow - b.f).norm() - p.l_1).abs() < 1e-14);
+        assert!(((b.e - b.elbow).norm() - p.l_2).abs() < 1e-14);
+        assert!(((b.wheels[0] - b.wheels[1]).norm() - p.b).abs() < 1e-14);
+        // The left wheel is at +b/2: it is to the left of the heading.
+        let h = b.f - b.g;
+        let l = b.wheels[0] - b.g;
+        assert!(h.x * l.y - h.y * l.x > 0.0);
+    }
+}
+
+#[test]
+fn wheel_speeds_move_the_wheel_contacts_without_slip() {
+    // Independent of S: each wheel contact moves along the heading at r * its rate, and G has
+    // no lateral velocity. Check with finite differences of the body points.
+    let p = params();
+    let mut rng = Rng::new(7);
+    for _ in 0..N {
+        let (q, v) = (rng.q(), rng.v_dot());
+        let q_dot = dynamics::s_matrix(&q, &p) * v;
+        let dt = 1e-6;
+        let bp = |q: &Q| diff_drive::body_points(q, &p);
+        let (bf, bb) = (bp(&(q + q_dot * dt)), bp(&(q - q_dot * dt)));
+        let heading = Vector2::new(q[2].cos(), q[2].sin());
+        for (i, rate) in [v[0], v[1]].into_iter().enumerate() {
+            let vel = (bf.wheels[i] - bb.wheels[i]) / (2.0 * dt);
+            assert!(
+                (vel - heading * (p.r * rate)).amax() < 1e-7,
+                "wheel {i}: {vel}"
+            );
+        }
+    }
+}
+
+#[test]
+fn j2_is_the_derivative_of_the_forward_kinematics_under_eq_8() {
+    let p = params();
+    let g = CarGeometry {
+        r: p.r,
+        l_1: p.l_1,
+        l_2: p.l_2,
+        l: 0.5,
+    };
+    let mut rng = Rng::new(8);
+    for _ in 0..N {
+        let q = rng.q();
+        let (omega, gamma) = (rng.uniform(-10.0, 10.0), rng.uniform(-1.5, 1.5));
+        let (t1d, t2d) = (rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+        let w = car_like::platform_jacobian(q[2], gamma, g.l)
+            * nalgebra::Vector2::new(g.r * omega, 0.0);
+        let q_dot = Q::new(w[0], w[1], w[2], t1d, t2d);
+        // The car's constraint Eq. (7) holds for Eq. (8).
+        let c7 = w[0] * q[2].sin() - w[1] * q[2].cos() + w[2] * g.l;
+        assert!(c7.abs() < 1e-13, "Eq. 7 residual {c7}");
+        let fd = fd_velocity(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
+        let (oc, os) = car_like::omega_components(omega, gamma);
+        let x_dot = car_like::j2(&q, &g) * V4::new(t1d, t2d, oc, os);
+        assert!(rel_err(&x_dot, &fd) < 1e-8, "J2 Omega = {x_dot}, fd = {fd}");
+        assert!((car_like::phi_dot(&V4::new(t1d, t2d, oc, os), &g) - w[2]).abs() < 1e-13);
+    }
+}
+
+#[test]
+fn steering_angle_round_trip_keeps_gamma_in_the_half_open_range() {
+    let mut rng = Rng::new(9);
+    for _ in 0..N {
+        let (oc, os) = (rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0));
+        let (omega, gamma) = car_like::wheel_from_components(oc, os).unwrap();
+        assert!(gamma > -std::f64::consts::FRAC_PI_2 && gamma <= std::f64::consts::FRAC_PI_2);
+        let (a, b) = car_like::omega_components(omega, gamma);
+        assert!((a - oc).abs() < 1e-14 && (b - os).abs() < 1e-14);
+    }
+    assert_eq!(
+        car_like::wheel_from_components(0.0, -2.0),
+        Some((-2.0, std::f64::consts::FRAC_PI_2))
+    );
+    assert_eq!(car_like::wheel_from_components(0.0, 0.0), None);
+}
