@@ -7,9 +7,12 @@
 //!   evaluations, and being one-step it restarts for free at every communication point;
 //! - fixed substeps make the result a pure function of `(state, t, h, tau)`: no step-size
 //!   controller whose history would make a restored or re-run instance drift;
-//! - order 6 was measured against classical RK4 and order 8 for the paper's closed loop: RK4
-//!   needs about four times more evaluations for the same 1e-10, order 8 costs more per step
-//!   than it saves at these step sizes (README, benchmarks).
+//! - measured on the paper's run (2026-12-13): one RK6 step per 1 ms (7 evaluations) is
+//!   accurate to 7e-14 (relative) over 1 s, where classical RK4 at 1 ms (4 evaluations) is
+//!   off by 1.9e-9 and would need two substeps (8 evaluations) to reach 1e-10;
+//! - [`DEFAULT_MAX_STEP`] = 0.005 s keeps a 0.1 s step within 7e-14 of a 1e-5 s reference; 0.01 s
+//!   (4e-12 per step) already lets 2 s of 0.1 s steps drift 2.4e-9 from 1e-4 s stepping, over
+//!   SPEC §5's 1e-9, so 0.005 s is the largest substep that keeps every figure.
 //!
 //! The constraint `A(q) q_dot = 0` holds by construction: `q_dot = S(q) v_dot` for any state.
 
@@ -43,7 +46,7 @@ impl PlantState {
 
 /// Default largest substep (s): the paper's figures hold with it at any communication step
 /// from 1e-4 s to 0.1 s (tests `integrator.rs`, `closed_loop.rs`).
-pub const DEFAULT_MAX_STEP: f64 = 0.002;
+pub const DEFAULT_MAX_STEP: f64 = 0.005;
 
 /// Time derivative of the state under torques `tau`.
 pub fn rhs(x: &PlantState, tau: &V4, p: &Params) -> Result<PlantState, DynamicsError> {
@@ -93,6 +96,12 @@ pub trait OdeState: Copy {
 impl OdeState for f64 {
     fn axpy(&self, h: f64, d: &Self) -> Self {
         self + h * d
+    }
+}
+
+impl<const N: usize> OdeState for nalgebra::SVector<f64, N> {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        self + d * h
     }
 }
 

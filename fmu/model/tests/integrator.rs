@@ -1,0 +1,118 @@
+//! The plant integrator: accuracy against a much finer reference, order, step independence.
+
+mod common;
+
+use common::params;
+use mobman_model::integrator::{self, substeps, PlantState, DEFAULT_MAX_STEP};
+use mobman_model::{Plan, Platform, Scenario, V4};
+
+/// A state of the paper's run: the plan at 2.5 s (near the cusp, fast turning), moving.
+fn busy_state() -> PlantState {
+    let plan = Plan::new(&Scenario::paper(Platform::DifferentialDrive), &params()).unwrap();
+    let s = plan.sample(2.5);
+    PlantState {
+        q: s.q,
+        v_dot: s.rates,
+    }
+}
+
+fn tau() -> V4 {
+    V4::new(4.0, -3.0, 1.2, -0.7)
+}
+
+/// Largest state difference relative to the largest state entry.
+fn rel(a: &PlantState, b: &PlantState) -> f64 {
+    let d = (a.q - b.q).amax().max((a.v_dot - b.v_dot).amax());
+    d / b.q.amax().max(b.v_dot.amax())
+}
+
+#[test]
+fn one_step_is_accurate_to_1e_10_for_every_communication_step() {
+    let p = params();
+    let x0 = busy_state();
+    for h in [1e-4, 1e-3, 1e-2, 0.1] {
+        let got = integrator::advance_held(&x0, h, DEFAULT_MAX_STEP, &tau(), &p).unwrap();
+        let fine = integrator::advance_held(&x0, h, 2e-5, &tau(), &p).unwrap();
+        let e = rel(&got, &fine);
+        println!(
+            "h = {h:e}: {} substeps, relative error {e:.3e}",
+            substeps(h, DEFAULT_MAX_STEP)
+        );
+        assert!(e <= 1e-10, "h = {h}: {e:e}");
+    }
+}
+
+#[test]
+fn the_method_converges_with_order_six() {
+    let p = params();
+    let x0 = busy_state();
+    let h = 0.2;
+    let reference = integrator::advance_held(&x0, h, 1e-4, &tau(), &p).unwrap();
+    let err = |m: f64| {
+        rel(
+            &integrator::advance_held(&x0, h, m, &tau(), &p).unwrap(),
+            &reference,
+        )
+    };
+    let (e1, e2) = (err(0.02), err(0.01));
+    let order = (e1 / e2).log2();
+    println!("errors {e1:.3e} -> {e2:.3e}: observed order {order:.2}");
+    assert!((order - 6.0).abs() < 0.5, "observed order {order}");
+}
+
+#[test]
+fn substep_count_is_rounding_tolerant() {
+    assert_eq!(substeps(0.1, 0.01), 10);
+    assert_eq!(substeps(0.1, 0.002), 50);
+    assert_eq!(substeps(0.1, DEFAULT_MAX_STEP), 20);
+    assert_eq!(substeps(1e-3, 0.002), 1);
+    assert_eq!(substeps(0.1000001, 0.01), 11);
+}
+
+#[test]
+fn piecewise_constant_torques_give_the_same_state_at_any_communication_step() {
+    // The torque changes on a 0.1 s grid; co-simulating it at 1e-4 s or 0.1 s must not matter.
+    let p = params();
+    let torque = |k: usize| {
+        let t = k as f64;
+        V4::new(
+            3.0 * (0.9 * t).sin(),
+            -2.0 * (0.4 * t).cos(),
+            0.6 * (1.7 * t).sin(),
+            0.3,
+        )
+    };
+    let run = |h: f64| {
+        let per = (0.1 / h).round() as usize;
+        let mut x = busy_state();
+        for k in 0..20 {
+            for _ in 0..per {
+                x = integrator::advance_held(&x, h, DEFAULT_MAX_STEP, &torque(k), &p).unwrap();
+            }
+        }
+        x
+    };
+    let (fine, coarse) = (run(1e-4), run(0.1));
+    let e = rel(&coarse, &fine);
+    println!("2 s of 0.1 s torque steps: 1e-4 s vs 0.1 s communication, relative gap {e:.3e}");
+    assert!(e <= 1e-9, "{e:e}");
+}
+
+#[test]
+fn a_non_finite_torque_or_state_is_an_error_not_a_nan() {
+    let p = params();
+    let x0 = busy_state();
+    assert!(integrator::advance_held(
+        &x0,
+        1e-3,
+        DEFAULT_MAX_STEP,
+        &V4::new(f64::NAN, 0.0, 0.0, 0.0),
+        &p
+    )
+    .is_err());
+    let bad = PlantState {
+        v_dot: V4::new(f64::INFINITY, 0.0, 0.0, 0.0),
+        ..x0
+    };
+    assert!(integrator::advance_held(&bad, 1e-3, DEFAULT_MAX_STEP, &tau(), &p).is_err());
+}
