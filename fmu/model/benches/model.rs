@@ -1,1 +1,68 @@
-fn main() {}
+//! Criterion benchmarks of the model crate: they print figures and assert nothing.
+//! `cargo bench -p mobman-model` (README lists the figures measured).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use mobman_model::closed_loop::ClosedLoop;
+use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
+use mobman_model::{
+    dynamics, Controller, Params, Plan, PlantOutputs, Platform, Reference, Scenario, V4,
+};
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let p = Params::default();
+    let plan = Plan::new(&Scenario::paper(Platform::DifferentialDrive), &p).unwrap();
+    let s = plan.sample(2.5);
+    let x = mobman_model::PlantState {
+        q: s.q,
+        v_dot: s.rates,
+    };
+    let tau = V4::new(4.0, -3.0, 1.2, -0.7);
+
+    c.bench_function("M*, V* and the Cholesky solve", |b| {
+        b.iter(|| {
+            dynamics::forward_dynamics(black_box(&x.q), black_box(&x.v_dot), black_box(&tau), &p)
+        })
+    });
+
+    c.bench_function("M*, V* only", |b| {
+        b.iter(|| dynamics::m_star_v_star(black_box(&x.q), black_box(&x.v_dot), &p))
+    });
+    let ms = dynamics::m_star(&x.q, &p);
+    c.bench_function("Cholesky solve only", |b| {
+        b.iter(|| black_box(ms).cholesky().map(|c| c.solve(&tau)))
+    });
+
+    let ctl = Controller::new(p.paper_estimate());
+    let m = PlantOutputs::new(&x, &p).measurement();
+    let r = Reference {
+        x: s.x,
+        x_dot: s.x_dot,
+        x_ddot: s.x_ddot,
+    };
+    c.bench_function("controller evaluation", |b| {
+        b.iter(|| ctl.control(black_box(&m), black_box(&r)))
+    });
+
+    c.bench_function("plant step of 1 ms", |b| {
+        b.iter(|| integrator::advance_held(black_box(&x), 1e-3, DEFAULT_MAX_STEP, &tau, &p))
+    });
+
+    c.bench_function("planner sample", |b| b.iter(|| plan.sample(black_box(2.5))));
+
+    let cl = ClosedLoop::paper(plan.clone(), p);
+    let start = cl.paper_start();
+    let mut g = c.benchmark_group("closed loop");
+    g.sample_size(20);
+    g.bench_function("paper scenario, 8 s at 1 ms", |b| {
+        b.iter(|| {
+            cl.run(black_box(start), 8.0, |r| {
+                black_box(r);
+            })
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

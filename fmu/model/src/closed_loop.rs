@@ -46,12 +46,8 @@ pub struct Record {
 }
 
 fn reference_at(plan: &Plan, t: f64, side: Side) -> Reference {
-    let s = plan.sample_side(t, side);
-    Reference {
-        x: s.x,
-        x_dot: s.x_dot,
-        x_ddot: s.x_ddot,
-    }
+    let (x, x_dot, x_ddot) = plan.reference(t, side);
+    Reference { x, x_dot, x_ddot }
 }
 
 impl ClosedLoop {

@@ -7,7 +7,9 @@
 //! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
 
 use crate::{Params, Q, V4};
-use nalgebra::{Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector5, Vector2, Vector5};
+use nalgebra::{
+    Matrix2x4, Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector4, RowVector5, Vector2, Vector5,
+};
 
 /// 1x5 constraint matrix `A(q) = [sin phi, -cos phi, l_G, 0, 0]` of Eq. (14).
 pub fn a_matrix(q: &Q, p: &Params) -> RowVector5<f64> {
@@ -144,27 +146,52 @@ pub fn v_vector(q: &Q, q_dot: &Q, p: &Params) -> Q {
 
 /// Reduced inertia `M* = S^T M S` (Eq. 21), symmetric positive definite.
 pub fn m_star(q: &Q, p: &Params) -> Matrix4<f64> {
-    let s = s_matrix(q, p);
-    s.transpose() * mass_matrix(q, p) * s
+    m_star_v_star(q, &V4::zeros(), p).0
 }
 
 /// Reduced velocity forces `V* = S^T (M S_dot v_dot + V)` (Eq. 21, with the `S` Eq. 20 lacks).
 pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
-    let s = s_matrix(q, p);
-    let q_dot = s * v_dot;
-    let sd = s_dot(q, q_dot[2], p);
-    s.transpose() * (mass_matrix(q, p) * (sd * v_dot) + v_vector(q, &q_dot, p))
+    m_star_v_star(q, v_dot, p).1
 }
 
-/// `M*` and `V*` together, sharing `S`, `M` and the body Jacobians.
+/// `M*` and `V*` together, from the reduced Jacobians of the bodies (`DYNAMICS.md`, section
+/// "Reduced form"): the same values as `S^T M S` and `S^T (M S_dot v_dot + V)`, which the tests
+/// check, at a third of the cost, since the 5x5 `M` is never formed.
+///
+/// In the platform frame the velocity of each centre of mass is `X_i v_dot` (2x4) and its
+/// acceleration at `v_ddot = 0` is `c_i`; then `M* = sum m_i X_i^T X_i + J_i a_i^T a_i` and
+/// `V* = sum m_i X_i^T c_i`, with `a_i` the rate rows of the absolute angles.
 pub fn m_star_v_star(q: &Q, v_dot: &V4, p: &Params) -> (Matrix4<f64>, V4) {
-    let s = s_matrix(q, p);
-    let st = s.transpose();
-    let m = mass_matrix(q, p);
-    let q_dot = s * v_dot;
-    let sd = s_dot(q, q_dot[2], p);
-    let ms = st * m;
-    (ms * s, ms * (sd * v_dot) + st * v_vector(q, &q_dot, p))
+    let (h, k) = (p.r / 2.0, p.r / p.b);
+    let g = p.l_g * k;
+    let (s1, c1) = q[3].sin_cos();
+    let (s12, c12) = (q[3] + q[4]).sin_cos();
+    // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
+    let a0 = RowVector4::new(-k, k, 0.0, 0.0);
+    let a1 = RowVector4::new(-k, k, 1.0, 0.0);
+    let a2 = RowVector4::new(-k, k, 1.0, 1.0);
+    // G moves along the heading only; F adds the lateral l_G phi_dot.
+    let xg = Matrix2x4::new(h, h, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    let xf = Matrix2x4::new(h, h, 0.0, 0.0, -g, g, 0.0, 0.0);
+    let (n1, n2) = (Vector2::new(-s1, c1), Vector2::new(-s12, c12));
+    let xa = xf + p.l_c1 * n1 * a1;
+    let xb = xf + p.l_1 * n1 * a1 + p.l_c2 * n2 * a2;
+    let (w0, w1, w2) = ((a0 * v_dot)[0], (a1 * v_dot)[0], (a2 * v_dot)[0]);
+    let v_g = h * (v_dot[0] + v_dot[1]);
+    let (u1, u2) = (Vector2::new(c1, s1), Vector2::new(c12, s12));
+    let cf = Vector2::new(-p.l_g * w0 * w0, v_g * w0);
+    let cg = Vector2::new(0.0, v_g * w0);
+    let ca = cf - p.l_c1 * w1 * w1 * u1;
+    let cb = cf - p.l_1 * w1 * w1 * u1 - p.l_c2 * w2 * w2 * u2;
+    let m_star = p.m_0 * xg.transpose() * xg
+        + p.m_1 * xa.transpose() * xa
+        + p.m_2 * xb.transpose() * xb
+        + p.J_0 * a0.transpose() * a0
+        + p.J_1 * a1.transpose() * a1
+        + p.J_2 * a2.transpose() * a2;
+    let v_star =
+        p.m_0 * xg.transpose() * cg + p.m_1 * xa.transpose() * ca + p.m_2 * xb.transpose() * cb;
+    (m_star, v_star)
 }
 
 /// Why the reduced dynamics have no answer.

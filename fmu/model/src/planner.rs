@@ -405,9 +405,11 @@ impl Plan {
 
     /// `dphi/ds` from the constraint of Eq. (1) / Eq. (7).
     fn dphi_ds(&self, s: f64, phi: f64) -> f64 {
-        let d1 = self.path(s).d1;
+        // Only F's tangent enters: [dx, (slope + 2 curv u) dx] with u = dx s.
+        let dx = self.scenario.x_f_end - self.f0.x;
+        let dy = (self.slope + 2.0 * self.curv * dx * s) * dx;
         let (sp, cp) = phi.sin_cos();
-        (-sp * d1[2] + cp * d1[3]) / self.lever()
+        (-sp * dx + cp * dy) / self.lever()
     }
 
     fn phi_step(&self, phi: f64, s: f64, ds: f64) -> f64 {
@@ -507,6 +509,18 @@ impl Plan {
         stamp(worst, self.time_of(s0 + hi))
     }
 
+    /// Only the reference `(x_d, x_dot_d, x_ddot_d)` at `t`, in closed form (what a controller
+    /// needs; [`Plan::sample`] adds the configuration and rates, which cost an integration step).
+    pub fn reference(&self, t: f64, side: Side) -> (V4, V4, V4) {
+        let (s, s_dot, s_ddot) = self.time_law_side(t, side);
+        let path = self.path(s);
+        (
+            path.x,
+            path.d1 * s_dot,
+            path.d2 * (s_dot * s_dot) + path.d1 * s_ddot,
+        )
+    }
+
     /// Everything planned at time `t` (any `t`; at rest before 0 and after the motion).
     pub fn sample(&self, t: f64) -> PlanSample {
         self.sample_side(t, Side::Right)
@@ -515,8 +529,9 @@ impl Plan {
     /// [`Plan::sample`] with the one-sided acceleration `side` at `t = 0` and `t = T`: an
     /// integrator step that ends at `T` must see the left limit there.
     pub fn sample_side(&self, t: f64, side: Side) -> PlanSample {
-        let (s, s_dot, s_ddot) = self.time_law_side(t, side);
+        let (s, s_dot, _) = self.time_law_side(t, side);
         let path = self.path(s);
+        let (_, x_dot, x_ddot) = self.reference(t, side);
         let ds = 1.0 / NODES as f64;
         let i = ((s / ds).floor() as usize).min(NODES);
         let node = self.nodes[i];
@@ -525,8 +540,6 @@ impl Plan {
             .arm_angles(s, phi, node.theta_1, true)
             .unwrap_or_default();
         let q = Q::new(path.x[2], path.x[3], phi, th1, th2);
-        let x_dot = path.d1 * s_dot;
-        let x_ddot = path.d2 * (s_dot * s_dot) + path.d1 * s_ddot;
         let mut out = PlanSample {
             t,
             s,

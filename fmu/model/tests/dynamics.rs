@@ -154,14 +154,23 @@ fn s_dot_is_the_time_derivative_of_s() {
 }
 
 #[test]
-fn m_star_and_v_star_together_equal_the_separate_evaluations() {
+fn reduced_jacobian_form_equals_the_projection_of_m_and_v() {
+    // Second formulation: M* = S^T M S and V* = S^T (M S_dot v_dot + V) from the 5x5 model.
     let p = params();
     let mut rng = Rng::new(16);
     for _ in 0..N {
         let (q, v) = (rng.q(), rng.v_dot());
+        let s = dynamics::s_matrix(&q, &p);
+        let m = dynamics::mass_matrix(&q, &p);
+        let q_dot = s * v;
+        let ms_ref = s.transpose() * m * s;
+        let vs_ref = s.transpose()
+            * (m * (dynamics::s_dot(&q, q_dot[2], &p) * v) + dynamics::v_vector(&q, &q_dot, &p));
         let (ms, vs) = dynamics::m_star_v_star(&q, &v, &p);
-        assert!(rel_err(&ms, &dynamics::m_star(&q, &p)) < 1e-14);
-        assert!(rel_err(&vs, &dynamics::v_star(&q, &v, &p)) < 1e-13);
+        assert!(rel_err(&ms, &ms_ref) < 1e-13, "{ms} vs {ms_ref}");
+        assert!(rel_err(&vs, &vs_ref) < 1e-12, "{vs} vs {vs_ref}");
+        assert_eq!(ms, dynamics::m_star(&q, &p));
+        assert_eq!(vs, dynamics::v_star(&q, &v, &p));
         let m5: Matrix5<f64> = dynamics::mass_matrix(&q, &p);
         let t =
             0.5 * (dynamics::s_matrix(&q, &p) * v).dot(&(m5 * (dynamics::s_matrix(&q, &p) * v)));
