@@ -78,6 +78,28 @@ impl Params {
         "m_0", "m_1", "m_2", "J_0", "J_1", "J_2", "r", "b", "l_G", "l_1", "l_2", "l_c1", "l_c2",
     ];
 
+    /// SI units of the fields, in the order of [`Params::NAMES`].
+    pub const UNITS: [&'static str; 13] = [
+        "kg", "kg", "kg", "kg.m2", "kg.m2", "kg.m2", "m", "m", "m", "m", "m", "m", "m",
+    ];
+
+    /// One-line meaning of each field, in the order of [`Params::NAMES`].
+    pub const DESCRIPTIONS: [&'static str; 13] = [
+        "Platform mass",
+        "Upper-arm mass",
+        "Forearm mass",
+        "Platform moment of inertia about its centre of mass G",
+        "Upper-arm moment of inertia about its centre of mass",
+        "Forearm moment of inertia about its centre of mass",
+        "Driven-wheel radius",
+        "Wheel track (distance between the driven wheels)",
+        "Distance from G (wheel-axle midpoint) forward to the arm base F",
+        "Upper-arm length",
+        "Forearm length",
+        "Shoulder to upper-arm centre of mass",
+        "Elbow to forearm centre of mass",
+    ];
+
     /// The values in the order of [`Params::NAMES`].
     pub fn to_array(&self) -> [f64; 13] {
         [

@@ -1,0 +1,193 @@
+//! `mobman_controller`: the model-based controller of Eqs. (23)-(24) as an FMI 2.0
+//! co-simulation FMU, with its own parameter estimates. Direct feedthrough: the torques answer
+//! the inputs set at the same communication point.
+
+use mobman_fmi2::{variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable};
+use mobman_fmu_common::{parameter_rows, params, vr as pvr, N_PARAMS};
+use mobman_model::{Controller, Measurement, Reference, V4};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Every input: the torques depend on all of them.
+const ALL_INPUTS: &[u32] = &{
+    let mut a = [0u32; 27];
+    let mut i = 0;
+    while i < 27 {
+        a[i] = Vr::x_E as u32 + i as u32;
+        i += 1;
+    }
+    a
+};
+/// Every parameter (rows 0..15) and every input (15..42): what the initial torques depend on.
+const ALL_KNOWNS: &[u32] = &{
+    let mut a = [0u32; 42];
+    let mut i = 0;
+    while i < 42 {
+        a[i] = i as u32;
+        i += 1;
+    }
+    a
+};
+const _: () = assert!(
+    Vr::x_E as u32 == 15 && Vr::y_F_ddot_d as u32 == 41,
+    "inputs are rows 15..42"
+);
+const DET_DEPS: &[u32] = &[
+    pvr::r,
+    pvr::b,
+    pvr::l_G,
+    pvr::l_1,
+    pvr::l_2,
+    Vr::theta_2 as u32,
+];
+
+variables! {
+    pub enum Vr = N_PARAMS, pub static ROWS {
+        k_p = parameter(36.0, "1/s2", "Position gain, K_p = k_p I"),
+        k_v = parameter(12.0, "1/s", "Velocity gain, K_v = k_v I"),
+        x_E = input(0.0, "m", "Measured end effector x"),
+        y_E = input(0.0, "m", "Measured end effector y"),
+        x_F = input(0.0, "m", "Measured arm base x"),
+        y_F = input(0.0, "m", "Measured arm base y"),
+        x_E_dot = input(0.0, "m/s", "Measured end effector x velocity"),
+        y_E_dot = input(0.0, "m/s", "Measured end effector y velocity"),
+        x_F_dot = input(0.0, "m/s", "Measured arm base x velocity"),
+        y_F_dot = input(0.0, "m/s", "Measured arm base y velocity"),
+        phi = input(0.0, "rad", "Measured platform heading"),
+        theta_1 = input(0.0, "rad", "Measured shoulder angle"),
+        theta_2 = input(-0.5, "rad", "Measured elbow angle"),
+        theta_l_dot = input(0.0, "rad/s", "Measured left wheel rate"),
+        theta_r_dot = input(0.0, "rad/s", "Measured right wheel rate"),
+        theta_1_dot = input(0.0, "rad/s", "Measured shoulder rate"),
+        theta_2_dot = input(0.0, "rad/s", "Measured elbow rate"),
+        x_E_d = input(0.0, "m", "Desired end effector x"),
+        y_E_d = input(0.0, "m", "Desired end effector y"),
+        x_F_d = input(0.0, "m", "Desired arm base x"),
+        y_F_d = input(0.0, "m", "Desired arm base y"),
+        x_E_dot_d = input(0.0, "m/s", "Desired end effector x velocity"),
+        y_E_dot_d = input(0.0, "m/s", "Desired end effector y velocity"),
+        x_F_dot_d = input(0.0, "m/s", "Desired arm base x velocity"),
+        y_F_dot_d = input(0.0, "m/s", "Desired arm base y velocity"),
+        x_E_ddot_d = input(0.0, "m/s2", "Desired end effector x acceleration"),
+        y_E_ddot_d = input(0.0, "m/s2", "Desired end effector y acceleration"),
+        x_F_ddot_d = input(0.0, "m/s2", "Desired arm base x acceleration"),
+        y_F_ddot_d = input(0.0, "m/s2", "Desired arm base y acceleration"),
+        tau_l = output("N.m", "Left wheel torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_r = output("N.m", "Right wheel torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_1 = output("N.m", "Shoulder torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_2 = output("N.m", "Elbow torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        e_x_E = output("m", "Error x_E_d - x_E", Deps::On(&[Vr::x_E as u32, Vr::x_E_d as u32]), Deps::On(&[Vr::x_E as u32, Vr::x_E_d as u32])),
+        e_y_E = output("m", "Error y_E_d - y_E", Deps::On(&[Vr::y_E as u32, Vr::y_E_d as u32]), Deps::On(&[Vr::y_E as u32, Vr::y_E_d as u32])),
+        e_x_F = output("m", "Error x_F_d - x_F", Deps::On(&[Vr::x_F as u32, Vr::x_F_d as u32]), Deps::On(&[Vr::x_F as u32, Vr::x_F_d as u32])),
+        e_y_F = output("m", "Error y_F_d - y_F", Deps::On(&[Vr::y_F as u32, Vr::y_F_d as u32]), Deps::On(&[Vr::y_F as u32, Vr::y_F_d as u32])),
+        det_J_a = output("m4", "det J_a of the estimated model (Eq. 12), singularity monitor", Deps::On(&[Vr::theta_2 as u32]), Deps::On(DET_DEPS)),
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "mobman_controller",
+    model_name: "mobman controller: model-based operational-space control",
+    description: "tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
+    default_experiment: (0.0, 8.0, 0.001),
+};
+
+/// The controller with its estimates, and whether the singularity warning was given.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    controller: Option<Controller>,
+    warned: bool,
+}
+
+impl ControllerFmu {
+    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError> {
+        let c = self
+            .controller
+            .ok_or_else(|| ModelError::error("the controller is not initialized"))?;
+        let m = Measurement {
+            x: V4::from(v.reals::<4>(Vr::x_E)),
+            x_dot: V4::from(v.reals::<4>(Vr::x_E_dot)),
+            phi: v.real(Vr::phi),
+            theta_1: v.real(Vr::theta_1),
+            theta_2: v.real(Vr::theta_2),
+            v_dot: V4::from(v.reals::<4>(Vr::theta_l_dot)),
+        };
+        let r = Reference {
+            x: V4::from(v.reals::<4>(Vr::x_E_d)),
+            x_dot: V4::from(v.reals::<4>(Vr::x_E_dot_d)),
+            x_ddot: V4::from(v.reals::<4>(Vr::x_E_ddot_d)),
+        };
+        let out = c.control(&m, &r);
+        if out.damped && !self.warned {
+            self.warned = true;
+            log.warning(&format!(
+                "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {} rad, det_J_a = {:.3e} m^4): \
+                 the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
+                m.theta_2.sin().abs(),
+                c.damping_threshold,
+                m.theta_2,
+                out.det_j_a
+            ));
+        }
+        if !out.tau.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::error(format!(
+                "the torques are not finite at t = {t}: {:?}",
+                out.tau.as_slice()
+            )));
+        }
+        v.set_reals(Vr::tau_l, out.tau.as_slice());
+        v.set_reals(Vr::e_x_E, out.e.as_slice());
+        v.set_real(Vr::det_J_a, out.det_j_a);
+        Ok(())
+    }
+}
+
+impl Model for ControllerFmu {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+        mobman_fmi2::variables::concat_table(&TABLE, || parameter_rows("Estimate: "), ROWS)
+    }
+
+    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError> {
+        let p = params(v).map_err(|e| ModelError::error(format!("estimate {e}")))?;
+        let c = Controller {
+            k_p: v.real(Vr::k_p),
+            k_v: v.real(Vr::k_v),
+            ..Controller::new(p)
+        };
+        c.validate().map_err(|e| ModelError::error(e.to_string()))?;
+        *self = ControllerFmu {
+            controller: Some(c),
+            warned: false,
+        };
+        self.compute(v, t, log)
+    }
+
+    fn update_outputs(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        self.compute(v, t, log)
+    }
+
+    fn do_step(
+        &mut self,
+        _v: &mut Values,
+        _t: f64,
+        _h: f64,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        // Memoryless: the outputs already answer the inputs held since t.
+        Ok(())
+    }
+}
+
+/// The FMU's readme (equations and use), shipped as its documentation.
+pub const README: &str = include_str!("../README.md");
+
+mobman_fmi2::export_fmu!(ControllerFmu);

@@ -1,0 +1,99 @@
+//! One FMU instance: the state machine, the values, the model and the importer's logger.
+
+use crate::logger::Logger;
+use crate::model::{Model, Values};
+use crate::state::FsmState;
+use crate::sys::fmi2Status;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// Everything an FMU state (`fmi2GetFMUstate`, serialization) captures.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Core<M: Model> {
+    pub state: FsmState,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub values: Values,
+    pub model: M,
+    /// Inputs changed since the outputs were last computed (direct feedthrough).
+    pub stale: bool,
+}
+
+impl<M: Model> Core<M> {
+    /// The state right after `fmi2Instantiate`: every start value.
+    pub fn new() -> Self {
+        Core {
+            state: FsmState::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            values: Values::start(M::variables()),
+            model: M::default(),
+            stale: true,
+        }
+    }
+}
+
+impl<M: Model> Default for Core<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A tag at the start of every instance and FMU-state allocation, so that a pointer of another
+/// FMU (or of another kind) is refused rather than misread.
+pub fn tag<M: Model>() -> u64 {
+    // FNV-1a of the model identifier.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in M::info().model_identifier.bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+/// An instance as handed to the importer (`fmi2Component`).
+#[repr(C)]
+pub struct Instance<M: Model> {
+    /// [`tag`], first so that it can be read before trusting the rest.
+    pub tag: u64,
+    pub name: String,
+    pub log: Logger,
+    /// Decoded `fmuResourceLocation`, when one was given.
+    pub resource_dir: Option<PathBuf>,
+    pub core: Core<M>,
+}
+
+/// An FMU state handed to the importer (`fmi2FMUstate`).
+#[repr(C)]
+pub struct StateBox<M: Model> {
+    pub tag: u64,
+    pub core: Core<M>,
+}
+
+/// A refused or failed call: the status and the reason, for the logger.
+#[derive(Debug)]
+pub struct Refusal {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl Refusal {
+    pub fn error(message: impl Into<String>) -> Self {
+        Refusal {
+            status: fmi2Status::fmi2Error,
+            message: message.into(),
+        }
+    }
+
+    pub fn discard(message: impl Into<String>) -> Self {
+        Refusal {
+            status: fmi2Status::fmi2Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// What every call returns inside the layer; converted to `fmi2Status` once, in the guard.
+pub type CallResult = Result<fmi2Status, Refusal>;

@@ -1,0 +1,310 @@
+//! A small, generic FMI 2.0 co-simulation export layer. It knows no physics: an FMU crate
+//! implements [`Model`] over a variable table made with [`variables!`] and calls
+//! [`export_fmu!`], which exports every function of the FMI 2.0 co-simulation C API.
+//!
+//! The layer owns the instance, the state machine (FMI 2.0 section 4.2.4), the checks of every
+//! argument, logging through the importer's callback, FMU state (get/set/serialize) and the
+//! generated `modelDescription.xml`.
+
+pub mod api;
+pub mod instance;
+pub mod logger;
+pub mod model;
+pub mod serialize;
+pub mod state;
+pub mod sys;
+pub mod variables;
+pub mod xml;
+
+pub use logger::Logger;
+pub use model::{Model, ModelError, Values};
+pub use variables::{Causality, Deps, ModelInfo, Start, Variability, Variable};
+pub use xml::{guid, model_description};
+
+/// Exports the FMI 2.0 co-simulation API for the [`Model`] type `$m` from this cdylib.
+#[macro_export]
+macro_rules! export_fmu {
+    ($m:ty) => {
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::api;
+            use $crate::sys::*;
+
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
+                api::get_types_platform()
+            }
+            #[unsafe(no_mangle)]
+            pub extern "C" fn fmi2GetVersion() -> fmi2String {
+                api::get_version()
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { api::set_debug_logging::<$m>(c, on, n, cats) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                kind: fmi2Type,
+                guid: fmi2String,
+                resources: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging_on: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe {
+                    api::instantiate::<$m>(
+                        name, kind, guid, resources, functions, visible, logging_on,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { api::free_instance::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                tol_defined: fmi2Boolean,
+                tol: fmi2Real,
+                start: fmi2Real,
+                stop_defined: fmi2Boolean,
+                stop: fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    api::setup_experiment::<$m>(c, tol_defined, tol, start, stop_defined, stop)
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { api::enter_initialization_mode::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { api::exit_initialization_mode::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { api::terminate::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { api::reset::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { api::get_real::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { api::get_integer::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { api::get_boolean::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { api::get_string::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { api::set_real::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { api::set_integer::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { api::set_boolean::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { api::set_string::<$m>(c, vr, n, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { api::get_fmu_state::<$m>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { api::set_fmu_state::<$m>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { api::free_fmu_state::<$m>(c, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { api::serialized_fmu_state_size::<$m>(c, s, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                bytes: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { api::serialize_fmu_state::<$m>(c, s, bytes, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                bytes: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { api::deserialize_fmu_state::<$m>(c, bytes, size, s) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                unknown: *const fmi2ValueReference,
+                n_unknown: usize,
+                known: *const fmi2ValueReference,
+                n_known: usize,
+                dv_known: *const fmi2Real,
+                dv_unknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    api::get_directional_derivative::<$m>(
+                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { api::set_real_input_derivatives::<$m>(c, vr, n, order, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { api::get_real_output_derivatives::<$m>(c, vr, n, order, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                no_prior: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { api::do_step::<$m>(c, t, h, no_prior) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { api::cancel_step::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { api::get_status::<$m>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { api::get_real_status::<$m>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { api::get_integer_status::<$m>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { api::get_boolean_status::<$m>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { api::get_string_status::<$m>(c, k, v) }
+            }
+        }
+    };
+}

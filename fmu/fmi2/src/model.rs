@@ -1,0 +1,117 @@
+//! What an FMU crate implements: one trait, over the values of its variable table.
+
+use crate::logger::Logger;
+use crate::sys::fmi2Status;
+use crate::variables::{ModelInfo, Start, Variable};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+/// Current values of every variable, indexed by value reference (the table's row).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Values {
+    reals: Vec<f64>,
+    integers: Vec<i32>,
+}
+
+impl Values {
+    /// The start values of `table`.
+    pub fn start(table: &[Variable]) -> Self {
+        let mut v = Values {
+            reals: vec![0.0; table.len()],
+            integers: vec![0; table.len()],
+        };
+        for var in table {
+            match var.start {
+                Start::Real(x) => v.reals[var.vr as usize] = x,
+                Start::Integer(i) => v.integers[var.vr as usize] = i,
+            }
+        }
+        v
+    }
+
+    pub fn real(&self, vr: impl Into<u32>) -> f64 {
+        self.reals[vr.into() as usize]
+    }
+
+    pub fn set_real(&mut self, vr: impl Into<u32>, x: f64) {
+        self.reals[vr.into() as usize] = x;
+    }
+
+    pub fn integer(&self, vr: impl Into<u32>) -> i32 {
+        self.integers[vr.into() as usize]
+    }
+
+    pub fn set_integer(&mut self, vr: impl Into<u32>, i: i32) {
+        self.integers[vr.into() as usize] = i;
+    }
+
+    /// Reals at consecutive value references `first .. first + N`.
+    pub fn reals<const N: usize>(&self, first: impl Into<u32>) -> [f64; N] {
+        let i = first.into() as usize;
+        let mut out = [0.0; N];
+        out.copy_from_slice(&self.reals[i..i + N]);
+        out
+    }
+
+    /// Writes reals at consecutive value references from `first` on.
+    pub fn set_reals(&mut self, first: impl Into<u32>, xs: &[f64]) {
+        let i = first.into() as usize;
+        self.reals[i..i + xs.len()].copy_from_slice(xs);
+    }
+}
+
+/// A failure of the model, with the status it deserves and the message for the logger.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl ModelError {
+    /// `fmi2Error`: the instance cannot continue.
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError {
+            status: fmi2Status::fmi2Error,
+            message: message.into(),
+        }
+    }
+
+    /// `fmi2Discard`: this step could not be done, the instance may be restored or reset.
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError {
+            status: fmi2Status::fmi2Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// One FMU's behaviour. The layer owns the instance, the state machine, the values and their
+/// checks; the model reads its parameters and inputs from [`Values`] and writes its outputs.
+pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
+    /// Identifier, names and default experiment.
+    fn info() -> &'static ModelInfo;
+
+    /// The variable table; row `i` has value reference `i`.
+    fn variables() -> &'static [Variable];
+
+    /// `fmi2ExitInitializationMode`: validate the parameters, set up, write the outputs at the
+    /// start time `t`. Called on a copy to answer `fmi2Get*` in initialization mode.
+    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError>;
+
+    /// Write the outputs at `t` for the current inputs (after inputs changed in step mode).
+    fn update_outputs(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        log: &mut Logger,
+    ) -> Result<(), ModelError>;
+
+    /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h`.
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        log: &mut Logger,
+    ) -> Result<(), ModelError>;
+}

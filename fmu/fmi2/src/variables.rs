@@ -1,0 +1,227 @@
+//! The table that describes an FMU's variables: the one source for get/set dispatch, start
+//! values and `modelDescription.xml`.
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Set before initialization ends, never changed after.
+    Fixed,
+    /// Changes at communication points.
+    Discrete,
+    /// Changes continuously in time.
+    Continuous,
+}
+
+/// Value type with its start value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+}
+
+/// Dependencies declared in `ModelStructure`, as value references.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Deps {
+    /// On no input (nor parameter): `dependencies=""`.
+    None,
+    /// On exactly these.
+    On(&'static [u32]),
+}
+
+/// One variable of an FMU.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Start value (parameters, inputs) or the value before the first computation (outputs).
+    pub start: Start,
+    /// SI unit name of a `UnitDefinitions` entry (`""` for none); `"rad"` gets a `deg` display unit.
+    pub unit: &'static str,
+    /// Inclusive range of an integer parameter.
+    pub range: Option<(i32, i32)>,
+    pub description: &'static str,
+    /// Outputs: what the output depends on at communication points (`ModelStructure/Outputs`).
+    pub deps: Deps,
+    /// Outputs: what the initial value depends on (`ModelStructure/InitialUnknowns`).
+    pub initial_deps: Deps,
+}
+
+impl Variable {
+    /// A fixed real parameter.
+    pub const fn parameter(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            start: Start::Real(start),
+            unit,
+            range: None,
+            description,
+            deps: Deps::None,
+            initial_deps: Deps::None,
+        }
+    }
+
+    /// A fixed integer parameter within `[min, max]`.
+    pub const fn integer_parameter(
+        name: &'static str,
+        vr: u32,
+        start: i32,
+        min: i32,
+        max: i32,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            start: Start::Integer(start),
+            unit: "",
+            range: Some((min, max)),
+            description,
+            deps: Deps::None,
+            initial_deps: Deps::None,
+        }
+    }
+
+    /// A continuous real input.
+    pub const fn input(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: Start::Real(start),
+            unit,
+            range: None,
+            description,
+            deps: Deps::None,
+            initial_deps: Deps::None,
+        }
+    }
+
+    /// A continuous real output with its dependencies at communication points and initially.
+    pub const fn output(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        deps: Deps,
+        initial_deps: Deps,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            start: Start::Real(0.0),
+            unit,
+            range: None,
+            description,
+            deps,
+            initial_deps,
+        }
+    }
+
+    pub fn is_real(&self) -> bool {
+        matches!(self.start, Start::Real(_))
+    }
+
+    /// Whether `fmi2Set*` may change it in `state` (FMI 2.0, section 4.2.4 and 2.2.7).
+    pub fn settable_in(&self, state: crate::state::FsmState) -> bool {
+        use crate::state::FsmState::*;
+        match (self.causality, state) {
+            (Causality::Output, _) => false,
+            (_, Instantiated | InitializationMode) => true,
+            (Causality::Input, StepComplete) => true,
+            _ => false,
+        }
+    }
+}
+
+/// Static facts about an FMU besides its variables.
+#[derive(Debug, Clone, Copy)]
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    /// `DefaultExperiment`: start, stop, step (s).
+    pub default_experiment: (f64, f64, f64),
+}
+
+/// Defines a `#[repr(u32)]` enum of value references and the matching variable rows in one
+/// list, so that no value reference is written twice:
+///
+/// ```ignore
+/// variables! {
+///     pub enum Vr = 13, pub static ROWS {
+///         tau_l = input(0.0, "N.m", "left wheel torque"),
+///         x_E = output("m", "end effector x", Deps::None, Deps::None),
+///     }
+/// }
+/// ```
+///
+/// The first value reference is the number after `=` (rows before it come from elsewhere, e.g.
+/// the model parameters every FMU shares). Each entry calls the `Variable` constructor of that
+/// name with the name and value reference filled in; inside the arguments, `Vr::x` names other
+/// variables.
+#[macro_export]
+macro_rules! variables {
+    ($vis:vis enum $enum:ident = $offset:expr, $svis:vis static $table:ident {
+        $first:ident = $fctor:ident ( $($farg:expr),* $(,)? )
+        $(, $name:ident = $ctor:ident ( $($arg:expr),* $(,)? ) )* $(,)?
+    }) => {
+        #[allow(non_camel_case_types)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        #[repr(u32)]
+        $vis enum $enum { $first = $offset, $($name),* }
+
+        impl From<$enum> for u32 {
+            fn from(v: $enum) -> u32 {
+                v as u32
+            }
+        }
+
+        $svis static $table: &[$crate::Variable] = &[
+            $crate::Variable::$fctor(stringify!($first), $enum::$first as u32, $($farg),*),
+            $( $crate::Variable::$ctor(stringify!($name), $enum::$name as u32, $($arg),*) ),*
+        ];
+    };
+}
+
+/// A table made of leading rows built elsewhere and a static tail, kept for the process.
+pub fn concat_table(
+    cell: &'static std::sync::OnceLock<Vec<Variable>>,
+    head: impl FnOnce() -> Vec<Variable>,
+    tail: &[Variable],
+) -> &'static [Variable] {
+    cell.get_or_init(|| {
+        let mut v = head();
+        v.extend_from_slice(tail);
+        v
+    })
+}

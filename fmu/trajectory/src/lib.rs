@@ -1,0 +1,193 @@
+//! `mobman_trajectory`: the end-effector / platform planner of section 3 as an FMI 2.0
+//! co-simulation FMU, for the differential-drive (`platform = 1`) or car-like (`2`) platform.
+//! After `fmi2DoStep(t, h)` the outputs are the plan at `t + h`.
+
+use mobman_fmi2::{variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable};
+use mobman_model::{Params, Plan, Platform, Scenario};
+use serde::{Deserialize, Serialize};
+
+/// Every parameter (rows 0..19): each output depends on all of them initially.
+const ALL_PARAMS: &[u32] = &[
+    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
+];
+const _: () = assert!(Vr::l as u32 == 18, "parameters are rows 0..19");
+
+variables! {
+    pub enum Vr = 0, pub static ROWS {
+        platform = integer_parameter(1, 1, 2, "Platform: 1 differential drive, 2 car-like"),
+        x_E_start = parameter(0.5, "m", "Start of the end effector, x"),
+        y_E_start = parameter(0.5, "m", "Start of the end effector, y"),
+        phi_start = parameter(2.0943951023931953, "rad", "Start heading"),
+        theta_1_start = parameter(-0.5235987755982988, "rad", "Start shoulder angle"),
+        theta_2_start = parameter(-0.3490658503988659, "rad", "Start elbow angle (its sign picks the elbow branch)"),
+        x_E_end = parameter(2.0, "m", "End of the end effector, x"),
+        y_E_end = parameter(-2.0, "m", "End of the end effector, y"),
+        x_F_end = parameter(1.9, "m", "End of the arm base F, x"),
+        y_F_end = parameter(-1.9, "m", "End of the arm base F, y"),
+        motion_time = parameter(6.0, "s", "Motion time T of the rest-to-rest time law"),
+        crack_amplitude = parameter(-0.06, "m", "Amplitude A of the crack A sin(2 pi k u)"),
+        crack_waves = parameter(2.0, "", "Number of waves k of the crack"),
+        r = parameter(0.10, "m", "Driven-wheel radius"),
+        b = parameter(0.30, "m", "Wheel track (differential drive)"),
+        l_G = parameter(0.25, "m", "Distance from the axle midpoint G forward to F (differential drive)"),
+        l_1 = parameter(0.30, "m", "Upper-arm length"),
+        l_2 = parameter(0.35, "m", "Forearm length"),
+        l = parameter(0.50, "m", "From F back to the rear axle (car-like)"),
+        x_E_d = output("m", "Desired end effector x", Deps::None, Deps::On(ALL_PARAMS)),
+        y_E_d = output("m", "Desired end effector y", Deps::None, Deps::On(ALL_PARAMS)),
+        x_F_d = output("m", "Desired arm base x", Deps::None, Deps::On(ALL_PARAMS)),
+        y_F_d = output("m", "Desired arm base y", Deps::None, Deps::On(ALL_PARAMS)),
+        x_E_dot_d = output("m/s", "Desired end effector x velocity", Deps::None, Deps::On(ALL_PARAMS)),
+        y_E_dot_d = output("m/s", "Desired end effector y velocity", Deps::None, Deps::On(ALL_PARAMS)),
+        x_F_dot_d = output("m/s", "Desired arm base x velocity", Deps::None, Deps::On(ALL_PARAMS)),
+        y_F_dot_d = output("m/s", "Desired arm base y velocity", Deps::None, Deps::On(ALL_PARAMS)),
+        x_E_ddot_d = output("m/s2", "Desired end effector x acceleration", Deps::None, Deps::On(ALL_PARAMS)),
+        y_E_ddot_d = output("m/s2", "Desired end effector y acceleration", Deps::None, Deps::On(ALL_PARAMS)),
+        x_F_ddot_d = output("m/s2", "Desired arm base x acceleration", Deps::None, Deps::On(ALL_PARAMS)),
+        y_F_ddot_d = output("m/s2", "Desired arm base y acceleration", Deps::None, Deps::On(ALL_PARAMS)),
+        phi_d = output("rad", "Planned heading (from the nonholonomic constraint)", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_1_d = output("rad", "Planned shoulder angle", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_2_d = output("rad", "Planned elbow angle", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_1_dot_d = output("rad/s", "Planned shoulder rate", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_2_dot_d = output("rad/s", "Planned elbow rate", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_l_dot_d = output("rad/s", "Planned left wheel rate (differential drive; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        theta_r_dot_d = output("rad/s", "Planned right wheel rate (differential drive; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        omega_d = output("rad/s", "Planned front-wheel rate, signed (car-like; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        gamma_d = output("rad", "Planned steering angle in (-90 deg, 90 deg] (car-like; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        x_F_start = output("m", "Start of F implied by the start posture, x", Deps::None, Deps::On(ALL_PARAMS)),
+        y_F_start = output("m", "Start of F implied by the start posture, y", Deps::None, Deps::On(ALL_PARAMS)),
+        det_J_d = output("m4", "det J_a (differential drive) or det J_b (car-like) along the plan", Deps::None, Deps::On(ALL_PARAMS)),
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "mobman_trajectory",
+    model_name: "mobman trajectory: end-effector and platform path planner",
+    description: "Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos & Poulakakis, section 3)",
+    default_experiment: (0.0, 8.0, 0.001),
+};
+
+/// The scenario and geometry; the plan is rebuilt from them when needed (it is a pure
+/// function of the parameters), so the FMU state is small.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct Trajectory {
+    inputs: Option<(Scenario, Params)>,
+    #[serde(skip)]
+    plan: Option<Plan>,
+}
+
+fn read(v: &Values) -> Result<(Scenario, Params), ModelError> {
+    let code = v.integer(Vr::platform);
+    let platform = Platform::from_code(code)
+        .ok_or_else(|| ModelError::error(format!("parameter platform = {code} is not 1 or 2")))?;
+    let g: [f64; 6] = v.reals(Vr::r);
+    let scenario = Scenario {
+        platform,
+        x_e_start: v.real(Vr::x_E_start),
+        y_e_start: v.real(Vr::y_E_start),
+        phi_start: v.real(Vr::phi_start),
+        theta_1_start: v.real(Vr::theta_1_start),
+        theta_2_start: v.real(Vr::theta_2_start),
+        x_e_end: v.real(Vr::x_E_end),
+        y_e_end: v.real(Vr::y_E_end),
+        x_f_end: v.real(Vr::x_F_end),
+        y_f_end: v.real(Vr::y_F_end),
+        motion_time: v.real(Vr::motion_time),
+        crack_amplitude: v.real(Vr::crack_amplitude),
+        crack_waves: v.real(Vr::crack_waves),
+        l: g[5],
+    };
+    let geometry = Params {
+        r: g[0],
+        b: g[1],
+        l_g: g[2],
+        l_1: g[3],
+        l_2: g[4],
+        ..Params::default()
+    };
+    Ok((scenario, geometry))
+}
+
+impl Trajectory {
+    fn plan(&mut self) -> Result<&Plan, ModelError> {
+        if self.plan.is_none() {
+            let (sc, geo) = self
+                .inputs
+                .ok_or_else(|| ModelError::error("the trajectory is not initialized"))?;
+            self.plan = Some(
+                Plan::new(&sc, &geo)
+                    .map_err(|e| ModelError::error(format!("infeasible plan: {e}")))?,
+            );
+        }
+        Ok(self.plan.as_ref().expect("set above"))
+    }
+
+    fn write_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
+        let plan = self.plan()?;
+        let s = plan.sample(t);
+        let f0 = plan.f_start();
+        v.set_reals(Vr::x_E_d, s.x.as_slice());
+        v.set_reals(Vr::x_E_dot_d, s.x_dot.as_slice());
+        v.set_reals(Vr::x_E_ddot_d, s.x_ddot.as_slice());
+        v.set_reals(
+            Vr::phi_d,
+            &[
+                s.q[2],
+                s.q[3],
+                s.q[4],
+                s.theta_1_dot,
+                s.theta_2_dot,
+                s.theta_l_dot,
+                s.theta_r_dot,
+                s.omega,
+                s.gamma,
+                f0.x,
+                f0.y,
+                s.det_j,
+            ],
+        );
+        Ok(())
+    }
+}
+
+impl Model for Trajectory {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        ROWS
+    }
+
+    fn initialize(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result<(), ModelError> {
+        *self = Trajectory {
+            inputs: Some(read(v)?),
+            plan: None,
+        };
+        self.write_outputs(v, t)
+    }
+
+    fn update_outputs(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        self.write_outputs(v, t)
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        t: f64,
+        h: f64,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
+        self.write_outputs(v, t + h)
+    }
+}
+
+/// The FMU's readme (equations and use), shipped as its documentation.
+pub const README: &str = include_str!("../README.md");
+
+mobman_fmi2::export_fmu!(Trajectory);

@@ -1,0 +1,212 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{0169d01a-367b-5069-9c58-a0f68c1be1ff}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="mobman_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings (fmi2Warning)"/>
+    <Category name="logStatusDiscard" description="Discarded steps (fmi2Discard)"/>
+    <Category name="logStatusError" description="Errors (fmi2Error); always logged"/>
+    <Category name="logStatusFatal" description="Fatal errors (fmi2Fatal); always logged"/>
+    <Category name="logStatusPending" description="Pending asynchronous steps (never used: steps are synchronous)"/>
+    <Category name="logFmiCall" description="Every fmi2 call with its arguments"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="m_0" valueReference="0" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="50" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_1" valueReference="1" description="Upper-arm mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_2" valueReference="2" description="Forearm mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.5" unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_0" valueReference="3" description="Platform moment of inertia about its centre of mass G" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.417" unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_1" valueReference="4" description="Upper-arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.03" unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_2" valueReference="5" description="Forearm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.036" unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="6" description="Driven-wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="7" description="Wheel track (distance between the driven wheels)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_G" valueReference="8" description="Distance from G (wheel-axle midpoint) forward to the arm base F" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_1" valueReference="9" description="Upper-arm length" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_2" valueReference="10" description="Forearm length" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.35" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c1" valueReference="11" description="Shoulder to upper-arm centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.15" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c2" valueReference="12" description="Elbow to forearm centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.175" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F_start" valueReference="13" description="Start of x_F (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.40029294983601593" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F_start" valueReference="14" description="Start of y_F (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.14889241727506783" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_start" valueReference="15" description="Start heading (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.0943951023931953" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1_start" valueReference="16" description="Start shoulder angle (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.4886921905584123" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2_start" valueReference="17" description="Start elbow angle (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.3839724354387525" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="18" description="Largest internal integration substep (order-6 Runge-Kutta)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.005" unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_l" valueReference="19" description="Left wheel torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_r" valueReference="20" description="Right wheel torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_1" valueReference="21" description="Shoulder torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_2" valueReference="22" description="Elbow torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_E" valueReference="23" description="End effector x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_E" valueReference="24" description="End effector y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F" valueReference="25" description="Arm base F x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F" valueReference="26" description="Arm base F y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_E_dot" valueReference="27" description="End effector x velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_E_dot" valueReference="28" description="End effector y velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F_dot" valueReference="29" description="Arm base x velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F_dot" valueReference="30" description="Arm base y velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="31" description="Platform heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1" valueReference="32" description="Shoulder angle, from the heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2" valueReference="33" description="Elbow angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_dot" valueReference="34" description="Platform rotation rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_l_dot" valueReference="35" description="Left wheel rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_r_dot" valueReference="36" description="Right wheel rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1_dot" valueReference="37" description="Shoulder rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2_dot" valueReference="38" description="Elbow rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="kinetic_energy" valueReference="39" description="Kinetic energy 1/2 v_dot^T M* v_dot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="constraint_residual" valueReference="40" description="Nonholonomic constraint residual A(q) q_dot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="24" dependencies="10 11 14 15 16 17 18"/>
+      <Unknown index="25" dependencies="10 11 14 15 16 17 18"/>
+      <Unknown index="26" dependencies="14"/>
+      <Unknown index="27" dependencies="15"/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies="16"/>
+      <Unknown index="33" dependencies="17"/>
+      <Unknown index="34" dependencies="18"/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
