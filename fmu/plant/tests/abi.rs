@@ -1,0 +1,118 @@
+//! `mobman_plant` through the C ABI: FMI conformance (issue 3) and agreement with the model crate.
+
+use mobman_fmi2::sys::fmi2Status::fmi2OK;
+use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
+use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
+use mobman_testkit::conformance::{self, Spec};
+use mobman_testkit::Fmu;
+
+fn torques(k: usize, which: usize) -> [f64; 4] {
+    let t = k as f64 * 1e-3;
+    let s = 1.0 + which as f64;
+    [
+        s * (3.0 * t).sin(),
+        -s * (2.0 * t).cos(),
+        0.5 * s,
+        -0.2 * s * t,
+    ]
+}
+
+fn inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    let u = torques(k, which);
+    vec![
+        ("tau_l", u[0]),
+        ("tau_r", u[1]),
+        ("tau_1", u[2]),
+        ("tau_2", u[3]),
+    ]
+}
+
+const SPEC: Spec = Spec {
+    id: "mobman_plant",
+    inputs,
+    bad_parameter: ("l_G", 0.0, "l_G"),
+};
+
+#[test]
+fn model_description_is_generated_from_the_table() {
+    conformance::model_description_is_checked_in::<mobman_plant::Plant>();
+}
+
+#[test]
+fn state_machine() {
+    conformance::state_machine(&SPEC);
+}
+
+#[test]
+fn bad_input() {
+    conformance::bad_input(&SPEC);
+}
+
+#[test]
+fn independent_instances() {
+    conformance::independent_instances(&SPEC);
+}
+
+#[test]
+fn state_and_reset() {
+    conformance::state_and_reset(&SPEC);
+}
+
+#[test]
+fn outputs_equal_the_model_crate() {
+    let fmu = Fmu::load("mobman_plant");
+    let i = fmu.instantiate("plant");
+    i.initialize(&[]);
+    let p = Params::default();
+    let start = i.reals(&[
+        "x_F_start",
+        "y_F_start",
+        "phi_start",
+        "theta_1_start",
+        "theta_2_start",
+    ]);
+    let mut x = PlantState::at_rest(Q::from_column_slice(&start));
+    let names = [
+        "x_E",
+        "y_E",
+        "x_F",
+        "y_F",
+        "x_E_dot",
+        "y_E_dot",
+        "x_F_dot",
+        "y_F_dot",
+        "phi",
+        "theta_1",
+        "theta_2",
+        "phi_dot",
+        "theta_l_dot",
+        "theta_r_dot",
+        "theta_1_dot",
+        "theta_2_dot",
+        "kinetic_energy",
+        "constraint_residual",
+    ];
+    let mut worst = 0.0f64;
+    for k in 0..2000 {
+        let u = torques(k, 0);
+        assert_eq!(
+            i.set_reals(&["tau_l", "tau_r", "tau_1", "tau_2"], &u),
+            fmi2OK
+        );
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), fmi2OK);
+        x = integrator::advance_held(&x, 1e-3, DEFAULT_MAX_STEP, &V4::from(u), &p).unwrap();
+        let o = PlantOutputs::new(&x, &p);
+        let want: Vec<f64> =
+            o.x.iter()
+                .chain(o.x_dot.iter())
+                .copied()
+                .chain([o.phi, o.theta_1, o.theta_2, o.phi_dot])
+                .chain(o.v_dot.iter().copied())
+                .chain([o.kinetic_energy, o.constraint_residual])
+                .collect();
+        for (g, w) in i.reals(&names).iter().zip(&want) {
+            worst = worst.max((g - w).abs());
+        }
+    }
+    assert!(worst <= 1e-12, "largest difference {worst:e}");
+}

@@ -1,0 +1,554 @@
+//! Checks every FMU must pass, driven through the C ABI: the FMI 2.0 state machine, bad input
+//! (SPEC §4), independent instances, FMU state and reset.
+
+use crate::{Fmu, Instance};
+use mobman_fmi2::sys::*;
+use std::ptr::{null, null_mut};
+
+/// What the generic checks need to know of one FMU.
+pub struct Spec {
+    pub id: &'static str,
+    /// Inputs to set before step `k` of instance `which` (0 or 1); empty for an FMU without inputs.
+    pub inputs: fn(k: usize, which: usize) -> Vec<(&'static str, f64)>,
+    /// A parameter value that must be refused when initialization ends, and a text the
+    /// message must contain.
+    pub bad_parameter: (&'static str, f64, &'static str),
+}
+
+const STEP: f64 = 1e-3;
+
+/// The states a test can reach, in the order of the reference table.
+#[derive(Debug, Clone, Copy)]
+enum S {
+    Instantiated,
+    Initialization,
+    StepComplete,
+    Terminated,
+}
+
+const STATES: [S; 4] = [
+    S::Instantiated,
+    S::Initialization,
+    S::StepComplete,
+    S::Terminated,
+];
+
+fn bring<'a>(fmu: &'a Fmu, s: S) -> Instance<'a> {
+    let i = fmu.instantiate("conformance");
+    if matches!(s, S::Instantiated) {
+        return i;
+    }
+    assert_eq!(i.setup(0.0, None), fmi2Status::fmi2OK);
+    assert_eq!(i.enter_init(), fmi2Status::fmi2OK);
+    if matches!(s, S::Initialization) {
+        return i;
+    }
+    assert_eq!(i.exit_init(), fmi2Status::fmi2OK, "{:?}", i.take_messages());
+    if matches!(s, S::Terminated) {
+        assert_eq!(unsafe { (fmu.api.terminate)(i.c) }, fmi2Status::fmi2OK);
+    }
+    i
+}
+
+/// The FMI 2.0 co-simulation table (section 4.2.4): is the call allowed in
+/// [Instantiated, InitializationMode, StepComplete, Terminated]?
+const TABLE: [(&str, [bool; 4]); 31] = [
+    ("fmi2SetDebugLogging", [true, true, true, true]),
+    ("fmi2SetupExperiment", [true, false, false, false]),
+    ("fmi2EnterInitializationMode", [true, false, false, false]),
+    ("fmi2ExitInitializationMode", [false, true, false, false]),
+    ("fmi2Terminate", [false, false, true, false]),
+    ("fmi2Reset", [true, true, true, true]),
+    ("fmi2GetReal", [false, true, true, true]),
+    ("fmi2GetInteger", [false, true, true, true]),
+    ("fmi2GetBoolean", [false, true, true, true]),
+    ("fmi2GetString", [false, true, true, true]),
+    ("fmi2SetReal", [true, true, true, false]),
+    ("fmi2SetInteger", [true, true, true, false]),
+    ("fmi2SetBoolean", [true, true, true, false]),
+    ("fmi2SetString", [true, true, true, false]),
+    ("fmi2GetFMUstate", [true, true, true, true]),
+    ("fmi2SetFMUstate", [true, true, true, true]),
+    ("fmi2FreeFMUstate", [true, true, true, true]),
+    ("fmi2SerializedFMUstateSize", [true, true, true, true]),
+    ("fmi2SerializeFMUstate", [true, true, true, true]),
+    ("fmi2DeSerializeFMUstate", [true, true, true, true]),
+    ("fmi2GetDirectionalDerivative", [false, true, true, true]),
+    ("fmi2SetRealInputDerivatives", [true, true, true, false]),
+    ("fmi2GetRealOutputDerivatives", [false, false, true, true]),
+    ("fmi2DoStep", [false, false, true, false]),
+    ("fmi2CancelStep", [false, false, false, false]),
+    ("fmi2GetStatus", [false, false, true, true]),
+    ("fmi2GetRealStatus", [false, false, true, true]),
+    ("fmi2GetIntegerStatus", [false, false, true, true]),
+    ("fmi2GetBooleanStatus", [false, false, true, true]),
+    ("fmi2GetStringStatus", [false, false, true, true]),
+    ("fmi2GetTypesPlatform", [true, true, true, true]),
+];
+
+/// Calls `name` with harmless arguments; the statuses a legal call may answer with.
+unsafe fn call(
+    i: &Instance,
+    name: &str,
+    first_input: Option<u32>,
+) -> (fmi2Status, &'static [fmi2Status]) {
+    use fmi2Status::*;
+    let (a, c) = (&i.fmu.api, i.c);
+    let mut real = [0.0f64; 1];
+    let vr0 = [0u32];
+    let mut s: fmi2FMUstate = null_mut();
+    let ok: &[fmi2Status] = &[fmi2OK];
+    unsafe {
+        match name {
+            "fmi2SetDebugLogging" => ((a.set_debug_logging)(c, 1, 0, null()), ok),
+            "fmi2SetupExperiment" => ((a.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0), ok),
+            "fmi2EnterInitializationMode" => ((a.enter_initialization_mode)(c), ok),
+            "fmi2ExitInitializationMode" => ((a.exit_initialization_mode)(c), ok),
+            "fmi2Terminate" => ((a.terminate)(c), ok),
+            "fmi2Reset" => ((a.reset)(c), ok),
+            "fmi2GetReal" => {
+                let vr = [i.fmu.variables.iter().find(|v| v.real).map_or(0, |v| v.vr)];
+                ((a.get_real)(c, vr.as_ptr(), 1, real.as_mut_ptr()), ok)
+            }
+            "fmi2GetInteger" => ((a.get_integer)(c, null(), 0, null_mut()), ok),
+            "fmi2GetBoolean" => ((a.get_boolean)(c, null(), 0, null_mut()), ok),
+            "fmi2GetString" => ((a.get_string)(c, null(), 0, null_mut()), ok),
+            "fmi2SetReal" => match first_input {
+                Some(vr) => ((a.set_real)(c, &vr, 1, &0.0), ok),
+                None => ((a.set_real)(c, vr0.as_ptr(), 0, null()), ok),
+            },
+            "fmi2SetInteger" => ((a.set_integer)(c, null(), 0, null()), ok),
+            "fmi2SetBoolean" => ((a.set_boolean)(c, null(), 0, null()), ok),
+            "fmi2SetString" => ((a.set_string)(c, null(), 0, null()), ok),
+            "fmi2GetFMUstate" => {
+                let st = (a.get_fmu_state)(c, &mut s);
+                (a.free_fmu_state)(c, &mut s);
+                (st, ok)
+            }
+            "fmi2SetFMUstate" => {
+                (a.get_fmu_state)(c, &mut s);
+                let st = (a.set_fmu_state)(c, s);
+                (a.free_fmu_state)(c, &mut s);
+                (st, ok)
+            }
+            "fmi2FreeFMUstate" => ((a.free_fmu_state)(c, &mut s), ok),
+            "fmi2SerializedFMUstateSize" => {
+                (a.get_fmu_state)(c, &mut s);
+                let mut n = 0usize;
+                let st = (a.serialized_fmu_state_size)(c, s, &mut n);
+                (a.free_fmu_state)(c, &mut s);
+                (st, ok)
+            }
+            "fmi2SerializeFMUstate" => {
+                (a.get_fmu_state)(c, &mut s);
+                let mut buf = vec![0 as fmi2Byte; 1 << 20];
+                let st = (a.serialize_fmu_state)(c, s, buf.as_mut_ptr(), buf.len());
+                (a.free_fmu_state)(c, &mut s);
+                (st, ok)
+            }
+            "fmi2DeSerializeFMUstate" => {
+                let bytes = i.serialized();
+                let st = (a.deserialize_fmu_state)(
+                    c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    &mut s,
+                );
+                (a.free_fmu_state)(c, &mut s);
+                (st, ok)
+            }
+            "fmi2GetDirectionalDerivative" => (
+                (a.get_directional_derivative)(c, null(), 0, null(), 0, null(), null_mut()),
+                &[fmi2Error],
+            ),
+            "fmi2SetRealInputDerivatives" => (
+                (a.set_real_input_derivatives)(c, null(), 0, null(), null()),
+                ok,
+            ),
+            "fmi2GetRealOutputDerivatives" => (
+                (a.get_real_output_derivatives)(c, null(), 0, null(), null_mut()),
+                ok,
+            ),
+            "fmi2DoStep" => ((a.do_step)(c, 0.0, STEP, 1), ok),
+            "fmi2CancelStep" => ((a.cancel_step)(c), ok),
+            "fmi2GetStatus" => {
+                let mut v = fmi2OK;
+                ((a.get_status)(c, fmi2DoStepStatus, &mut v), &[fmi2Discard])
+            }
+            "fmi2GetRealStatus" => (
+                (a.get_real_status)(c, fmi2LastSuccessfulTime, real.as_mut_ptr()),
+                ok,
+            ),
+            "fmi2GetIntegerStatus" => {
+                let mut v = 0;
+                (
+                    (a.get_integer_status)(c, fmi2PendingStatus, &mut v),
+                    &[fmi2Discard],
+                )
+            }
+            "fmi2GetBooleanStatus" => {
+                let mut v = 0;
+                ((a.get_boolean_status)(c, fmi2Terminated, &mut v), ok)
+            }
+            "fmi2GetStringStatus" => {
+                let mut v: fmi2String = null();
+                (
+                    (a.get_string_status)(c, fmi2PendingStatus, &mut v),
+                    &[fmi2Discard],
+                )
+            }
+            "fmi2GetTypesPlatform" => {
+                let p = CStrPtr((a.get_types_platform)());
+                let v = CStrPtr((a.get_version)());
+                assert_eq!((p.text(), v.text()), ("default".into(), "2.0".into()));
+                (fmi2OK, ok)
+            }
+            other => panic!("no call {other}"),
+        }
+    }
+}
+
+struct CStrPtr(fmi2String);
+
+impl CStrPtr {
+    fn text(&self) -> String {
+        unsafe { std::ffi::CStr::from_ptr(self.0) }
+            .to_string_lossy()
+            .into_owned()
+    }
+}
+
+/// Every call in every reachable state: allowed ones work, illegal ones give `fmi2Error`, a
+/// message naming the call and the state, and leave the instance as it was.
+pub fn state_machine(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let first_input = fmu.names("input").first().map(|n| fmu.vr(n));
+    for (name, allowed) in TABLE {
+        for (k, state) in STATES.iter().enumerate() {
+            let i = bring(&fmu, *state);
+            let before = i.serialized();
+            i.take_messages();
+            let (status, legal) = unsafe { call(&i, name, first_input) };
+            let msgs = i.take_messages();
+            let refused = msgs
+                .iter()
+                .any(|m| m.text.contains("is not allowed in state"));
+            if allowed[k] {
+                assert!(
+                    !refused,
+                    "{}: {name} in {state:?} was refused: {msgs:?}",
+                    spec.id
+                );
+                assert!(
+                    legal.contains(&status),
+                    "{}: {name} in {state:?} gave {status:?}: {msgs:?}",
+                    spec.id
+                );
+            } else {
+                assert_eq!(
+                    status,
+                    fmi2Status::fmi2Error,
+                    "{}: {name} in {state:?} must be refused",
+                    spec.id
+                );
+                assert!(
+                    refused
+                        && msgs
+                            .iter()
+                            .any(|m| m.text.contains(name) && m.status == fmi2Status::fmi2Error),
+                    "{}: {name} in {state:?}: no message naming the call: {msgs:?}",
+                    spec.id
+                );
+                assert_eq!(
+                    i.serialized(),
+                    before,
+                    "{}: refused {name} in {state:?} changed the instance",
+                    spec.id
+                );
+            }
+            assert!(
+                msgs.iter().all(|m| m.format == "%s"),
+                "format is not %s: {msgs:?}"
+            );
+        }
+    }
+}
+
+fn run<'a>(
+    i: &Instance<'a>,
+    spec: &Spec,
+    which: usize,
+    from: usize,
+    steps: usize,
+) -> Vec<Vec<f64>> {
+    let mut out = Vec::with_capacity(steps);
+    for k in from..from + steps {
+        for (n, x) in (spec.inputs)(k, which) {
+            assert_eq!(i.set_reals(&[n], &[x]), fmi2Status::fmi2OK);
+        }
+        assert_eq!(
+            i.do_step(k as f64 * STEP, STEP),
+            fmi2Status::fmi2OK,
+            "step {k}: {:?}",
+            i.take_messages()
+        );
+        out.push(i.all_reals());
+    }
+    out
+}
+
+fn ready<'a>(fmu: &'a Fmu, name: &str) -> Instance<'a> {
+    let i = fmu.instantiate(name);
+    i.initialize(&[]);
+    i
+}
+
+/// Two instances stepped interleaved give exactly what each gives alone.
+pub fn independent_instances(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let n = 200;
+    let alone: Vec<Vec<Vec<f64>>> = (0..2)
+        .map(|w| run(&ready(&fmu, "alone"), spec, w, 0, n))
+        .collect();
+    let (a, b) = (ready(&fmu, "a"), ready(&fmu, "b"));
+    for k in 0..n {
+        let ra = run(&a, spec, 0, k, 1);
+        let rb = run(&b, spec, 1, k, 1);
+        assert_eq!(ra[0], alone[0][k], "instance a at step {k}");
+        assert_eq!(rb[0], alone[1][k], "instance b at step {k}");
+    }
+}
+
+/// `fmi2GetFMUstate`/`fmi2SetFMUstate` and serialization continue bit-identically, also in a
+/// fresh instance; `fmi2Reset` then a rerun gives the same result.
+pub fn state_and_reset(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let i = ready(&fmu, "saved");
+    run(&i, spec, 0, 0, 100);
+    // In memory.
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(
+        unsafe { (fmu.api.get_fmu_state)(i.c, &mut s) },
+        fmi2Status::fmi2OK
+    );
+    let bytes = i.serialized();
+    let first = run(&i, spec, 0, 100, 100);
+    assert_eq!(
+        unsafe { (fmu.api.set_fmu_state)(i.c, s) },
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(run(&i, spec, 0, 100, 100), first, "after fmi2SetFMUstate");
+    // Overwriting an existing state slot, then freeing it.
+    assert_eq!(
+        unsafe { (fmu.api.get_fmu_state)(i.c, &mut s) },
+        fmi2Status::fmi2OK
+    );
+    assert_eq!(
+        unsafe { (fmu.api.free_fmu_state)(i.c, &mut s) },
+        fmi2Status::fmi2OK
+    );
+    assert!(s.is_null());
+    // Serialized, into the same and into a fresh instance.
+    assert_eq!(i.restore(&bytes), fmi2Status::fmi2OK);
+    assert_eq!(run(&i, spec, 0, 100, 100), first, "after deserializing");
+    let fresh = fmu.instantiate("fresh");
+    assert_eq!(
+        fresh.restore(&bytes),
+        fmi2Status::fmi2OK,
+        "{:?}",
+        fresh.take_messages()
+    );
+    assert_eq!(run(&fresh, spec, 0, 100, 100), first, "in a fresh instance");
+    // Reset restores every start value: a rerun is identical.
+    let whole = run(&ready(&fmu, "whole"), spec, 0, 0, 150);
+    assert_eq!(unsafe { (fmu.api.reset)(i.c) }, fmi2Status::fmi2OK);
+    i.initialize(&[]);
+    assert_eq!(run(&i, spec, 0, 0, 150), whole, "after fmi2Reset");
+}
+
+fn assert_refused(i: &Instance, status: fmi2Status, what: &str, needle: &str, before: &[u8]) {
+    let msgs = i.take_messages();
+    assert_eq!(status, fmi2Status::fmi2Error, "{what}: {msgs:?}");
+    assert!(
+        msgs.iter()
+            .any(|m| m.status == fmi2Status::fmi2Error && m.text.contains(needle)),
+        "{what}: no message containing {needle:?}: {msgs:?}"
+    );
+    assert_eq!(i.serialized(), before, "{what} changed the instance");
+}
+
+/// SPEC §4: every kind of bad input gets `fmi2Error` (or NULL) and a message, never a crash,
+/// and leaves the instance as it was.
+pub fn bad_input(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let a = &fmu.api;
+    // fmi2Instantiate.
+    let (none, msgs) = fmu.try_instantiate("x", "{00000000-0000-0000-0000-000000000000}");
+    assert!(
+        none.is_none() && msgs.iter().any(|m| m.text.contains("GUID")),
+        "{msgs:?}"
+    );
+    let (none, msgs) = fmu.try_instantiate("", &fmu.guid);
+    assert!(
+        none.is_none() && msgs.iter().any(|m| m.text.contains("instanceName")),
+        "{msgs:?}"
+    );
+    let guid = std::ffi::CString::new(fmu.guid.clone()).unwrap();
+    assert!(unsafe {
+        (a.instantiate)(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            null(),
+            null(),
+            0,
+            0,
+        )
+    }
+    .is_null());
+    unsafe { (a.free_instance)(null_mut()) };
+    assert_eq!(
+        unsafe { (a.do_step)(null_mut(), 0.0, STEP, 1) },
+        fmi2Status::fmi2Error
+    );
+    assert_eq!(
+        unsafe { (a.get_real)(null_mut(), null(), 0, null_mut()) },
+        fmi2Status::fmi2Error
+    );
+
+    // A '%' in the instance name is passed through, never interpreted.
+    let odd = fmu.instantiate("odd%s%n%d%%");
+    assert_eq!(odd.do_step(0.0, STEP), fmi2Status::fmi2Error);
+    let msgs = odd.take_messages();
+    assert!(
+        msgs.iter()
+            .any(|m| m.instance == "odd%s%n%d%%" && m.format == "%s"),
+        "{msgs:?}"
+    );
+
+    // In step mode.
+    let i = ready(&fmu, "bad");
+    run(&i, spec, 0, 0, 5);
+    let t = 5.0 * STEP;
+    let before = i.serialized();
+    let target = fmu
+        .names("input")
+        .first()
+        .cloned()
+        .unwrap_or_else(|| fmu.names("parameter")[0].clone());
+    let vr = fmu.vr(&target);
+    for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let st = unsafe { (a.set_real)(i.c, &vr, 1, &x) };
+        assert_refused(&i, st, &format!("{target} = {x}"), &target, &before);
+    }
+    let unknown = 9999u32;
+    let mut out = [0.0];
+    let st = unsafe { (a.get_real)(i.c, &unknown, 1, out.as_mut_ptr()) };
+    assert_refused(
+        &i,
+        st,
+        "get vr 9999",
+        "unknown value reference 9999",
+        &before,
+    );
+    let st = unsafe { (a.set_real)(i.c, &unknown, 1, &1.0) };
+    assert_refused(
+        &i,
+        st,
+        "set vr 9999",
+        "unknown value reference 9999",
+        &before,
+    );
+    let st = unsafe { (a.get_real)(i.c, null(), 1, out.as_mut_ptr()) };
+    assert_refused(&i, st, "NULL vr", "NULL", &before);
+    let st = unsafe { (a.get_real)(i.c, &vr, 1, null_mut()) };
+    assert_refused(&i, st, "NULL value", "NULL", &before);
+    let st = unsafe { (a.set_real)(i.c, null(), 1, &1.0) };
+    assert_refused(&i, st, "NULL vr in set", "NULL", &before);
+    let param = fmu.names("parameter")[0].clone();
+    let st = i.set_reals(&[&param], &[1.0]);
+    assert_refused(&i, st, "a parameter in step mode", &param, &before);
+    for h in [0.0, -STEP, f64::NAN, f64::INFINITY] {
+        let st = i.do_step(t, h);
+        assert_refused(
+            &i,
+            st,
+            &format!("h = {h}"),
+            "communicationStepSize",
+            &before,
+        );
+    }
+    let st = i.do_step(t + 1.0, STEP);
+    assert_refused(
+        &i,
+        st,
+        "a wrong communication point",
+        "differs from the FMU's time",
+        &before,
+    );
+    let st = unsafe { (a.get_fmu_state)(i.c, null_mut()) };
+    assert_refused(&i, st, "NULL FMUstate*", "NULL", &before);
+    let st = unsafe { (a.set_fmu_state)(i.c, null_mut()) };
+    assert_refused(&i, st, "NULL FMUstate", "NULL", &before);
+    let junk = [7 as fmi2Byte; 40];
+    let mut s: fmi2FMUstate = null_mut();
+    let st = unsafe { (a.deserialize_fmu_state)(i.c, junk.as_ptr(), junk.len(), &mut s) };
+    assert_refused(
+        &i,
+        st,
+        "junk serialized state",
+        "not a serialized state",
+        &before,
+    );
+    let cat = [c"noSuchCategory".as_ptr()];
+    let st = unsafe { (a.set_debug_logging)(i.c, 1, 1, cat.as_ptr()) };
+    assert_refused(&i, st, "unknown log category", "noSuchCategory", &before);
+    // The instance still works.
+    assert_eq!(i.do_step(t, STEP), fmi2Status::fmi2OK);
+
+    // stopTime is honoured, with a tolerance for the rounding of t + h.
+    let j = fmu.instantiate("stop");
+    assert_eq!(j.setup(0.0, Some(0.01)), fmi2Status::fmi2OK);
+    assert_eq!(j.enter_init(), fmi2Status::fmi2OK);
+    assert_eq!(j.exit_init(), fmi2Status::fmi2OK);
+    let mut tt = 0.0;
+    for _ in 0..10 {
+        assert_eq!(
+            j.do_step(tt, STEP),
+            fmi2Status::fmi2OK,
+            "{:?}",
+            j.take_messages()
+        );
+        tt += STEP;
+    }
+    let before = j.serialized();
+    let st = j.do_step(tt, STEP);
+    assert_refused(&j, st, "beyond stopTime", "stopTime", &before);
+
+    // An out-of-range parameter is refused when initialization ends; it can then be fixed.
+    let (name, value, needle) = spec.bad_parameter;
+    let k = fmu.instantiate("param");
+    assert_eq!(k.setup(0.0, None), fmi2Status::fmi2OK);
+    assert_eq!(k.enter_init(), fmi2Status::fmi2OK);
+    assert_eq!(k.set_reals(&[name], &[value]), fmi2Status::fmi2OK);
+    let before = k.serialized();
+    let st = k.exit_init();
+    assert_refused(&k, st, &format!("{name} = {value}"), needle, &before);
+    let st = k.set_reals(&[name], &[f64::NAN]);
+    assert_refused(&k, st, &format!("{name} = NaN"), name, &before);
+}
+
+/// `modelDescription/<id>.xml` in the repository is exactly what the variable table generates.
+pub fn model_description_is_checked_in<M: mobman_fmi2::Model>() {
+    let id = M::info().model_identifier;
+    let path = crate::repo_root()
+        .join("modelDescription")
+        .join(format!("{id}.xml"));
+    let checked_in =
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        checked_in == mobman_fmi2::model_description::<M>(),
+        "{} differs from the variable table; regenerate it with `make fmus` and commit it",
+        path.display()
+    );
+}

@@ -1,0 +1,121 @@
+//! `mobman_trajectory` through the C ABI: FMI conformance (issue 3) and agreement with the
+//! model crate's planner on both platforms.
+
+use mobman_fmi2::sys::fmi2Status::fmi2OK;
+use mobman_model::{Params, Plan, Platform, Scenario};
+use mobman_testkit::conformance::{self, Spec};
+use mobman_testkit::Fmu;
+
+fn inputs(_: usize, _: usize) -> Vec<(&'static str, f64)> {
+    Vec::new()
+}
+
+const SPEC: Spec = Spec {
+    id: "mobman_trajectory",
+    inputs,
+    // SPEC §4: the refusal names the time.
+    bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
+};
+
+#[test]
+fn model_description_is_generated_from_the_table() {
+    conformance::model_description_is_checked_in::<mobman_trajectory::Trajectory>();
+}
+
+#[test]
+fn state_machine() {
+    conformance::state_machine(&SPEC);
+}
+
+#[test]
+fn bad_input() {
+    conformance::bad_input(&SPEC);
+}
+
+#[test]
+fn independent_instances() {
+    conformance::independent_instances(&SPEC);
+}
+
+#[test]
+fn state_and_reset() {
+    conformance::state_and_reset(&SPEC);
+}
+
+#[test]
+fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
+    let fmu = Fmu::load("mobman_trajectory");
+    for platform in [Platform::DifferentialDrive, Platform::CarLike] {
+        let i = fmu.instantiate("plan");
+        assert_eq!(i.setup(0.0, None), fmi2OK);
+        assert_eq!(i.enter_init(), fmi2OK);
+        assert_eq!(i.set_integer("platform", platform.code()), fmi2OK);
+        assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.take_messages());
+        let plan = Plan::new(&Scenario::paper(platform), &Params::default()).unwrap();
+        let names = [
+            "x_E_d",
+            "y_E_d",
+            "x_F_d",
+            "y_F_d",
+            "x_E_dot_d",
+            "y_F_ddot_d",
+            "phi_d",
+            "theta_1_d",
+            "theta_2_d",
+            "theta_l_dot_d",
+            "theta_r_dot_d",
+            "omega_d",
+            "gamma_d",
+            "x_F_start",
+            "y_F_start",
+            "det_J_d",
+        ];
+        let h = 0.01;
+        for k in 0..700 {
+            let s = plan.sample((k + 1) as f64 * h);
+            assert_eq!(i.do_step(k as f64 * h, h), fmi2OK);
+            let want = [
+                s.x[0],
+                s.x[1],
+                s.x[2],
+                s.x[3],
+                s.x_dot[0],
+                s.x_ddot[3],
+                s.q[2],
+                s.q[3],
+                s.q[4],
+                s.theta_l_dot,
+                s.theta_r_dot,
+                s.omega,
+                s.gamma,
+                plan.f_start().x,
+                plan.f_start().y,
+                s.det_j,
+            ];
+            let got = i.reals(&names);
+            for ((n, g), w) in names.iter().zip(&got).zip(want) {
+                assert!(
+                    (g - w).abs() <= 1e-12 * w.abs().max(1.0),
+                    "{platform:?} {n} at {}: {g} vs {w}",
+                    (k + 1) as f64 * h
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn an_unknown_platform_code_is_refused() {
+    let fmu = Fmu::load("mobman_trajectory");
+    let i = fmu.instantiate("platform");
+    assert_eq!(i.setup(0.0, None), fmi2OK);
+    assert_eq!(i.enter_init(), fmi2OK);
+    assert_eq!(
+        i.set_integer("platform", 3),
+        mobman_fmi2::sys::fmi2Status::fmi2Error
+    );
+    assert!(i
+        .take_messages()
+        .iter()
+        .any(|m| m.text.contains("platform") && m.text.contains("[1, 2]")));
+}
