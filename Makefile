@@ -2,8 +2,13 @@
 # `make demo` builds and runs the paper's scenario; `make test` runs every check.
 
 CARGO ?= cargo
+PYTHON ?= python3
+VENV := .venv
+VPY := $(VENV)/bin/python
+FMU_IDS := mobman_plant mobman_controller mobman_trajectory
+RELEASE := target/release
 
-.PHONY: all demo test lint cargo-test bench clean
+.PHONY: all demo build fmus model-descriptions test lint cargo-test pytest valgrind bench venv clean
 
 all: demo
 
@@ -11,15 +16,48 @@ all: demo
 demo:
 	$(CARGO) run --release -q -p mobman-model --example paper
 
-## Everything CI runs: formatting, lints, all tests.
-test: lint cargo-test
+## Every crate, release mode (the FMUs' cdylibs, the packagers, the test tools).
+build:
+	$(CARGO) build --release --workspace
 
-lint:
+## dist/<modelIdentifier>.fmu for the three FMUs.
+fmus: build
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist || exit 1; done
+
+## Regenerate the checked-in modelDescription/*.xml from the variable tables (then commit them).
+model-descriptions: build
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist --write-xml modelDescription || exit 1; done
+
+## The Python environment of the checks (fmpy, libcosimpy, pytest, ruff).
+venv: $(VENV)/.installed
+$(VENV)/.installed: tests/requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install -q --upgrade pip
+	$(VPY) -m pip install -q -r tests/requirements.txt
+	touch $@
+
+## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind.
+test: lint cargo-test pytest valgrind
+
+lint: venv
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+	$(VENV)/bin/ruff check tests
+	$(VENV)/bin/ruff format --check tests
 
-cargo-test:
+# The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
+cargo-test: build
 	$(CARGO) test --workspace --release
+
+pytest: fmus venv
+	cd tests && ../$(VPY) -m pytest -q .
+
+## An instantiate / 1000 steps / terminate / free cycle of each FMU under memcheck.
+valgrind: build
+	@for id in $(FMU_IDS); do \
+	  valgrind -q --leak-check=full --show-leak-kinds=definite,indirect \
+	    --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $(RELEASE)/fmu-cycle $$id || exit 1; \
+	done
 
 ## Criterion benchmarks of the model crate (figures only, no assertions).
 bench:
@@ -27,4 +65,4 @@ bench:
 
 clean:
 	$(CARGO) clean
-	rm -rf dist out
+	rm -rf dist out $(VENV)

@@ -30,31 +30,34 @@ pub mod vr {
 pub const N_PARAMS: u32 = 13;
 
 /// The parameter rows, value references `0..13`, with SPEC names, units and defaults.
-pub fn parameter_rows(description_prefix: &'static str) -> Vec<Variable> {
-    let defaults = Params::default().to_array();
-    (0..N_PARAMS as usize)
-        .map(|i| {
-            let mut v = Variable::parameter(
-                Params::NAMES[i],
-                i as u32,
-                defaults[i],
-                Params::UNITS[i],
-                Params::DESCRIPTIONS[i],
-            );
-            if !description_prefix.is_empty() {
-                v.description = leak(format!(
-                    "{description_prefix}{}",
-                    Params::DESCRIPTIONS[i].to_lowercase()
-                ));
-            }
-            v
-        })
-        .collect()
+pub const fn parameter_rows() -> [Variable; 13] {
+    let mut rows = [Variable::parameter("", 0, 0.0, "", ""); 13];
+    let mut i = 0;
+    while i < 13 {
+        rows[i] = Variable::parameter(
+            Params::NAMES[i],
+            i as u32,
+            Params::DEFAULTS[i],
+            Params::UNITS[i],
+            Params::DESCRIPTIONS[i],
+        );
+        i += 1;
+    }
+    rows
 }
 
-fn leak(s: String) -> &'static str {
-    // Built once per process for the static table.
-    Box::leak(s.into_boxed_str())
+/// A whole table: the parameter rows, then `tail` (whose first value reference is 13). Built at
+/// compile time, so the table needs no heap (nothing to leak when the library is unloaded).
+pub const fn table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
+    assert!(N == 13 + tail.len(), "N must be 13 + the number of rows");
+    let head = parameter_rows();
+    let mut out = [head[0]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = if i < 13 { head[i] } else { tail[i - 13] };
+        i += 1;
+    }
+    out
 }
 
 /// The parameters as currently set, validated.
@@ -67,7 +70,7 @@ pub fn params(v: &Values) -> Result<Params, ParamError> {
 mod tests {
     #[test]
     fn value_references_follow_the_names() {
-        let rows = super::parameter_rows("");
+        let rows = super::parameter_rows();
         for (i, vr) in super::vr::ALL.iter().enumerate() {
             assert_eq!(*vr as usize, i);
             assert_eq!(rows[i].name, mobman_model::Params::NAMES[i]);

@@ -3,10 +3,9 @@
 //! the inputs set at the same communication point.
 
 use mobman_fmi2::{variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable};
-use mobman_fmu_common::{parameter_rows, params, vr as pvr, N_PARAMS};
+use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::{Controller, Measurement, Reference, V4};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 /// Every input: the torques depend on all of them.
 const ALL_INPUTS: &[u32] = &{
@@ -42,7 +41,7 @@ const DET_DEPS: &[u32] = &[
 ];
 
 variables! {
-    pub enum Vr = N_PARAMS, pub static ROWS {
+    pub enum Vr = N_PARAMS, pub const ROWS {
         k_p = parameter(36.0, "1/s2", "Position gain, K_p = k_p I"),
         k_v = parameter(12.0, "1/s", "Velocity gain, K_v = k_v I"),
         x_E = input(0.0, "m", "Measured end effector x"),
@@ -84,9 +83,11 @@ variables! {
     }
 }
 
+static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
+
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_controller",
-    model_name: "mobman controller: model-based operational-space control",
+    model_name: "mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)",
     description: "tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
     default_experiment: (0.0, 8.0, 0.001),
 };
@@ -147,8 +148,7 @@ impl Model for ControllerFmu {
     }
 
     fn variables() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        mobman_fmi2::variables::concat_table(&TABLE, || parameter_rows("Estimate: "), ROWS)
+        &TABLE
     }
 
     fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError> {

@@ -474,7 +474,7 @@ pub unsafe fn get_string<M: Model>(
     })
 }
 
-fn check_settable<M: Model>(var: &Variable, state: FsmState) -> Result<(), Refusal> {
+fn check_settable(var: &Variable, state: FsmState) -> Result<(), Refusal> {
     if var.settable_in(state) {
         Ok(())
     } else {
@@ -504,7 +504,7 @@ pub unsafe fn set_real<M: Model>(
         // Every value is checked before any is written.
         for (&r, &x) in vrs.iter().zip(vals) {
             let var = variable::<M>(r, true, Call::SetReal)?;
-            check_settable::<M>(var, inst.core.state)?;
+            check_settable(var, inst.core.state)?;
             if !x.is_finite() {
                 return Err(Refusal::error(format!("{} (vr {r}) is {x}", var.name)));
             }
@@ -531,7 +531,7 @@ pub unsafe fn set_integer<M: Model>(
         let vals = unsafe { slice(value, n, "value")? };
         for (&r, &x) in vrs.iter().zip(vals) {
             let var = variable::<M>(r, false, Call::SetInteger)?;
-            check_settable::<M>(var, inst.core.state)?;
+            check_settable(var, inst.core.state)?;
             if let Some((lo, hi)) = var.range {
                 if !(lo..=hi).contains(&x) {
                     return Err(Refusal::error(format!(

@@ -178,7 +178,7 @@ pub struct ModelInfo {
 ///
 /// ```ignore
 /// variables! {
-///     pub enum Vr = 13, pub static ROWS {
+///     pub enum Vr = 13, pub const ROWS {
 ///         tau_l = input(0.0, "N.m", "left wheel torque"),
 ///         x_E = output("m", "end effector x", Deps::None, Deps::None),
 ///     }
@@ -191,7 +191,7 @@ pub struct ModelInfo {
 /// variables.
 #[macro_export]
 macro_rules! variables {
-    ($vis:vis enum $enum:ident = $offset:expr, $svis:vis static $table:ident {
+    ($vis:vis enum $enum:ident = $offset:expr, $svis:vis const $table:ident {
         $first:ident = $fctor:ident ( $($farg:expr),* $(,)? )
         $(, $name:ident = $ctor:ident ( $($arg:expr),* $(,)? ) )* $(,)?
     }) => {
@@ -206,22 +206,9 @@ macro_rules! variables {
             }
         }
 
-        $svis static $table: &[$crate::Variable] = &[
+        $svis const $table: &[$crate::Variable] = &[
             $crate::Variable::$fctor(stringify!($first), $enum::$first as u32, $($farg),*),
             $( $crate::Variable::$ctor(stringify!($name), $enum::$name as u32, $($arg),*) ),*
         ];
     };
-}
-
-/// A table made of leading rows built elsewhere and a static tail, kept for the process.
-pub fn concat_table(
-    cell: &'static std::sync::OnceLock<Vec<Variable>>,
-    head: impl FnOnce() -> Vec<Variable>,
-    tail: &[Variable],
-) -> &'static [Variable] {
-    cell.get_or_init(|| {
-        let mut v = head();
-        v.extend_from_slice(tail);
-        v
-    })
 }

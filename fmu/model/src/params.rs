@@ -54,21 +54,7 @@ pub enum ParamError {
 impl Default for Params {
     /// SPEC §1 values.
     fn default() -> Self {
-        Params {
-            m_0: 50.0,
-            m_1: 4.0,
-            m_2: 3.5,
-            J_0: 1.417,
-            J_1: 0.030,
-            J_2: 0.036,
-            r: 0.10,
-            b: 0.30,
-            l_g: 0.25,
-            l_1: 0.30,
-            l_2: 0.35,
-            l_c1: 0.15,
-            l_c2: 0.175,
-        }
+        Self::from_array(Self::DEFAULTS)
     }
 }
 
@@ -76,6 +62,11 @@ impl Params {
     /// SPEC names of the fields, in declaration order (the order of [`Params::to_array`]).
     pub const NAMES: [&'static str; 13] = [
         "m_0", "m_1", "m_2", "J_0", "J_1", "J_2", "r", "b", "l_G", "l_1", "l_2", "l_c1", "l_c2",
+    ];
+
+    /// SPEC §1 values, in the order of [`Params::NAMES`].
+    pub const DEFAULTS: [f64; 13] = [
+        50.0, 4.0, 3.5, 1.417, 0.030, 0.036, 0.10, 0.30, 0.25, 0.30, 0.35, 0.15, 0.175,
     ];
 
     /// SI units of the fields, in the order of [`Params::NAMES`].
@@ -109,7 +100,7 @@ impl Params {
     }
 
     /// Inverse of [`Params::to_array`]; not validated.
-    pub fn from_array(a: [f64; 13]) -> Self {
+    pub const fn from_array(a: [f64; 13]) -> Self {
         Params {
             m_0: a[0],
             m_1: a[1],

@@ -93,7 +93,7 @@ pub fn package<M: Model>(
 }
 
 /// The command line of an FMU crate's `package-<id>` binary:
-/// `[--lib-dir target/release] [--out dist] [--xml-dir modelDescription]`.
+/// `[--lib-dir target/release] [--out dist] [--write-xml modelDescription]`.
 pub fn main<M: Model>(readme: &str, library: &str) {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let get = |flag: &str, default: &str| {

@@ -3,11 +3,10 @@
 //! `mobman_model`, the FMI semantics `mobman_fmi2`.
 
 use mobman_fmi2::{variables, Deps, Model, ModelError, ModelInfo, Values, Variable};
-use mobman_fmu_common::{parameter_rows, params, vr as pvr, N_PARAMS};
+use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 const E_START: &[u32] = &[
     pvr::l_1,
@@ -20,7 +19,7 @@ const E_START: &[u32] = &[
 ];
 
 variables! {
-    pub enum Vr = N_PARAMS, pub static ROWS {
+    pub enum Vr = N_PARAMS, pub const ROWS {
         // SPEC §2's plant start: at rest at q_d(0) + (0.02 m, -0.02 m, 0, +2°, -2°).
         x_F_start = parameter(0.40029294983601593, "m", "Start of x_F (at rest)"),
         y_F_start = parameter(-0.14889241727506783, "m", "Start of y_F (at rest)"),
@@ -52,6 +51,8 @@ variables! {
         constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::None, Deps::None),
     }
 }
+
+static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_plant",
@@ -91,8 +92,7 @@ impl Model for Plant {
     }
 
     fn variables() -> &'static [Variable] {
-        static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
-        mobman_fmi2::variables::concat_table(&TABLE, || parameter_rows(""), ROWS)
+        &TABLE
     }
 
     fn initialize(

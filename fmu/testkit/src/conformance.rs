@@ -311,11 +311,9 @@ pub fn independent_instances(spec: &Spec) {
         .map(|w| run(&ready(&fmu, "alone"), spec, w, 0, n))
         .collect();
     let (a, b) = (ready(&fmu, "a"), ready(&fmu, "b"));
-    for k in 0..n {
-        let ra = run(&a, spec, 0, k, 1);
-        let rb = run(&b, spec, 1, k, 1);
-        assert_eq!(ra[0], alone[0][k], "instance a at step {k}");
-        assert_eq!(rb[0], alone[1][k], "instance b at step {k}");
+    for (k, (wa, wb)) in alone[0].iter().zip(&alone[1]).enumerate() {
+        assert_eq!(&run(&a, spec, 0, k, 1)[0], wa, "instance a at step {k}");
+        assert_eq!(&run(&b, spec, 1, k, 1)[0], wb, "instance b at step {k}");
     }
 }
 
@@ -548,7 +546,7 @@ pub fn model_description_is_checked_in<M: mobman_fmi2::Model>() {
         std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     assert!(
         checked_in == mobman_fmi2::model_description::<M>(),
-        "{} differs from the variable table; regenerate it with `make fmus` and commit it",
+        "{} differs from the variable table; regenerate it with `make model-descriptions` and commit it",
         path.display()
     );
 }

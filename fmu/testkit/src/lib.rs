@@ -21,14 +21,16 @@ pub fn repo_root() -> PathBuf {
         .expect("repository root")
 }
 
-/// The directory of the running test binary's profile (`target/<profile>`), where cargo puts
-/// the cdylibs of the package under test.
+/// The profile directory (`target/<profile>`) of the running test (`.../deps/`) or binary,
+/// where cargo puts the cdylibs.
 fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable");
-    exe.parent()
-        .and_then(|d| d.parent())
-        .expect("target/<profile>/deps")
-        .to_path_buf()
+    let dir = exe.parent().expect("the executable's directory");
+    if dir.ends_with("deps") {
+        dir.parent().expect("target/<profile>").to_path_buf()
+    } else {
+        dir.to_path_buf()
+    }
 }
 
 /// One logged message.

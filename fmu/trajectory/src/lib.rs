@@ -13,7 +13,7 @@ const ALL_PARAMS: &[u32] = &[
 const _: () = assert!(Vr::l as u32 == 18, "parameters are rows 0..19");
 
 variables! {
-    pub enum Vr = 0, pub static ROWS {
+    pub enum Vr = 0, pub const ROWS {
         platform = integer_parameter(1, 1, 2, "Platform: 1 differential drive, 2 car-like"),
         x_E_start = parameter(0.5, "m", "Start of the end effector, x"),
         y_E_start = parameter(0.5, "m", "Start of the end effector, y"),

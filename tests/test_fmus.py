@@ -1,0 +1,96 @@
+"""The packaged FMUs in the eyes of importers: fmpy's validation, fmpy's simulation and CLI,
+and a second importer built on the FMI Library (libcosim, through libcosimpy)."""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+from conftest import DIST
+
+
+def test_package_layout(fmu_path):
+    """The zip holds what an importer looks for, named after the model identifier."""
+    ident = fmu_path.stem
+    names = set(zipfile.ZipFile(fmu_path).namelist())
+    assert {"modelDescription.xml", f"binaries/linux64/{ident}.so", "documentation/index.html"} <= names
+    md = read_model_description(str(fmu_path))
+    assert md.fmiVersion == "2.0"
+    assert md.coSimulation.modelIdentifier == ident
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+    assert float(md.defaultExperiment.stopTime) == 8.0 and float(md.defaultExperiment.stepSize) == 0.001
+
+
+def test_fmpy_validation_reports_nothing(fmu_path):
+    assert validate_fmu(str(fmu_path)) == []
+
+
+def test_default_experiment_runs_with_finite_results(fmu_path):
+    result = simulate_fmu(str(fmu_path))
+    assert result["time"][-1] == pytest.approx(8.0)
+    for name in result.dtype.names:
+        assert np.all(np.isfinite(result[name])), name
+
+
+def test_fmpy_command_line(fmu_path, tmp_path):
+    out = tmp_path / "result.csv"
+    run = subprocess.run(
+        [str(Path(sys.executable).parent / "fmpy"), "simulate", str(fmu_path), "--output-file", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert run.returncode == 0, run.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert len(data) > 100
+    assert all(np.all(np.isfinite(data[n])) for n in data.dtype.names)
+
+
+def libcosim_run(fmu, real_inputs, outputs, stop=1.0, step=1e-3):
+    """Co-simulates one FMU alone in libcosim; returns the outputs at ``stop``."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_step_size(step_size=round(step * 1e9))
+    index = execution.add_local_slave(CosimLocalSlave(fmu_path=str(fmu), instance_name=fmu.stem))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(index)}
+    for name, value in real_inputs.items():
+        execution.real_initial_value(index, refs[name], value)
+    assert execution.simulate_until(round(stop * 1e9))
+    return dict(zip(outputs, observer.last_real_values(index, [refs[n] for n in outputs]), strict=True))
+
+
+def test_plant_agrees_between_libcosim_and_fmpy():
+    """Same FMU, same held torques, two independent importers: the same state after 1 s."""
+    fmu = DIST / "mobman_plant.fmu"
+    torques = {"tau_l": 1.0, "tau_r": -0.5, "tau_1": 0.2, "tau_2": -0.1}
+    outputs = ["x_E", "y_E", "x_F", "y_F", "phi", "theta_l_dot", "kinetic_energy"]
+    cosim = libcosim_run(fmu, torques, outputs)
+    ref = simulate_fmu(str(fmu), stop_time=1.0, step_size=1e-3, output_interval=1e-3, start_values=torques)
+    for name in outputs:
+        assert cosim[name] == pytest.approx(float(ref[name][-1]), rel=1e-12, abs=1e-12), name
+    assert cosim["kinetic_energy"] > 0.1, "the torques must move the plant"
+
+
+def test_trajectory_and_controller_step_in_libcosim():
+    plan = libcosim_run(DIST / "mobman_trajectory.fmu", {}, ["x_E_d", "x_F_d", "phi_d", "det_J_d"], stop=3.0)
+    assert all(np.isfinite(v) for v in plan.values())
+    assert plan["det_J_d"] < 0  # the elbow stays on the theta_2 < 0 branch
+    ctl = libcosim_run(
+        DIST / "mobman_controller.fmu",
+        {"theta_2": -0.5, "x_E_d": 0.01},
+        ["tau_l", "tau_r", "tau_1", "tau_2", "e_x_E"],
+    )
+    assert ctl["e_x_E"] == pytest.approx(0.01)
+    assert all(np.isfinite(v) for v in ctl.values()) and any(v != 0 for v in ctl.values())
