@@ -1,0 +1,144 @@
+//! The generated model description and GUID, on a small model of this test's own.
+
+use mobman_fmi2::{
+    model_description, variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable,
+};
+use serde::{Deserialize, Serialize};
+
+variables! {
+    pub enum Vr = 0, pub const ROWS {
+        gain = parameter(2.0, "1/s", "A gain"),
+        angle = input(0.0, "rad", "An angle"),
+        out = output("rad/s", "gain * angle", Deps::On(&[Vr::angle as u32]), Deps::On(&[Vr::gain as u32, Vr::angle as u32])),
+    }
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "toy",
+    model_name: "toy",
+    description: "a < b & \"quoted\"",
+    default_experiment: (0.0, 1.0, 0.1),
+};
+
+#[derive(Clone, Default, Serialize, Deserialize)]
+struct Toy;
+
+impl Model for Toy {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+    fn variables() -> &'static [Variable] {
+        ROWS
+    }
+    fn initialize(&mut self, v: &mut Values, t: f64, l: &mut Logger) -> Result<(), ModelError> {
+        self.update_outputs(v, t, l)
+    }
+    fn update_outputs(&mut self, v: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+        v.set_real(Vr::out, v.real(Vr::gain) * v.real(Vr::angle));
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _: &mut Values,
+        _: f64,
+        _: f64,
+        _: &mut Logger,
+    ) -> Result<(), ModelError> {
+        Ok(())
+    }
+}
+
+#[derive(Clone, Default, Serialize, Deserialize)]
+struct Toy2;
+
+variables! {
+    pub enum Vr2 = 0, pub const ROWS2 {
+        gain = parameter(2.0, "1/s", "A gain"),
+        angle = input(0.0, "m", "Not an angle any more"),
+        out = output("rad/s", "gain * angle", Deps::None, Deps::None),
+    }
+}
+
+impl Model for Toy2 {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+    fn variables() -> &'static [Variable] {
+        ROWS2
+    }
+    fn initialize(&mut self, _: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn update_outputs(&mut self, _: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+    fn do_step(
+        &mut self,
+        _: &mut Values,
+        _: f64,
+        _: f64,
+        _: &mut Logger,
+    ) -> Result<(), ModelError> {
+        Ok(())
+    }
+}
+
+#[test]
+fn the_xml_carries_units_dependencies_and_escapes() {
+    let xml = model_description::<Toy>();
+    assert!(
+        xml.contains(r#"<Unit name="rad">"#)
+            && xml.contains(r#"<DisplayUnit name="deg" factor="57.29577951308232"/>"#)
+    );
+    assert!(
+        xml.contains(r#"<Real unit="rad/s" displayUnit="deg/s"/>"#),
+        "{xml}"
+    );
+    assert!(xml.contains(r#"<BaseUnit s="-1"/>"#));
+    assert!(xml.contains(r#"description="a &lt; b &amp; &quot;quoted&quot;""#));
+    // Outputs depend on the input (1-based index 2); initially on the gain too.
+    let outputs = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
+    assert!(
+        outputs.contains(r#"<Unknown index="3" dependencies="2"/>"#),
+        "{outputs}"
+    );
+    let initial = &xml[xml.find("<InitialUnknowns>").unwrap()..];
+    assert!(initial.contains(r#"<Unknown index="3" dependencies="1 2"/>"#));
+    assert!(xml.contains(r#"canNotUseMemoryManagementFunctions="true""#));
+    assert!(xml.contains(r#"<DefaultExperiment startTime="0" stopTime="1" stepSize="0.1"/>"#));
+    assert!(xml.contains(r#"<Category name="logFmiCall""#));
+}
+
+#[test]
+fn the_guid_is_stable_and_changes_with_the_interface() {
+    let (a, b) = (mobman_fmi2::guid::<Toy>(), mobman_fmi2::guid::<Toy>());
+    assert_eq!(a, b);
+    assert!(
+        a.starts_with('{') && a.ends_with('}') && a.len() == 38,
+        "{a}"
+    );
+    assert_ne!(
+        a,
+        mobman_fmi2::guid::<Toy2>(),
+        "a changed unit must change the GUID"
+    );
+}
+
+#[test]
+fn resource_locations_are_decoded() {
+    use mobman_fmi2::api::resource_path;
+    assert_eq!(
+        resource_path("file:///tmp/a%20b/res").unwrap(),
+        std::path::PathBuf::from("/tmp/a b/res")
+    );
+    assert_eq!(
+        resource_path("file:/tmp/x").unwrap(),
+        std::path::PathBuf::from("/tmp/x")
+    );
+    assert_eq!(
+        resource_path("file://localhost/tmp/x").unwrap(),
+        std::path::PathBuf::from("/tmp/x")
+    );
+    assert!(resource_path("http://example.org/x").is_err());
+    assert!(resource_path("not a uri").is_err());
+}
