@@ -3,7 +3,7 @@
 
 use mobman_fmi2::sys::fmi2Status::{fmi2OK, fmi2Warning};
 use mobman_model::{Controller, Measurement, Params, Reference, V4};
-use mobman_testkit::conformance::{self, Spec};
+use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
 const MEASUREMENT: [&str; 15] = [
@@ -67,30 +67,7 @@ const SPEC: Spec = Spec {
     bad_parameter: ("l_G", 0.0, "l_G"),
 };
 
-#[test]
-fn model_description_is_generated_from_the_table() {
-    conformance::model_description_is_checked_in::<mobman_controller::ControllerFmu>();
-}
-
-#[test]
-fn state_machine() {
-    conformance::state_machine(&SPEC);
-}
-
-#[test]
-fn bad_input() {
-    conformance::bad_input(&SPEC);
-}
-
-#[test]
-fn independent_instances() {
-    conformance::independent_instances(&SPEC);
-}
-
-#[test]
-fn state_and_reset() {
-    conformance::state_and_reset(&SPEC);
-}
+mobman_testkit::conformance_tests!(SPEC, mobman_controller::ControllerFmu);
 
 fn law(c: &Controller, v: &[f64]) -> mobman_model::ControlOutput {
     let m = Measurement {

@@ -649,16 +649,33 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     })
 }
 
+/// One status query: only `answers` (if any) is known; its value is `read` of the instance.
+unsafe fn status_query<M: Model, T>(
+    c: fmi2Component,
+    call: Call,
+    kind: fmi2StatusKind,
+    answers: Option<fmi2StatusKind>,
+    value: *mut T,
+    read: fn(&Core<M>) -> T,
+) -> fmi2Status {
+    entry::<M>(c, call, |inst| match answers {
+        Some(k) if k == kind => {
+            let out = unsafe { slice_mut(value, 1, "value")? };
+            out[0] = read(&inst.core);
+            Ok(fmi2OK)
+        }
+        _ => Err(Refusal::discard(format!(
+            "status kind {kind} is not available here (steps are synchronous)"
+        ))),
+    })
+}
+
 pub unsafe fn get_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
-    _value: *mut fmi2Status,
+    value: *mut fmi2Status,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetStatus, |_| {
-        Err(Refusal::discard(format!(
-            "status kind {kind} is not available: steps are synchronous"
-        )))
-    })
+    unsafe { status_query::<M, _>(c, Call::GetStatus, kind, None, value, |_| fmi2OK) }
 }
 
 pub unsafe fn get_real_status<M: Model>(
@@ -666,28 +683,24 @@ pub unsafe fn get_real_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetRealStatus, |inst| {
-        if kind != fmi2LastSuccessfulTime {
-            return Err(Refusal::discard(format!(
-                "status kind {kind} is not a Real status"
-            )));
-        }
-        let out = unsafe { slice_mut(value, 1, "value")? };
-        out[0] = inst.core.time;
-        Ok(fmi2OK)
-    })
+    unsafe {
+        status_query::<M, _>(
+            c,
+            Call::GetRealStatus,
+            kind,
+            Some(fmi2LastSuccessfulTime),
+            value,
+            |core| core.time,
+        )
+    }
 }
 
 pub unsafe fn get_integer_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
-    _value: *mut fmi2Integer,
+    value: *mut fmi2Integer,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetIntegerStatus, |_| {
-        Err(Refusal::discard(format!(
-            "status kind {kind} is not an Integer status"
-        )))
-    })
+    unsafe { status_query::<M, _>(c, Call::GetIntegerStatus, kind, None, value, |_| 0) }
 }
 
 pub unsafe fn get_boolean_status<M: Model>(
@@ -695,28 +708,28 @@ pub unsafe fn get_boolean_status<M: Model>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetBooleanStatus, |_| {
-        if kind != fmi2Terminated {
-            return Err(Refusal::discard(format!(
-                "status kind {kind} is not a Boolean status"
-            )));
-        }
-        let out = unsafe { slice_mut(value, 1, "value")? };
-        out[0] = fmi2False;
-        Ok(fmi2OK)
-    })
+    unsafe {
+        status_query::<M, _>(
+            c,
+            Call::GetBooleanStatus,
+            kind,
+            Some(fmi2Terminated),
+            value,
+            |_| fmi2False,
+        )
+    }
 }
 
 pub unsafe fn get_string_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
-    _value: *mut fmi2String,
+    value: *mut fmi2String,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetStringStatus, |_| {
-        Err(Refusal::discard(format!(
-            "status kind {kind} is not available: steps are synchronous"
-        )))
-    })
+    unsafe {
+        status_query::<M, _>(c, Call::GetStringStatus, kind, None, value, |_| {
+            std::ptr::null()
+        })
+    }
 }
 
 // ---- unsupported capabilities ------------------------------------------------------------

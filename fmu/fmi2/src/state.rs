@@ -16,24 +16,27 @@ pub enum FsmState {
 }
 
 impl FsmState {
-    pub const ALL: [FsmState; 7] = [
-        FsmState::Instantiated,
-        FsmState::InitializationMode,
-        FsmState::StepComplete,
-        FsmState::StepFailed,
-        FsmState::Terminated,
-        FsmState::Error,
-        FsmState::Fatal,
-    ];
-
     fn bit(self) -> u8 {
         1 << (self as u8)
     }
 }
 
-/// Every instance-level call of the co-simulation API.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Call {
+macro_rules! calls {
+    ($($c:ident),* $(,)?) => {
+        /// Every instance-level call of the co-simulation API.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Call { $($c),* }
+
+        impl Call {
+            /// The `fmi2` function name, for messages.
+            pub fn name(self) -> &'static str {
+                match self { $(Call::$c => concat!("fmi2", stringify!($c))),* }
+            }
+        }
+    };
+}
+
+calls! {
     SetDebugLogging,
     FreeInstance,
     SetupExperiment,
@@ -98,44 +101,6 @@ const SETTABLE: u8 = mask(&[Instantiated, InitializationMode, StepComplete]);
 const STATUS: u8 = mask(&[StepComplete, StepFailed, Terminated]);
 
 impl Call {
-    /// The `fmi2` function name, for messages.
-    pub fn name(self) -> &'static str {
-        use Call::*;
-        match self {
-            SetDebugLogging => "fmi2SetDebugLogging",
-            FreeInstance => "fmi2FreeInstance",
-            SetupExperiment => "fmi2SetupExperiment",
-            EnterInitializationMode => "fmi2EnterInitializationMode",
-            ExitInitializationMode => "fmi2ExitInitializationMode",
-            Terminate => "fmi2Terminate",
-            Reset => "fmi2Reset",
-            GetReal => "fmi2GetReal",
-            GetInteger => "fmi2GetInteger",
-            GetBoolean => "fmi2GetBoolean",
-            GetString => "fmi2GetString",
-            SetReal => "fmi2SetReal",
-            SetInteger => "fmi2SetInteger",
-            SetBoolean => "fmi2SetBoolean",
-            SetString => "fmi2SetString",
-            GetFMUstate => "fmi2GetFMUstate",
-            SetFMUstate => "fmi2SetFMUstate",
-            FreeFMUstate => "fmi2FreeFMUstate",
-            SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
-            SerializeFMUstate => "fmi2SerializeFMUstate",
-            DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
-            GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
-            SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-            DoStep => "fmi2DoStep",
-            CancelStep => "fmi2CancelStep",
-            GetStatus => "fmi2GetStatus",
-            GetRealStatus => "fmi2GetRealStatus",
-            GetIntegerStatus => "fmi2GetIntegerStatus",
-            GetBooleanStatus => "fmi2GetBooleanStatus",
-            GetStringStatus => "fmi2GetStringStatus",
-        }
-    }
-
     fn mask(self) -> u8 {
         use Call::*;
         match self {
@@ -162,41 +127,4 @@ impl Call {
     pub fn allowed_in(self, state: FsmState) -> bool {
         self.mask() & state.bit() != 0
     }
-
-    pub const ALL: [Call; 31] = {
-        use Call::*;
-        [
-            SetDebugLogging,
-            FreeInstance,
-            SetupExperiment,
-            EnterInitializationMode,
-            ExitInitializationMode,
-            Terminate,
-            Reset,
-            GetReal,
-            GetInteger,
-            GetBoolean,
-            GetString,
-            SetReal,
-            SetInteger,
-            SetBoolean,
-            SetString,
-            GetFMUstate,
-            SetFMUstate,
-            FreeFMUstate,
-            SerializedFMUstateSize,
-            SerializeFMUstate,
-            DeSerializeFMUstate,
-            GetDirectionalDerivative,
-            SetRealInputDerivatives,
-            GetRealOutputDerivatives,
-            DoStep,
-            CancelStep,
-            GetStatus,
-            GetRealStatus,
-            GetIntegerStatus,
-            GetBooleanStatus,
-            GetStringStatus,
-        ]
-    };
 }

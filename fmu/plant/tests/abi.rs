@@ -3,7 +3,7 @@
 use mobman_fmi2::sys::fmi2Status::fmi2OK;
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
-use mobman_testkit::conformance::{self, Spec};
+use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
 fn torques(k: usize, which: usize) -> [f64; 4] {
@@ -33,30 +33,7 @@ const SPEC: Spec = Spec {
     bad_parameter: ("l_G", 0.0, "l_G"),
 };
 
-#[test]
-fn model_description_is_generated_from_the_table() {
-    conformance::model_description_is_checked_in::<mobman_plant::Plant>();
-}
-
-#[test]
-fn state_machine() {
-    conformance::state_machine(&SPEC);
-}
-
-#[test]
-fn bad_input() {
-    conformance::bad_input(&SPEC);
-}
-
-#[test]
-fn independent_instances() {
-    conformance::independent_instances(&SPEC);
-}
-
-#[test]
-fn state_and_reset() {
-    conformance::state_and_reset(&SPEC);
-}
+mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);
 
 #[test]
 fn outputs_equal_the_model_crate() {

@@ -5,6 +5,38 @@ use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
 use std::ptr::{null, null_mut};
 
+/// The generic checks as `#[test]` functions of the calling test crate:
+/// `conformance_tests!(SPEC, mobman_plant::Plant);`
+#[macro_export]
+macro_rules! conformance_tests {
+    ($spec:expr, $model:ty) => {
+        #[test]
+        fn model_description_is_generated_from_the_table() {
+            $crate::conformance::model_description_is_checked_in::<$model>();
+        }
+
+        #[test]
+        fn state_machine() {
+            $crate::conformance::state_machine(&$spec);
+        }
+
+        #[test]
+        fn bad_input() {
+            $crate::conformance::bad_input(&$spec);
+        }
+
+        #[test]
+        fn independent_instances() {
+            $crate::conformance::independent_instances(&$spec);
+        }
+
+        #[test]
+        fn state_and_reset() {
+            $crate::conformance::state_and_reset(&$spec);
+        }
+    };
+}
+
 /// What the generic checks need to know of one FMU.
 pub struct Spec {
     pub id: &'static str,

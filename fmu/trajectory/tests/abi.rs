@@ -3,7 +3,7 @@
 
 use mobman_fmi2::sys::fmi2Status::fmi2OK;
 use mobman_model::{Params, Plan, Platform, Scenario};
-use mobman_testkit::conformance::{self, Spec};
+use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
 fn inputs(_: usize, _: usize) -> Vec<(&'static str, f64)> {
@@ -17,30 +17,7 @@ const SPEC: Spec = Spec {
     bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
 };
 
-#[test]
-fn model_description_is_generated_from_the_table() {
-    conformance::model_description_is_checked_in::<mobman_trajectory::Trajectory>();
-}
-
-#[test]
-fn state_machine() {
-    conformance::state_machine(&SPEC);
-}
-
-#[test]
-fn bad_input() {
-    conformance::bad_input(&SPEC);
-}
-
-#[test]
-fn independent_instances() {
-    conformance::independent_instances(&SPEC);
-}
-
-#[test]
-fn state_and_reset() {
-    conformance::state_and_reset(&SPEC);
-}
+mobman_testkit::conformance_tests!(SPEC, mobman_trajectory::Trajectory);
 
 #[test]
 fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
