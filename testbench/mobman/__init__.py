@@ -1,0 +1,24 @@
+"""Test-bench of the mobman FMUs: co-simulation master, paper figures, poles, sensitivity.
+
+The usual entry point is :class:`mobman.master.ClosedLoop`::
+
+    from mobman import ClosedLoop
+    loop = ClosedLoop()                  # dist/*.fmu, SPEC §2 scenario, 1 ms
+    result = loop.run(stop_time=8.0)     # NumPy structured array, one field per signal
+"""
+
+from mobman.fmu import FmuError, FmuInstance, find_fmus
+from mobman.master import ClosedLoop, Result
+from mobman.scenario import PAPER_RELATIVE_ERRORS, PARAMETER_NAMES, initial_offset, parameter_error_set
+
+__all__ = [
+    "PAPER_RELATIVE_ERRORS",
+    "PARAMETER_NAMES",
+    "ClosedLoop",
+    "FmuError",
+    "FmuInstance",
+    "Result",
+    "find_fmus",
+    "initial_offset",
+    "parameter_error_set",
+]

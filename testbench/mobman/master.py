@@ -1,0 +1,242 @@
+"""The co-simulation master of the closed loop: trajectory -> controller -> plant -> controller.
+
+At every communication point ``t_k = k h`` (computed, not accumulated) the master reads the plant
+and the trajectory at ``t_k``, gives both to the controller, reads its torques (direct
+feedthrough: same point, no step of delay) and gives them to the plant, which holds them over
+``[t_k, t_k+1)``; then every FMU steps. Signals are wired by their shared names (SPEC §3).
+
+Every value of a communication point lives in one row of the result array: the FMUs write their
+outputs straight into it and read their inputs from it, so the loop copies nothing.
+"""
+
+import csv
+import time as _time
+
+import numpy as np
+
+from mobman.fmu import FmuError, FmuInstance, find_fmus
+from mobman.scenario import PLANNED_CONFIGURATION, PLANT_START, initial_offset
+
+ROLES = ("trajectory", "controller", "plant")
+
+
+class Result:
+    """Signals of a run: ``data`` is a structured array with ``time`` and ``<fmu>.<name>`` fields.
+
+    Attributes
+    ----------
+    data : numpy.ndarray
+        One row per communication point.
+    timing : dict
+        Wall-clock seconds: ``total`` of the loop and ``fmus`` spent inside the FMUs' functions
+        (measured in a separate timing run only when asked, see :meth:`ClosedLoop.run`).
+    """
+
+    def __init__(self, data, timing=None):
+        self.data = data
+        self.timing = timing or {}
+
+    @property
+    def time(self):
+        return self.data["time"]
+
+    def __getitem__(self, name):
+        return self.data[name]
+
+    @property
+    def names(self):
+        return self.data.dtype.names
+
+    def stack(self, fmu, names):
+        """Columns ``fmu.name`` side by side, shape ``(n, len(names))``."""
+        return np.column_stack([self.data[f"{fmu}.{n}"] for n in names])
+
+    def errors(self):
+        """``e = x_d - x`` on the four axes (m), as the controller reports it."""
+        return self.stack("controller", ("e_x_E", "e_y_E", "e_x_F", "e_y_F"))
+
+    def torques(self):
+        """``tau_l, tau_r, tau_1, tau_2`` (N m)."""
+        return self.stack("controller", ("tau_l", "tau_r", "tau_1", "tau_2"))
+
+    def to_csv(self, path):
+        """Writes every signal, one column each, full precision."""
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(self.names)
+            for row in self.data.tolist():
+                w.writerow([repr(x) for x in row])
+
+
+class ClosedLoop:
+    """The paper's closed loop (SPEC §2) co-simulated from the three FMUs.
+
+    Parameters
+    ----------
+    fmus : dict or path-like, optional
+        ``{"plant": path, "controller": path, "trajectory": path}`` or a directory holding
+        ``mobman_<role>.fmu``; the repository's ``dist/`` by default.
+    step : float
+        Communication step ``h`` (s).
+    parameters : dict, optional
+        ``{role: {name: value}}``: any parameter of any FMU, by name.
+    plant_offset : sequence of 5 floats, optional
+        The plant starts at rest at the planned ``q_d(0)`` plus this (SPEC §2's error by
+        default). Ignored for the start parameters given explicitly in ``parameters["plant"]``.
+    """
+
+    def __init__(self, fmus=None, step=1e-3, parameters=None, plant_offset=None):
+        self.paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+        if not (step > 0 and np.isfinite(step)):
+            raise ValueError(f"the communication step must be > 0, not {step}")
+        self.step = float(step)
+        self.parameters = {role: dict((parameters or {}).get(role, {})) for role in ROLES}
+        unknown = set(parameters or {}) - set(ROLES)
+        if unknown:
+            raise KeyError(f"unknown FMU role(s) {sorted(unknown)}; use {ROLES}")
+        self.plant_offset = tuple(initial_offset() if plant_offset is None else plant_offset)
+
+    def instantiate(self):
+        """The three instances, initialized for a run from 0 (the caller frees them)."""
+        fmus = {}
+        try:
+            for role in ROLES:
+                fmus[role] = FmuInstance(self.paths[role], role)
+            return fmus
+        except Exception:
+            for f in fmus.values():
+                f.free()
+            raise
+
+    def initialize(self, fmus, stop_time):
+        """Set-up and initialization of the three instances, in dependency order."""
+        traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
+        traj.enter_initialization(0.0, stop_time)
+        traj.set_parameters(self.parameters["trajectory"])
+        traj.exit_initialization(0.0)
+        q_d0 = traj.get_reals(PLANNED_CONFIGURATION)
+        start = {n: q + dq for n, q, dq in zip(PLANT_START, q_d0, self.plant_offset, strict=True)}
+        start.update(self.parameters["plant"])
+        plant.enter_initialization(0.0, stop_time)
+        plant.set_parameters(start)
+        plant.exit_initialization(0.0)
+        ctl.enter_initialization(0.0, stop_time)
+        ctl.set_parameters(self.parameters["controller"])
+        ctl.exit_initialization(0.0)
+
+    @staticmethod
+    def layout(fmus):
+        """Columns of a result row and the wiring by shared names.
+
+        Returns
+        -------
+        columns : list of (role, name)
+            Column 0 is time; then the plant's, the trajectory's and the controller's outputs,
+            each group starting with the signals another FMU reads, in that FMU's input order.
+        wires : dict
+            ``{"measurement": [...], "reference": [...], "torque": [...]}`` names.
+        """
+        traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
+        p_out, t_out, c_out = plant.names("output"), traj.names("output"), ctl.names("output")
+        c_in, p_in = ctl.names("input"), plant.names("input")
+        wires = {
+            "measurement": [n for n in c_in if n in p_out],
+            "reference": [n for n in c_in if n in t_out],
+            "torque": [n for n in p_in if n in c_out],
+        }
+        missing = [n for n in c_in if n not in p_out and n not in t_out] + [n for n in p_in if n not in c_out]
+        if missing:
+            raise ValueError(f"inputs not wired by name: {missing}")
+
+        def group(role, outputs, first):
+            return [(role, n) for n in first + [n for n in outputs if n not in first]]
+
+        columns = [("", "time")]
+        columns += group("plant", p_out, wires["measurement"])
+        columns += group("trajectory", t_out, wires["reference"])
+        columns += group("controller", c_out, wires["torque"])
+        return columns, wires
+
+    def run(self, stop_time=8.0, fmus=None):
+        """Co-simulates ``[0, stop_time]`` and returns every signal at every communication point.
+
+        Parameters
+        ----------
+        stop_time : float
+            End of the run (s); ``stop_time / step`` is rounded to whole steps.
+        fmus : dict, optional
+            Instances from :meth:`instantiate`, initialized by the caller (they are then neither
+            initialized nor freed here). By default the run makes, initializes and frees its own.
+
+        Raises
+        ------
+        FmuError
+            Naming the FMU, the call, the time and the FMU's messages; the instances are freed.
+        """
+        own = fmus is None
+        fmus = self.instantiate() if own else fmus
+        try:
+            if own:
+                self.initialize(fmus, stop_time)
+            return self._loop(fmus, stop_time)
+        finally:
+            if own:
+                for f in fmus.values():
+                    f.free()
+
+    def _loop(self, fmus, stop_time, t0=0.0, steps=None):
+        columns, wires = self.layout(fmus)
+        n = int(round((stop_time - t0) / self.step)) if steps is None else steps
+        h = self.step
+        rows = np.zeros((n + 1, len(columns)))
+        rows[:, 0] = t0 + np.arange(n + 1) * h
+        col = {c: i for i, c in enumerate(columns)}
+        traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
+
+        def bound(fmu, symbol, role, names):
+            fn, c, vr, k = fmu.bind_reals(symbol, names)
+            return fn, c, vr, k, 8 * col[(role, names[0])]
+
+        p_out = [n for r, n in columns if r == "plant"]
+        t_out = [n for r, n in columns if r == "trajectory"]
+        c_out = [n for r, n in columns if r == "controller"]
+        calls = [
+            bound(plant, "fmi2GetReal", "plant", p_out),
+            bound(traj, "fmi2GetReal", "trajectory", t_out),
+            bound(ctl, "fmi2SetReal", "plant", wires["measurement"]),
+            bound(ctl, "fmi2SetReal", "trajectory", wires["reference"]),
+            bound(ctl, "fmi2GetReal", "controller", c_out),
+            bound(plant, "fmi2SetReal", "controller", wires["torque"]),
+        ]
+        who = [(plant, "fmi2GetReal"), (traj, "fmi2GetReal"), (ctl, "fmi2SetReal"), (ctl, "fmi2SetReal"),
+               (ctl, "fmi2GetReal"), (plant, "fmi2SetReal")]
+        order = (traj, ctl, plant)
+        (g1, c1, v1, n1, o1), (g2, c2, v2, n2, o2), (g3, c3, v3, n3, o3) = calls[:3]
+        (g4, c4, v4, n4, o4), (g5, c5, v5, n5, o5), (g6, c6, v6, n6, o6) = calls[3:]
+        (d1, e1), (d2, e2), (d3, e3) = (f.bind_step() for f in order)
+        base, stride = rows.ctypes.data, rows.strides[0]
+        start = _time.perf_counter()
+        for k in range(n + 1):
+            row = base + k * stride
+            a = g1(c1, v1, n1, row + o1)
+            b = g2(c2, v2, n2, row + o2)
+            c = g3(c3, v3, n3, row + o3)
+            d = g4(c4, v4, n4, row + o4)
+            e = g5(c5, v5, n5, row + o5)
+            f = g6(c6, v6, n6, row + o6)
+            t = t0 + k * h
+            # Statuses are 0..5 and warnings (1) pass: the OR exceeds 1 exactly when one does.
+            if (a | b | c | d | e | f) > 1:
+                for (fmu, symbol), status in zip(who, (a, b, c, d, e, f), strict=True):
+                    fmu.check(status, symbol, t)
+            if k == n:
+                break
+            a = d1(e1, t, h, 1)
+            b = d2(e2, t, h, 1)
+            c = d3(e3, t, h, 1)
+            if (a | b | c) > 1:
+                for fmu, status in zip(order, (a, b, c), strict=True):
+                    fmu.check(status, "fmi2DoStep", t)
+        elapsed = _time.perf_counter() - start
+        dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
+        return Result(rows.view(dtype).reshape(n + 1), {"loop": elapsed, "steps": n})
