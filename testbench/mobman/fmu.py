@@ -120,9 +120,13 @@ class FmuInstance:
             if var is None:
                 raise KeyError(f"{self.name} has no variable {name}")
             if var.type == "Integer":
-                self._call(f"fmi2SetInteger({name})", time, self._fmu.setInteger, [var.valueReference], [int(value)])
+                self._call(
+                    f"fmi2SetInteger({name})", time, self._fmu.setInteger, [var.valueReference], [int(value)]
+                )
             else:
-                self._call(f"fmi2SetReal({name})", time, self._fmu.setReal, [var.valueReference], [float(value)])
+                self._call(
+                    f"fmi2SetReal({name})", time, self._fmu.setReal, [var.valueReference], [float(value)]
+                )
 
     def enter_initialization(self, start_time, stop_time):
         self._call("fmi2SetupExperiment", start_time, self._fmu.setupExperiment, None, start_time, stop_time)

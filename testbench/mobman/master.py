@@ -14,7 +14,7 @@ import time as _time
 
 import numpy as np
 
-from mobman.fmu import FmuError, FmuInstance, find_fmus
+from mobman.fmu import FmuInstance, find_fmus
 from mobman.scenario import PLANNED_CONFIGURATION, PLANT_START, initial_offset
 
 ROLES = ("trajectory", "controller", "plant")
@@ -157,7 +157,7 @@ class ClosedLoop:
         columns += group("controller", c_out, wires["torque"])
         return columns, wires
 
-    def run(self, stop_time=8.0, fmus=None):
+    def run(self, stop_time=8.0, fmus=None, start_time=0.0, perturb=None):
         """Co-simulates ``[0, stop_time]`` and returns every signal at every communication point.
 
         Parameters
@@ -165,8 +165,15 @@ class ClosedLoop:
         stop_time : float
             End of the run (s); ``stop_time / step`` is rounded to whole steps.
         fmus : dict, optional
-            Instances from :meth:`instantiate`, initialized by the caller (they are then neither
-            initialized nor freed here). By default the run makes, initializes and frees its own.
+            Instances from :meth:`instantiate`, initialized by the caller and standing at
+            ``start_time`` (they are then neither initialized nor freed here). By default the run
+            makes, initializes and frees its own.
+        start_time : float
+            With ``fmus``: the communication point they stand at.
+        perturb : callable, optional
+            ``perturb(row, t)`` may change a result row after the plant and the trajectory wrote
+            it and before the controller reads it (the linearization in :mod:`mobman.poles` uses
+            it to offset the reference); slower, for short runs.
 
         Raises
         ------
@@ -178,15 +185,15 @@ class ClosedLoop:
         try:
             if own:
                 self.initialize(fmus, stop_time)
-            return self._loop(fmus, stop_time)
+            return self._loop(fmus, stop_time, start_time, perturb)
         finally:
             if own:
                 for f in fmus.values():
                     f.free()
 
-    def _loop(self, fmus, stop_time, t0=0.0, steps=None):
+    def _loop(self, fmus, stop_time, t0, perturb):
         columns, wires = self.layout(fmus)
-        n = int(round((stop_time - t0) / self.step)) if steps is None else steps
+        n = round((stop_time - t0) / self.step)
         h = self.step
         rows = np.zeros((n + 1, len(columns)))
         rows[:, 0] = t0 + np.arange(n + 1) * h
@@ -208,8 +215,14 @@ class ClosedLoop:
             bound(ctl, "fmi2GetReal", "controller", c_out),
             bound(plant, "fmi2SetReal", "controller", wires["torque"]),
         ]
-        who = [(plant, "fmi2GetReal"), (traj, "fmi2GetReal"), (ctl, "fmi2SetReal"), (ctl, "fmi2SetReal"),
-               (ctl, "fmi2GetReal"), (plant, "fmi2SetReal")]
+        who = [
+            (plant, "fmi2GetReal"),
+            (traj, "fmi2GetReal"),
+            (ctl, "fmi2SetReal"),
+            (ctl, "fmi2SetReal"),
+            (ctl, "fmi2GetReal"),
+            (plant, "fmi2SetReal"),
+        ]
         order = (traj, ctl, plant)
         (g1, c1, v1, n1, o1), (g2, c2, v2, n2, o2), (g3, c3, v3, n3, o3) = calls[:3]
         (g4, c4, v4, n4, o4), (g5, c5, v5, n5, o5), (g6, c6, v6, n6, o6) = calls[3:]
@@ -220,6 +233,8 @@ class ClosedLoop:
             row = base + k * stride
             a = g1(c1, v1, n1, row + o1)
             b = g2(c2, v2, n2, row + o2)
+            if perturb is not None:
+                perturb(rows[k], t0 + k * h)
             c = g3(c3, v3, n3, row + o3)
             d = g4(c4, v4, n4, row + o4)
             e = g5(c5, v5, n5, row + o5)

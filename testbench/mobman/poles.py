@@ -1,0 +1,252 @@
+"""Closed-loop error poles: the design from python-control against the co-simulated FMUs.
+
+The designed error system of each axis is ``e_ddot + k_v e_dot + k_p e = 0`` (Eq. 25). The
+measured poles come from the FMUs in two ways:
+
+* **Linearization.** At a point ``t_i`` of the run the three FMUs' states are saved
+  (``fmi2GetFMUstate``). The error state ``z = [e, e_dot]`` (8 numbers) is perturbed in each
+  direction by offsetting the controller's reference: ``x_d + delta + delta' (t - t_i)`` and
+  ``x_dot_d + delta'``, which changes ``e`` by ``delta`` and ``e_dot`` by ``delta'`` and nothing
+  else. After ``m`` communication steps the deviation from the unperturbed run gives one column of
+  the closed-loop map ``Phi``; the states are restored before each perturbation. The poles are
+  ``log(eig(Phi)) / (m h)``.
+* **Identification.** A second-order autoregression fitted to the recorded ``e(t)`` of each axis
+  (decimated) gives its discrete poles, mapped to continuous time the same way.
+"""
+
+import cmath
+import math
+
+import control
+import numpy as np
+
+AXES = ("x_E", "y_E", "x_F", "y_F")
+REFERENCE = tuple(f"{a}_d" for a in AXES)
+REFERENCE_RATE = tuple(f"{a[0]}_{a[2]}_dot_d" for a in AXES)
+MEASURED = AXES
+MEASURED_RATE = tuple(f"{a[0]}_{a[2]}_dot" for a in AXES)
+
+
+def design(k_p=36.0, k_v=12.0):
+    """The designed error system of one axis, as a python-control state-space model.
+
+    Returns
+    -------
+    sys : control.StateSpace
+        ``z = [e, e_dot]``, ``z_dot = [[0, 1], [-k_p, -k_v]] z``, output ``e``.
+    summary : dict
+        ``poles``, ``damping`` and natural frequency ``wn`` (from ``control.damp``), and the 2 %
+        ``settling_time`` of the response from ``e(0) = 1``.
+    """
+    sys = control.ss([[0.0, 1.0], [-k_p, -k_v]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    wn, zeta, poles = control.damp(sys, doprint=False)
+    t = np.linspace(0.0, 5.0, 5001)
+    resp = control.initial_response(sys, T=t, X0=[1.0, 0.0])
+    y = np.abs(np.squeeze(resp.outputs))
+    outside = np.nonzero(y > 0.02)[0]
+    settling = float(t[outside[-1] + 1]) if len(outside) else 0.0
+    return sys, {"poles": np.sort_complex(poles), "damping": zeta, "wn": wn, "settling_time": settling}
+
+
+def design_response(t, e0, e_dot0, k_p=36.0, k_v=12.0):
+    """python-control's free response of the designed error system from ``e0``, ``e_dot0``."""
+    sys, _ = design(k_p, k_v)
+    resp = control.initial_response(sys, T=np.asarray(t), X0=[e0, e_dot0])
+    return np.squeeze(resp.outputs)
+
+
+def sampled_design(k_p=36.0, k_v=12.0, h=1e-3):
+    """Poles the design gets under sample and hold: python-control's ZOH discretization of one
+    feedback-linearized axis (a double integrator) with the same gains, mapped back by
+    ``log(z) / h``. Sample and hold splits the double pole: about -5.70 and -6.36 at 1 ms."""
+    axis = control.ss([[0.0, 1.0], [0.0, 0.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
+    d = control.c2d(axis, h, "zoh")
+    closed = control.ss(d.A - d.B @ np.array([[k_p, k_v]]), d.B, d.C, d.D, h)
+    return np.sort_complex(np.log(control.poles(closed).astype(complex)) / h)
+
+
+def _error_state(row, names):
+    """``[e (4), e_dot (4)]`` of a result row (reference as the controller saw it)."""
+    x_d = np.array([row[names[f"trajectory.{n}"]] for n in REFERENCE])
+    xd_d = np.array([row[names[f"trajectory.{n}"]] for n in REFERENCE_RATE])
+    x = np.array([row[names[f"plant.{n}"]] for n in MEASURED])
+    xd = np.array([row[names[f"plant.{n}"]] for n in MEASURED_RATE])
+    return np.concatenate([x_d - x, xd_d - xd])
+
+
+def _continuous(mu, dt):
+    return np.sort_complex(np.array([cmath.log(complex(m)) / dt for m in mu]))
+
+
+def linearize(loop, times=(1.0, 2.5, 4.0, 5.5, 7.0), steps=100, delta=1e-5):
+    """The closed-loop map around points of the run and its poles (see the module doc).
+
+    Parameters
+    ----------
+    loop : ClosedLoop
+        The configured loop (its step ``h`` is the communication step).
+    times : sequence of float
+        Points ``t_i`` (s), increasing, at least ``steps * h`` apart.
+    steps : int
+        ``m``: communication steps over which the map is taken.
+    delta : float
+        Perturbation of each error component (m and m/s).
+
+    Returns
+    -------
+    list of dict
+        Per point: ``t``; ``phi`` (the 8x8 map of ``[e, e_dot]`` over ``m`` steps); ``poles``
+        (its 8 eigenvalues as continuous poles); ``axes`` (4 x 2 poles of the per-axis 2x2
+        blocks, which carry the design's decoupled structure).
+    """
+    h = loop.step
+    span = steps * h
+    fmus = loop.instantiate()
+    out = []
+    try:
+        loop.initialize(fmus, stop_time=max(times) + span + h)
+        t_now = 0.0
+        for t_i in times:
+            loop.run(stop_time=t_i, fmus=fmus, start_time=t_now)
+            states = {role: f.get_state() for role, f in fmus.items()}
+            nominal = loop.run(stop_time=t_i + span, fmus=fmus, start_time=t_i)
+            names = {n: i for i, n in enumerate(nominal.names)}
+            z_end = _error_state(nominal.data[-1], names)
+            phi = np.zeros((8, 8))
+            for j in range(8):
+                for role, f in fmus.items():
+                    f.set_state(states[role])
+                ref = names[f"trajectory.{REFERENCE[j % 4]}"]
+                rate = names[f"trajectory.{REFERENCE_RATE[j % 4]}"]
+                if j < 4:
+
+                    def offset(row, t, ref=ref):
+                        row[ref] += delta
+
+                else:
+
+                    def offset(row, t, ref=ref, rate=rate, t_i=t_i):
+                        row[ref] += delta * (t - t_i)
+                        row[rate] += delta
+
+                res = loop.run(stop_time=t_i + span, fmus=fmus, start_time=t_i, perturb=offset)
+                phi[:, j] = (_error_state(res.data[-1], names) - z_end) / delta
+            # Leave the instances on the unperturbed run, at t_i + span.
+            for role, f in fmus.items():
+                f.set_state(states[role])
+                f.free_state(states[role])
+            loop.run(stop_time=t_i + span, fmus=fmus, start_time=t_i)
+            t_now = t_i + span
+            blocks = [phi[np.ix_([a, a + 4], [a, a + 4])] for a in range(4)]
+            out.append(
+                {
+                    "t": t_i,
+                    "phi": phi,
+                    "poles": _continuous(np.linalg.eigvals(phi), span),
+                    "axes": np.array([_continuous(np.linalg.eigvals(b), span) for b in blocks]),
+                }
+            )
+    finally:
+        for f in fmus.values():
+            f.free()
+    return out
+
+
+def identify(t, e, window=(0.0, 1.5), decimate=10):
+    """Poles of each axis from its recorded error, by a second-order autoregression.
+
+    ``e[k+2] = a1 e[k+1] + a0 e[k]`` is fitted by least squares on the samples in ``window``
+    (every ``decimate``-th); the roots of ``z^2 - a1 z - a0`` map to ``log(z) / dt``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n_axes, 2)``, complex poles per axis.
+    """
+    t = np.asarray(t)
+    sel = np.nonzero((t >= window[0]) & (t <= window[1]))[0][::decimate]
+    dt = float(t[sel[1]] - t[sel[0]])
+    out = []
+    for col in np.asarray(e).T:
+        y = col[sel]
+        a = np.column_stack([y[1:-1], y[:-2]])
+        a1, a0 = np.linalg.lstsq(a, y[2:], rcond=None)[0]
+        out.append(_continuous(np.roots([1.0, -a1, -a0]), dt))
+    return np.array(out)
+
+
+def pair_gap(pair, target):
+    """How far a pole pair is from a double pole at ``target``, in the well-conditioned terms of
+    its characteristic polynomial: the larger relative gap of the mean ``(p1 + p2) / 2`` and of
+    the natural frequency ``sqrt(p1 p2)``. (The split of a double pole is ill-conditioned: a
+    relative perturbation ``eps`` of the loop moves the poles apart by ``~sqrt(eps)``.)"""
+    p1, p2 = pair
+    mean = (p1 + p2) / 2
+    wn = cmath.sqrt(p1 * p2)
+    return float(max(abs(mean - target), abs(abs(wn) - abs(target))) / abs(target))
+
+
+def pole_gap(poles, reference):
+    """Largest relative gap between sorted poles and sorted reference poles."""
+    a, b = np.sort_complex(np.ravel(poles)), np.sort_complex(np.ravel(reference))
+    return float(np.max(np.abs(a - b) / np.abs(b)))
+
+
+def pole_report(loop, result=None, times=(1.0, 2.5, 4.0, 5.5, 7.0)):
+    """Design, sample-and-hold prediction, linearization and identification side by side.
+
+    Returns
+    -------
+    dict
+        ``design`` (summary), ``sampled`` (predicted pair), ``linearized`` (list per time),
+        ``identified`` (per axis), ``result`` (the run the identification used), ``target``.
+    """
+    k_p = loop.parameters["controller"].get("k_p", 36.0)
+    k_v = loop.parameters["controller"].get("k_v", 12.0)
+    _, summary = design(k_p, k_v)
+    result = loop.run(8.0) if result is None else result
+    return {
+        "design": summary,
+        "sampled": sampled_design(k_p, k_v, loop.step),
+        "linearized": linearize(loop, times),
+        "identified": identify(result.time, result.errors()),
+        "result": result,
+        "target": complex(summary["poles"][0]),
+    }
+
+
+def _fmt(p):
+    return f"{p.real:+.3f}" + (f"{p.imag:+.3f}j" if abs(p.imag) > 5e-4 else "")
+
+
+def format_report(report):
+    """The table ``mobman poles`` prints."""
+    d, target, sampled = report["design"], report["target"], report["sampled"]
+    lines = [
+        f"design (python-control): poles {', '.join(_fmt(p) for p in d['poles'])}; damping "
+        f"{d['damping'][0]:.3f}, wn {d['wn'][0]:.3f} rad/s, 2 % settling {d['settling_time']:.3f} s",
+        f"sample and hold at h = {report['result'].time[1]:g} s (python-control, ZOH): "
+        f"{', '.join(_fmt(p) for p in sampled)}",
+        "",
+        f"{'measured':<26}{'axis':<6}{'poles':<24}{'vs design pair':>15}{'vs sampled':>12}",
+    ]
+    rows = [(f"linearized t = {lin['t']:.1f} s", lin["axes"]) for lin in report["linearized"]]
+    rows.append(("identified from e(t)", report["identified"]))
+    for label, axes in rows:
+        for axis, pair in zip(AXES, axes, strict=True):
+            lines.append(
+                f"{label:<26}{axis:<6}{', '.join(_fmt(p) for p in pair):<24}"
+                f"{pair_gap(pair, target):>14.2%}{pole_gap(pair, sampled):>12.2%}"
+            )
+            label = ""
+    worst = max(max(lin["poles"].real) for lin in report["linearized"])
+    lines.append(f"largest real part of the 8 linearized poles: {worst:+.3f} (left half-plane: {worst < 0})")
+    return "\n".join(lines)
+
+
+def stable(report):
+    """Whether every measured pole lies in the open left half-plane."""
+    poles = [lin["poles"] for lin in report["linearized"]] + list(report["identified"])
+    return all(float(np.max(np.real(p))) < 0 for p in poles) and not math.isnan(
+        float(np.real(poles[0]).max())
+    )
