@@ -233,12 +233,11 @@ def format_report(report):
     rows = [(f"linearized t = {lin['t']:.1f} s", lin["axes"]) for lin in report["linearized"]]
     rows.append(("identified from e(t)", report["identified"]))
     for label, axes in rows:
-        for axis, pair in zip(AXES, axes, strict=True):
+        for i, (axis, pair) in enumerate(zip(AXES, axes, strict=True)):
             lines.append(
-                f"{label:<26}{axis:<6}{', '.join(_fmt(p) for p in pair):<24}"
+                f"{label if i == 0 else '':<26}{axis:<6}{', '.join(_fmt(p) for p in pair):<24}"
                 f"{pair_gap(pair, target):>14.2%}{pole_gap(pair, sampled):>12.2%}"
             )
-            label = ""
     worst = max(max(lin["poles"].real) for lin in report["linearized"])
     lines.append(f"largest real part of the 8 linearized poles: {worst:+.3f} (left half-plane: {worst < 0})")
     return "\n".join(lines)
