@@ -105,7 +105,7 @@ def fig_snapshots(p, platform, geometry, path, every=0.5):
     marks = [int(i) for i in np.round(np.arange(0.0, min(t[-1], 6.0) + 1e-9, every) / (t[1] - t[0]))]
     for k, i in enumerate(marks):
         _draw_pose(ax, p[i], platform, geometry, alpha=0.35 + 0.65 * k / max(1, len(marks) - 1))
-    ax.plot([], [], color="C3", label="arm (every %.1f s)" % every)
+    ax.plot([], [], color="C3", label=f"arm (every {every:.1f} s)")
     ax.plot([], [], color="0.35", label="platform")
     name = "differential drive" if platform == 1 else "car-like"
     number = 5 if platform == 1 else 6
