@@ -12,9 +12,10 @@ RELEASE := target/release
 
 all: demo
 
-## Build in release mode and run the paper's closed-loop scenario (exact and 3-5 % errors).
-demo:
-	$(CARGO) run --release -q -p mobman-model --example paper
+## Build everything and run the paper's scenario through the FMUs (exact and 3-5 % errors):
+## a summary table and the figures in out/.
+demo: fmus venv
+	$(VENV)/bin/mobman demo --out out
 
 ## Every crate, release mode (the FMUs' cdylibs, the packagers, the test tools).
 build:
@@ -28,12 +29,12 @@ fmus: build
 model-descriptions: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist --write-xml modelDescription || exit 1; done
 
-## The Python environment of the checks (fmpy, libcosimpy, pytest, ruff).
+## The Python environment: the test-bench (editable) with its test tools.
 venv: $(VENV)/.installed
-$(VENV)/.installed: tests/requirements.txt
+$(VENV)/.installed: testbench/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q --upgrade pip
-	$(VPY) -m pip install -q -r tests/requirements.txt
+	$(VPY) -m pip install -q -e "testbench[test]"
 	touch $@
 
 ## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind.
@@ -42,8 +43,8 @@ test: lint cargo-test pytest valgrind
 lint: venv
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
-	$(VENV)/bin/ruff check tests
-	$(VENV)/bin/ruff format --check tests
+	$(VENV)/bin/ruff check tests testbench
+	$(VENV)/bin/ruff format --check tests testbench
 
 # The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
 cargo-test: build
@@ -59,9 +60,10 @@ valgrind: build
 	    --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $(RELEASE)/fmu-cycle $$id || exit 1; \
 	done
 
-## Criterion benchmarks of the model crate (figures only, no assertions).
-bench:
+## Benchmarks (figures only, no assertions): criterion for the model crate, the co-simulation.
+bench: fmus venv
 	$(CARGO) bench -p mobman-model
+	$(VENV)/bin/mobman bench
 
 clean:
 	$(CARGO) clean

@@ -42,9 +42,10 @@ def summary_line(name, result):
     e = np.abs(result.errors())
     tau = np.abs(result.torques())
     after = result.time >= 1.5
+    settled = e[after].max() if after.any() else float("nan")
     res = np.abs(result["plant.constraint_residual"]).max()
     return (
-        f"{name:<12}{e[after].max() * 1e3:>12.4f} mm{e[-1].max():>12.2e} m{tau[:, :2].max():>10.3f}"
+        f"{name:<12}{settled * 1e3:>12.4f} mm{e[-1].max():>12.2e} m{tau[:, :2].max():>10.3f}"
         f"{tau[:, 2:].max():>10.3f}{res:>12.1e}"
     )
 
@@ -54,19 +55,21 @@ SUMMARY_HEADER = (
 )
 
 
-def cmd_run(args):
+def run_scenario(args, param_error):
+    """One run of the paper's scenario; writes the CSV and its figures. Returns (row, files)."""
     paths = find_fmus(args.fmus)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    args.param_error = param_error
     loop = _loop(args)
     start = time.perf_counter()
     result = loop.run(args.stop)
     wall = time.perf_counter() - start
-    name = "param_error" if args.param_error else "exact"
+    name = "param_error" if param_error else "exact"
     csv_path = out / f"{name}.csv"
     result.to_csv(csv_path)
     made = [csv_path]
-    if args.param_error:
+    if param_error:
         made.append(figures.fig9_errors(result, out / "fig9_errors_param_error.png"))
         made.append(
             figures.fig_torques(
@@ -98,11 +101,33 @@ def cmd_run(args):
         made.append(
             figures.fig_torques(result, True, "Fig. 8: manipulator torques", out / "fig8_joint_torques.png")
         )
+    line = (
+        summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
+    )
+    return line, made
+
+
+def cmd_run(args):
+    line, made = run_scenario(args, args.param_error)
     print(SUMMARY_HEADER)
-    print(summary_line(name, result))
-    print(f"({result.timing['steps']} steps of {loop.step:g} s in {wall:.3f} s)")
+    print(line)
     for m in made:
         print(f"wrote {m}")
+    return 0
+
+
+def cmd_demo(args):
+    """The paper's scenario with exact parameters and with SPEC §2's errors: one table."""
+    rows, made = [], []
+    for param_error in (False, True):
+        line, files = run_scenario(args, param_error)
+        rows.append(line)
+        made += files
+    print(SUMMARY_HEADER)
+    print("\n".join(rows))
+    print("figures and results:")
+    for m in made:
+        print(f"  {m}")
     return 0
 
 
@@ -124,6 +149,11 @@ def cmd_poles(args):
 def cmd_sensitivity(args):
     from mobman import sensitivity
 
+    if args.samples is None and not args.check:
+        args.samples = 20
+    if args.check and args.samples is None:
+        stored = sensitivity.load_baseline()["figures"]["monte_carlo"]
+        args.samples, args.seed = stored["samples"], stored["seed"]
     figs = sensitivity.study(
         samples=args.samples, seed=args.seed, jobs=args.jobs, step=args.step, fmus=args.fmus
     )
@@ -189,7 +219,9 @@ def parser():
     q.add_argument("--out", default="out")
     q.set_defaults(func=cmd_poles)
     s = sub.add_parser("sensitivity", help="parameter-error studies and the baseline check")
-    s.add_argument("--samples", type=int, default=20, help="Monte Carlo samples")
+    s.add_argument(
+        "--samples", type=int, default=None, help="Monte Carlo samples (20; with --check the baseline's)"
+    )
     s.add_argument("--seed", type=int, default=1)
     s.add_argument("--jobs", type=int, default=1, help="parallel processes")
     s.add_argument("--out", default="out")
@@ -197,6 +229,12 @@ def parser():
     g.add_argument("--check", action="store_true", help="compare with the stored baseline")
     g.add_argument("--update-baseline", action="store_true", help="store these figures as the baseline")
     s.set_defaults(func=cmd_sensitivity)
+    m = sub.add_parser(
+        "demo", help="the paper's scenario, exact and with parameter errors: table and figures"
+    )
+    m.add_argument("--out", default="out")
+    m.add_argument("--stop", type=float, default=8.0)
+    m.set_defaults(func=cmd_demo)
     b = sub.add_parser("bench", help="timing of the co-simulation (prints figures, asserts nothing)")
     b.add_argument("--repeat", type=int, default=5)
     b.set_defaults(func=cmd_bench)

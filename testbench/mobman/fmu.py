@@ -7,6 +7,7 @@ integer arguments and no per-call conversion.
 """
 
 import ctypes
+import itertools
 import shutil
 import tempfile
 from pathlib import Path
@@ -16,6 +17,20 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 
 _STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+
+# fmpy's native proxy formats the "%s" messages, but it keeps one Python logger for the whole
+# process; so there is one logger, and each instance's componentEnvironment routes its messages.
+_ROUTES = {}
+_KEYS = itertools.count(1)
+
+
+def _route(env, _instance, status, category, message):
+    sink = _ROUTES.get(env or 0)
+    if sink is not None:
+        sink.append(f"[{_STATUS[status]}|{category.decode()}] {message.decode(errors='replace')}")
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_route)
 
 _REALS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
 _DO_STEP = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)
@@ -60,6 +75,7 @@ class FmuInstance:
     """
 
     def __init__(self, path, name):
+        self._live = False
         self.name = name
         self.path = Path(path)
         self.model_description = read_model_description(str(self.path))
@@ -72,23 +88,22 @@ class FmuInstance:
             modelIdentifier=self.model_description.coSimulation.modelIdentifier,
             instanceName=name,
         )
+        self._key = next(_KEYS)
+        _ROUTES[self._key] = self.messages
         self._callbacks = fmi2CallbackFunctions()
-        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        # fmpy's proxy formats the "%s" message before it reaches the Python logger.
+        self._callbacks.logger = _LOGGER
+        self._callbacks.componentEnvironment = self._key
         addLoggerProxy(ctypes.byref(self._callbacks))
-        self._live = False
         self._keep = []
         self._fmu.instantiate(callbacks=self._callbacks)
         self._live = True
         self.component = self._fmu.component
         self._lib = self._fmu.dll
 
-    def _log(self, _env, _instance, status, category, message):
-        self.messages.append(f"[{_STATUS[status]}|{category.decode()}] {message.decode(errors='replace')}")
-
     def take_messages(self):
         """Messages logged since the last call."""
-        out, self.messages = self.messages, []
+        out = list(self.messages)
+        self.messages.clear()
         return out
 
     def check(self, status, call, time):
@@ -114,7 +129,8 @@ class FmuInstance:
         return [v.name for v in self.model_description.modelVariables if v.causality == causality]
 
     def set_parameters(self, values, time=0.0):
-        """Sets parameters by name (reals and integers); call before :meth:`exit_initialization`."""
+        """Sets variables by name (reals and integers): parameters before
+        :meth:`exit_initialization`, inputs at any communication point."""
         for name, value in values.items():
             var = self.variables.get(name)
             if var is None:
@@ -171,6 +187,7 @@ class FmuInstance:
             try:
                 self._fmu.freeInstance()
             finally:
+                _ROUTES.pop(self._key, None)
                 shutil.rmtree(self._unzipdir, ignore_errors=True)
 
     def __del__(self):

@@ -151,13 +151,14 @@ def write_baseline(figures, path=BASELINE):
 #: Bands of the regression checks, with why they are this wide.
 DEFAULT_TOLERANCES = {
     "relative": 1e-3,
-    "absolute": 1e-12,
+    "absolute": 1e-9,
     "why": (
-        "The runs are deterministic: the same FMUs and inputs give the same numbers to rounding "
-        "(~1e-15 relative). A change of the integrator within its 1e-10 accuracy moves a figure "
-        "by far less than 1e-6; a change of the model, the controller, the planner or the "
-        "master's wiring moves the millimetre errors by percents. 1e-3 relative (plus 1e-12 m "
-        "absolute for the nanometre errors at 8 s) separates the two."
+        "The runs are deterministic: the same FMUs and inputs give the same numbers to rounding. "
+        "The plant integrator is accurate to 1e-10 relative, i.e. to about 1e-9 m on positions of "
+        "metres, so a change within that accuracy may move the nanometre errors at 8 s by up to "
+        "1e-9 m (the absolute band) and the millimetre figures by far less than 1e-3 relative. A "
+        "change of the model, the controller, the planner or the master's wiring moves the "
+        "millimetre errors and the torque changes by percents, well outside 1e-3 relative."
     ),
 }
 

@@ -1,0 +1,42 @@
+"""Helpers for the test-bench tests: the plant FMU alone, driven with given torques."""
+
+import numpy as np
+
+from mobman import FmuInstance, find_fmus
+
+TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
+STATE = (
+    "x_E",
+    "y_E",
+    "x_F",
+    "y_F",
+    "phi",
+    "theta_1",
+    "theta_2",
+    "theta_l_dot",
+    "theta_r_dot",
+    "theta_1_dot",
+    "theta_2_dot",
+)
+
+
+class Plant:
+    """The plant FMU on its own: set torques, step, read outputs."""
+
+    def __init__(self, name="plant"):
+        self.fmu = FmuInstance(find_fmus()["plant"], name)
+        self.fmu.enter_initialization(0.0, None)
+        self.fmu.exit_initialization(0.0)
+        self.t = 0.0
+
+    def step(self, tau, h):
+        self.fmu.set_parameters(dict(zip(TORQUES, tau, strict=True)), self.t)
+        fn, c = self.fmu.bind_step()
+        self.fmu.check(fn(c, self.t, h, 1), "fmi2DoStep", self.t)
+        self.t += h
+
+    def read(self, names):
+        return np.array(self.fmu.get_reals(list(names), self.t))
+
+    def free(self):
+        self.fmu.free()

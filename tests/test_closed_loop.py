@@ -1,0 +1,160 @@
+"""SPEC §5's figures from the built FMUs driven through fmpy by the test-bench master."""
+
+import numpy as np
+import pytest
+from bench_helpers import STATE, Plant
+
+from mobman import ClosedLoop, FmuError, parameter_error_set
+from mobman.poles import design_response
+from mobman.sensitivity import nominal_parameters
+
+
+@pytest.fixture(scope="module")
+def exact():
+    return ClosedLoop().run(8.0)
+
+
+@pytest.fixture(scope="module")
+def with_errors():
+    return ClosedLoop(parameters={"controller": parameter_error_set(nominal_parameters())}).run(8.0)
+
+
+def deviation_from_design(result):
+    """Largest |e - e_design| over all axes, the design response from python-control."""
+    e = result.errors()
+    t = result.time
+    e_dot0 = np.array(
+        [
+            result[f"trajectory.{a}_dot_d"][0] - result[f"plant.{a}_dot"][0]
+            for a in ("x_E", "y_E", "x_F", "y_F")
+        ]
+    )
+    worst = 0.0
+    for axis in range(4):
+        ref = design_response(t, e[0, axis], e_dot0[axis])
+        worst = max(worst, float(np.abs(e[:, axis] - ref).max()))
+    return worst
+
+
+def test_error_follows_python_controls_design_response(exact):
+    # 1e-4 m (SPEC §5): the sample and hold of 1 ms perturbs the designed response.
+    gap = deviation_from_design(exact)
+    assert gap <= 1e-4, gap
+    assert np.abs(exact.errors()[-1]).max() <= 1e-8
+
+
+def test_the_gap_to_the_design_shrinks_with_the_step(exact):
+    half = ClosedLoop(step=5e-4).run(8.0)
+    ratio = deviation_from_design(exact) / deviation_from_design(half)
+    # First order in h: halving the step halves the gap (within 20 %).
+    assert 1.6 <= ratio <= 2.4, ratio
+
+
+def test_communication_points_are_k_h(exact):
+    assert np.array_equal(exact.time, np.arange(8001) * 1e-3)
+    # The controller read the plant at the same point (no step of delay): e is x_d - x of that row.
+    e = exact.errors()[:, 0]
+    assert np.array_equal(e, exact["trajectory.x_E_d"] - exact["plant.x_E"])
+
+
+def test_parameter_errors_still_converge(exact, with_errors):
+    after = exact.time >= 1.5
+    e_exact, e_err = np.abs(exact.errors()), np.abs(with_errors.errors())
+    assert np.abs(e_err[-1]).max() <= 1e-5
+    # Millimetres with 3-5 % errors against hundredths of a millimetre with exact parameters.
+    assert 1e-3 <= e_err[after].max() <= 1e-2
+    assert 1e-5 <= e_exact[after].max() <= 1e-4
+
+
+def test_constraint_holds_throughout(exact, with_errors):
+    for r in (exact, with_errors):
+        assert np.abs(r["plant.constraint_residual"]).max() <= 1e-12
+
+
+def test_heading_is_internal_dynamics_and_angles_are_not_wrapped(exact):
+    # SPEC §2: phi departs from the plan by up to about 115 degrees, then settles a few degrees off.
+    dphi = np.degrees(exact["plant.phi"] - exact["trajectory.phi_d"])
+    assert 90.0 <= np.abs(dphi).max() <= 140.0
+    assert np.abs(dphi[-1]) <= 15.0
+    assert np.abs(np.diff(exact["plant.theta_1"])).max() < 0.05
+
+
+def test_kinetic_energy_balance_of_the_plant():
+    """Torques held on 1 ms intervals, sampled every 0.5 ms: Simpson's rule gives the work; with
+    zero torque afterwards the energy stays put."""
+    plant = Plant()
+    try:
+        h = 1e-3
+        work = 0.0
+        v = plant.read(STATE[7:])
+        for k in range(1000):
+            t = k * h
+            tau = np.array([2.0 * np.sin(3 * t), -1.5 * np.cos(2 * t), 0.4, -0.2 * t])
+            plant.step(tau, h / 2)
+            mid = plant.read(STATE[7:])
+            plant.step(tau, h / 2)
+            end = plant.read(STATE[7:])
+            work += tau @ (v + 4 * mid + end) * h / 6
+            v = end
+        ke = plant.read(["kinetic_energy"])[0]
+        assert ke > 0.1
+        assert abs(ke - work) <= 1e-8 * ke
+        for _ in range(7000):
+            plant.step(np.zeros(4), h)
+        assert abs(plant.read(["kinetic_energy"])[0] / ke - 1) <= 1e-10
+    finally:
+        plant.free()
+
+
+def test_step_independence_of_the_plant():
+    """A torque piecewise constant on a 0.1 s grid: the same state at 1e-4 s or 0.1 s steps."""
+
+    def run(h):
+        plant = Plant(f"plant_{h:g}")
+        try:
+            per = round(0.1 / h)
+            for k in range(20):
+                tau = (1.5 * np.sin(0.9 * k), -np.cos(0.4 * k), 0.3 * np.sin(1.7 * k), 0.2)
+                for _ in range(per):
+                    plant.step(tau, h)
+            return plant.read(STATE)
+        finally:
+            plant.free()
+
+    fine, coarse = run(1e-4), run(0.1)
+    assert np.abs(fine - coarse).max() <= 1e-9 * np.abs(fine).max()
+
+
+def test_a_failing_fmu_raises_naming_it_and_frees_the_instances(monkeypatch):
+    from mobman import fmu as fmu_module
+
+    freed = []
+    original = fmu_module.FmuInstance.free
+
+    def counting_free(self):
+        if self._live:
+            freed.append(self.name)
+        original(self)
+
+    monkeypatch.setattr(fmu_module.FmuInstance, "free", counting_free)
+    bad_plan = ClosedLoop(parameters={"trajectory": {"crack_amplitude": 0.08}})
+    with pytest.raises(FmuError) as err:
+        bad_plan.run(1.0)
+    assert err.value.fmu == "trajectory" and err.value.call == "fmi2ExitInitializationMode"
+    assert "t = 0.3" in str(err.value) and "singularity" in str(err.value)
+    assert sorted(freed) == ["controller", "plant", "trajectory"]
+
+    freed.clear()
+    unstable = ClosedLoop(parameters={"controller": {"k_p": 1e12, "k_v": 1e6}})
+    with pytest.raises(FmuError) as err:
+        unstable.run(1.0)
+    assert err.value.time > 0.0 and err.value.fmu in ("plant", "controller")
+    assert "not finite" in str(err.value) or "failed" in str(err.value)
+    assert sorted(freed) == ["controller", "plant", "trajectory"]
+
+
+def test_any_parameter_of_any_fmu_by_name():
+    r = ClosedLoop(parameters={"controller": {"k_p": 25.0, "k_v": 10.0}}).run(0.2)
+    assert r.time[-1] == pytest.approx(0.2)
+    with pytest.raises(KeyError, match="no variable nope"):
+        ClosedLoop(parameters={"plant": {"nope": 1.0}}).run(0.1)
