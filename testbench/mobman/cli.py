@@ -175,28 +175,60 @@ def cmd_sensitivity(args):
     return 0
 
 
+def master_overhead(steps):
+    """Seconds the master's loop costs with the FMUs taken out: the same nine C calls per step,
+    with the same arguments, to a C function that does nothing (libc's ``abs``)."""
+    import ctypes
+
+    from mobman.fmu import _DO_STEP, _REALS
+
+    libc = ctypes.CDLL(None)
+    addr = ctypes.cast(libc.abs, ctypes.c_void_p).value
+    g, d = _REALS(addr), _DO_STEP(addr)
+    rows = np.zeros((steps + 1, 52))
+    base, stride, h = rows.ctypes.data, rows.strides[0], 1e-3
+    start = time.perf_counter()
+    for k in range(steps + 1):
+        row = base + k * stride
+        a = g(0, 0, 18, row + 8)
+        b = g(0, 0, 24, row + 152)
+        c = g(0, 0, 15, row + 8)
+        e = g(0, 0, 12, row + 152)
+        f = g(0, 0, 9, row + 344)
+        x = g(0, 0, 4, row + 344)
+        t = k * h
+        if (a | b | c | e | f | x) > 1:
+            raise RuntimeError
+        if k == steps:
+            break
+        a = d(0, t, h, 1)
+        b = d(0, t, h, 1)
+        c = d(0, t, h, 1)
+        if (a | b | c) > 1:
+            raise RuntimeError
+    return time.perf_counter() - start
+
+
 def cmd_bench(args):
     """The paper scenario end to end, and the split between the FMUs and the master."""
     loop = ClosedLoop(fmus=args.fmus, step=args.step)
-    totals, loops = [], []
+    totals, loops, masters = [], [], []
     for _ in range(args.repeat):
         start = time.perf_counter()
         result = loop.run(8.0)
         totals.append(time.perf_counter() - start)
         loops.append(result.timing["loop"])
-    # Time inside the FMUs alone: the same calls with no Python between them is not possible
-    # from Python, so the FMUs' share is estimated by the Rust closed loop's cost per step.
+        masters.append(master_overhead(result.timing["steps"]))
     steps = result.timing["steps"]
+    best, master = min(loops), min(masters)
     print(f"paper scenario, 8 s at {loop.step:g} s ({steps} steps), best of {args.repeat}:")
-    print(f"  end to end (instantiate, initialize, run, free): {min(totals) * 1e3:8.1f} ms")
+    print(f"  end to end (unzip, instantiate, initialize, run, free): {min(totals) * 1e3:8.1f} ms")
     print(
-        f"  stepping loop:                                     {min(loops) * 1e3:8.1f} ms "
-        f"({min(loops) / steps * 1e6:.2f} us per communication step)"
+        f"  stepping loop:                                          {best * 1e3:8.1f} ms ({best / steps * 1e6:.2f} us per step)"
     )
-    print(
-        "  for scale: a hand-written NumPy loop takes about 1700 ms "
-        f"({1.7 / min(loops):.0f}x the stepping loop)"
-    )
+    print(f"    of which the master (Python, ctypes; FMUs replaced):  {master * 1e3:8.1f} ms")
+    print(f"    of which inside the FMUs (the rest):                  {(best - master) * 1e3:8.1f} ms")
+    print(f"  for scale: a hand-written NumPy loop takes about 1700 ms ({1.7 / best:.0f}x the stepping loop)")
     return 0
 
 
