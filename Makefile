@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory
 RELEASE := target/release
 
-.PHONY: all demo build fmus model-descriptions test lint cargo-test pytest valgrind bench venv clean
+.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench venv clean
 
 all: demo
 
@@ -24,6 +24,10 @@ build:
 ## dist/<modelIdentifier>.fmu for the three FMUs.
 fmus: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist || exit 1; done
+
+## dist/mobman_closed_loop.ssp: the closed loop as an SSP 1.0 package (schema-checked).
+ssp: fmus venv
+	$(VENV)/bin/mobman ssp --out dist/mobman_closed_loop.ssp
 
 ## Regenerate the checked-in modelDescription/*.xml from the variable tables (then commit them).
 model-descriptions: build
@@ -50,7 +54,7 @@ lint: venv
 cargo-test: build
 	$(CARGO) test --workspace --release
 
-pytest: fmus venv
+pytest: ssp
 	cd tests && ../$(VPY) -m pytest -q .
 
 ## An instantiate / 1000 steps / terminate / free cycle of each FMU under memcheck.

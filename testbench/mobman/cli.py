@@ -232,6 +232,17 @@ def cmd_bench(args):
     return 0
 
 
+def cmd_ssp(args):
+    from mobman import ssp
+
+    out = ssp.write_ssp(args.out, fmus=args.fmus)
+    problems = ssp.validate(out)
+    for p in problems:
+        print(f"SSP 1.0 schema: {p}", file=sys.stderr)
+    print(f"wrote {out} (SSP 1.0 schema check: {'passed' if not problems else 'FAILED'})")
+    return 1 if problems else 0
+
+
 def parser():
     p = argparse.ArgumentParser(
         prog="mobman", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -267,6 +278,9 @@ def parser():
     m.add_argument("--out", default="out")
     m.add_argument("--stop", type=float, default=8.0)
     m.set_defaults(func=cmd_demo)
+    x = sub.add_parser("ssp", help="the closed loop as an SSP 1.0 package (two parameter sets)")
+    x.add_argument("--out", default="dist/mobman_closed_loop.ssp")
+    x.set_defaults(func=cmd_ssp)
     b = sub.add_parser("bench", help="timing of the co-simulation (prints figures, asserts nothing)")
     b.add_argument("--repeat", type=int, default=5)
     b.set_defaults(func=cmd_bench)

@@ -20,6 +20,48 @@ from mobman.scenario import PLANNED_CONFIGURATION, PLANT_START, initial_offset
 ROLES = ("trajectory", "controller", "plant")
 
 
+def wiring(names):
+    """The loop's connections by shared names (SPEC §3).
+
+    Parameters
+    ----------
+    names : dict
+        ``{role: {"input": [...], "output": [...]}}`` for the three FMUs.
+
+    Returns
+    -------
+    dict
+        ``measurement`` (plant -> controller), ``reference`` (trajectory -> controller) and
+        ``torque`` (controller -> plant) names, in the reading FMU's input order.
+
+    Raises
+    ------
+    ValueError
+        If an input of the controller or the plant has no output of that name to read.
+    """
+    p_out, t_out, c_out = (names[r]["output"] for r in ("plant", "trajectory", "controller"))
+    c_in, p_in = names["controller"]["input"], names["plant"]["input"]
+    wires = {
+        "measurement": [n for n in c_in if n in p_out],
+        "reference": [n for n in c_in if n in t_out],
+        "torque": [n for n in p_in if n in c_out],
+    }
+    missing = [n for n in c_in if n not in p_out and n not in t_out] + [n for n in p_in if n not in c_out]
+    if missing:
+        raise ValueError(f"inputs not wired by name: {missing}")
+    return wires
+
+
+def connections(names):
+    """``(source role, source name, sink role, sink name)`` for every connection of the loop."""
+    w = wiring(names)
+    return (
+        [("trajectory", n, "controller", n) for n in w["reference"]]
+        + [("plant", n, "controller", n) for n in w["measurement"]]
+        + [("controller", n, "plant", n) for n in w["torque"]]
+    )
+
+
 class Result:
     """Signals of a run: ``data`` is a structured array with ``time`` and ``<fmu>.<name>`` fields.
 
@@ -83,9 +125,14 @@ class ClosedLoop:
     plant_offset : sequence of 5 floats, optional
         The plant starts at rest at the planned ``q_d(0)`` plus this (SPEC §2's error by
         default). Ignored for the start parameters given explicitly in ``parameters["plant"]``.
+    jacobi : bool
+        Give the plant, over ``[t_k, t_k+1)``, the torques of ``t_k-1`` (of ``t_0`` for the first
+        step): the one step of delay of engines that step every FMU from the values exchanged at
+        the previous point (libcosim, ecos). Off by default: no delay.
     """
 
-    def __init__(self, fmus=None, step=1e-3, parameters=None, plant_offset=None):
+    def __init__(self, fmus=None, step=1e-3, parameters=None, plant_offset=None, jacobi=False):
+        self.jacobi = bool(jacobi)
         self.paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
         if not (step > 0 and np.isfinite(step)):
             raise ValueError(f"the communication step must be > 0, not {step}")
@@ -136,17 +183,9 @@ class ClosedLoop:
         wires : dict
             ``{"measurement": [...], "reference": [...], "torque": [...]}`` names.
         """
-        traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
-        p_out, t_out, c_out = plant.names("output"), traj.names("output"), ctl.names("output")
-        c_in, p_in = ctl.names("input"), plant.names("input")
-        wires = {
-            "measurement": [n for n in c_in if n in p_out],
-            "reference": [n for n in c_in if n in t_out],
-            "torque": [n for n in p_in if n in c_out],
-        }
-        missing = [n for n in c_in if n not in p_out and n not in t_out] + [n for n in p_in if n not in c_out]
-        if missing:
-            raise ValueError(f"inputs not wired by name: {missing}")
+        names = {role: {c: f.names(c) for c in ("input", "output")} for role, f in fmus.items()}
+        wires = wiring(names)
+        p_out, t_out, c_out = (names[r]["output"] for r in ("plant", "trajectory", "controller"))
 
         def group(role, outputs, first):
             return [(role, n) for n in first + [n for n in outputs if n not in first]]
@@ -228,9 +267,11 @@ class ClosedLoop:
         (g4, c4, v4, n4, o4), (g5, c5, v5, n5, o5), (g6, c6, v6, n6, o6) = calls[3:]
         (d1, e1), (d2, e2), (d3, e3) = (f.bind_step() for f in order)
         base, stride = rows.ctypes.data, rows.strides[0]
+        lag = stride if self.jacobi else 0
         start = _time.perf_counter()
         for k in range(n + 1):
             row = base + k * stride
+            held = row - lag if k else row
             a = g1(c1, v1, n1, row + o1)
             b = g2(c2, v2, n2, row + o2)
             if perturb is not None:
@@ -238,7 +279,7 @@ class ClosedLoop:
             c = g3(c3, v3, n3, row + o3)
             d = g4(c4, v4, n4, row + o4)
             e = g5(c5, v5, n5, row + o5)
-            f = g6(c6, v6, n6, row + o6)
+            f = g6(c6, v6, n6, held + o6)
             t = t0 + k * h
             # Statuses are 0..5 and warnings (1) pass: the OR exceeds 1 exactly when one does.
             if (a | b | c | d | e | f) > 1:

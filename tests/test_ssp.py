@@ -1,0 +1,128 @@
+"""The closed loop as an SSP 1.0 package, run by two engines nobody here wrote (libcosim, ecos)
+and compared with the fmpy bench."""
+
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from conftest import DIST
+from mobman import ClosedLoop, parameter_error_set
+from mobman.engines import read_ssd, run_ecos, run_libcosim
+from mobman.sensitivity import nominal_parameters
+from mobman.ssp import SETS, validate
+
+SSP = DIST / "mobman_closed_loop.ssp"
+E = [f"controller.e_{a}" for a in ("x_E", "y_E", "x_F", "y_F")]
+TAU = [f"controller.tau_{a}" for a in ("l", "r", "1", "2")]
+PLANT = [
+    f"plant.{n}"
+    for n in ("x_E", "y_E", "x_F", "y_F", "phi", "theta_1", "theta_2", "theta_l_dot", "theta_r_dot")
+]
+
+
+def gap(a, b, names, shift=0):
+    """Largest |a - b| over ``names``; ``shift`` compares a[k + shift] with b[k]."""
+    n = len(b["time"]) - shift
+    return max(float(np.nanmax(np.abs(a[x][shift : shift + n] - b[x][:n]))) for x in names)
+
+
+@pytest.fixture(scope="module")
+def ssp():
+    if not SSP.exists():
+        pytest.fail(f"{SSP} is missing: run `make ssp`")
+    return SSP
+
+
+def test_package_is_valid_ssp_1_0(ssp, tmp_path):
+    assert validate(ssp) == []
+    names = set(zipfile.ZipFile(ssp).namelist())
+    assert {
+        "SystemStructure.ssd",
+        *(f"resources/mobman_{r}.fmu" for r in ("plant", "controller", "trajectory")),
+    } <= names
+    # The check can fail: a connection to nowhere is not SSP.
+    broken = tmp_path / "broken.ssp"
+    with zipfile.ZipFile(ssp) as src, zipfile.ZipFile(broken, "w") as dst:
+        text = (
+            src.read("SystemStructure.ssd")
+            .decode()
+            .replace("<ssd:Connections>", "<ssd:Connections><ssd:Nonsense/>")
+        )
+        dst.writestr("SystemStructure.ssd", text)
+    assert validate(broken)
+
+
+def test_structure_wires_outputs_to_inputs_by_name(ssp):
+    desc = read_ssd(ssp)
+    assert set(desc["components"]) == {"trajectory", "controller", "plant"}
+    assert set(desc["sets"]) == set(SETS) == {"paper", "param_error"}
+    mds = {r: read_model_description(str(DIST / f"mobman_{r}.fmu")) for r in desc["components"]}
+    causality = {r: {v.name: v.causality for v in md.modelVariables} for r, md in mds.items()}
+    assert len(desc["connections"]) == 12 + 15 + 4
+    for a, an, b, bn in desc["connections"]:
+        assert an == bn and causality[a][an] == "output" and causality[b][bn] == "input"
+    # Every input of the controller and the plant is connected exactly once.
+    sinks = [(b, bn) for _, _, b, bn in desc["connections"]]
+    for r in ("controller", "plant"):
+        inputs = [n for n, c in causality[r].items() if c == "input"]
+        assert sorted(n for b, n in sinks if b == r) == sorted(inputs)
+    text = zipfile.ZipFile(ssp).read("SystemStructure.ssd").decode()
+    assert 'version="1.0"' in text and "<ssd:DefaultExperiment" in text and "Enumeration" not in text
+    # param_error: the controller's estimates; paper: the truth; both: the SPEC §2 plant start.
+    truth = nominal_parameters()
+    assert desc["sets"]["param_error"]["controller"]["m_0"][1] == pytest.approx(
+        truth["m_0"] * 1.05, rel=1e-15
+    )
+    assert desc["sets"]["paper"]["controller"]["m_0"][1] == truth["m_0"]
+    assert desc["sets"]["paper"]["plant"] == desc["sets"]["param_error"]["plant"]
+
+
+@pytest.fixture(scope="module")
+def runs(ssp):
+    nominal = nominal_parameters()
+    estimates = {"controller": parameter_error_set(nominal)}
+    out = {}
+    for h in (1e-3, 5e-4):
+        out[("bench", "paper", h)] = ClosedLoop(step=h).run(8.0)
+        out[("jacobi", "paper", h)] = ClosedLoop(step=h, jacobi=True).run(8.0)
+        out[("ecos", "paper", h)] = run_ecos(ssp, "paper", h)
+    out[("jacobi", "param_error", 1e-3)] = ClosedLoop(parameters=estimates, jacobi=True).run(8.0)
+    out[("ecos", "param_error", 1e-3)] = run_ecos(ssp, "param_error", 1e-3)
+    out[("libcosim", "paper", 1e-3)] = run_libcosim(ssp, "paper", 1e-3)
+    out[("libcosim", "param_error", 1e-3)] = run_libcosim(ssp, "param_error", 1e-3)
+    return out
+
+
+@pytest.mark.parametrize("case", ["paper", "param_error"])
+def test_ecos_is_the_bench_with_one_step_of_delay(runs, case):
+    ecos, jacobi = runs[("ecos", case, 1e-3)], runs[("jacobi", case, 1e-3)]
+    # The same loop with the plant holding the previous point's torques: agreement to rounding.
+    assert gap(ecos, jacobi, E + PLANT) <= 1e-10
+    assert gap(ecos, jacobi, TAU) <= 1e-9
+    assert np.abs([ecos[x][-1] for x in E]).max() <= (1e-8 if case == "paper" else 1e-5)
+
+
+def test_the_delay_explains_the_gap_to_the_bench_and_it_shrinks_with_the_step(runs):
+    g = {
+        h: (
+            gap(runs[("ecos", "paper", h)], runs[("bench", "paper", h)], E),
+            gap(runs[("ecos", "paper", h)], runs[("bench", "paper", h)], TAU),
+        )
+        for h in (1e-3, 5e-4)
+    }
+    # One step of delay at 1 ms: e within 1e-4 m and tau within 0.05 N m of the bench (measured
+    # 5.5e-5 m and 0.020 N m), first order in h.
+    assert g[1e-3][0] <= 1e-4 and g[1e-3][1] <= 0.05
+    for k in (0, 1):
+        assert 1.6 <= g[1e-3][k] / g[5e-4][k] <= 2.4, g
+
+
+@pytest.mark.parametrize("case", ["paper", "param_error"])
+def test_libcosim_and_ecos_agree(runs, case):
+    lc, ec = runs[("libcosim", case, 1e-3)], runs[("ecos", case, 1e-3)]
+    # The plant's outputs at t_k agree; libcosim's observer shows the direct-feedthrough
+    # controller's outputs one point late (as of the inputs it stepped with).
+    assert gap(lc, ec, PLANT) <= 1e-10
+    assert gap(lc, ec, E + TAU, shift=1) <= 1e-9
