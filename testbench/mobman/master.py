@@ -70,8 +70,7 @@ class Result:
     data : numpy.ndarray
         One row per communication point.
     timing : dict
-        Wall-clock seconds: ``total`` of the loop and ``fmus`` spent inside the FMUs' functions
-        (measured in a separate timing run only when asked, see :meth:`ClosedLoop.run`).
+        ``loop``: wall-clock seconds of the stepping loop; ``steps``: communication steps.
     """
 
     def __init__(self, data, timing=None):

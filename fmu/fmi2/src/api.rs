@@ -397,25 +397,102 @@ fn fresh_values<M: Model>(
     }
 }
 
+/// The two value types of the tables, and what each must satisfy to be set.
+trait Scalar: Copy + std::fmt::Debug {
+    const REAL: bool;
+    fn read(v: &crate::Values, vr: u32) -> Self;
+    fn write(v: &mut crate::Values, vr: u32, x: Self);
+    /// Why `x` cannot be given to `var`, if it cannot.
+    fn refuse(var: &Variable, x: Self) -> Option<String>;
+}
+
+impl Scalar for fmi2Real {
+    const REAL: bool = true;
+    fn read(v: &crate::Values, vr: u32) -> Self {
+        v.real(vr)
+    }
+    fn write(v: &mut crate::Values, vr: u32, x: Self) {
+        v.set_real(vr, x)
+    }
+    fn refuse(var: &Variable, x: Self) -> Option<String> {
+        (!x.is_finite()).then(|| format!("{} (vr {}) is {x}", var.name, var.vr))
+    }
+}
+
+impl Scalar for fmi2Integer {
+    const REAL: bool = false;
+    fn read(v: &crate::Values, vr: u32) -> Self {
+        v.integer(vr)
+    }
+    fn write(v: &mut crate::Values, vr: u32, x: Self) {
+        v.set_integer(vr, x)
+    }
+    fn refuse(var: &Variable, x: Self) -> Option<String> {
+        let (lo, hi) = var.range?;
+        (!(lo..=hi).contains(&x))
+            .then(|| format!("{} (vr {}) = {x} is outside [{lo}, {hi}]", var.name, var.vr))
+    }
+}
+
+unsafe fn get_values<M: Model, T: Scalar>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut T,
+) -> fmi2Status {
+    entry::<M>(c, call, |inst| {
+        let vrs = unsafe { slice(vr, n, "vr")? };
+        let out = unsafe { slice_mut(value, n, "value")? };
+        for &r in vrs {
+            variable::<M>(r, T::REAL, call)?;
+        }
+        let trial = fresh_values(inst, vrs)?;
+        let values = trial.as_ref().unwrap_or(&inst.core.values);
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            *o = T::read(values, r);
+        }
+        Ok(fmi2OK)
+    })
+}
+
+unsafe fn set_values<M: Model, T: Scalar>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const T,
+) -> fmi2Status {
+    entry::<M>(c, call, |inst| {
+        let vrs = unsafe { slice(vr, n, "vr")? };
+        let vals = unsafe { slice(value, n, "value")? };
+        // Every value is checked before any is written.
+        for (&r, &x) in vrs.iter().zip(vals) {
+            let var = variable::<M>(r, T::REAL, call)?;
+            check_settable(var, inst.core.state)?;
+            if let Some(why) = T::refuse(var, x) {
+                return Err(Refusal::error(why));
+            }
+        }
+        if inst.log.tracing() {
+            inst.log
+                .call(&format!("{}({vrs:?} = {vals:?})", call.name()));
+        }
+        for (&r, &x) in vrs.iter().zip(vals) {
+            T::write(&mut inst.core.values, r, x);
+        }
+        inst.core.stale |= n > 0;
+        Ok(fmi2OK)
+    })
+}
+
 pub unsafe fn get_real<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetReal, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let out = unsafe { slice_mut(value, n, "value")? };
-        for &r in vrs {
-            variable::<M>(r, true, Call::GetReal)?;
-        }
-        let trial = fresh_values(inst, vrs)?;
-        let values = trial.as_ref().unwrap_or(&inst.core.values);
-        for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = values.real(r);
-        }
-        Ok(fmi2OK)
-    })
+    unsafe { get_values::<M, _>(c, Call::GetReal, vr, n, value) }
 }
 
 pub unsafe fn get_integer<M: Model>(
@@ -424,17 +501,7 @@ pub unsafe fn get_integer<M: Model>(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetInteger, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let out = unsafe { slice_mut(value, n, "value")? };
-        for &r in vrs {
-            variable::<M>(r, false, Call::GetInteger)?;
-        }
-        for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = inst.core.values.integer(r);
-        }
-        Ok(fmi2OK)
-    })
+    unsafe { get_values::<M, _>(c, Call::GetInteger, vr, n, value) }
 }
 
 /// Boolean and string variables: the FMUs have none, so any value reference is unknown.
@@ -498,26 +565,7 @@ pub unsafe fn set_real<M: Model>(
     n: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    entry::<M>(c, Call::SetReal, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let vals = unsafe { slice(value, n, "value")? };
-        // Every value is checked before any is written.
-        for (&r, &x) in vrs.iter().zip(vals) {
-            let var = variable::<M>(r, true, Call::SetReal)?;
-            check_settable(var, inst.core.state)?;
-            if !x.is_finite() {
-                return Err(Refusal::error(format!("{} (vr {r}) is {x}", var.name)));
-            }
-        }
-        if inst.log.tracing() {
-            inst.log.call(&format!("fmi2SetReal({vrs:?} = {vals:?})"));
-        }
-        for (&r, &x) in vrs.iter().zip(vals) {
-            inst.core.values.set_real(r, x);
-        }
-        inst.core.stale |= n > 0;
-        Ok(fmi2OK)
-    })
+    unsafe { set_values::<M, _>(c, Call::SetReal, vr, n, value) }
 }
 
 pub unsafe fn set_integer<M: Model>(
@@ -526,27 +574,7 @@ pub unsafe fn set_integer<M: Model>(
     n: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    entry::<M>(c, Call::SetInteger, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let vals = unsafe { slice(value, n, "value")? };
-        for (&r, &x) in vrs.iter().zip(vals) {
-            let var = variable::<M>(r, false, Call::SetInteger)?;
-            check_settable(var, inst.core.state)?;
-            if let Some((lo, hi)) = var.range {
-                if !(lo..=hi).contains(&x) {
-                    return Err(Refusal::error(format!(
-                        "{} (vr {r}) = {x} is outside [{lo}, {hi}]",
-                        var.name
-                    )));
-                }
-            }
-        }
-        for (&r, &x) in vrs.iter().zip(vals) {
-            inst.core.values.set_integer(r, x);
-        }
-        inst.core.stale |= n > 0;
-        Ok(fmi2OK)
-    })
+    unsafe { set_values::<M, _>(c, Call::SetInteger, vr, n, value) }
 }
 
 pub unsafe fn set_boolean<M: Model>(
