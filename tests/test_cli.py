@@ -61,3 +61,33 @@ def test_poles_command(tmp_path):
 def test_bad_arguments_are_reported_not_raised(tmp_path):
     r = run("--fmus", str(tmp_path), "run", "--out", str(tmp_path))
     assert r.returncode == 2 and "make fmus" in r.stderr
+
+
+def test_sensitivity_check_against_the_baseline(tmp_path):
+    r = run("sensitivity", "--check", "--jobs", "2", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "baseline check: passed" in r.stdout
+    import json
+
+    figs = json.loads((tmp_path / "sensitivity.json").read_text())
+    assert figs["paper_set"]["error_at_end"] <= 1e-5
+
+
+def test_bench_prints_a_split_that_adds_up():
+    r = run("bench", "--repeat", "1")
+    assert r.returncode == 0, r.stderr
+    ms = {}
+    for line in r.stdout.splitlines():
+        for key in ("stepping loop", "of which the master", "of which inside the FMUs"):
+            if line.strip().startswith(key):
+                ms[key] = float(line.split(":")[1].split("ms")[0])
+    assert abs(ms["stepping loop"] - ms["of which the master"] - ms["of which inside the FMUs"]) <= 0.2
+
+
+def test_ssp_command_writes_a_valid_package(tmp_path):
+    out = tmp_path / "loop.ssp"
+    r = run("ssp", "--out", str(out))
+    assert r.returncode == 0 and "schema check: passed" in r.stdout, r.stdout + r.stderr
+    from mobman.ssp import validate
+
+    assert validate(out) == []

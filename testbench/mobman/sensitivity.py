@@ -13,6 +13,7 @@ the end, and the largest change of any torque against the exact-parameter run. A
 """
 
 import json
+import multiprocessing
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -89,7 +90,8 @@ def run_tasks(tasks, jobs=1, progress=None):
     stream = progress if progress is not None and progress.isatty() else None
     results = {}
     if jobs > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
+        # Fresh interpreters: a fork would inherit the parent's loaded FMU libraries and threads.
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn")) as pool:
             for i, (label, figs) in enumerate(pool.map(run_case, tasks)):
                 results[label] = figs
                 if stream:
