@@ -57,6 +57,30 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// A real variable of the given causality and variability, with no range or dependencies.
+    const fn real(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality,
+            variability,
+            start: Start::Real(start),
+            unit,
+            range: None,
+            description,
+            deps: Deps::None,
+            initial_deps: Deps::None,
+        }
+    }
+
     /// A fixed real parameter.
     pub const fn parameter(
         name: &'static str,
@@ -65,18 +89,15 @@ impl Variable {
         unit: &'static str,
         description: &'static str,
     ) -> Self {
-        Variable {
+        Self::real(
             name,
             vr,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            start: Start::Real(start),
+            Causality::Parameter,
+            Variability::Fixed,
+            start,
             unit,
-            range: None,
             description,
-            deps: Deps::None,
-            initial_deps: Deps::None,
-        }
+        )
     }
 
     /// A fixed integer parameter within `[min, max]`.
@@ -89,16 +110,17 @@ impl Variable {
         description: &'static str,
     ) -> Self {
         Variable {
-            name,
-            vr,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
             start: Start::Integer(start),
-            unit: "",
             range: Some((min, max)),
-            description,
-            deps: Deps::None,
-            initial_deps: Deps::None,
+            ..Self::real(
+                name,
+                vr,
+                Causality::Parameter,
+                Variability::Fixed,
+                0.0,
+                "",
+                description,
+            )
         }
     }
 
@@ -110,18 +132,15 @@ impl Variable {
         unit: &'static str,
         description: &'static str,
     ) -> Self {
-        Variable {
+        Self::real(
             name,
             vr,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            start: Start::Real(start),
+            Causality::Input,
+            Variability::Continuous,
+            start,
             unit,
-            range: None,
             description,
-            deps: Deps::None,
-            initial_deps: Deps::None,
-        }
+        )
     }
 
     /// A continuous real output with its dependencies at communication points and initially.
@@ -134,16 +153,17 @@ impl Variable {
         initial_deps: Deps,
     ) -> Self {
         Variable {
-            name,
-            vr,
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            start: Start::Real(0.0),
-            unit,
-            range: None,
-            description,
             deps,
             initial_deps,
+            ..Self::real(
+                name,
+                vr,
+                Causality::Output,
+                Variability::Continuous,
+                0.0,
+                unit,
+                description,
+            )
         }
     }
 
