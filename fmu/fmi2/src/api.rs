@@ -1,6 +1,6 @@
 //! The generic implementation of every `fmi2*` function, called by [`crate::export_fmu!`].
 //!
-//! Every instance call goes through [`entry`]: null and tag checks, the state-machine check,
+//! Every instance call goes through `entry`: null and tag checks, the state-machine check,
 //! `catch_unwind` (no panic crosses the C boundary; a caught one becomes `fmi2Fatal`), the call
 //! trace, and the one conversion from [`CallResult`] to `fmi2Status` with its log message.
 //! A refused call changes nothing in the instance.
