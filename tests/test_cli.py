@@ -82,6 +82,9 @@ def test_bench_prints_a_split_that_adds_up():
             if line.strip().startswith(key):
                 ms[key] = float(line.split(":")[1].split("ms")[0])
     assert abs(ms["stepping loop"] - ms["of which the master"] - ms["of which inside the FMUs"]) <= 0.2
+    # Both shares are real time: the FMUs do work (the plant integrates 8000 steps) and so does Python.
+    assert 0.0 < ms["of which the master"] < ms["stepping loop"]
+    assert ms["of which inside the FMUs"] > 0.0
 
 
 def test_ssp_command_writes_a_valid_package(tmp_path):
