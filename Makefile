@@ -23,7 +23,7 @@ build:
 
 ## dist/<modelIdentifier>.fmu for the three FMUs.
 fmus: build
-	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist || exit 1; done
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) --out dist || exit 1; done
 
 ## dist/mobman_closed_loop.ssp: the closed loop as an SSP 1.0 package (schema-checked).
 ssp: fmus venv
@@ -31,7 +31,7 @@ ssp: fmus venv
 
 ## Regenerate the checked-in modelDescription/*.xml from the variable tables (then commit them).
 model-descriptions: build
-	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id --lib-dir $(RELEASE) --out dist --write-xml modelDescription || exit 1; done
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id xml --out modelDescription || exit 1; done
 
 ## The Python environment: the test-bench (editable) with its test tools.
 venv: $(VENV)/.installed

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)" guid="{a7862ca5-e4b8-5754-a469-a0220c063418}" description="tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos &amp; Poulakakis, Eqs. 23-24)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)" guid="{1d728c65-92f6-557f-b029-160947a35c7f}" description="tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos &amp; Poulakakis, Eqs. 23-24)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -50,43 +50,43 @@
   <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="m_0" valueReference="0" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="50" unit="kg"/>
+      <Real start="50" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="m_1" valueReference="1" description="Upper-arm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4" unit="kg"/>
+      <Real start="4" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="m_2" valueReference="2" description="Forearm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.5" unit="kg"/>
+      <Real start="3.5" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_0" valueReference="3" description="Platform moment of inertia about its centre of mass G" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.417" unit="kg.m2"/>
+      <Real start="1.417" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_1" valueReference="4" description="Upper-arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.03" unit="kg.m2"/>
+      <Real start="0.03" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_2" valueReference="5" description="Forearm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.036" unit="kg.m2"/>
+      <Real start="0.036" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="6" description="Driven-wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1" unit="m"/>
+      <Real start="0.1" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="7" description="Wheel track (distance between the driven wheels)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_G" valueReference="8" description="Distance from G (wheel-axle midpoint) forward to the arm base F" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.25" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_1" valueReference="9" description="Upper-arm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_2" valueReference="10" description="Forearm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.35" unit="m"/>
+      <Real start="0.35" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_c1" valueReference="11" description="Shoulder to upper-arm centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.15" unit="m"/>
+      <Real start="0.15" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_c2" valueReference="12" description="Elbow to forearm centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.175" unit="m"/>
+      <Real start="0.175" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="k_p" valueReference="13" description="Position gain, K_p = k_p I" causality="parameter" variability="fixed" initial="exact">
       <Real start="36" unit="1/s2"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{0169d01a-367b-5069-9c58-a0f68c1be1ff}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{bc0b6700-c537-5c55-9252-96aa3ba25836}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -44,43 +44,43 @@
   <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="m_0" valueReference="0" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="50" unit="kg"/>
+      <Real start="50" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="m_1" valueReference="1" description="Upper-arm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4" unit="kg"/>
+      <Real start="4" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="m_2" valueReference="2" description="Forearm mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.5" unit="kg"/>
+      <Real start="3.5" unit="kg" min="0.000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_0" valueReference="3" description="Platform moment of inertia about its centre of mass G" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.417" unit="kg.m2"/>
+      <Real start="1.417" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_1" valueReference="4" description="Upper-arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.03" unit="kg.m2"/>
+      <Real start="0.03" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="J_2" valueReference="5" description="Forearm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.036" unit="kg.m2"/>
+      <Real start="0.036" unit="kg.m2" min="0.000000001" max="100000"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="6" description="Driven-wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1" unit="m"/>
+      <Real start="0.1" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="7" description="Wheel track (distance between the driven wheels)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_G" valueReference="8" description="Distance from G (wheel-axle midpoint) forward to the arm base F" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.25" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_1" valueReference="9" description="Upper-arm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_2" valueReference="10" description="Forearm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.35" unit="m"/>
+      <Real start="0.35" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_c1" valueReference="11" description="Shoulder to upper-arm centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.15" unit="m"/>
+      <Real start="0.15" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_c2" valueReference="12" description="Elbow to forearm centre of mass" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.175" unit="m"/>
+      <Real start="0.175" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="x_F_start" valueReference="13" description="Start of x_F (at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.40029294983601593" unit="m"/>
@@ -97,8 +97,8 @@
     <ScalarVariable name="theta_2_start" valueReference="17" description="Start elbow angle (at rest)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-0.3839724354387525" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="max_step" valueReference="18" description="Largest internal integration substep (order-6 Runge-Kutta)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.005" unit="s"/>
+    <ScalarVariable name="max_step" valueReference="18" description="Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.005" unit="s" min="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="tau_l" valueReference="19" description="Left wheel torque, held over the step" causality="input" variability="continuous">
       <Real start="0" unit="N.m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{ef67bf57-5797-532d-8ce5-83088596dbf4}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{0d772ba5-920f-5ff8-ac6a-c099ac173975}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -68,7 +68,7 @@
       <Real start="-1.9" unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="motion_time" valueReference="10" description="Motion time T of the rest-to-rest time law" causality="parameter" variability="fixed" initial="exact">
-      <Real start="6" unit="s"/>
+      <Real start="6" unit="s" min="0.001" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="crack_amplitude" valueReference="11" description="Amplitude A of the crack A sin(2 pi k u)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-0.06" unit="m"/>
@@ -77,22 +77,22 @@
       <Real start="2"/>
     </ScalarVariable>
     <ScalarVariable name="r" valueReference="13" description="Driven-wheel radius" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.1" unit="m"/>
+      <Real start="0.1" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="14" description="Wheel track (differential drive)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_G" valueReference="15" description="Distance from the axle midpoint G forward to F (differential drive)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.25" unit="m"/>
+      <Real start="0.25" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_1" valueReference="16" description="Upper-arm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.3" unit="m"/>
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l_2" valueReference="17" description="Forearm length" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.35" unit="m"/>
+      <Real start="0.35" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="l" valueReference="18" description="From F back to the rear axle (car-like)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.5" unit="m"/>
+      <Real start="0.5" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="x_E_d" valueReference="19" description="Desired end effector x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

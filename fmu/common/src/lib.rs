@@ -1,8 +1,8 @@
 //! Glue shared by the plant and controller FMUs: the 13 model parameters (SPEC §1) as the first
 //! rows (value references 0..12) of their variable tables, read back as one `Params`.
 
-use mobman_fmi2::{Values, Variable};
-use mobman_model::{ParamError, Params};
+use mobman_fmi2::{Error, Values, Variable};
+use mobman_model::Params;
 
 /// Value references of the parameter rows (the index in `Params::NAMES`).
 #[allow(non_upper_case_globals)]
@@ -29,15 +29,18 @@ pub mod vr {
 /// Number of model-parameter rows at the head of a table.
 pub const N_PARAMS: u32 = 13;
 
-/// The parameter rows, value references `0..13`, with SPEC names, units and defaults.
+/// The parameter rows, value references `0..13`, with SPEC names, units, defaults and the
+/// physical ranges the model enforces.
 pub const fn parameter_rows() -> [Variable; 13] {
     let mut rows = [Variable::parameter("", 0, 0.0, "", ""); 13];
     let mut i = 0;
     while i < 13 {
-        rows[i] = Variable::parameter(
+        rows[i] = Variable::bounded_parameter(
             Params::NAMES[i],
             i as u32,
             Params::DEFAULTS[i],
+            Params::RANGES[i].0,
+            Params::RANGES[i].1,
             Params::UNITS[i],
             Params::DESCRIPTIONS[i],
         );
@@ -60,10 +63,12 @@ pub const fn table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
     out
 }
 
-/// The parameters as currently set, validated.
-pub fn params(v: &Values) -> Result<Params, ParamError> {
+/// The parameters as currently set, validated (refused naming the parameter at fault).
+pub fn params(v: &Values) -> Result<Params, Error> {
     let p = Params::from_array(v.reals::<13>(0u32));
-    p.validate().map(|_| p)
+    p.validate()
+        .map(|_| p)
+        .map_err(|e| Error::refused(e.to_string()))
 }
 
 #[cfg(test)]

@@ -2,7 +2,8 @@
 //! co-simulation FMU, with its own parameter estimates. Direct feedthrough: the torques answer
 //! the inputs set at the same communication point.
 
-use mobman_fmi2::{variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable};
+use mobman_fmi2::error::Result;
+use mobman_fmi2::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::{Controller, Measurement, Reference, V4};
 use serde::{Deserialize, Serialize};
@@ -100,10 +101,10 @@ pub struct ControllerFmu {
 }
 
 impl ControllerFmu {
-    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError> {
+    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
         let c = self
             .controller
-            .ok_or_else(|| ModelError::error("the controller is not initialized"))?;
+            .ok_or_else(|| Error::failed("the controller is not initialized"))?;
         let m = Measurement {
             x: V4::from(v.reals::<4>(Vr::x_E)),
             x_dot: V4::from(v.reals::<4>(Vr::x_E_dot)),
@@ -130,7 +131,7 @@ impl ControllerFmu {
             ));
         }
         if !out.tau.iter().all(|x| x.is_finite()) {
-            return Err(ModelError::error(format!(
+            return Err(Error::refused(format!(
                 "the torques are not finite at t = {t}: {:?}",
                 out.tau.as_slice()
             )));
@@ -151,14 +152,14 @@ impl Model for ControllerFmu {
         &TABLE
     }
 
-    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError> {
-        let p = params(v).map_err(|e| ModelError::error(format!("estimate {e}")))?;
+    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+        let p = params(v).map_err(|e| e.context("estimate"))?;
         let c = Controller {
             k_p: v.real(Vr::k_p),
             k_v: v.real(Vr::k_v),
             ..Controller::new(p)
         };
-        c.validate().map_err(|e| ModelError::error(e.to_string()))?;
+        c.validate().map_err(|e| Error::refused(e.to_string()))?;
         *self = ControllerFmu {
             controller: Some(c),
             warned: false,
@@ -166,22 +167,11 @@ impl Model for ControllerFmu {
         self.compute(v, t, log)
     }
 
-    fn update_outputs(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        log: &mut Logger,
-    ) -> Result<(), ModelError> {
+    fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
         self.compute(v, t, log)
     }
 
-    fn do_step(
-        &mut self,
-        _v: &mut Values,
-        _t: f64,
-        _h: f64,
-        _log: &mut Logger,
-    ) -> Result<(), ModelError> {
+    fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
         // Memoryless: the outputs already answer the inputs held since t.
         Ok(())
     }

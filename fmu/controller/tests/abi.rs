@@ -134,7 +134,9 @@ fn near_the_singularity_the_torques_stay_finite_and_one_warning_is_logged() {
         let mut v = values(k, 0);
         v[10] = th2;
         assert_eq!(i.set_reals(&names, &v), fmi2OK);
-        let tau = i.reals(&["tau_l", "tau_r", "tau_1", "tau_2", "det_J_a"]);
+        // Issue 14: the call that raises the warning returns fmi2Warning, later ones OK.
+        let (status, tau) = i.try_reals(&["tau_l", "tau_r", "tau_1", "tau_2", "det_J_a"]);
+        assert_eq!(status, if k == 0 { fmi2Warning } else { fmi2OK });
         assert!(tau.iter().all(|x| x.is_finite()), "{tau:?}");
         let det = 0.25 * 0.30 * 0.35 * 0.10 * 0.10 * th2.sin() / 0.30; // Eq. (12), SPEC §1 geometry
         assert!((tau[4] - det).abs() < 1e-18, "{} vs {det}", tau[4]);

@@ -2,12 +2,13 @@
 //!
 //! Every instance call goes through `entry`: null and tag checks, the state-machine check,
 //! `catch_unwind` (no panic crosses the C boundary; a caught one becomes `fmi2Fatal`), the call
-//! trace, and the one conversion from [`CallResult`] to `fmi2Status` with its log message.
+//! trace, and the one conversion from [`crate::Error`] to `fmi2Status` with its log message.
 //! A refused call changes nothing in the instance.
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
-use crate::instance::{tag, CallResult, Core, Instance, Refusal, StateBox};
+use crate::error::{Error, Kind, Result};
+use crate::instance::{tag, Core, Instance, StateBox};
 use crate::logger::{log_without_instance, Logger};
 use crate::model::Model;
 use crate::serialize;
@@ -27,11 +28,12 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-/// The guard around every instance call.
+/// The guard around every instance call. The call's status is `fmi2OK`, raised to
+/// `fmi2Warning` by any warning logged during it, or the error's status.
 fn entry<M: Model>(
     c: fmi2Component,
     call: Call,
-    f: impl FnOnce(&mut Instance<M>) -> CallResult,
+    f: impl FnOnce(&mut Instance<M>) -> Result,
 ) -> fmi2Status {
     if c.is_null() {
         return fmi2Error;
@@ -53,12 +55,14 @@ fn entry<M: Model>(
         );
         return fmi2Error;
     }
+    inst.log.take_worst();
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
-        Ok(Ok(status)) => status,
-        Ok(Err(r)) => {
+        Ok(Ok(())) => inst.log.take_worst(),
+        Ok(Err(e)) => {
+            inst.log.take_worst();
             inst.log
-                .status(r.status, &format!("{}: {}", call.name(), r.message));
-            r.status
+                .status(e.status(), &format!("{}: {}", call.name(), e.message));
+            e.status()
         }
         Err(p) => {
             inst.core.state = FsmState::Fatal;
@@ -76,23 +80,30 @@ fn entry<M: Model>(
 }
 
 /// A slice from a C array; `n = 0` gives an empty slice whatever the pointer.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Refusal> {
+fn null(what: &str, n: usize) -> Error {
+    Error::new(
+        Kind::NullArgument,
+        format!("{what} is NULL with {n} entries"),
+    )
+}
+
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(Refusal::error(format!("{what} is NULL with {n} entries")));
+        return Err(null(what, n));
     }
     // SAFETY: the importer promises n valid entries behind a non-null pointer.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Refusal> {
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(Refusal::error(format!("{what} is NULL with {n} entries")));
+        return Err(null(what, n));
     }
     // SAFETY: as in `slice`, for writing.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
@@ -106,20 +117,22 @@ unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     unsafe { CStr::from_ptr(p) }.to_str().ok()
 }
 
-fn variable<M: Model>(
-    vr: fmi2ValueReference,
-    real: bool,
-    call: Call,
-) -> Result<&'static Variable, Refusal> {
+fn variable<M: Model>(vr: fmi2ValueReference, real: bool, call: Call) -> Result<&'static Variable> {
     let var = M::variables().get(vr as usize);
     match var {
         Some(v) if v.is_real() == real => Ok(v),
-        Some(v) => Err(Refusal::error(format!(
-            "{} (vr {vr}) is not of the type {} handles",
-            v.name,
-            call.name()
-        ))),
-        None => Err(Refusal::error(format!("unknown value reference {vr}"))),
+        Some(v) => Err(Error::new(
+            Kind::UnknownVariable,
+            format!(
+                "{} (vr {vr}) is not of the type {} handles",
+                v.name,
+                call.name()
+            ),
+        )),
+        None => Err(Error::new(
+            Kind::UnknownVariable,
+            format!("unknown value reference {vr}"),
+        )),
     }
 }
 
@@ -134,7 +147,7 @@ pub fn get_version() -> fmi2String {
 }
 
 /// Decodes `file:///path`, `file:/path` and `file://localhost/path` (percent-escapes included).
-pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
+pub fn resource_path(uri: &str) -> std::result::Result<PathBuf, String> {
     let url = url::Url::parse(uri)
         .map_err(|e| format!("fmuResourceLocation \"{uri}\" is not a URI ({e})"))?;
     if url.scheme() != "file" {
@@ -254,15 +267,14 @@ pub unsafe fn set_debug_logging<M: Model>(
         let cats = unsafe { slice(categories, n, "categories")? };
         let mut names = Vec::with_capacity(n);
         for &p in cats {
-            names.push(
-                unsafe { c_str(p) }
-                    .ok_or_else(|| Refusal::error("a category is NULL or not UTF-8"))?,
-            );
+            names.push(unsafe { c_str(p) }.ok_or_else(|| {
+                Error::new(Kind::NullArgument, "a category is NULL or not UTF-8")
+            })?);
         }
         inst.log
             .set_categories(logging_on != fmi2False, &names)
-            .map_err(Refusal::error)?;
-        Ok(fmi2OK)
+            .map_err(|e| Error::new(Kind::BadValue, e))?;
+        Ok(())
     })
 }
 
@@ -289,15 +301,19 @@ pub unsafe fn setup_experiment<M: Model>(
             }
         ));
         if !start_time.is_finite() {
-            return Err(Refusal::error(format!(
-                "startTime = {start_time} is not finite"
-            )));
+            return Err(Error::new(
+                Kind::BadTime,
+                format!("startTime = {start_time} is not finite"),
+            ));
         }
         let stop = if stop_time_defined != 0 {
             if !stop_time.is_finite() || stop_time < start_time {
-                return Err(Refusal::error(format!(
-                    "stopTime = {stop_time} is not a finite time >= startTime = {start_time}"
-                )));
+                return Err(Error::new(
+                    Kind::BadTime,
+                    format!(
+                        "stopTime = {stop_time} is not a finite time >= startTime = {start_time}"
+                    ),
+                ));
             }
             Some(stop_time)
         } else {
@@ -306,7 +322,7 @@ pub unsafe fn setup_experiment<M: Model>(
         inst.core.start_time = start_time;
         inst.core.time = start_time;
         inst.core.stop_time = stop;
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -314,7 +330,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
     entry::<M>(c, Call::EnterInitializationMode, |inst| {
         inst.log.call("fmi2EnterInitializationMode");
         inst.core.state = FsmState::InitializationMode;
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -325,17 +341,12 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
         // On a copy: a refused initialization leaves the instance in initialization mode,
         // where the parameters can still be corrected.
         let (mut model, mut values) = (core.model.clone(), core.values.clone());
-        model
-            .initialize(&mut values, core.time, &mut inst.log)
-            .map_err(|e| Refusal {
-                status: e.status,
-                message: e.message,
-            })?;
+        model.initialize(&mut values, core.time, &mut inst.log)?;
         core.model = model;
         core.values = values;
         core.stale = false;
         core.state = FsmState::StepComplete;
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -343,7 +354,7 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     entry::<M>(c, Call::Terminate, |inst| {
         inst.log.call("fmi2Terminate");
         inst.core.state = FsmState::Terminated;
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -351,7 +362,7 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     entry::<M>(c, Call::Reset, |inst| {
         inst.log.call("fmi2Reset");
         inst.core = Core::new();
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -361,7 +372,7 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 fn fresh_values<M: Model>(
     inst: &mut Instance<M>,
     vrs: &[fmi2ValueReference],
-) -> Result<Option<crate::Values>, Refusal> {
+) -> Result<Option<crate::Values>> {
     let wants_output = vrs
         .iter()
         .any(|&vr| M::variables()[vr as usize].causality == Causality::Output);
@@ -375,21 +386,12 @@ fn fresh_values<M: Model>(
             let (mut model, mut values) = (core.model.clone(), core.values.clone());
             model
                 .initialize(&mut values, core.time, &mut inst.log)
-                .map_err(|e| {
-                    Refusal::error(format!(
-                        "the initial outputs cannot be computed: {}",
-                        e.message
-                    ))
-                })?;
+                .map_err(|e| e.context("the initial outputs cannot be computed"))?;
             Ok(Some(values))
         }
         FsmState::StepComplete if core.stale => {
             core.model
-                .update_outputs(&mut core.values, core.time, &mut inst.log)
-                .map_err(|e| Refusal {
-                    status: e.status,
-                    message: e.message,
-                })?;
+                .update_outputs(&mut core.values, core.time, &mut inst.log)?;
             core.stale = false;
             Ok(None)
         }
@@ -428,8 +430,8 @@ impl Scalar for fmi2Integer {
         v.set_integer(vr, x)
     }
     fn refuse(var: &Variable, x: Self) -> Option<String> {
-        let (lo, hi) = var.range?;
-        (!(lo..=hi).contains(&x))
+        let (lo, hi) = var.range()?;
+        (!(lo..=hi).contains(&(x as f64)))
             .then(|| format!("{} (vr {}) = {x} is outside [{lo}, {hi}]", var.name, var.vr))
     }
 }
@@ -452,7 +454,7 @@ unsafe fn get_values<M: Model, T: Scalar>(
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = T::read(values, r);
         }
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -471,7 +473,7 @@ unsafe fn set_values<M: Model, T: Scalar>(
             let var = variable::<M>(r, T::REAL, call)?;
             check_settable(var, inst.core.state)?;
             if let Some(why) = T::refuse(var, x) {
-                return Err(Refusal::error(why));
+                return Err(Error::new(Kind::BadValue, why));
             }
         }
         if inst.log.tracing() {
@@ -482,7 +484,7 @@ unsafe fn set_values<M: Model, T: Scalar>(
             T::write(&mut inst.core.values, r, x);
         }
         inst.core.stale |= n > 0;
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -505,13 +507,13 @@ pub unsafe fn get_integer<M: Model>(
 }
 
 /// Boolean and string variables: the FMUs have none, so any value reference is unknown.
-fn no_variables_of_this_type(n: usize, vrs: &[fmi2ValueReference], what: &str) -> CallResult {
+fn no_variables_of_this_type(vrs: &[fmi2ValueReference], what: &str) -> Result {
     match vrs.first() {
-        None if n == 0 => Ok(fmi2OK),
-        Some(vr) => Err(Refusal::error(format!(
-            "unknown {what} value reference {vr} (this FMU has no {what} variables)"
-        ))),
-        None => Ok(fmi2OK),
+        Some(vr) => Err(Error::new(
+            Kind::UnknownVariable,
+            format!("unknown {what} value reference {vr} (this FMU has no {what} variables)"),
+        )),
+        None => Ok(()),
     }
 }
 
@@ -524,7 +526,7 @@ pub unsafe fn get_boolean<M: Model>(
     entry::<M>(c, Call::GetBoolean, |_| {
         let vrs = unsafe { slice(vr, n, "vr")? };
         unsafe { slice_mut(value, n, "value")? };
-        no_variables_of_this_type(n, vrs, "Boolean")
+        no_variables_of_this_type(vrs, "Boolean")
     })
 }
 
@@ -537,25 +539,28 @@ pub unsafe fn get_string<M: Model>(
     entry::<M>(c, Call::GetString, |_| {
         let vrs = unsafe { slice(vr, n, "vr")? };
         unsafe { slice_mut(value, n, "value")? };
-        no_variables_of_this_type(n, vrs, "String")
+        no_variables_of_this_type(vrs, "String")
     })
 }
 
-fn check_settable(var: &Variable, state: FsmState) -> Result<(), Refusal> {
+fn check_settable(var: &Variable, state: FsmState) -> Result {
     if var.settable_in(state) {
         Ok(())
     } else {
-        Err(Refusal::error(format!(
-            "{} (vr {}) is a{} {:?} and cannot be set in state {state:?}",
-            var.name,
-            var.vr,
-            if var.causality == Causality::Input {
-                "n"
-            } else {
-                ""
-            },
-            var.causality
-        )))
+        Err(Error::new(
+            Kind::NotSettable,
+            format!(
+                "{} (vr {}) is a{} {:?} and cannot be set in state {state:?}",
+                var.name,
+                var.vr,
+                if var.causality == Causality::Input {
+                    "n"
+                } else {
+                    ""
+                },
+                var.causality
+            ),
+        ))
     }
 }
 
@@ -586,7 +591,7 @@ pub unsafe fn set_boolean<M: Model>(
     entry::<M>(c, Call::SetBoolean, |_| {
         let vrs = unsafe { slice(vr, n, "vr")? };
         unsafe { slice(value, n, "value")? };
-        no_variables_of_this_type(n, vrs, "Boolean")
+        no_variables_of_this_type(vrs, "Boolean")
     })
 }
 
@@ -599,7 +604,7 @@ pub unsafe fn set_string<M: Model>(
     entry::<M>(c, Call::SetString, |_| {
         let vrs = unsafe { slice(vr, n, "vr")? };
         unsafe { slice(value, n, "value")? };
-        no_variables_of_this_type(n, vrs, "String")
+        no_variables_of_this_type(vrs, "String")
     })
 }
 
@@ -624,48 +629,48 @@ pub unsafe fn do_step<M: Model>(
         }
         let core = &mut inst.core;
         if !t.is_finite() || !h.is_finite() || h <= 0.0 {
-            return Err(Refusal::error(format!(
+            return Err(Error::new(Kind::BadTime, format!(
                 "communicationStepSize = {h} at currentCommunicationPoint = {t}: need a finite point and a step > 0"
             )));
         }
         if (t - core.time).abs() > tolerance(core.time) {
-            return Err(Refusal::error(format!(
-                "currentCommunicationPoint = {t} differs from the FMU's time {}",
-                core.time
-            )));
+            return Err(Error::new(
+                Kind::BadTime,
+                format!(
+                    "currentCommunicationPoint = {t} differs from the FMU's time {}",
+                    core.time
+                ),
+            ));
         }
         if let Some(stop) = core.stop_time {
             if t + h > stop + tolerance(stop) {
-                return Err(Refusal::error(format!(
-                    "t + h = {} is beyond stopTime = {stop}",
-                    t + h
-                )));
+                return Err(Error::new(
+                    Kind::BadTime,
+                    format!("t + h = {} is beyond stopTime = {stop}", t + h),
+                ));
             }
         }
         if core.stale {
             core.model
-                .update_outputs(&mut core.values, core.time, &mut inst.log)
-                .map_err(|e| Refusal {
-                    status: e.status,
-                    message: e.message,
-                })?;
+                .update_outputs(&mut core.values, core.time, &mut inst.log)?;
         }
         match core.model.do_step(&mut core.values, t, h, &mut inst.log) {
             Ok(()) => {
                 core.time = t + h;
                 core.stale = false;
-                Ok(fmi2OK)
+                Ok(())
             }
             Err(e) => {
-                core.state = if e.status == fmi2Discard {
-                    FsmState::StepFailed
-                } else {
-                    FsmState::Error
-                };
-                Err(Refusal {
-                    status: e.status,
-                    message: format!("at t = {t}: {}", e.message),
-                })
+                // A refusal leaves the instance as it was; a step begun and not finished
+                // does not.
+                if e.kind.ends_step() {
+                    core.state = if e.kind == Kind::Discard {
+                        FsmState::StepFailed
+                    } else {
+                        FsmState::Error
+                    };
+                }
+                Err(e.context(format_args!("at t = {t}")))
             }
         }
     })
@@ -673,7 +678,10 @@ pub unsafe fn do_step<M: Model>(
 
 pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     entry::<M>(c, Call::CancelStep, |_| {
-        Err(Refusal::error("no asynchronous step to cancel"))
+        Err(Error::new(
+            Kind::Unsupported,
+            "no asynchronous step to cancel",
+        ))
     })
 }
 
@@ -690,9 +698,9 @@ unsafe fn status_query<M: Model, T>(
         Some(k) if k == kind => {
             let out = unsafe { slice_mut(value, 1, "value")? };
             out[0] = read(&inst.core);
-            Ok(fmi2OK)
+            Ok(())
         }
-        _ => Err(Refusal::discard(format!(
+        _ => Err(Error::discard(format!(
             "status kind {kind} is not available here (steps are synchronous)"
         ))),
     })
@@ -772,7 +780,8 @@ pub unsafe fn get_directional_derivative<M: Model>(
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     entry::<M>(c, Call::GetDirectionalDerivative, |_| {
-        Err(Refusal::error(
+        Err(Error::new(
+            Kind::Unsupported,
             "not supported (providesDirectionalDerivative=\"false\")",
         ))
     })
@@ -787,9 +796,10 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
 ) -> fmi2Status {
     entry::<M>(c, Call::SetRealInputDerivatives, |_| {
         if n == 0 {
-            return Ok(fmi2OK);
+            return Ok(());
         }
-        Err(Refusal::error(
+        Err(Error::new(
+            Kind::Unsupported,
             "not supported (canInterpolateInputs=\"false\")",
         ))
     })
@@ -804,9 +814,10 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
 ) -> fmi2Status {
     entry::<M>(c, Call::GetRealOutputDerivatives, |_| {
         if n == 0 {
-            return Ok(fmi2OK);
+            return Ok(());
         }
-        Err(Refusal::error(
+        Err(Error::new(
+            Kind::Unsupported,
             "not supported (maxOutputDerivativeOrder=\"0\")",
         ))
     })
@@ -815,22 +826,25 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
 // ---- FMU state ---------------------------------------------------------------------------
 
 /// The state behind an `fmi2FMUstate` of this FMU, or why not.
-unsafe fn state_box<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut StateBox<M>, Refusal> {
+unsafe fn state_box<'a, M: Model>(s: fmi2FMUstate) -> Result<&'a mut StateBox<M>> {
     if s.is_null() {
-        return Err(Refusal::error("FMUstate is NULL"));
+        return Err(Error::new(Kind::NullArgument, "FMUstate is NULL"));
     }
     // SAFETY: the importer passes a state this FMU returned; the tag check catches others.
     let b = unsafe { &mut *(s as *mut StateBox<M>) };
     if b.tag != tag::<M>() {
-        return Err(Refusal::error("FMUstate was not made by this FMU"));
+        return Err(Error::new(
+            Kind::BadFmuState,
+            "FMUstate was not made by this FMU",
+        ));
     }
     Ok(b)
 }
 
 /// Stores `core` into `*target`: into the state already there, or a new one.
-unsafe fn store_state<M: Model>(target: *mut fmi2FMUstate, core: Core<M>) -> Result<(), Refusal> {
+unsafe fn store_state<M: Model>(target: *mut fmi2FMUstate, core: Core<M>) -> Result {
     if target.is_null() {
-        return Err(Refusal::error("FMUstate* is NULL"));
+        return Err(Error::new(Kind::NullArgument, "FMUstate* is NULL"));
     }
     // SAFETY: checked non-null; the importer passes a valid fmi2FMUstate slot.
     let slot = unsafe { &mut *target };
@@ -849,7 +863,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) ->
     entry::<M>(c, Call::GetFMUstate, |inst| {
         inst.log.call("fmi2GetFMUstate");
         unsafe { store_state(s, inst.core.clone())? };
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -857,7 +871,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2
     entry::<M>(c, Call::SetFMUstate, |inst| {
         inst.log.call("fmi2SetFMUstate");
         inst.core = unsafe { state_box::<M>(s)? }.core.clone();
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -865,19 +879,19 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -
     entry::<M>(c, Call::FreeFMUstate, |inst| {
         inst.log.call("fmi2FreeFMUstate");
         if s.is_null() {
-            return Err(Refusal::error("FMUstate* is NULL"));
+            return Err(Error::new(Kind::NullArgument, "FMUstate* is NULL"));
         }
         // SAFETY: checked non-null.
         let slot = unsafe { &mut *s };
         if slot.is_null() {
-            return Ok(fmi2OK);
+            return Ok(());
         }
         let b = unsafe { state_box::<M>(*slot)? };
         b.tag = 0;
         // SAFETY: made by Box::into_raw in `store_state`.
         drop(unsafe { Box::from_raw(*slot as *mut StateBox<M>) });
         *slot = std::ptr::null_mut();
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -889,8 +903,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     entry::<M>(c, Call::SerializedFMUstateSize, |_| {
         let b = unsafe { state_box::<M>(s)? };
         let out = unsafe { slice_mut(size, 1, "size")? };
-        out[0] = serialize::to_bytes(&b.core).map_err(Refusal::error)?.len();
-        Ok(fmi2OK)
+        out[0] = serialize::to_bytes(&b.core)?.len();
+        Ok(())
     })
 }
 
@@ -902,16 +916,19 @@ pub unsafe fn serialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     entry::<M>(c, Call::SerializeFMUstate, |_| {
         let b = unsafe { state_box::<M>(s)? };
-        let data = serialize::to_bytes(&b.core).map_err(Refusal::error)?;
+        let data = serialize::to_bytes(&b.core)?;
         if size < data.len() {
-            return Err(Refusal::error(format!(
-                "buffer of {size} bytes is smaller than the state ({} bytes)",
-                data.len()
-            )));
+            return Err(Error::new(
+                Kind::BadValue,
+                format!(
+                    "buffer of {size} bytes is smaller than the state ({} bytes)",
+                    data.len()
+                ),
+            ));
         }
         let out = unsafe { slice_mut(bytes as *mut u8, data.len(), "serializedState")? };
         out.copy_from_slice(&data);
-        Ok(fmi2OK)
+        Ok(())
     })
 }
 
@@ -923,8 +940,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 ) -> fmi2Status {
     entry::<M>(c, Call::DeSerializeFMUstate, |_| {
         let data = unsafe { slice(bytes as *const u8, size, "serializedState")? };
-        let core = serialize::from_bytes::<M>(data).map_err(Refusal::error)?;
+        let core = serialize::from_bytes::<M>(data)?;
         unsafe { store_state(s, core)? };
-        Ok(fmi2OK)
+        Ok(())
     })
 }

@@ -3,7 +3,6 @@
 use crate::logger::Logger;
 use crate::model::{Model, Values};
 use crate::state::FsmState;
-use crate::sys::fmi2Status;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -71,29 +70,3 @@ pub struct StateBox<M: Model> {
     pub tag: u64,
     pub core: Core<M>,
 }
-
-/// A refused or failed call: the status and the reason, for the logger.
-#[derive(Debug)]
-pub struct Refusal {
-    pub status: fmi2Status,
-    pub message: String,
-}
-
-impl Refusal {
-    pub fn error(message: impl Into<String>) -> Self {
-        Refusal {
-            status: fmi2Status::fmi2Error,
-            message: message.into(),
-        }
-    }
-
-    pub fn discard(message: impl Into<String>) -> Self {
-        Refusal {
-            status: fmi2Status::fmi2Discard,
-            message: message.into(),
-        }
-    }
-}
-
-/// What every call returns inside the layer; converted to `fmi2Status` once, in the guard.
-pub type CallResult = Result<fmi2Status, Refusal>;

@@ -7,6 +7,7 @@
 //! generated `modelDescription.xml`.
 
 pub mod api;
+pub mod error;
 pub mod instance;
 pub mod logger;
 pub mod model;
@@ -16,8 +17,9 @@ pub mod sys;
 pub mod variables;
 pub mod xml;
 
+pub use error::{Error, Kind};
 pub use logger::Logger;
-pub use model::{Model, ModelError, Values};
+pub use model::{Model, Values};
 pub use variables::{Causality, Deps, ModelInfo, Start, Variability, Variable};
 pub use xml::{guid, model_description};
 

@@ -1,6 +1,7 @@
 //! Messages to the importer, through its logger callback only, always with `"%s"` as format.
 
 use crate::sys::{fmi2CallbackFunctions, fmi2Status};
+use std::cell::Cell;
 use std::ffi::CString;
 
 /// Log categories declared in `modelDescription.xml`, with their descriptions.
@@ -20,12 +21,14 @@ pub const CATEGORIES: [(&str, &str); 7] = [
 const FMI_CALL: usize = 5;
 const ALL: usize = 6;
 
-/// The importer's callbacks and which categories are on.
+/// The importer's callbacks, which categories are on, and the worst status logged during the
+/// current call (a warning makes the call return `fmi2Warning`).
 #[derive(Clone)]
 pub struct Logger {
     callbacks: fmi2CallbackFunctions,
     instance_name: CString,
     enabled: [bool; CATEGORIES.len()],
+    worst: Cell<fmi2Status>,
 }
 
 fn sanitize(s: &str) -> CString {
@@ -42,6 +45,7 @@ impl Logger {
             callbacks,
             instance_name: sanitize(instance_name),
             enabled,
+            worst: Cell::new(fmi2Status::fmi2OK),
         }
     }
 
@@ -104,9 +108,18 @@ impl Logger {
         }
     }
 
-    /// A warning (`logStatusWarning`).
+    /// A warning (`logStatusWarning`): logged, and the current call returns at least
+    /// `fmi2Warning` (worst status wins, as in the Modelica Reference FMUs).
     pub fn warning(&self, message: &str) {
+        self.worst
+            .set(self.worst.get().max(fmi2Status::fmi2Warning));
         self.status(fmi2Status::fmi2Warning, message);
+    }
+
+    /// The worst status raised by [`Logger::warning`] since the last call of this, which
+    /// starts the count again (the layer calls it around every `fmi2*` call).
+    pub fn take_worst(&self) -> fmi2Status {
+        self.worst.replace(fmi2Status::fmi2OK)
     }
 
     /// Whether the call trace is on (to avoid formatting it for nothing).

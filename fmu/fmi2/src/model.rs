@@ -1,7 +1,7 @@
 //! What an FMU crate implements: one trait, over the values of its variable table.
 
+use crate::error::Result;
 use crate::logger::Logger;
-use crate::sys::fmi2Status;
 use crate::variables::{ModelInfo, Start, Variable};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -27,6 +27,11 @@ impl Values {
             }
         }
         v
+    }
+
+    /// Whether there is one slot per row of `table` (a deserialized state must have that).
+    pub fn fits(&self, table: &[Variable]) -> bool {
+        self.reals.len() == table.len() && self.integers.len() == table.len()
     }
 
     pub fn real(&self, vr: impl Into<u32>) -> f64 {
@@ -60,33 +65,13 @@ impl Values {
     }
 }
 
-/// A failure of the model, with the status it deserves and the message for the logger.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ModelError {
-    pub status: fmi2Status,
-    pub message: String,
-}
-
-impl ModelError {
-    /// `fmi2Error`: the instance cannot continue.
-    pub fn error(message: impl Into<String>) -> Self {
-        ModelError {
-            status: fmi2Status::fmi2Error,
-            message: message.into(),
-        }
-    }
-
-    /// `fmi2Discard`: this step could not be done, the instance may be restored or reset.
-    pub fn discard(message: impl Into<String>) -> Self {
-        ModelError {
-            status: fmi2Status::fmi2Discard,
-            message: message.into(),
-        }
-    }
-}
-
 /// One FMU's behaviour. The layer owns the instance, the state machine, the values and their
 /// checks; the model reads its parameters and inputs from [`Values`] and writes its outputs.
+///
+/// Each method returns `Ok` or a typed [`crate::Error`]; a warning is given through
+/// [`Logger::warning`], which makes the call return `fmi2Warning` (the worst status wins).
+/// A method that refuses ([`crate::Kind::Refused`], [`crate::Kind::TooMuchWork`], ...) must
+/// do so before changing `self` or `v`, so that the instance stays as it was.
 pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// Identifier, names and default experiment.
     fn info() -> &'static ModelInfo;
@@ -96,22 +81,11 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
 
     /// `fmi2ExitInitializationMode`: validate the parameters, set up, write the outputs at the
     /// start time `t`. Called on a copy to answer `fmi2Get*` in initialization mode.
-    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result<(), ModelError>;
+    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result;
 
     /// Write the outputs at `t` for the current inputs (after inputs changed in step mode).
-    fn update_outputs(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        log: &mut Logger,
-    ) -> Result<(), ModelError>;
+    fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result;
 
     /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h`.
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        h: f64,
-        log: &mut Logger,
-    ) -> Result<(), ModelError>;
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Logger) -> Result;
 }

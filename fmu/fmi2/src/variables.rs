@@ -47,8 +47,11 @@ pub struct Variable {
     pub start: Start,
     /// SI unit name of a `UnitDefinitions` entry (`""` for none); `"rad"` gets a `deg` display unit.
     pub unit: &'static str,
-    /// Inclusive range of an integer parameter.
-    pub range: Option<(i32, i32)>,
+    /// Inclusive range `[min, max]` declared in the XML (infinite: none). An Integer's range is
+    /// enforced when it is set; a Real parameter's by the model when initialization ends
+    /// (SPEC §4), so a test checks that the two agree.
+    pub min: f64,
+    pub max: f64,
     pub description: &'static str,
     /// Outputs: what the output depends on at communication points (`ModelStructure/Outputs`).
     pub deps: Deps,
@@ -74,7 +77,8 @@ impl Variable {
             variability,
             start: Start::Real(start),
             unit,
-            range: None,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
             description,
             deps: Deps::None,
             initial_deps: Deps::None,
@@ -100,6 +104,24 @@ impl Variable {
         )
     }
 
+    /// A fixed real parameter within `[min, max]` (infinite for no bound on that side).
+    #[allow(clippy::too_many_arguments)]
+    pub const fn bounded_parameter(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        min: f64,
+        max: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            min,
+            max,
+            ..Self::parameter(name, vr, start, unit, description)
+        }
+    }
+
     /// A fixed integer parameter within `[min, max]`.
     pub const fn integer_parameter(
         name: &'static str,
@@ -111,7 +133,8 @@ impl Variable {
     ) -> Self {
         Variable {
             start: Start::Integer(start),
-            range: Some((min, max)),
+            min: min as f64,
+            max: max as f64,
             ..Self::real(
                 name,
                 vr,
@@ -165,6 +188,11 @@ impl Variable {
                 description,
             )
         }
+    }
+
+    /// The declared range, where there is one (`(min, max)`, either may be infinite).
+    pub fn range(&self) -> Option<(f64, f64)> {
+        (self.min.is_finite() || self.max.is_finite()).then_some((self.min, self.max))
     }
 
     pub fn is_real(&self) -> bool {

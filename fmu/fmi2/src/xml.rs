@@ -34,15 +34,46 @@ fn display_unit(unit: &str) -> Option<&'static str> {
     }
 }
 
-/// The interface as one canonical string: what the GUID is a hash of.
-fn interface_text<M: Model>() -> String {
-    let info = M::info();
-    let mut s = format!("mobman-fmi2/1;{};", info.model_identifier);
+fn causality_word(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability_word(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// The interface as one canonical text, what the GUID is a hash of: per variable, one line of
+/// fields in a fixed order, in the XML's words, with numbers as the hexadecimal bits of their
+/// `f64` (exact, and independent of any formatting code).
+pub fn interface_text<M: Model>() -> String {
+    let bits = |x: f64| format!("{:016x}", x.to_bits());
+    let mut s = format!("mobman-interface/2\n{}\n", M::info().model_identifier);
     for v in M::variables() {
-        s += &format!(
-            "{}|{}|{:?}|{:?}|{:?}|{}|{:?};",
-            v.name, v.vr, v.causality, v.variability, v.start, v.unit, v.range
-        );
+        let (kind, start) = match v.start {
+            Start::Real(x) => ("Real", bits(x)),
+            Start::Integer(i) => ("Integer", i.to_string()),
+        };
+        let fields = [
+            v.name.to_string(),
+            v.vr.to_string(),
+            causality_word(v.causality).into(),
+            variability_word(v.variability).into(),
+            kind.into(),
+            start,
+            bits(v.min),
+            bits(v.max),
+            v.unit.into(),
+        ];
+        s += &fields.join(";");
+        s.push('\n');
     }
     s
 }
@@ -88,16 +119,7 @@ fn end(w: &mut W, name: &str) -> std::io::Result<()> {
 
 fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
     let vr = v.vr.to_string();
-    let causality = match v.causality {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    };
-    let variability = match v.variability {
-        Variability::Fixed => "fixed",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    };
+    let (causality, variability) = (causality_word(v.causality), variability_word(v.variability));
     let mut attrs = vec![
         ("name", v.name),
         ("valueReference", vr.as_str()),
@@ -114,6 +136,7 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
     match v.start {
         Start::Real(x) => {
             let s = x.to_string();
+            let (lo, hi) = (v.min.to_string(), v.max.to_string());
             let mut a: Vec<(&str, &str)> = Vec::new();
             if v.causality != Causality::Output {
                 a.push(("start", &s));
@@ -124,15 +147,22 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
             if let Some(d) = display_unit(v.unit) {
                 a.push(("displayUnit", d));
             }
+            if v.min.is_finite() {
+                a.push(("min", &lo));
+            }
+            if v.max.is_finite() {
+                a.push(("max", &hi));
+            }
             empty(w, "Real", &a)?;
         }
         Start::Integer(i) => {
             let s = i.to_string();
-            let (lo, hi) = v.range.map(|(a, b)| (a.to_string(), b.to_string())).unzip();
+            let (lo, hi) = (v.min as i32, v.max as i32);
+            let (lo, hi) = (lo.to_string(), hi.to_string());
             let mut a: Vec<(&str, &str)> = vec![("start", &s)];
-            if let (Some(lo), Some(hi)) = (&lo, &hi) {
-                a.push(("min", lo));
-                a.push(("max", hi));
+            if v.range().is_some() {
+                a.push(("min", &lo));
+                a.push(("max", &hi));
             }
             empty(w, "Integer", &a)?;
         }

@@ -1,8 +1,6 @@
 //! The generated model description and GUID, on a small model of this test's own.
 
-use mobman_fmi2::{
-    model_description, variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable,
-};
+use mobman_fmi2::{model_description, variables, Deps, Logger, Model, ModelInfo, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 variables! {
@@ -30,10 +28,15 @@ impl Model for Toy {
     fn variables() -> &'static [Variable] {
         ROWS
     }
-    fn initialize(&mut self, v: &mut Values, t: f64, l: &mut Logger) -> Result<(), ModelError> {
+    fn initialize(&mut self, v: &mut Values, t: f64, l: &mut Logger) -> mobman_fmi2::error::Result {
         self.update_outputs(v, t, l)
     }
-    fn update_outputs(&mut self, v: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+    fn update_outputs(
+        &mut self,
+        v: &mut Values,
+        _: f64,
+        _: &mut Logger,
+    ) -> mobman_fmi2::error::Result {
         v.set_real(Vr::out, v.real(Vr::gain) * v.real(Vr::angle));
         Ok(())
     }
@@ -43,7 +46,7 @@ impl Model for Toy {
         _: f64,
         _: f64,
         _: &mut Logger,
-    ) -> Result<(), ModelError> {
+    ) -> mobman_fmi2::error::Result {
         Ok(())
     }
 }
@@ -66,10 +69,15 @@ impl Model for Toy2 {
     fn variables() -> &'static [Variable] {
         ROWS2
     }
-    fn initialize(&mut self, _: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+    fn initialize(&mut self, _: &mut Values, _: f64, _: &mut Logger) -> mobman_fmi2::error::Result {
         Ok(())
     }
-    fn update_outputs(&mut self, _: &mut Values, _: f64, _: &mut Logger) -> Result<(), ModelError> {
+    fn update_outputs(
+        &mut self,
+        _: &mut Values,
+        _: f64,
+        _: &mut Logger,
+    ) -> mobman_fmi2::error::Result {
         Ok(())
     }
     fn do_step(
@@ -78,7 +86,7 @@ impl Model for Toy2 {
         _: f64,
         _: f64,
         _: &mut Logger,
-    ) -> Result<(), ModelError> {
+    ) -> mobman_fmi2::error::Result {
         Ok(())
     }
 }

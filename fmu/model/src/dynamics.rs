@@ -202,6 +202,21 @@ pub enum DynamicsError {
     NotPositiveDefinite,
     #[error("the state or the torque is not finite")]
     NonFinite,
+    /// A step that would need more than [`crate::integrator::MAX_SUBSTEPS`] substeps: refused
+    /// before any work, so that one call's time stays bounded.
+    #[error(
+        "a step of {h} s with substeps of at most {max_step} s needs {needed:.3e} substeps, \
+         more than the limit of {limit} (make the step shorter or max_step longer)"
+    )]
+    TooManySubsteps {
+        h: f64,
+        max_step: f64,
+        needed: f64,
+        limit: usize,
+    },
+    /// A substep bound outside `[MIN_MAX_STEP, inf)` or not finite.
+    #[error("max_step = {0} s is not a finite step >= {min} s", min = crate::integrator::MIN_MAX_STEP)]
+    BadMaxStep(f64),
 }
 
 /// Forward dynamics `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`), by Cholesky.

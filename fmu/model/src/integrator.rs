@@ -158,10 +158,32 @@ where
     }
 }
 
+/// Smallest allowed `max_step` (s): 1 µs, a thousand substeps in the paper's 1 ms step.
+pub const MIN_MAX_STEP: f64 = 1e-6;
+
+/// Largest number of substeps one step may take: bounds the work of one call (about 0.1 s at
+/// 1 µs a substep on the 2-core machine). With `max_step >= MIN_MAX_STEP` every step up to
+/// 0.1 s fits.
+pub const MAX_SUBSTEPS: usize = 100_000;
+
 /// Number of equal substeps for a step `h` with substeps at most `max_step` (rounding-tolerant:
-/// `0.1 / 0.01` gives 10, not 11).
-pub fn substeps(h: f64, max_step: f64) -> usize {
-    ((h / max_step) * (1.0 - 1e-12)).ceil().max(1.0) as usize
+/// `0.1 / 0.01` gives 10, not 11); refused when `max_step` is out of range or more than
+/// [`MAX_SUBSTEPS`] would be needed.
+pub fn substeps(h: f64, max_step: f64) -> Result<usize, DynamicsError> {
+    if !(max_step.is_finite() && max_step >= MIN_MAX_STEP) {
+        return Err(DynamicsError::BadMaxStep(max_step));
+    }
+    let needed = ((h / max_step) * (1.0 - 1e-12)).ceil();
+    // A NaN step fails this test too.
+    if needed.is_nan() || needed > MAX_SUBSTEPS as f64 {
+        return Err(DynamicsError::TooManySubsteps {
+            h,
+            max_step,
+            needed,
+            limit: MAX_SUBSTEPS,
+        });
+    }
+    Ok(needed.max(1.0) as usize)
 }
 
 /// Advances `x` from `t` over `h`, in [`substeps`] equal substeps; `tau(t, x)` gives the torques
@@ -177,7 +199,7 @@ pub fn advance<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
-    let n = substeps(h, max_step);
+    let n = substeps(h, max_step)?;
     let dt = h / n as f64;
     let mut y = *x;
     for i in 0..n {

@@ -49,6 +49,13 @@ pub enum ParamError {
     NotPositive { field: &'static str, value: f64 },
     #[error("parameter {field} = 0 makes J_a singular (the arm base on the wheel axle, Eq. 3)")]
     Singular { field: &'static str },
+    #[error("parameter {field} = {value} is outside its physical range [{min}, {max}]")]
+    OutOfRange {
+        field: &'static str,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
 }
 
 impl Default for Params {
@@ -89,6 +96,26 @@ impl Params {
         "Forearm length",
         "Shoulder to upper-arm centre of mass",
         "Elbow to forearm centre of mass",
+    ];
+
+    /// Physical range `[min, max]` of each field, in the order of [`Params::NAMES`]: what
+    /// [`Params::validate`] enforces and the FMUs declare as `min`/`max`. The minimum keeps
+    /// `M*` and `J_a` well away from singular; the maximum keeps every product of the
+    /// dynamics finite in `f64` (masses up to 100 t, lengths up to 100 m).
+    pub const RANGES: [(f64, f64); 13] = [
+        (MIN_MASS, MAX_MASS),
+        (MIN_MASS, MAX_MASS),
+        (MIN_MASS, MAX_MASS),
+        (MIN_INERTIA, MAX_INERTIA),
+        (MIN_INERTIA, MAX_INERTIA),
+        (MIN_INERTIA, MAX_INERTIA),
+        LENGTH_RANGE,
+        LENGTH_RANGE,
+        LENGTH_RANGE,
+        LENGTH_RANGE,
+        LENGTH_RANGE,
+        LENGTH_RANGE,
+        LENGTH_RANGE,
     ];
 
     /// The values in the order of [`Params::NAMES`].
@@ -149,9 +176,11 @@ impl Params {
         self.scaled(&PAPER_RELATIVE_ERRORS)
     }
 
-    /// Refuses non-physical values: non-finite, `<= 0`, and `l_G = 0` (singular `J_a`).
+    /// Refuses non-physical values: non-finite, `<= 0`, `l_G = 0` (singular `J_a`), and
+    /// anything outside [`Params::RANGES`].
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (field, value) in Self::NAMES.into_iter().zip(self.to_array()) {
+        let fields = Self::NAMES.into_iter().zip(self.to_array());
+        for ((field, value), (min, max)) in fields.zip(Self::RANGES) {
             if !value.is_finite() {
                 return Err(ParamError::NotFinite { field, value });
             }
@@ -161,10 +190,33 @@ impl Params {
             if value <= 0.0 {
                 return Err(ParamError::NotPositive { field, value });
             }
+            if !(min..=max).contains(&value) {
+                return Err(ParamError::OutOfRange {
+                    field,
+                    value,
+                    min,
+                    max,
+                });
+            }
         }
         Ok(())
     }
 }
+
+/// Smallest mass (kg) a body may have.
+pub const MIN_MASS: f64 = 1e-6;
+/// Largest mass (kg).
+pub const MAX_MASS: f64 = 1e5;
+/// Smallest moment of inertia (kg m2).
+pub const MIN_INERTIA: f64 = 1e-9;
+/// Largest moment of inertia (kg m2).
+pub const MAX_INERTIA: f64 = 1e5;
+/// Smallest length or radius (m).
+pub const MIN_LENGTH: f64 = 1e-4;
+/// Largest length or radius (m).
+pub const MAX_LENGTH: f64 = 100.0;
+/// Range of every length and radius (m).
+pub const LENGTH_RANGE: (f64, f64) = (MIN_LENGTH, MAX_LENGTH);
 
 /// SPEC §2: `m_0 +5%, m_1 -3%, m_2 +4%, J_0 -5%, J_1 +3%, J_2 -4%, r +3%, b -3%, l_G +4%,
 /// l_1 -3%, l_2 +3%, l_c1 -3%, l_c2 +3%`.

@@ -127,13 +127,19 @@ impl Scenario {
         ]
     }
 
-    /// Refuses non-finite values, `motion_time <= 0` and `l <= 0`.
+    /// Refuses non-finite values, and `motion_time` or `l` outside [`MOTION_TIME_RANGE`],
+    /// [`L_RANGE`].
     pub fn validate(&self) -> Result<(), PlanError> {
         for (field, value) in self.fields() {
+            let range = match field {
+                "motion_time" => Some(MOTION_TIME_RANGE),
+                "l" => Some(L_RANGE),
+                _ => None,
+            };
             let reason = if !value.is_finite() {
                 "is not finite"
-            } else if (field == "motion_time" || field == "l") && value <= 0.0 {
-                "must be > 0"
+            } else if range.is_some_and(|(lo, hi)| !(lo..=hi).contains(&value)) {
+                "is outside its physical range"
             } else {
                 continue;
             };
@@ -146,6 +152,12 @@ impl Scenario {
         Ok(())
     }
 }
+
+/// Range of the motion time `T` (s) that [`Scenario::validate`] accepts: from 1 ms (faster
+/// makes the reference accelerations absurd) to about 11 days.
+pub const MOTION_TIME_RANGE: (f64, f64) = (1e-3, 1e6);
+/// Range of the car-like platform's `l` (m), as for every other length.
+pub const L_RANGE: (f64, f64) = (crate::params::MIN_LENGTH, crate::params::MAX_LENGTH);
 
 /// Why a plan was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

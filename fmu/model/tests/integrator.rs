@@ -36,7 +36,7 @@ fn one_step_is_accurate_to_1e_10_for_every_communication_step() {
         let e = rel(&got, &fine);
         println!(
             "h = {h:e}: {} substeps, relative error {e:.3e}",
-            substeps(h, DEFAULT_MAX_STEP)
+            substeps(h, DEFAULT_MAX_STEP).unwrap()
         );
         assert!(e <= 1e-10, "h = {h}: {e:e}");
     }
@@ -62,11 +62,42 @@ fn the_method_converges_with_order_six() {
 
 #[test]
 fn substep_count_is_rounding_tolerant() {
-    assert_eq!(substeps(0.1, 0.01), 10);
-    assert_eq!(substeps(0.1, 0.002), 50);
-    assert_eq!(substeps(0.1, DEFAULT_MAX_STEP), 20);
-    assert_eq!(substeps(1e-3, 0.002), 1);
-    assert_eq!(substeps(0.1000001, 0.01), 11);
+    let n = |h, m| substeps(h, m).unwrap();
+    assert_eq!(n(0.1, 0.01), 10);
+    assert_eq!(n(0.1, 0.002), 50);
+    assert_eq!(n(0.1, DEFAULT_MAX_STEP), 20);
+    assert_eq!(n(1e-3, 0.002), 1);
+    assert_eq!(n(0.1000001, 0.01), 11);
+}
+
+/// Issue 14: a step that would need unbounded work is refused before any is done.
+#[test]
+fn work_per_step_is_bounded() {
+    use mobman_model::dynamics::DynamicsError;
+    use mobman_model::integrator::{MAX_SUBSTEPS, MIN_MAX_STEP};
+    // The bound admits every step up to 0.1 s at the smallest max_step.
+    assert_eq!(substeps(0.1, MIN_MAX_STEP).unwrap(), MAX_SUBSTEPS);
+    for m in [5e-324, 1e-7, 0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(
+            matches!(substeps(1e-3, m), Err(DynamicsError::BadMaxStep(_))),
+            "max_step = {m}"
+        );
+    }
+    for h in [1e300, f64::MAX, 1e3, f64::NAN] {
+        assert!(
+            matches!(
+                substeps(h, DEFAULT_MAX_STEP),
+                Err(DynamicsError::TooManySubsteps { .. })
+            ),
+            "h = {h}"
+        );
+    }
+    let x0 = busy_state();
+    let refused = integrator::advance_held(&x0, 1e300, DEFAULT_MAX_STEP, &tau(), &params());
+    assert!(matches!(
+        refused,
+        Err(DynamicsError::TooManySubsteps { .. })
+    ));
 }
 
 #[test]

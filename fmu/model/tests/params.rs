@@ -68,3 +68,26 @@ fn access_by_name_and_the_paper_error_set() {
     assert!((e.m_0 / 50.0 - 1.05).abs() < 1e-12 && (e.b / 0.30 - 0.97).abs() < 1e-12);
     assert!((e.l_c2 / 0.175 - 1.03).abs() < 1e-12 && (e.J_0 / 1.417 - 0.95).abs() < 1e-12);
 }
+
+/// Issue 14: each field's declared range is exactly what `validate` enforces.
+#[test]
+fn the_declared_ranges_are_the_enforced_ones() {
+    for (i, (name, (min, max))) in Params::NAMES.iter().zip(Params::RANGES).enumerate() {
+        let with = |x: f64| {
+            let mut a = Params::default().to_array();
+            a[i] = x;
+            Params::from_array(a).validate()
+        };
+        assert!(min > 0.0 && min < Params::DEFAULTS[i] && Params::DEFAULTS[i] < max);
+        assert!(
+            with(min).is_ok() && with(max).is_ok(),
+            "{name}: the bounds themselves"
+        );
+        for x in [min * (1.0 - 1e-12), max * (1.0 + 1e-12)] {
+            assert!(
+                matches!(with(x), Err(mobman_model::ParamError::OutOfRange { field, .. }) if field == *name),
+                "{name} = {x}"
+            );
+        }
+    }
+}

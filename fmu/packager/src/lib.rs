@@ -49,18 +49,15 @@ pub fn documentation<M: Model>(readme: &str) -> String {
     )
 }
 
-/// Writes `xml_dir/<id>.xml` and zips `out/<id>.fmu` with the library `lib_dir/<library>`.
+/// Zips `out/<id>.fmu` with the library `lib_dir/<library>`.
 pub fn package<M: Model>(
     readme: &str,
     library: &str,
     lib_dir: &Path,
     out: &Path,
-    xml_dir: &Path,
 ) -> std::io::Result<PathBuf> {
     let id = M::info().model_identifier;
     let xml = model_description::<M>();
-    std::fs::create_dir_all(xml_dir)?;
-    std::fs::write(xml_dir.join(format!("{id}.xml")), &xml)?;
     let lib = lib_dir.join(library);
     let binary = std::fs::read(&lib).map_err(|e| {
         std::io::Error::new(
@@ -92,22 +89,50 @@ pub fn package<M: Model>(
     Ok(path)
 }
 
-/// The command line of an FMU crate's `package-<id>` binary:
-/// `[--lib-dir target/release] [--out dist] [--write-xml modelDescription]`.
+/// Writes `dir/<id>.xml`, the model description generated from the variable table.
+pub fn write_xml<M: Model>(dir: &Path) -> std::io::Result<PathBuf> {
+    std::fs::create_dir_all(dir)?;
+    let path = dir.join(format!("{}.xml", M::info().model_identifier));
+    std::fs::write(&path, model_description::<M>())?;
+    Ok(path)
+}
+
+/// The command line of an FMU crate's `package-<id>` binary.
+#[derive(clap::Parser)]
+#[command(about = "Packages one mobman FMU: the .fmu archive, or its modelDescription.xml")]
+struct Cli {
+    #[command(subcommand)]
+    what: What,
+}
+
+#[derive(clap::Subcommand)]
+enum What {
+    /// Zip OUT/<modelIdentifier>.fmu from the built library.
+    Fmu {
+        /// Directory of the built cdylib.
+        #[arg(long, default_value = "target/release")]
+        lib_dir: PathBuf,
+        /// Directory the .fmu is written to.
+        #[arg(long, default_value = "dist")]
+        out: PathBuf,
+    },
+    /// Write OUT/<modelIdentifier>.xml (the checked-in copies: `make model-descriptions`).
+    Xml {
+        /// Directory the XML is written to.
+        #[arg(long, default_value = "modelDescription")]
+        out: PathBuf,
+    },
+}
+
+/// `package-<id> fmu [--lib-dir DIR] [--out DIR]` or `package-<id> xml [--out DIR]`; an
+/// unknown flag is an error (clap).
 pub fn main<M: Model>(readme: &str, library: &str) {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let get = |flag: &str, default: &str| {
-        args.iter()
-            .position(|a| a == flag)
-            .and_then(|i| args.get(i + 1))
-            .map_or_else(|| PathBuf::from(default), PathBuf::from)
+    let cli = <Cli as clap::Parser>::parse();
+    let done = match cli.what {
+        What::Fmu { lib_dir, out } => package::<M>(readme, library, &lib_dir, &out),
+        What::Xml { out } => write_xml::<M>(&out),
     };
-    let (lib_dir, out, xml_dir) = (
-        get("--lib-dir", "target/release"),
-        get("--out", "dist"),
-        get("--xml-dir", "modelDescription"),
-    );
-    match package::<M>(readme, library, &lib_dir, &out, &xml_dir) {
+    match done {
         Ok(p) => println!("{}", p.display()),
         Err(e) => {
             eprintln!("package-{}: {e}", M::info().model_identifier);

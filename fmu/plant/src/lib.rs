@@ -2,9 +2,10 @@
 //! manipulator (Eq. 21) as an FMI 2.0 co-simulation FMU. Thin glue: the physics is
 //! `mobman_model`, the FMI semantics `mobman_fmi2`.
 
-use mobman_fmi2::{variables, Deps, Model, ModelError, ModelInfo, Values, Variable};
+use mobman_fmi2::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
-use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
+use mobman_model::dynamics::DynamicsError;
+use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use serde::{Deserialize, Serialize};
 
@@ -26,7 +27,7 @@ variables! {
         phi_start = parameter(2.0943951023931953, "rad", "Start heading (at rest)"),
         theta_1_start = parameter(-0.4886921905584123, "rad", "Start shoulder angle (at rest)"),
         theta_2_start = parameter(-0.3839724354387525, "rad", "Start elbow angle (at rest)"),
-        max_step = parameter(DEFAULT_MAX_STEP, "s", "Largest internal integration substep (order-6 Runge-Kutta)"),
+        max_step = bounded_parameter(DEFAULT_MAX_STEP, MIN_MAX_STEP, f64::INFINITY, "s", "Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps"),
         tau_l = input(0.0, "N.m", "Left wheel torque, held over the step"),
         tau_r = input(0.0, "N.m", "Right wheel torque, held over the step"),
         tau_1 = input(0.0, "N.m", "Shoulder torque, held over the step"),
@@ -70,10 +71,6 @@ pub struct Plant {
     max_step: f64,
 }
 
-fn model_error(e: impl std::fmt::Display) -> ModelError {
-    ModelError::error(e.to_string())
-}
-
 impl Plant {
     fn write_outputs(&self, v: &mut Values) {
         let o = PlantOutputs::new(&self.state, &self.params);
@@ -100,12 +97,12 @@ impl Model for Plant {
         v: &mut Values,
         _t: f64,
         _log: &mut mobman_fmi2::Logger,
-    ) -> Result<(), ModelError> {
-        let p = params(v).map_err(model_error)?;
+    ) -> mobman_fmi2::error::Result {
+        let p = params(v)?;
         let max_step = v.real(Vr::max_step);
-        if max_step <= 0.0 {
-            return Err(ModelError::error(format!(
-                "parameter max_step = {max_step} must be > 0"
+        if max_step.is_nan() || max_step < MIN_MAX_STEP {
+            return Err(Error::refused(format!(
+                "parameter max_step = {max_step} s is below its minimum {MIN_MAX_STEP} s"
             )));
         }
         let q: [f64; 5] = v.reals(Vr::x_F_start);
@@ -123,7 +120,7 @@ impl Model for Plant {
         _v: &mut Values,
         _t: f64,
         _log: &mut mobman_fmi2::Logger,
-    ) -> Result<(), ModelError> {
+    ) -> mobman_fmi2::error::Result {
         // No output depends directly on the torques.
         Ok(())
     }
@@ -134,11 +131,15 @@ impl Model for Plant {
         _t: f64,
         h: f64,
         _log: &mut mobman_fmi2::Logger,
-    ) -> Result<(), ModelError> {
+    ) -> mobman_fmi2::error::Result {
         let tau = V4::from(v.reals::<4>(Vr::tau_l));
         let next = integrator::advance_held(&self.state, h, self.max_step, &tau, &self.params)
-            .map_err(|e| {
-                ModelError::error(format!("the plant integration failed over h = {h}: {e}"))
+            .map_err(|e| match e {
+                // Refused before any work: the instance stays as it was.
+                DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep(_) => {
+                    Error::new(Kind::TooMuchWork, e.to_string())
+                }
+                _ => Error::failed(format!("the plant integration failed over h = {h}: {e}")),
             })?;
         self.state = next;
         self.write_outputs(v);

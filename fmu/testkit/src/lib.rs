@@ -418,12 +418,18 @@ impl Instance<'_> {
         unsafe { (self.fmu.api.set_integer)(self.c, &vr, 1, &value) }
     }
 
-    /// Reals by name; panics unless the call is OK.
-    pub fn reals(&self, names: &[&str]) -> Vec<f64> {
+    /// The status of `fmi2GetReal` of `names`, and the values.
+    pub fn try_reals(&self, names: &[&str]) -> (fmi2Status, Vec<f64>) {
         let vrs = self.fmu.vrs(names);
         let mut out = vec![f64::NAN; vrs.len()];
         let s =
             unsafe { (self.fmu.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+
+    /// Reals by name; panics unless the call is OK.
+    pub fn reals(&self, names: &[&str]) -> Vec<f64> {
+        let (s, out) = self.try_reals(names);
         assert_eq!(
             s,
             fmi2Status::fmi2OK,

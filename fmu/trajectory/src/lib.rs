@@ -2,7 +2,10 @@
 //! co-simulation FMU, for the differential-drive (`platform = 1`) or car-like (`2`) platform.
 //! After `fmi2DoStep(t, h)` the outputs are the plan at `t + h`.
 
-use mobman_fmi2::{variables, Deps, Logger, Model, ModelError, ModelInfo, Values, Variable};
+use mobman_fmi2::error::Result;
+use mobman_fmi2::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
+use mobman_model::params::LENGTH_RANGE as LEN;
+use mobman_model::planner::{L_RANGE, MOTION_TIME_RANGE};
 use mobman_model::{Params, Plan, Platform, Scenario};
 use serde::{Deserialize, Serialize};
 
@@ -24,15 +27,15 @@ variables! {
         y_E_end = parameter(-2.0, "m", "End of the end effector, y"),
         x_F_end = parameter(1.9, "m", "End of the arm base F, x"),
         y_F_end = parameter(-1.9, "m", "End of the arm base F, y"),
-        motion_time = parameter(6.0, "s", "Motion time T of the rest-to-rest time law"),
+        motion_time = bounded_parameter(6.0, MOTION_TIME_RANGE.0, MOTION_TIME_RANGE.1, "s", "Motion time T of the rest-to-rest time law"),
         crack_amplitude = parameter(-0.06, "m", "Amplitude A of the crack A sin(2 pi k u)"),
         crack_waves = parameter(2.0, "", "Number of waves k of the crack"),
-        r = parameter(0.10, "m", "Driven-wheel radius"),
-        b = parameter(0.30, "m", "Wheel track (differential drive)"),
-        l_G = parameter(0.25, "m", "Distance from the axle midpoint G forward to F (differential drive)"),
-        l_1 = parameter(0.30, "m", "Upper-arm length"),
-        l_2 = parameter(0.35, "m", "Forearm length"),
-        l = parameter(0.50, "m", "From F back to the rear axle (car-like)"),
+        r = bounded_parameter(0.10, LEN.0, LEN.1, "m", "Driven-wheel radius"),
+        b = bounded_parameter(0.30, LEN.0, LEN.1, "m", "Wheel track (differential drive)"),
+        l_G = bounded_parameter(0.25, LEN.0, LEN.1, "m", "Distance from the axle midpoint G forward to F (differential drive)"),
+        l_1 = bounded_parameter(0.30, LEN.0, LEN.1, "m", "Upper-arm length"),
+        l_2 = bounded_parameter(0.35, LEN.0, LEN.1, "m", "Forearm length"),
+        l = bounded_parameter(0.50, L_RANGE.0, L_RANGE.1, "m", "From F back to the rear axle (car-like)"),
         x_E_d = output("m", "Desired end effector x", Deps::None, Deps::On(ALL_PARAMS)),
         y_E_d = output("m", "Desired end effector y", Deps::None, Deps::On(ALL_PARAMS)),
         x_F_d = output("m", "Desired arm base x", Deps::None, Deps::On(ALL_PARAMS)),
@@ -76,10 +79,10 @@ pub struct Trajectory {
     plan: Option<Plan>,
 }
 
-fn read(v: &Values) -> Result<(Scenario, Params), ModelError> {
+fn read(v: &Values) -> Result<(Scenario, Params)> {
     let code = v.integer(Vr::platform);
     let platform = Platform::from_code(code)
-        .ok_or_else(|| ModelError::error(format!("parameter platform = {code} is not 1 or 2")))?;
+        .ok_or_else(|| Error::refused(format!("parameter platform = {code} is not 1 or 2")))?;
     let g: [f64; 6] = v.reals(Vr::r);
     let scenario = Scenario {
         platform,
@@ -109,20 +112,20 @@ fn read(v: &Values) -> Result<(Scenario, Params), ModelError> {
 }
 
 impl Trajectory {
-    fn plan(&mut self) -> Result<&Plan, ModelError> {
+    fn plan(&mut self) -> Result<&Plan> {
         if self.plan.is_none() {
             let (sc, geo) = self
                 .inputs
-                .ok_or_else(|| ModelError::error("the trajectory is not initialized"))?;
+                .ok_or_else(|| Error::failed("the trajectory is not initialized"))?;
             self.plan = Some(
                 Plan::new(&sc, &geo)
-                    .map_err(|e| ModelError::error(format!("infeasible plan: {e}")))?,
+                    .map_err(|e| Error::refused(format!("infeasible plan: {e}")))?,
             );
         }
         Ok(self.plan.as_ref().expect("set above"))
     }
 
-    fn write_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
+    fn write_outputs(&mut self, v: &mut Values, t: f64) -> Result {
         let plan = self.plan()?;
         let s = plan.sample(t);
         let f0 = plan.f_start();
@@ -159,7 +162,7 @@ impl Model for Trajectory {
         ROWS
     }
 
-    fn initialize(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result<(), ModelError> {
+    fn initialize(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result {
         *self = Trajectory {
             inputs: Some(read(v)?),
             plan: None,
@@ -167,22 +170,11 @@ impl Model for Trajectory {
         self.write_outputs(v, t)
     }
 
-    fn update_outputs(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        _log: &mut Logger,
-    ) -> Result<(), ModelError> {
+    fn update_outputs(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result {
         self.write_outputs(v, t)
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        t: f64,
-        h: f64,
-        _log: &mut Logger,
-    ) -> Result<(), ModelError> {
+    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _log: &mut Logger) -> Result {
         self.write_outputs(v, t + h)
     }
 }

@@ -1,4 +1,4 @@
-//! Writes `modelDescription/mobman_trajectory.xml` and `dist/mobman_trajectory.fmu` (see `mobman_packager::main`).
+//! `package-mobman_trajectory fmu` zips `dist/mobman_trajectory.fmu`; `package-mobman_trajectory xml` writes `modelDescription/mobman_trajectory.xml` (see `mobman_packager::main`).
 
 fn main() {
     mobman_packager::main::<mobman_trajectory::Trajectory>(
