@@ -34,6 +34,11 @@ macro_rules! conformance_tests {
         fn state_and_reset() {
             $crate::conformance::state_and_reset(&$spec);
         }
+
+        #[test]
+        fn serialized_states_are_checked() {
+            $crate::conformance::serialized_states_are_checked(&$spec);
+        }
     };
 }
 
@@ -394,6 +399,111 @@ pub fn state_and_reset(spec: &Spec) {
     assert_eq!(unsafe { (fmu.api.reset)(i.c) }, fmi2Status::fmi2OK);
     i.initialize(&[]);
     assert_eq!(run(&i, spec, 0, 0, 150), whole, "after fmi2Reset");
+}
+
+/// A small deterministic generator (xorshift64*) for the test's random bytes.
+struct Noise(u64);
+
+impl Noise {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    fn bytes(&mut self, n: usize) -> Vec<u8> {
+        (0..n).map(|_| self.next() as u8).collect()
+    }
+}
+
+/// `bytes` with a recomputed checksum: an alteration the CRC cannot see, so a later check
+/// must.
+fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
+    let n = bytes.len() - 4;
+    let crc = crc32fast::hash(&bytes[..n]);
+    bytes[n..].copy_from_slice(&crc.to_le_bytes());
+    bytes
+}
+
+/// Issue 14, SPEC §4: `fmi2DeSerializeFMUstate` takes exactly the bytes this FMU wrote. Random
+/// bytes, right-size random bytes, every single flipped bit, every truncation, trailing bytes,
+/// another FMU's state, an older format version and another interface's GUID are all refused
+/// with `fmi2Error` and a message, and leave the instance as it was.
+pub fn serialized_states_are_checked(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let i = ready(&fmu, "format");
+    run(&i, spec, 0, 0, 10);
+    let good = i.serialized();
+    let before = good.clone();
+    assert_eq!(i.restore(&good), fmi2Status::fmi2OK);
+    let refused = |bytes: &[u8], what: &str, needle: &str| {
+        let st = i.restore(bytes);
+        assert_refused(&i, st, what, needle, &before);
+    };
+    let mut noise = Noise(0x9e37_79b9_7f4a_7c15);
+    for n in [0, 1, 16, 40, 1000] {
+        refused(
+            &noise.bytes(n),
+            &format!("{n} random bytes"),
+            "not a serialized state",
+        );
+    }
+    for k in 0..20 {
+        let junk = noise.bytes(good.len());
+        refused(&junk, &format!("right-size random bytes #{k}"), "no header");
+        // The right header in front of random bytes: only the checksum can tell.
+        let mut forged = good[..28].to_vec();
+        forged.extend_from_slice(&junk[28..]);
+        refused(&forged, "a header over random bytes", "checksum");
+        // ... and with a checksum that fits: the payload must still be refused.
+        refused(
+            &resealed(forged),
+            "random payload, resealed",
+            "not a serialized state",
+        );
+    }
+    for bit in 0..good.len() * 8 {
+        let mut b = good.clone();
+        b[bit / 8] ^= 1 << (bit % 8);
+        refused(&b, &format!("bit {bit} flipped"), "not a serialized state");
+    }
+    for n in 0..good.len() {
+        refused(
+            &good[..n],
+            &format!("truncated to {n} bytes"),
+            "not a serialized state",
+        );
+    }
+    let mut padded = good.clone();
+    padded.push(0);
+    refused(&padded, "a byte appended", "truncated or padded");
+    // Version 1 (the format before issue 14), sealed as a writer of it would have.
+    let mut old = good.clone();
+    old[16..20].copy_from_slice(&1u32.to_le_bytes());
+    refused(&resealed(old), "format version 1", "format version 1");
+    // The same FMU identifier with another interface GUID (a last hex digit changed).
+    let g = good
+        .windows(fmu.guid.len())
+        .position(|w| w == fmu.guid.as_bytes())
+        .expect("the GUID is in the header");
+    let mut other = good.clone();
+    let last = g + fmu.guid.len() - 2;
+    other[last] = if other[last] == b'0' { b'1' } else { b'0' };
+    refused(
+        &resealed(other),
+        "another interface's GUID",
+        "another version",
+    );
+    // Another FMU's perfectly good state.
+    for id in crate::FMU_IDS.iter().filter(|id| **id != spec.id) {
+        let other_fmu = Fmu::load(id);
+        let o = ready(&other_fmu, "other");
+        refused(&o.serialized(), &format!("a state of {id}"), id);
+    }
+    // The instance still restores its own state and steps.
+    assert_eq!(i.restore(&good), fmi2Status::fmi2OK);
+    assert_eq!(i.do_step(10.0 * STEP, STEP), fmi2Status::fmi2OK);
 }
 
 fn assert_refused(i: &Instance, status: fmi2Status, what: &str, needle: &str, before: &[u8]) {

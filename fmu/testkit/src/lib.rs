@@ -13,6 +13,9 @@ use std::ffi::{CStr, CString};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+/// The model identifiers of the FMUs of this repository.
+pub const FMU_IDS: [&str; 3] = ["mobman_plant", "mobman_controller", "mobman_trajectory"];
+
 /// The repository root (two levels above this crate).
 pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
