@@ -174,16 +174,22 @@ impl Controller {
     }
 }
 
+/// Sweeps the SVD may take: a 4x4 converges in a handful. nalgebra's `svd()` has no bound and
+/// never returns on a non-finite matrix (found by issue 14's worst-argument test: inputs of
+/// `f64::MAX` hung the controller FMU).
+const SVD_MAX_ITERATIONS: usize = 200;
+
 /// `J^T (J J^T + mu2 I)^-1 y`; with `mu2 = 0` at an exact singularity, the minimum-norm
-/// least-squares answer (by SVD), so the result is finite whatever happens.
+/// least-squares answer (by SVD), so the result is finite for any finite `J`; NaN (which the
+/// FMU refuses) when there is no answer.
 fn damped_solve(j: &M4, y: &V4, mu2: f64) -> V4 {
     let a = j * j.transpose() + M4::identity() * mu2;
     match a.cholesky() {
         Some(c) => j.transpose() * c.solve(y),
         None => j
-            .svd(true, true)
-            .solve(y, 1e-12)
-            .unwrap_or_else(|_| V4::zeros()),
+            .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
+            .and_then(|svd| svd.solve(y, 1e-12).ok())
+            .unwrap_or_else(|| V4::repeat(f64::NAN)),
     }
 }
 

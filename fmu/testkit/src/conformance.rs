@@ -36,6 +36,16 @@ macro_rules! conformance_tests {
         }
 
         #[test]
+        fn every_call_returns_in_bounded_time() {
+            $crate::conformance::every_call_returns_in_bounded_time(&$spec);
+        }
+
+        #[test]
+        fn instances_on_threads_and_a_thousand_at_once() {
+            $crate::conformance::instances_on_threads_and_a_thousand_at_once(&$spec);
+        }
+
+        #[test]
         fn serialized_states_are_checked() {
             $crate::conformance::serialized_states_are_checked(&$spec);
         }
@@ -399,6 +409,157 @@ pub fn state_and_reset(spec: &Spec) {
     assert_eq!(unsafe { (fmu.api.reset)(i.c) }, fmi2Status::fmi2OK);
     i.initialize(&[]);
     assert_eq!(run(&i, spec, 0, 0, 150), whole, "after fmi2Reset");
+}
+
+/// The worst arguments we can think of, each call under the watchdog's time limit.
+const WORST_REALS: [f64; 12] = [
+    0.0,
+    1e-6,
+    5e-324,
+    -5e-324,
+    1e-300,
+    1e-9,
+    1e3,
+    1e300,
+    -1e300,
+    f64::MAX,
+    f64::MIN,
+    f64::MIN_POSITIVE,
+];
+const WORST_STEPS: [f64; 9] = [5e-324, 1e-300, 1e-12, 0.1, 1.0, 1e3, 1e300, f64::MAX, 0.5];
+
+fn explained(i: &Instance, status: fmi2Status, what: &str) {
+    let msgs = i.take_messages();
+    if status != fmi2Status::fmi2OK {
+        assert!(
+            msgs.iter().any(|m| m.status == status),
+            "{what} gave {status:?} with no message of that status: {msgs:?}"
+        );
+    }
+    assert!(msgs.iter().all(|m| m.format == "%s"), "{msgs:?}");
+}
+
+/// Issue 14, SPEC §4: every parameter at every extreme value, then steps of every extreme
+/// size with every input at an extreme, each call under [`crate::watchdog::LIMIT`]: every call
+/// returns, every non-OK status is explained, and an accepted step leaves finite outputs.
+pub fn every_call_returns_in_bounded_time(spec: &Spec) {
+    use crate::watchdog::bounded;
+    use fmi2Status::*;
+    let fmu = Fmu::load(spec.id);
+    let params: Vec<String> = fmu
+        .variables
+        .iter()
+        .filter(|v| v.causality == "parameter" && v.real)
+        .map(|v| v.name.clone())
+        .collect();
+    let inputs = fmu.names("input");
+    for p in &params {
+        for x in WORST_REALS {
+            let i = fmu.instantiate("worst");
+            assert_eq!(i.setup(0.0, None), fmi2OK);
+            assert_eq!(i.enter_init(), fmi2OK);
+            assert_eq!(i.set_reals(&[p], &[x]), fmi2OK);
+            let st = bounded(
+                || format!("{}: exit init with {p} = {x:e}", spec.id),
+                || i.exit_init(),
+            );
+            explained(&i, st, &format!("{p} = {x:e}"));
+            if st != fmi2OK {
+                assert_eq!(st, fmi2Error, "{p} = {x:e}");
+                continue;
+            }
+            let st = bounded(
+                || format!("{}: 0.1 s step with {p} = {x:e}", spec.id),
+                || i.do_step(0.0, 0.1),
+            );
+            explained(&i, st, &format!("step with {p} = {x:e}"));
+            if st == fmi2OK {
+                assert!(i.all_reals().iter().all(|v| v.is_finite()), "{p} = {x:e}");
+            }
+        }
+    }
+    for h in WORST_STEPS {
+        for x in WORST_REALS {
+            let i = ready(&fmu, "worst-step");
+            for n in &inputs {
+                assert_eq!(i.set_reals(&[n], &[x]), fmi2OK);
+            }
+            let st = bounded(
+                || format!("{}: step of {h:e} s, inputs {x:e}", spec.id),
+                || i.do_step(0.0, h),
+            );
+            explained(&i, st, &format!("h = {h:e}, inputs {x:e}"));
+            let (got, values) = bounded(
+                || format!("{}: get after h = {h:e}", spec.id),
+                || {
+                    i.try_reals(
+                        &fmu.names("output")
+                            .iter()
+                            .map(|s| s.as_str())
+                            .collect::<Vec<_>>(),
+                    )
+                },
+            );
+            explained(&i, got, &format!("outputs after h = {h:e}, inputs {x:e}"));
+            if st == fmi2OK && got == fmi2OK {
+                assert!(
+                    values.iter().all(|v| v.is_finite()),
+                    "h = {h:e}, inputs {x:e}: {values:?}"
+                );
+            }
+        }
+    }
+}
+
+/// SPEC §4: instances called from several threads at once (one thread per instance) give
+/// exactly their serial results; a thousand live instances are independent. Prints the memory
+/// per instance.
+pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    let n = 300;
+    let alone: Vec<Vec<Vec<f64>>> = (0..2)
+        .map(|w| run(&ready(&fmu, "alone"), spec, w, 0, n))
+        .collect();
+    std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..4)
+            .map(|k| {
+                let fmu = &fmu;
+                scope.spawn(move || run(&ready(fmu, &format!("thread {k}")), spec, k % 2, 0, n))
+            })
+            .collect();
+        for (k, w) in workers.into_iter().enumerate() {
+            assert_eq!(w.join().expect("no panic"), alone[k % 2], "thread {k}");
+        }
+    });
+    let rss = || -> f64 {
+        let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+        let pages: f64 = statm
+            .split_whitespace()
+            .nth(1)
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(0.0);
+        pages * 4096.0
+    };
+    let before = rss();
+    let many: Vec<Instance> = (0..1000)
+        .map(|k| ready(&fmu, &format!("many {k}")))
+        .collect();
+    let per = (rss() - before) / 1000.0;
+    println!(
+        "{}: about {:.1} kB per live instance",
+        spec.id,
+        per / 1024.0
+    );
+    for (k, pair) in alone[0].iter().zip(&alone[1]).take(5).enumerate() {
+        for (j, i) in many.iter().enumerate() {
+            let want = if j % 2 == 0 { pair.0 } else { pair.1 };
+            assert_eq!(
+                &run(i, spec, j % 2, k, 1)[0],
+                want,
+                "instance {j}, step {k}"
+            );
+        }
+    }
 }
 
 /// A small deterministic generator (xorshift64*) for the test's random bytes.

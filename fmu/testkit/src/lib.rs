@@ -5,6 +5,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 pub mod conformance;
+pub mod watchdog;
 
 use libc::{c_char, c_int, c_void};
 use mobman_fmi2::sys::*;
