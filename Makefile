@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory
 RELEASE := target/release
 
-.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench venv clean
+.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz venv clean
 
 all: demo
 
@@ -63,6 +63,13 @@ valgrind: build
 	  valgrind -q --leak-check=full --show-leak-kinds=definite,indirect \
 	    --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $(RELEASE)/fmu-cycle $$id || exit 1; \
 	done
+
+## The FMI call-sequence fuzzer at length: FUZZ_CASES random sequences per FMU (`make test`
+## runs 3000); prints what the sequences reached.
+FUZZ_CASES ?= 100000
+fuzz: build
+	MOBMAN_FUZZ_CASES=$(FUZZ_CASES) $(CARGO) test --release -p mobman-plant -p mobman-controller \
+	  -p mobman-trajectory --test abi -- --nocapture random_call_sequences
 
 ## Benchmarks (figures only, no assertions): criterion for the model crate, the co-simulation.
 bench: fmus venv

@@ -45,6 +45,21 @@ macro_rules! conformance_tests {
             $crate::conformance::instances_on_threads_and_a_thousand_at_once(&$spec);
         }
 
+        /// Issue 14: `MOBMAN_FUZZ_CASES` random call sequences (default 3000).
+        #[test]
+        fn random_call_sequences_follow_the_standard() {
+            let cases = std::env::var("MOBMAN_FUZZ_CASES")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(3000);
+            // A seed of each FMU's own, so the three see different sequences.
+            let seed = $spec.id.len() as u64;
+            match $crate::fuzz::fuzz($spec.id, cases, seed) {
+                Ok(c) => println!("{}: no violation in {c:?}", $spec.id),
+                Err(e) => panic!("{e}"),
+            }
+        }
+
         #[test]
         fn serialized_states_are_checked() {
             $crate::conformance::serialized_states_are_checked(&$spec);
@@ -563,18 +578,18 @@ pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
 }
 
 /// A small deterministic generator (xorshift64*) for the test's random bytes.
-struct Noise(u64);
+pub struct Noise(pub u64);
 
 impl Noise {
-    fn next(&mut self) -> u64 {
+    pub fn next_u64(&mut self) -> u64 {
         self.0 ^= self.0 >> 12;
         self.0 ^= self.0 << 25;
         self.0 ^= self.0 >> 27;
         self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
     }
 
-    fn bytes(&mut self, n: usize) -> Vec<u8> {
-        (0..n).map(|_| self.next() as u8).collect()
+    pub fn bytes(&mut self, n: usize) -> Vec<u8> {
+        (0..n).map(|_| self.next_u64() as u8).collect()
     }
 }
 

@@ -5,6 +5,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 pub mod conformance;
+pub mod fuzz;
 pub mod watchdog;
 
 use libc::{c_char, c_int, c_void};
