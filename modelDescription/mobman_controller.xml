@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)" guid="{1d728c65-92f6-557f-b029-160947a35c7f}" description="tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos &amp; Poulakakis, Eqs. 23-24)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)" guid="{c7c3f99e-5217-5438-b2c5-e25c6edb5dfa}" description="tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos &amp; Poulakakis, Eqs. 23-24)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/s">
@@ -89,10 +89,10 @@
       <Real start="0.175" unit="m" min="0.0001" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="k_p" valueReference="13" description="Position gain, K_p = k_p I" causality="parameter" variability="fixed" initial="exact">
-      <Real start="36" unit="1/s2"/>
+      <Real start="36" unit="1/s2" min="0.000001" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="k_v" valueReference="14" description="Velocity gain, K_v = k_v I" causality="parameter" variability="fixed" initial="exact">
-      <Real start="12" unit="1/s"/>
+      <Real start="12" unit="1/s" min="0.000001" max="1000000"/>
     </ScalarVariable>
     <ScalarVariable name="x_E" valueReference="15" description="Measured end effector x" causality="input" variability="continuous">
       <Real start="0" unit="m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{bc0b6700-c537-5c55-9252-96aa3ba25836}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{16ba937d-9bc0-55a0-b56c-4f9860dc177a}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -92,10 +92,10 @@
       <Real start="2.0943951023931953" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_1_start" valueReference="16" description="Start shoulder angle (at rest)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.4886921905584123" unit="rad" displayUnit="deg"/>
+      <Real start="-0.4886921905584099" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_2_start" valueReference="17" description="Start elbow angle (at rest)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.3839724354387525" unit="rad" displayUnit="deg"/>
+      <Real start="-0.3839724354387566" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="18" description="Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps" causality="parameter" variability="fixed" initial="exact">
       <Real start="0.005" unit="s" min="0.000001"/>

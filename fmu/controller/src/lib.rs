@@ -5,6 +5,7 @@
 use mobman_fmi2::error::Result;
 use mobman_fmi2::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
+use mobman_model::controller::GAIN_RANGE;
 use mobman_model::{Controller, Measurement, Reference, V4};
 use serde::{Deserialize, Serialize};
 
@@ -43,8 +44,8 @@ const DET_DEPS: &[u32] = &[
 
 variables! {
     pub enum Vr = N_PARAMS, pub const ROWS {
-        k_p = parameter(36.0, "1/s2", "Position gain, K_p = k_p I"),
-        k_v = parameter(12.0, "1/s", "Velocity gain, K_v = k_v I"),
+        k_p = bounded_parameter(36.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s2", "Position gain, K_p = k_p I"),
+        k_v = bounded_parameter(12.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s", "Velocity gain, K_v = k_v I"),
         x_E = input(0.0, "m", "Measured end effector x"),
         y_E = input(0.0, "m", "Measured end effector y"),
         x_F = input(0.0, "m", "Measured arm base x"),

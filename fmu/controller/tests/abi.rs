@@ -65,6 +65,8 @@ const SPEC: Spec = Spec {
     id: "mobman_controller",
     inputs,
     bad_parameter: ("l_G", 0.0, "l_G"),
+    // Its steps cannot fail: it never reaches the Error state.
+    to_error: None,
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_controller::ControllerFmu);

@@ -89,6 +89,10 @@ impl Default for Controller {
     }
 }
 
+/// Range of the gains `k_p` (1/s^2) and `k_v` (1/s) that [`Controller::validate`] accepts:
+/// positive (a stable design), and small enough that the torques stay finite.
+pub const GAIN_RANGE: (f64, f64) = (1e-6, 1e6);
+
 /// Default `|sin theta_2|` below which the controller damps its inverse of `J_a`. The paper's
 /// scenario keeps `|sin theta_2| >= 0.26`, so it never damps there.
 pub const DAMPING_THRESHOLD: f64 = 0.05;
@@ -118,8 +122,10 @@ impl Controller {
                 })
             }
         };
-        check("k_p", self.k_p, self.k_p > 0.0, "must be > 0")?;
-        check("k_v", self.k_v, self.k_v > 0.0, "must be > 0")?;
+        let (lo, hi) = GAIN_RANGE;
+        let gain = |k: f64| (lo..=hi).contains(&k);
+        check("k_p", self.k_p, gain(self.k_p), "outside [1e-6, 1e6]")?;
+        check("k_v", self.k_v, gain(self.k_v), "outside [1e-6, 1e6]")?;
         let t = self.damping_threshold;
         check("damping_threshold", t, (0.0..1.0).contains(&t), "in [0, 1)")?;
         check(

@@ -21,12 +21,13 @@ const E_START: &[u32] = &[
 
 variables! {
     pub enum Vr = N_PARAMS, pub const ROWS {
-        // SPEC §2's plant start: at rest at q_d(0) + (0.02 m, -0.02 m, 0, +2°, -2°).
+        // SPEC §2's plant start: at rest at q_d(0) + (0.02 m, -0.02 m, 0, +2°, -2°), with q_d(0)
+        // the trajectory's plan (its inverse kinematics); a test checks them bit for bit.
         x_F_start = parameter(0.40029294983601593, "m", "Start of x_F (at rest)"),
         y_F_start = parameter(-0.14889241727506783, "m", "Start of y_F (at rest)"),
         phi_start = parameter(2.0943951023931953, "rad", "Start heading (at rest)"),
-        theta_1_start = parameter(-0.4886921905584123, "rad", "Start shoulder angle (at rest)"),
-        theta_2_start = parameter(-0.3839724354387525, "rad", "Start elbow angle (at rest)"),
+        theta_1_start = parameter(-0.4886921905584099, "rad", "Start shoulder angle (at rest)"),
+        theta_2_start = parameter(-0.3839724354387566, "rad", "Start elbow angle (at rest)"),
         max_step = bounded_parameter(DEFAULT_MAX_STEP, MIN_MAX_STEP, f64::INFINITY, "s", "Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps"),
         tau_l = input(0.0, "N.m", "Left wheel torque, held over the step"),
         tau_r = input(0.0, "N.m", "Right wheel torque, held over the step"),

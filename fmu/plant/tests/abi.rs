@@ -1,6 +1,6 @@
 //! `mobman_plant` through the C ABI: FMI conformance (issue 3) and agreement with the model crate.
 
-use mobman_fmi2::sys::fmi2Status::fmi2OK;
+use mobman_fmi2::sys::fmi2Status::{fmi2Error, fmi2OK};
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use mobman_testkit::conformance::Spec;
@@ -27,10 +27,19 @@ fn inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
     ]
 }
 
+/// Torques of 1e300 N m make the integration overflow: the step fails, the instance is in
+/// the Error state (FMI 2.0 section 4.2.4).
+fn to_error(i: &mobman_testkit::Instance) {
+    let names = ["tau_l", "tau_r", "tau_1", "tau_2"];
+    assert_eq!(i.set_reals(&names, &[1e300; 4]), fmi2OK);
+    assert_eq!(i.do_step(0.0, 1e-3), fmi2Error, "{:?}", i.take_messages());
+}
+
 const SPEC: Spec = Spec {
     id: "mobman_plant",
     inputs,
     bad_parameter: ("l_G", 0.0, "l_G"),
+    to_error: Some(to_error),
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);

@@ -61,6 +61,11 @@ macro_rules! conformance_tests {
         }
 
         #[test]
+        fn declared_ranges_are_enforced() {
+            $crate::conformance::declared_ranges_are_enforced(&$spec);
+        }
+
+        #[test]
         fn serialized_states_are_checked() {
             $crate::conformance::serialized_states_are_checked(&$spec);
         }
@@ -75,6 +80,8 @@ pub struct Spec {
     /// A parameter value that must be refused when initialization ends, and a text the
     /// message must contain.
     pub bad_parameter: (&'static str, f64, &'static str),
+    /// From step mode into the Error state (a step that fails), for an FMU that can fail.
+    pub to_error: Option<fn(&Instance)>,
 }
 
 const STEP: f64 = 1e-3;
@@ -86,16 +93,18 @@ enum S {
     Initialization,
     StepComplete,
     Terminated,
+    Error,
 }
 
-const STATES: [S; 4] = [
+const STATES: [S; 5] = [
     S::Instantiated,
     S::Initialization,
     S::StepComplete,
     S::Terminated,
+    S::Error,
 ];
 
-fn bring<'a>(fmu: &'a Fmu, s: S) -> Instance<'a> {
+fn bring<'a>(fmu: &'a Fmu, s: S, spec: &Spec) -> Instance<'a> {
     let i = fmu.instantiate("conformance");
     if matches!(s, S::Instantiated) {
         return i;
@@ -109,43 +118,63 @@ fn bring<'a>(fmu: &'a Fmu, s: S) -> Instance<'a> {
     if matches!(s, S::Terminated) {
         assert_eq!(unsafe { (fmu.api.terminate)(i.c) }, fmi2Status::fmi2OK);
     }
+    if matches!(s, S::Error) {
+        let to_error = spec.to_error.expect("only FMUs that can fail reach Error");
+        to_error(&i);
+        i.take_messages();
+    }
     i
 }
 
 /// The FMI 2.0 co-simulation table (section 4.2.4): is the call allowed in
-/// [Instantiated, InitializationMode, StepComplete, Terminated]?
-const TABLE: [(&str, [bool; 4]); 31] = [
-    ("fmi2SetDebugLogging", [true, true, true, true]),
-    ("fmi2SetupExperiment", [true, false, false, false]),
-    ("fmi2EnterInitializationMode", [true, false, false, false]),
-    ("fmi2ExitInitializationMode", [false, true, false, false]),
-    ("fmi2Terminate", [false, false, true, false]),
-    ("fmi2Reset", [true, true, true, true]),
-    ("fmi2GetReal", [false, true, true, true]),
-    ("fmi2GetInteger", [false, true, true, true]),
-    ("fmi2GetBoolean", [false, true, true, true]),
-    ("fmi2GetString", [false, true, true, true]),
-    ("fmi2SetReal", [true, true, true, false]),
-    ("fmi2SetInteger", [true, true, true, false]),
-    ("fmi2SetBoolean", [true, true, true, false]),
-    ("fmi2SetString", [true, true, true, false]),
-    ("fmi2GetFMUstate", [true, true, true, true]),
-    ("fmi2SetFMUstate", [true, true, true, true]),
-    ("fmi2FreeFMUstate", [true, true, true, true]),
-    ("fmi2SerializedFMUstateSize", [true, true, true, true]),
-    ("fmi2SerializeFMUstate", [true, true, true, true]),
-    ("fmi2DeSerializeFMUstate", [true, true, true, true]),
-    ("fmi2GetDirectionalDerivative", [false, true, true, true]),
-    ("fmi2SetRealInputDerivatives", [true, true, true, false]),
-    ("fmi2GetRealOutputDerivatives", [false, false, true, true]),
-    ("fmi2DoStep", [false, false, true, false]),
-    ("fmi2CancelStep", [false, false, false, false]),
-    ("fmi2GetStatus", [false, false, true, true]),
-    ("fmi2GetRealStatus", [false, false, true, true]),
-    ("fmi2GetIntegerStatus", [false, false, true, true]),
-    ("fmi2GetBooleanStatus", [false, false, true, true]),
-    ("fmi2GetStringStatus", [false, false, true, true]),
-    ("fmi2GetTypesPlatform", [true, true, true, true]),
+/// [Instantiated, InitializationMode, StepComplete, Terminated, Error]?
+const TABLE: [(&str, [bool; 5]); 31] = [
+    ("fmi2SetDebugLogging", [true, true, true, true, true]),
+    ("fmi2SetupExperiment", [true, false, false, false, false]),
+    (
+        "fmi2EnterInitializationMode",
+        [true, false, false, false, false],
+    ),
+    (
+        "fmi2ExitInitializationMode",
+        [false, true, false, false, false],
+    ),
+    ("fmi2Terminate", [false, false, true, false, false]),
+    ("fmi2Reset", [true, true, true, true, true]),
+    ("fmi2GetReal", [false, true, true, true, true]),
+    ("fmi2GetInteger", [false, true, true, true, true]),
+    ("fmi2GetBoolean", [false, true, true, true, true]),
+    ("fmi2GetString", [false, true, true, true, true]),
+    ("fmi2SetReal", [true, true, true, false, false]),
+    ("fmi2SetInteger", [true, true, true, false, false]),
+    ("fmi2SetBoolean", [true, true, true, false, false]),
+    ("fmi2SetString", [true, true, true, false, false]),
+    ("fmi2GetFMUstate", [true, true, true, true, true]),
+    ("fmi2SetFMUstate", [true, true, true, true, true]),
+    ("fmi2FreeFMUstate", [true, true, true, true, true]),
+    ("fmi2SerializedFMUstateSize", [true, true, true, true, true]),
+    ("fmi2SerializeFMUstate", [true, true, true, true, true]),
+    ("fmi2DeSerializeFMUstate", [true, true, true, true, true]),
+    (
+        "fmi2GetDirectionalDerivative",
+        [false, true, true, true, true],
+    ),
+    (
+        "fmi2SetRealInputDerivatives",
+        [true, true, true, false, false],
+    ),
+    (
+        "fmi2GetRealOutputDerivatives",
+        [false, false, true, true, true],
+    ),
+    ("fmi2DoStep", [false, false, true, false, false]),
+    ("fmi2CancelStep", [false, false, false, false, false]),
+    ("fmi2GetStatus", [false, false, true, true, false]),
+    ("fmi2GetRealStatus", [false, false, true, true, false]),
+    ("fmi2GetIntegerStatus", [false, false, true, true, false]),
+    ("fmi2GetBooleanStatus", [false, false, true, true, false]),
+    ("fmi2GetStringStatus", [false, false, true, true, false]),
+    ("fmi2GetTypesPlatform", [true, true, true, true, true]),
 ];
 
 /// Calls `name` with harmless arguments; the statuses a legal call may answer with.
@@ -287,7 +316,10 @@ pub fn state_machine(spec: &Spec) {
     let first_input = fmu.names("input").first().map(|n| fmu.vr(n));
     for (name, allowed) in TABLE {
         for (k, state) in STATES.iter().enumerate() {
-            let i = bring(&fmu, *state);
+            if matches!(state, S::Error) && spec.to_error.is_none() {
+                continue;
+            }
+            let i = bring(&fmu, *state, spec);
             let before = i.serialized();
             i.take_messages();
             let (status, legal) = unsafe { call(&i, name, first_input) };
@@ -573,6 +605,48 @@ pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
                 want,
                 "instance {j}, step {k}"
             );
+        }
+    }
+}
+
+/// SPEC §3: a parameter's declared `min` and `max` are what the FMU enforces: just outside
+/// either, initialization ends with `fmi2Error` and a message naming the parameter; every
+/// physical parameter (masses, inertias, lengths, `max_step`) declares a minimum.
+pub fn declared_ranges_are_enforced(spec: &Spec) {
+    let fmu = Fmu::load(spec.id);
+    for v in fmu
+        .variables
+        .iter()
+        .filter(|v| v.causality == "parameter" && v.real)
+    {
+        let physical = !v.name.ends_with("_start")
+            && ![
+                "x_E_end",
+                "y_E_end",
+                "x_F_end",
+                "y_F_end",
+                "crack_amplitude",
+                "crack_waves",
+            ]
+            .contains(&v.name.as_str());
+        assert!(
+            !physical || v.min.is_some_and(|m| m > 0.0),
+            "{}: parameter {} declares no positive minimum",
+            spec.id,
+            v.name
+        );
+        let outside = [
+            v.min.map(|m| m * (1.0 - 1e-9) - f64::MIN_POSITIVE),
+            v.max.map(|m| m * (1.0 + 1e-9)),
+        ];
+        for x in outside.into_iter().flatten() {
+            let i = fmu.instantiate("range");
+            assert_eq!(i.setup(0.0, None), fmi2Status::fmi2OK);
+            assert_eq!(i.enter_init(), fmi2Status::fmi2OK);
+            assert_eq!(i.set_reals(&[&v.name], &[x]), fmi2Status::fmi2OK);
+            let before = i.serialized();
+            let st = i.exit_init();
+            assert_refused(&i, st, &format!("{} = {x:e}", v.name), &v.name, &before);
         }
     }
 }

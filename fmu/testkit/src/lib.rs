@@ -158,6 +158,10 @@ pub struct ScalarVariable {
     pub vr: u32,
     pub causality: String,
     pub real: bool,
+    /// `start`, `min` and `max` of the type element, where declared.
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
 }
 
 /// A loaded FMU: the library, its API and what its model description says.
@@ -184,7 +188,7 @@ impl Fmu {
     /// from `cargo build` (the Makefile does both); a library older than the sources is refused.
     pub fn load(id: &str) -> Self {
         let path = profile_dir().join(format!("lib{id}.so"));
-        check_fresh(&path);
+        check_fresh(&path, id);
         let xml_path = repo_root()
             .join("modelDescription")
             .join(format!("{id}.xml"));
@@ -290,7 +294,9 @@ fn newest(dir: &Path) -> std::time::SystemTime {
     t
 }
 
-fn check_fresh(lib: &Path) {
+/// Refuses a library older than the sources it is built from (the shared crates and its own;
+/// another FMU's changes do not make it stale, and cargo does not rebuild it for them).
+fn check_fresh(lib: &Path, id: &str) {
     let built = std::fs::metadata(lib)
         .and_then(|m| m.modified())
         .unwrap_or_else(|e| {
@@ -299,18 +305,12 @@ fn check_fresh(lib: &Path) {
                 lib.display()
             )
         });
-    let src = [
-        "model",
-        "fmi2",
-        "common",
-        "plant",
-        "controller",
-        "trajectory",
-    ]
-    .iter()
-    .map(|c| newest(&repo_root().join("fmu").join(c).join("src")))
-    .max()
-    .unwrap_or(std::time::UNIX_EPOCH);
+    let own = id.trim_start_matches("mobman_");
+    let src = ["model", "fmi2", "common", own]
+        .iter()
+        .map(|c| newest(&repo_root().join("fmu").join(c).join("src")))
+        .max()
+        .unwrap_or(std::time::UNIX_EPOCH);
     assert!(
         built >= src,
         "{} is older than the sources; rebuild it: cargo build --release --workspace (make test does)",
@@ -335,11 +335,16 @@ fn parse(xml: &str) -> (String, Vec<ScalarVariable>) {
                             .unwrap_or(u32::MAX),
                         causality: attr(&e, "causality").unwrap_or_else(|| "local".into()),
                         real: false,
+                        start: None,
+                        min: None,
+                        max: None,
                     })
                 }
                 b"Real" | b"Integer" => {
                     if let Some(mut v) = current.take() {
                         v.real = e.name().as_ref() == b"Real";
+                        let num = |a| attr(&e, a).and_then(|x| x.parse().ok());
+                        (v.start, v.min, v.max) = (num("start"), num("min"), num("max"));
                         vars.push(v);
                     }
                 }

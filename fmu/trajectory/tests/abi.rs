@@ -15,6 +15,8 @@ const SPEC: Spec = Spec {
     inputs,
     // SPEC §4: the refusal names the time.
     bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
+    // Its steps cannot fail: it never reaches the Error state.
+    to_error: None,
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_trajectory::Trajectory);

@@ -1,0 +1,115 @@
+//! Issue 14: the three FMUs, co-simulated through the C ABI by a master written here, give the
+//! in-Rust closed loop of the model crate (SPEC §2), and the plant's default start is the
+//! trajectory's plan at t = 0 plus SPEC §2's offset.
+
+use mobman_fmi2::sys::fmi2Status::fmi2OK;
+use mobman_model::closed_loop::{paper_initial_offset, ClosedLoop};
+use mobman_model::{Params, Plan, Platform, Scenario};
+use mobman_testkit::Fmu;
+
+const START: [&str; 5] = [
+    "x_F_start",
+    "y_F_start",
+    "phi_start",
+    "theta_1_start",
+    "theta_2_start",
+];
+const PLANNED: [&str; 5] = ["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"];
+
+fn paper_loop() -> ClosedLoop {
+    let p = Params::default();
+    ClosedLoop::paper(
+        Plan::new(&Scenario::paper(Platform::DifferentialDrive), &p).unwrap(),
+        p,
+    )
+}
+
+#[test]
+fn the_plants_default_start_is_the_plan_at_zero_plus_the_offset() {
+    let plant = Fmu::load("mobman_plant");
+    let traj = Fmu::load("mobman_trajectory");
+    let t = traj.instantiate("plan");
+    t.initialize(&[]);
+    let q_d0 = t.reals(&PLANNED);
+    let offset = paper_initial_offset();
+    for (k, name) in START.iter().enumerate() {
+        let start = plant.variables[plant.vr(name) as usize]
+            .start
+            .expect("a start value");
+        let want = q_d0[k] + offset[k];
+        assert_eq!(
+            start.to_bits(),
+            want.to_bits(),
+            "{name}: the plant's default {start:?} vs q_d(0) + offset = {want:?}"
+        );
+    }
+}
+
+#[test]
+fn the_fmu_closed_loop_is_the_in_rust_closed_loop() {
+    let (traj, ctl, plant) = (
+        Fmu::load("mobman_trajectory"),
+        Fmu::load("mobman_controller"),
+        Fmu::load("mobman_plant"),
+    );
+    let (t, c, p) = (
+        traj.instantiate("t"),
+        ctl.instantiate("c"),
+        plant.instantiate("p"),
+    );
+    for i in [&t, &c, &p] {
+        i.initialize(&[]);
+    }
+    // Wiring by shared names (SPEC §3).
+    let c_in = ctl.names("input");
+    let from_plant: Vec<&str> = c_in
+        .iter()
+        .filter(|n| plant.names("output").contains(n))
+        .map(|s| s.as_str())
+        .collect();
+    let from_traj: Vec<&str> = c_in
+        .iter()
+        .filter(|n| traj.names("output").contains(n))
+        .map(|s| s.as_str())
+        .collect();
+    assert_eq!(
+        from_plant.len() + from_traj.len(),
+        c_in.len(),
+        "every controller input is wired"
+    );
+    let torques = ["tau_l", "tau_r", "tau_1", "tau_2"];
+    let errors = ["e_x_E", "e_y_E", "e_x_F", "e_y_F"];
+
+    let cl = paper_loop();
+    let mut rust = Vec::new();
+    cl.run(cl.paper_start(), 8.0, |r| rust.push((r.e, r.tau)))
+        .unwrap();
+
+    let h = cl.h;
+    let (mut worst_e, mut worst_tau) = (0.0f64, 0.0f64);
+    for (k, (e_rust, tau_rust)) in rust.iter().enumerate() {
+        let time = k as f64 * h;
+        assert_eq!(c.set_reals(&from_plant, &p.reals(&from_plant)), fmi2OK);
+        assert_eq!(c.set_reals(&from_traj, &t.reals(&from_traj)), fmi2OK);
+        let tau = c.reals(&torques);
+        let e = c.reals(&errors);
+        assert_eq!(p.set_reals(&torques, &tau), fmi2OK);
+        for j in 0..4 {
+            worst_e = worst_e.max((e[j] - e_rust[j]).abs());
+            worst_tau = worst_tau.max((tau[j] - tau_rust[j]).abs());
+        }
+        if k + 1 == rust.len() {
+            break;
+        }
+        for i in [&t, &c, &p] {
+            assert_eq!(i.do_step(time, h), fmi2OK, "{:?}", i.take_messages());
+        }
+    }
+    println!("FMUs vs in-Rust loop over 8 s: max |de| = {worst_e:.3e} m, max |dtau| = {worst_tau:.3e} N m");
+    // The same functions from the same start; the trajectory FMU samples its plan at its own
+    // time t_k + h, the in-Rust loop at (k + 1) h: rounding apart (measured 3e-15 m, 6e-13 N m).
+    assert!(
+        worst_e <= 1e-13 && worst_tau <= 1e-10,
+        "{worst_e:e} m, {worst_tau:e} N m"
+    );
+}
