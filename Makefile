@@ -21,9 +21,11 @@ demo: fmus venv
 build:
 	$(CARGO) build --release --workspace
 
-## dist/<modelIdentifier>.fmu for the three FMUs.
+## dist/<modelIdentifier>.fmu for the three FMUs, and dist/mobman_scenario.json (SPEC §2's
+## error set and start offset, from the model crate, for the test-bench).
 fmus: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) --out dist || exit 1; done
+	@$(RELEASE)/mobman-scenario --out dist
 
 ## dist/mobman_closed_loop.ssp: the closed loop as an SSP 1.0 package (schema-checked).
 ssp: fmus venv

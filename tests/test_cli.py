@@ -73,18 +73,20 @@ def test_sensitivity_check_against_the_baseline(tmp_path):
     assert figs["paper_set"]["error_at_end"] <= 1e-5
 
 
-def test_bench_prints_a_split_that_adds_up():
-    r = run("bench", "--repeat", "1")
+def test_bench_measures_both_shares_on_their_own():
+    # Issue 14: the master's share (FMUs replaced by a no-op) and the FMUs' share (the same calls
+    # from a Rust master) are two separate measurements, so each can be wrong on its own; each
+    # is real time and, being part of the loop, shorter than it.
+    r = run("bench", "--repeat", "3")
     assert r.returncode == 0, r.stderr
     ms = {}
     for line in r.stdout.splitlines():
-        for key in ("stepping loop", "of which the master", "of which inside the FMUs"):
+        for key in ("stepping loop", "the master alone", "the FMUs alone"):
             if line.strip().startswith(key):
                 ms[key] = float(line.split(":")[1].split("ms")[0])
-    assert abs(ms["stepping loop"] - ms["of which the master"] - ms["of which inside the FMUs"]) <= 0.2
-    # Both shares are real time: the FMUs do work (the plant integrates 8000 steps) and so does Python.
-    assert 0.0 < ms["of which the master"] < ms["stepping loop"]
-    assert ms["of which inside the FMUs"] > 0.0
+    assert set(ms) == {"stepping loop", "the master alone", "the FMUs alone"}, r.stdout
+    assert 0.0 < ms["the master alone"] < ms["stepping loop"], ms
+    assert 0.0 < ms["the FMUs alone"] < ms["stepping loop"], ms
 
 
 def test_ssp_command_writes_a_valid_package(tmp_path):

@@ -4,7 +4,7 @@ import copy
 
 import pytest
 
-from mobman.scenario import PARAMETER_NAMES
+from mobman.scenario import parameter_names
 from mobman.sensitivity import LEVELS, compare, load_baseline, study
 
 
@@ -28,10 +28,10 @@ def test_the_bands_catch_a_one_percent_change(figures):
 
 def test_every_single_error_converges_and_grows_with_its_size(figures):
     single = figures["one_at_a_time"]
-    assert len(single) == len(PARAMETER_NAMES) * len(LEVELS)
+    assert len(single) == len(parameter_names()) * len(LEVELS)
     for f in single.values():
         assert f["error_at_end"] <= 1e-5
-    for name in PARAMETER_NAMES:
+    for name in parameter_names():
         for sign in (-1, 1):
             small, large = single[f"{name} {sign * 0.03:+.0%}"], single[f"{name} {sign * 0.05:+.0%}"]
             assert large["max_error_after_1_5_s"] > small["max_error_after_1_5_s"], name

@@ -9,16 +9,21 @@ The usual entry point is :class:`mobman.master.ClosedLoop`::
 
 from mobman.fmu import FmuError, FmuInstance, find_fmus
 from mobman.master import ClosedLoop, Result
-from mobman.scenario import PAPER_RELATIVE_ERRORS, PARAMETER_NAMES, initial_offset, parameter_error_set
+from mobman.scenario import (
+    initial_offset,
+    paper_relative_errors,
+    parameter_error_set,
+    parameter_names,
+)
 
 __all__ = [
-    "PAPER_RELATIVE_ERRORS",
-    "PARAMETER_NAMES",
     "ClosedLoop",
     "FmuError",
     "FmuInstance",
     "Result",
     "find_fmus",
     "initial_offset",
+    "paper_relative_errors",
     "parameter_error_set",
+    "parameter_names",
 ]

@@ -209,8 +209,24 @@ def master_overhead(steps):
     return time.perf_counter() - start
 
 
+def fmu_share(repeat):
+    """Milliseconds the same 8 s loop takes through the FMUs' C ABI with a Rust master
+    (``fmu-loop`` of the repository's ``target/release``, or ``$MOBMAN_FMU_LOOP``): the FMUs'
+    share measured on its own; ``None`` where the tool is not built."""
+    import os
+    import subprocess
+
+    tool = (
+        os.environ.get("MOBMAN_FMU_LOOP") or Path(__file__).resolve().parents[2] / "target/release/fmu-loop"
+    )
+    if not Path(tool).exists():
+        return None
+    out = subprocess.run([str(tool), "--repeat", str(repeat)], capture_output=True, text=True, check=True)
+    return float(out.stdout.split(":")[1].split("ms")[0])
+
+
 def cmd_bench(args):
-    """The paper scenario end to end, and the split between the FMUs and the master."""
+    """The paper scenario end to end, and its two shares, each measured on its own."""
     loop = ClosedLoop(fmus=args.fmus, step=args.step)
     totals, loops, masters = [], [], []
     for _ in range(args.repeat):
@@ -221,13 +237,17 @@ def cmd_bench(args):
         masters.append(master_overhead(result.timing["steps"]))
     steps = result.timing["steps"]
     best, master = min(loops), min(masters)
+    inside = fmu_share(args.repeat) if loop.step == 1e-3 else None
     print(f"paper scenario, 8 s at {loop.step:g} s ({steps} steps), best of {args.repeat}:")
     print(f"  end to end (unzip, instantiate, initialize, run, free): {min(totals) * 1e3:8.1f} ms")
     print(
         f"  stepping loop:                                          {best * 1e3:8.1f} ms ({best / steps * 1e6:.2f} us per step)"
     )
-    print(f"    of which the master (Python, ctypes; FMUs replaced):  {master * 1e3:8.1f} ms")
-    print(f"    of which inside the FMUs (the rest):                  {(best - master) * 1e3:8.1f} ms")
+    print(f"    the master alone (Python, ctypes; FMUs replaced):     {master * 1e3:8.1f} ms")
+    if inside is not None:
+        print(f"    the FMUs alone (the same calls from a Rust master):   {inside:8.1f} ms")
+    else:
+        print("    the FMUs alone: not measured (build target/release/fmu-loop: cargo build --release)")
     print(f"  for scale: a hand-written NumPy loop takes about 1700 ms ({1.7 / best:.0f}x the stepping loop)")
     return 0
 

@@ -8,6 +8,7 @@ integer arguments and no per-call conversion.
 
 import ctypes
 import itertools
+import os
 import shutil
 import tempfile
 from pathlib import Path
@@ -24,10 +25,30 @@ _ROUTES = {}
 _KEYS = itertools.count(1)
 
 
+class Message:
+    """One message an FMU logged: its status (0 OK ... 4 Fatal), category and text."""
+
+    __slots__ = ("category", "status", "text")
+
+    def __init__(self, status, category, text):
+        self.status, self.category, self.text = status, category, text
+
+    @property
+    def level(self):
+        """``"OK"``, ``"Warning"``, ``"Discard"``, ``"Error"``, ``"Fatal"`` or ``"Pending"``."""
+        return _STATUS[self.status] if 0 <= self.status < len(_STATUS) else str(self.status)
+
+    def __str__(self):
+        return f"[{self.level}|{self.category}] {self.text}"
+
+    def __repr__(self):
+        return f"Message({self})"
+
+
 def _route(env, _instance, status, category, message):
     sink = _ROUTES.get(env or 0)
     if sink is not None:
-        sink.append(f"[{_STATUS[status]}|{category.decode()}] {message.decode(errors='replace')}")
+        sink.append(Message(status, category.decode(errors="replace"), message.decode(errors="replace")))
 
 
 _LOGGER = fmi2CallbackLoggerTYPE(_route)
@@ -36,15 +57,26 @@ _REALS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes
 _DO_STEP = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)
 
 
+def fmu_dir(fmus=None):
+    """The directory of the FMUs: ``fmus`` itself, the folder of ``fmus["plant"]`` when it is a
+    dict of paths, ``$MOBMAN_FMUS``, or the repository's ``dist/``."""
+    if isinstance(fmus, dict):
+        return Path(fmus["plant"]).parent
+    if fmus is not None:
+        return Path(fmus)
+    env = os.environ.get("MOBMAN_FMUS")
+    return Path(env) if env else Path(__file__).resolve().parents[2] / "dist"
+
+
 def find_fmus(dist=None):
-    """Paths of the three FMUs in ``dist`` (default: the repository's ``dist/``).
+    """Paths of the three FMUs in ``dist`` (default: :func:`fmu_dir`).
 
     Raises
     ------
     FileNotFoundError
         If one is missing (build them with ``make fmus``).
     """
-    root = Path(dist) if dist is not None else Path(__file__).resolve().parents[2] / "dist"
+    root = fmu_dir(dist)
     paths = {}
     for role in ("plant", "controller", "trajectory"):
         path = root / f"mobman_{role}.fmu"
@@ -59,7 +91,7 @@ class FmuError(RuntimeError):
 
     def __init__(self, fmu, call, time, status, messages):
         self.fmu, self.call, self.time, self.status, self.messages = fmu, call, time, status, messages
-        logged = "; ".join(messages) if messages else "(nothing logged)"
+        logged = "; ".join(str(m) for m in messages) if messages else "(nothing logged)"
         super().__init__(f"{fmu}: {call} at t = {time:g} s returned {_STATUS[status]}: {logged}")
 
 

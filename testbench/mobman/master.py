@@ -15,7 +15,7 @@ import time as _time
 import numpy as np
 
 from mobman.fmu import FmuInstance, find_fmus
-from mobman.scenario import PLANNED_CONFIGURATION, PLANT_START, initial_offset
+from mobman.scenario import initial_offset, planned_configuration_names, plant_start_names
 
 ROLES = ("trajectory", "controller", "plant")
 
@@ -62,6 +62,13 @@ def connections(names):
     )
 
 
+def _collect(fmus, t, log):
+    """Moves every FMU's pending messages into ``log`` as ``(t, fmu, message)``."""
+    for fmu in fmus:
+        if fmu.messages:
+            log.extend((t, fmu.name, m) for m in fmu.take_messages())
+
+
 class Result:
     """Signals of a run: ``data`` is a structured array with ``time`` and ``<fmu>.<name>`` fields.
 
@@ -71,11 +78,19 @@ class Result:
         One row per communication point.
     timing : dict
         ``loop``: wall-clock seconds of the stepping loop; ``steps``: communication steps.
+    messages : list of (float, str, mobman.fmu.Message)
+        Every message an FMU logged during the run (SPEC §4): the communication point it came
+        at, the FMU and the message.
     """
 
-    def __init__(self, data, timing=None):
+    def __init__(self, data, timing=None, messages=None):
         self.data = data
         self.timing = timing or {}
+        self.messages = list(messages or [])
+
+    def warnings(self):
+        """The messages of warning status or worse, as ``(time, fmu, message)``."""
+        return [(t, f, m) for t, f, m in self.messages if m.status >= 1]
 
     @property
     def time(self):
@@ -140,7 +155,7 @@ class ClosedLoop:
         unknown = set(parameters or {}) - set(ROLES)
         if unknown:
             raise KeyError(f"unknown FMU role(s) {sorted(unknown)}; use {ROLES}")
-        self.plant_offset = tuple(initial_offset() if plant_offset is None else plant_offset)
+        self.plant_offset = tuple(initial_offset(self.paths) if plant_offset is None else plant_offset)
 
     def instantiate(self):
         """The three instances, initialized for a run from 0 (the caller frees them)."""
@@ -160,8 +175,9 @@ class ClosedLoop:
         traj.enter_initialization(0.0, stop_time)
         traj.set_parameters(self.parameters["trajectory"])
         traj.exit_initialization(0.0)
-        q_d0 = traj.get_reals(PLANNED_CONFIGURATION)
-        start = {n: q + dq for n, q, dq in zip(PLANT_START, q_d0, self.plant_offset, strict=True)}
+        q_d0 = traj.get_reals(planned_configuration_names(self.paths))
+        names = plant_start_names(self.paths)
+        start = {n: q + dq for n, q, dq in zip(names, q_d0, self.plant_offset, strict=True)}
         start.update(self.parameters["plant"])
         plant.enter_initialization(0.0, stop_time)
         plant.set_parameters(start)
@@ -221,15 +237,17 @@ class ClosedLoop:
         own = fmus is None
         fmus = self.instantiate() if own else fmus
         try:
+            log = []
             if own:
                 self.initialize(fmus, stop_time)
-            return self._loop(fmus, stop_time, start_time, perturb)
+                _collect(fmus.values(), start_time, log)
+            return self._loop(fmus, stop_time, start_time, perturb, log)
         finally:
             if own:
                 for f in fmus.values():
                     f.free()
 
-    def _loop(self, fmus, stop_time, t0, perturb):
+    def _loop(self, fmus, stop_time, t0, perturb, log):
         columns, wires = self.layout(fmus)
         n = round((stop_time - t0) / self.step)
         h = self.step
@@ -280,18 +298,23 @@ class ClosedLoop:
             e = g5(c5, v5, n5, row + o5)
             f = g6(c6, v6, n6, held + o6)
             t = t0 + k * h
-            # Statuses are 0..5 and warnings (1) pass: the OR exceeds 1 exactly when one does.
-            if (a | b | c | d | e | f) > 1:
+            # Statuses are 0..5 and warnings (1) pass: the OR exceeds 1 exactly when one does;
+            # any non-OK status comes with a message, kept with its time.
+            if a | b | c | d | e | f:
                 for (fmu, symbol), status in zip(who, (a, b, c, d, e, f), strict=True):
                     fmu.check(status, symbol, t)
+                _collect(order, t, log)
             if k == n:
                 break
             a = d1(e1, t, h, 1)
             b = d2(e2, t, h, 1)
             c = d3(e3, t, h, 1)
-            if (a | b | c) > 1:
+            if a | b | c:
                 for fmu, status in zip(order, (a, b, c), strict=True):
                     fmu.check(status, "fmi2DoStep", t)
+                _collect(order, t, log)
         elapsed = _time.perf_counter() - start
+        # What came with OK statuses (the call trace, when logging is on), at the last point.
+        _collect(order, t0 + n * h, log)
         dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
-        return Result(rows.view(dtype).reshape(n + 1), {"loop": elapsed, "steps": n})
+        return Result(rows.view(dtype).reshape(n + 1), {"loop": elapsed, "steps": n}, log)

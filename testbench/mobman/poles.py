@@ -19,6 +19,9 @@ import math
 
 import control
 import numpy as np
+from fmpy import read_model_description
+
+from mobman.fmu import find_fmus
 
 AXES = ("x_E", "y_E", "x_F", "y_F")
 REFERENCE = tuple(f"{a}_d" for a in AXES)
@@ -27,8 +30,25 @@ MEASURED = AXES
 MEASURED_RATE = tuple(f"{a[0]}_{a[2]}_dot" for a in AXES)
 
 
-def design(k_p=36.0, k_v=12.0):
+def default_gains(fmus=None):
+    """``(k_p, k_v)``: the controller FMU's defaults, read from its model description."""
+    md = read_model_description(str(find_fmus(fmus)["controller"]))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("k_p", "k_v")}
+    return start["k_p"], start["k_v"]
+
+
+def _gains(k_p, k_v):
+    if k_p is None or k_v is None:
+        d_p, d_v = default_gains()
+        return (d_p if k_p is None else k_p), (d_v if k_v is None else k_v)
+    return k_p, k_v
+
+
+def design(k_p=None, k_v=None):
     """The designed error system of one axis, as a python-control state-space model.
+
+    ``k_p``, ``k_v`` default to the controller FMU's own defaults (36 and 12: a double pole
+    at -6).
 
     Returns
     -------
@@ -38,6 +58,7 @@ def design(k_p=36.0, k_v=12.0):
         ``poles``, ``damping`` and natural frequency ``wn`` (from ``control.damp``), and the 2 %
         ``settling_time`` of the response from ``e(0) = 1``.
     """
+    k_p, k_v = _gains(k_p, k_v)
     sys = control.ss([[0.0, 1.0], [-k_p, -k_v]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
     wn, zeta, poles = control.damp(sys, doprint=False)
     t = np.linspace(0.0, 5.0, 5001)
@@ -48,17 +69,18 @@ def design(k_p=36.0, k_v=12.0):
     return sys, {"poles": np.sort_complex(poles), "damping": zeta, "wn": wn, "settling_time": settling}
 
 
-def design_response(t, e0, e_dot0, k_p=36.0, k_v=12.0):
+def design_response(t, e0, e_dot0, k_p=None, k_v=None):
     """python-control's free response of the designed error system from ``e0``, ``e_dot0``."""
     sys, _ = design(k_p, k_v)
     resp = control.initial_response(sys, T=np.asarray(t), X0=[e0, e_dot0])
     return np.squeeze(resp.outputs)
 
 
-def sampled_design(k_p=36.0, k_v=12.0, h=1e-3):
+def sampled_design(k_p=None, k_v=None, h=1e-3):
     """Poles the design gets under sample and hold: python-control's ZOH discretization of one
     feedback-linearized axis (a double integrator) with the same gains, mapped back by
     ``log(z) / h``. Sample and hold splits the double pole: about -5.70 and -6.36 at 1 ms."""
+    k_p, k_v = _gains(k_p, k_v)
     axis = control.ss([[0.0, 1.0], [0.0, 0.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
     d = control.c2d(axis, h, "zoh")
     closed = control.ss(d.A - d.B @ np.array([[k_p, k_v]]), d.B, d.C, d.D, h)
@@ -201,8 +223,9 @@ def pole_report(loop, result=None, times=(1.0, 2.5, 4.0, 5.5, 7.0)):
         ``design`` (summary), ``sampled`` (predicted pair), ``linearized`` (list per time),
         ``identified`` (per axis), ``result`` (the run the identification used), ``target``.
     """
-    k_p = loop.parameters["controller"].get("k_p", 36.0)
-    k_v = loop.parameters["controller"].get("k_v", 12.0)
+    d_p, d_v = default_gains(loop.paths)
+    k_p = loop.parameters["controller"].get("k_p", d_p)
+    k_v = loop.parameters["controller"].get("k_v", d_v)
     _, summary = design(k_p, k_v)
     result = loop.run(8.0) if result is None else result
     return {

@@ -23,7 +23,7 @@ from fmpy import read_model_description
 
 from mobman.fmu import find_fmus
 from mobman.master import ClosedLoop
-from mobman.scenario import PAPER_RELATIVE_ERRORS, PARAMETER_NAMES, parameter_error_set
+from mobman.scenario import paper_relative_errors, parameter_error_set, parameter_names
 
 BASELINE = Path(__file__).with_name("baseline.json")
 SETTLED_AFTER = 1.5
@@ -34,8 +34,9 @@ def nominal_parameters(fmus=None):
     """The plant's true parameters: the start values its model description declares."""
     paths = find_fmus(fmus) if not isinstance(fmus, dict) else fmus
     md = read_model_description(str(paths["plant"]))
-    start = {v.name: float(v.start) for v in md.modelVariables if v.name in PARAMETER_NAMES}
-    return {n: start[n] for n in PARAMETER_NAMES}
+    names = parameter_names(paths)
+    start = {v.name: float(v.start) for v in md.modelVariables if v.name in names}
+    return {n: start[n] for n in names}
 
 
 def summarize(result, reference_torques=None):
@@ -62,16 +63,18 @@ def run_case(task):
 
 
 def tasks_one_at_a_time(options):
-    return [(f"{name} {level:+.0%}", {name: level}, options) for name in PARAMETER_NAMES for level in LEVELS]
+    names = parameter_names(options.get("fmus"))
+    return [(f"{name} {level:+.0%}", {name: level}, options) for name in names for level in LEVELS]
 
 
 def tasks_monte_carlo(samples, seed, options):
     rng = np.random.default_rng(seed)
+    names = parameter_names(options.get("fmus"))
     tasks = []
     for i in range(samples):
-        signs = rng.choice([-1.0, 1.0], size=len(PARAMETER_NAMES))
-        sizes = rng.uniform(0.03, 0.05, size=len(PARAMETER_NAMES))
-        tasks.append((f"sample {i}", dict(zip(PARAMETER_NAMES, signs * sizes, strict=True)), options))
+        signs = rng.choice([-1.0, 1.0], size=len(names))
+        sizes = rng.uniform(0.03, 0.05, size=len(names))
+        tasks.append((f"sample {i}", dict(zip(names, signs * sizes, strict=True)), options))
     return tasks
 
 
@@ -124,7 +127,7 @@ def study(samples=20, seed=1, jobs=1, step=1e-3, fmus=None, progress=sys.stderr)
     exact = ClosedLoop(fmus=fmus, step=step).run(8.0)
     options["reference_torques"] = exact.torques()
     exact_figs = summarize(exact, options["reference_torques"])
-    paper = run_case(("paper", PAPER_RELATIVE_ERRORS, options))[1]
+    paper = run_case(("paper", paper_relative_errors(options.get("fmus")), options))[1]
     if progress:
         progress.write("one parameter at a time:\n")
     single = run_tasks(tasks_one_at_a_time(options), jobs, progress)

@@ -25,7 +25,12 @@ from fmpy import read_model_description
 
 from mobman.fmu import FmuInstance, find_fmus
 from mobman.master import ROLES, connections
-from mobman.scenario import PLANNED_CONFIGURATION, PLANT_START, initial_offset, parameter_error_set
+from mobman.scenario import (
+    initial_offset,
+    parameter_error_set,
+    planned_configuration_names,
+    plant_start_names,
+)
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -52,10 +57,11 @@ def plant_start(paths):
     try:
         traj.enter_initialization(0.0, None)
         traj.exit_initialization(0.0)
-        q_d0 = traj.get_reals(PLANNED_CONFIGURATION)
+        q_d0 = traj.get_reals(planned_configuration_names(paths))
     finally:
         traj.free()
-    return {n: q + dq for n, q, dq in zip(PLANT_START, q_d0, initial_offset(), strict=True)}
+    offset = initial_offset(paths)
+    return {n: q + dq for n, q, dq in zip(plant_start_names(paths), q_d0, offset, strict=True)}
 
 
 def parameter_sets(paths, mds):

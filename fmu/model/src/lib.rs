@@ -40,6 +40,9 @@ pub use params::{ParamError, Params};
 pub use planner::{Plan, PlanError, PlanSample, Platform, Scenario, Side};
 pub use plant::PlantOutputs;
 
+/// SPEC names of the generalized coordinates, in the order of [`Q`].
+pub const Q_NAMES: [&str; 5] = ["x_F", "y_F", "phi", "theta_1", "theta_2"];
+
 /// Generalized coordinates `q = [x_F, y_F, phi, theta_1, theta_2]` (Eq. 14).
 pub type Q = nalgebra::SVector<f64, 5>;
 /// Independent velocities `v_dot = [theta_l_dot, theta_r_dot, theta_1_dot, theta_2_dot]` (Eq. 18),

@@ -6,6 +6,7 @@
 
 pub mod conformance;
 pub mod fuzz;
+pub mod master;
 pub mod watchdog;
 
 use libc::{c_char, c_int, c_void};

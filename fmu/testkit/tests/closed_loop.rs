@@ -2,7 +2,6 @@
 //! in-Rust closed loop of the model crate (SPEC §2), and the plant's default start is the
 //! trajectory's plan at t = 0 plus SPEC §2's offset.
 
-use mobman_fmi2::sys::fmi2Status::fmi2OK;
 use mobman_model::closed_loop::{paper_initial_offset, ClosedLoop};
 use mobman_model::{Params, Plan, Platform, Scenario};
 use mobman_testkit::Fmu;
@@ -47,62 +46,18 @@ fn the_plants_default_start_is_the_plan_at_zero_plus_the_offset() {
 
 #[test]
 fn the_fmu_closed_loop_is_the_in_rust_closed_loop() {
-    let (traj, ctl, plant) = (
-        Fmu::load("mobman_trajectory"),
-        Fmu::load("mobman_controller"),
-        Fmu::load("mobman_plant"),
-    );
-    let (t, c, p) = (
-        traj.instantiate("t"),
-        ctl.instantiate("c"),
-        plant.instantiate("p"),
-    );
-    for i in [&t, &c, &p] {
-        i.initialize(&[]);
-    }
-    // Wiring by shared names (SPEC §3).
-    let c_in = ctl.names("input");
-    let from_plant: Vec<&str> = c_in
-        .iter()
-        .filter(|n| plant.names("output").contains(n))
-        .map(|s| s.as_str())
-        .collect();
-    let from_traj: Vec<&str> = c_in
-        .iter()
-        .filter(|n| traj.names("output").contains(n))
-        .map(|s| s.as_str())
-        .collect();
-    assert_eq!(
-        from_plant.len() + from_traj.len(),
-        c_in.len(),
-        "every controller input is wired"
-    );
-    let torques = ["tau_l", "tau_r", "tau_1", "tau_2"];
-    let errors = ["e_x_E", "e_y_E", "e_x_F", "e_y_F"];
-
     let cl = paper_loop();
     let mut rust = Vec::new();
     cl.run(cl.paper_start(), 8.0, |r| rust.push((r.e, r.tau)))
         .unwrap();
-
-    let h = cl.h;
+    let mut fmus = Vec::new();
+    mobman_testkit::master::Loop::default().run(cl.h, rust.len() - 1, |p| fmus.push(p));
+    assert_eq!(fmus.len(), rust.len());
     let (mut worst_e, mut worst_tau) = (0.0f64, 0.0f64);
-    for (k, (e_rust, tau_rust)) in rust.iter().enumerate() {
-        let time = k as f64 * h;
-        assert_eq!(c.set_reals(&from_plant, &p.reals(&from_plant)), fmi2OK);
-        assert_eq!(c.set_reals(&from_traj, &t.reals(&from_traj)), fmi2OK);
-        let tau = c.reals(&torques);
-        let e = c.reals(&errors);
-        assert_eq!(p.set_reals(&torques, &tau), fmi2OK);
+    for (p, (e, tau)) in fmus.iter().zip(&rust) {
         for j in 0..4 {
-            worst_e = worst_e.max((e[j] - e_rust[j]).abs());
-            worst_tau = worst_tau.max((tau[j] - tau_rust[j]).abs());
-        }
-        if k + 1 == rust.len() {
-            break;
-        }
-        for i in [&t, &c, &p] {
-            assert_eq!(i.do_step(time, h), fmi2OK, "{:?}", i.take_messages());
+            worst_e = worst_e.max((p.e[j] - e[j]).abs());
+            worst_tau = worst_tau.max((p.tau[j] - tau[j]).abs());
         }
     }
     println!("FMUs vs in-Rust loop over 8 s: max |de| = {worst_e:.3e} m, max |dtau| = {worst_tau:.3e} N m");
