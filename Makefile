@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory
 RELEASE := target/release
 
-.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz venv clean
+.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz references test-quick venv clean
 
 all: demo
 
@@ -35,6 +35,11 @@ ssp: fmus venv
 model-descriptions: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id xml --out modelDescription || exit 1; done
 
+## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
+## computed independently of the Rust code by mobman.reference (then commit them).
+references: venv
+	$(VENV)/bin/python -m mobman.reference --xml modelDescription --out fmu
+
 ## The Python environment: the test-bench (editable) with its test tools.
 venv: $(VENV)/.installed
 $(VENV)/.installed: testbench/pyproject.toml
@@ -58,6 +63,10 @@ cargo-test: build
 
 pytest: ssp
 	cd tests && ../$(VPY) -m pytest -q .
+
+## The quick part of the checks: Rust tests and pytest without the tests marked slow.
+test-quick: cargo-test ssp
+	cd tests && ../$(VPY) -m pytest -q -m "not slow" .
 
 ## An instantiate / 1000 steps / terminate / free cycle of each FMU under memcheck.
 valgrind: build

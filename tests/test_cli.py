@@ -5,8 +5,12 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from mobman.poles import design_response
+
+# Whole runs, studies or other engines: `make test-quick` leaves these out.
+pytestmark = pytest.mark.slow
 
 MOBMAN = str(Path(sys.executable).parent / "mobman")
 

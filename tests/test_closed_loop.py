@@ -67,8 +67,57 @@ def test_parameter_errors_still_converge(exact, with_errors):
 
 
 def test_constraint_holds_throughout(exact, with_errors):
+    # SPEC §5's figure as the plant reports it (A(q) q_dot with q_dot = S v_dot: rounding only);
+    # the test below checks the same physics from the outputs alone.
     for r in (exact, with_errors):
         assert np.abs(r["plant.constraint_residual"]).max() <= 1e-12
+
+
+def test_the_axle_midpoint_never_slips_sideways_by_finite_differences(exact, with_errors):
+    # Issue 14: from the output positions and heading only (not from S v_dot), the velocity of G
+    # (F - l_G (cos phi, sin phi)) by central differences in time has no sideways component, to
+    # the accuracy of the difference, which the same difference of F against the plant's own
+    # x_F_dot, y_F_dot measures. A slipping model would show a sideways speed of the order of
+    # the platform's (0.5 m/s).
+    l_g = nominal_parameters()["l_G"]
+    for r in (exact, with_errors):
+        h = r.time[1] - r.time[0]
+        x_f, y_f, phi = r["plant.x_F"], r["plant.y_F"], r["plant.phi"]
+        c, s = np.cos(phi), np.sin(phi)
+        g_x, g_y = x_f - l_g * c, y_f - l_g * s
+
+        def d(x, h=h):
+            return (x[2:] - x[:-2]) / (2 * h)
+
+        sideways = -s[1:-1] * d(g_x) + c[1:-1] * d(g_y)
+        forward = c[1:-1] * d(g_x) + s[1:-1] * d(g_y)
+        fd_error = max(
+            np.abs(d(x_f) - r["plant.x_F_dot"][1:-1]).max(), np.abs(d(y_f) - r["plant.y_F_dot"][1:-1]).max()
+        )
+        assert np.abs(forward).max() > 0.1  # the platform does move
+        assert fd_error < 1e-3
+        assert np.abs(sideways).max() <= fd_error, (np.abs(sideways).max(), fd_error)
+
+
+def test_fmu_warnings_reach_the_result_with_their_time():
+    # Issue 14, SPEC §4: the plant starts with the elbow almost stretched, so the controller
+    # damps its inverse of J_a and warns once, with fmi2Warning; the run goes on, and the
+    # result keeps the warning with the time it came at.
+    result = ClosedLoop(parameters={"plant": {"theta_2_start": 0.01}}).run(0.05)
+    warnings = result.warnings()
+    assert len(warnings) == 1, result.messages
+    t, fmu, message = warnings[0]
+    assert (t, fmu, message.level) == (0.0, "controller", "Warning")
+    assert "singularity" in message.text and "det_J_a" in message.text
+    from mobman.cli import report_messages
+
+    class Sink(list):
+        def write(self, text):
+            self.append(text)
+
+    sink = Sink()
+    report_messages(result, stream=sink)
+    assert "controller at t = 0 s: Warning:" in "".join(sink)
 
 
 def test_heading_is_internal_dynamics_and_angles_are_not_wrapped(exact):
@@ -145,7 +194,8 @@ def test_a_failing_fmu_raises_naming_it_and_frees_the_instances(monkeypatch):
     assert sorted(freed) == ["controller", "plant", "trajectory"]
 
     freed.clear()
-    unstable = ClosedLoop(parameters={"controller": {"k_p": 1e12, "k_v": 1e6}})
+    # The largest gains the controller accepts (GAIN_RANGE): the 1 ms hold makes the loop diverge.
+    unstable = ClosedLoop(parameters={"controller": {"k_p": 1e6, "k_v": 1e6}})
     with pytest.raises(FmuError) as err:
         unstable.run(1.0)
     assert err.value.time > 0.0 and err.value.fmu in ("plant", "controller")

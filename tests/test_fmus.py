@@ -18,7 +18,12 @@ def test_package_layout(fmu_path):
     """The zip holds what an importer looks for, named after the model identifier."""
     ident = fmu_path.stem
     names = set(zipfile.ZipFile(fmu_path).namelist())
-    assert {"modelDescription.xml", f"binaries/linux64/{ident}.so", "documentation/index.html"} <= names
+    assert {
+        "modelDescription.xml",
+        f"binaries/linux64/{ident}.so",
+        "documentation/index.html",
+        f"documentation/{ident}_ref.csv",
+    } <= names
     md = read_model_description(str(fmu_path))
     assert md.fmiVersion == "2.0"
     assert md.coSimulation.modelIdentifier == ident
@@ -30,11 +35,40 @@ def test_fmpy_validation_reports_nothing(fmu_path):
     assert validate_fmu(str(fmu_path)) == []
 
 
-def test_default_experiment_runs_with_finite_results(fmu_path):
-    result = simulate_fmu(str(fmu_path))
-    assert result["time"][-1] == pytest.approx(8.0)
-    for name in result.dtype.names:
-        assert np.all(np.isfinite(result[name])), name
+def _shipped_reference(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        text = z.read(f"documentation/{fmu_path.stem}_ref.csv").decode()
+    rows = [line.split(",") for line in text.strip().splitlines()]
+    data = np.array(rows[1:], dtype=float)
+    return data[:, 0], {name: data[:, k + 1] for k, name in enumerate(rows[0][1:])}
+
+
+def test_default_experiment_matches_the_shipped_reference(fmu_path):
+    # Issue 14: each FMU's default experiment, run by fmpy, against the reference result it
+    # ships (documentation/<id>_ref.csv), which mobman.reference computes independently of the
+    # Rust code (closed forms of SPEC §2, forward kinematics, Eq. 12).
+    from mobman.reference import OUTPUT_INTERVAL
+
+    t_ref, ref = _shipped_reference(fmu_path)
+    result = simulate_fmu(str(fmu_path), output_interval=OUTPUT_INTERVAL)
+    assert len(result) == len(t_ref) and np.allclose(result["time"], t_ref, rtol=0, atol=1e-9)
+    assert set(ref) <= set(result.dtype.names)
+    for name, column in ref.items():
+        scale = max(1.0, float(np.abs(column).max()))
+        gap = float(np.abs(result[name] - column).max())
+        assert gap <= 1e-12 * scale, f"{fmu_path.stem}.{name}: {gap:.3e}"
+
+
+def test_shipped_reference_is_the_independent_computation(fmu_path):
+    # The file in the .fmu is what mobman.reference computes now (regenerate with
+    # `make references`): no hand edits, no stale reference.
+    from mobman.reference import reference
+
+    t_ref, ref = _shipped_reference(fmu_path)
+    t, columns = reference(fmu_path)
+    assert np.array_equal(t, t_ref) and list(columns) == list(ref)
+    for name in ref:
+        assert np.array_equal(columns[name], ref[name]), name
 
 
 def test_fmpy_command_line(fmu_path, tmp_path):

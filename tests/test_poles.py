@@ -7,6 +7,9 @@ from mobman import ClosedLoop, parameter_error_set
 from mobman.poles import design, pair_gap, pole_gap, pole_report, sampled_design, stable
 from mobman.sensitivity import nominal_parameters
 
+# Whole runs, studies or other engines: `make test-quick` leaves these out.
+pytestmark = pytest.mark.slow
+
 
 def test_design_is_a_critically_damped_double_pole_at_minus_6():
     _, d = design(36.0, 12.0)

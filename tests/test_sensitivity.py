@@ -7,6 +7,9 @@ import pytest
 from mobman.scenario import parameter_names
 from mobman.sensitivity import LEVELS, compare, load_baseline, study
 
+# Whole runs, studies or other engines: `make test-quick` leaves these out.
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def figures():

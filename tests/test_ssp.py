@@ -13,6 +13,9 @@ from mobman.engines import read_ssd, run_ecos, run_libcosim
 from mobman.sensitivity import nominal_parameters
 from mobman.ssp import SETS, validate
 
+# Whole runs, studies or other engines: `make test-quick` leaves these out.
+pytestmark = pytest.mark.slow
+
 SSP = DIST / "mobman_closed_loop.ssp"
 E = [f"controller.e_{a}" for a in ("x_E", "y_E", "x_F", "y_F")]
 TAU = [f"controller.tau_{a}" for a in ("l", "r", "1", "2")]

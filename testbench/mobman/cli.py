@@ -55,6 +55,14 @@ SUMMARY_HEADER = (
 )
 
 
+def report_messages(result, verbose=False, stream=None):
+    """Prints the FMUs' warnings of a run (SPEC §4), or every message with ``verbose``."""
+    stream = sys.stderr if stream is None else stream
+    for t, fmu, m in result.messages:
+        if verbose or m.status >= 1:
+            print(f"{fmu} at t = {t:g} s: {m.level}: {m.text}", file=stream)
+
+
 def run_scenario(args, param_error):
     """One run of the paper's scenario; writes the CSV and its figures. Returns (row, files)."""
     paths = find_fmus(args.fmus)
@@ -65,6 +73,7 @@ def run_scenario(args, param_error):
     start = time.perf_counter()
     result = loop.run(args.stop)
     wall = time.perf_counter() - start
+    report_messages(result, getattr(args, "verbose", False))
     name = "param_error" if param_error else "exact"
     csv_path = out / f"{name}.csv"
     result.to_csv(csv_path)
@@ -271,6 +280,9 @@ def parser():
         "--fmus", default=None, help="directory of the .fmu files (default: the repository's dist/)"
     )
     p.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
+    p.add_argument(
+        "-v", "--verbose", action="store_true", help="print every message the FMUs log (warnings always are)"
+    )
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="the paper's scenario: results and figures")
     r.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")

@@ -189,3 +189,30 @@ fn steering_angle_round_trip_keeps_gamma_in_the_half_open_range() {
     );
     assert_eq!(car_like::wheel_from_components(0.0, 0.0), None);
 }
+
+/// Issue 14: inverse kinematics undoes forward kinematics on both elbow branches, with the
+/// shoulder angle unwrapped near any representative, and refuses a point out of reach.
+#[test]
+fn inverse_kinematics_round_trip() {
+    use mobman_model::arm;
+    let p = params();
+    let mut rng = Rng::new(14);
+    let mut worst = 0.0f64;
+    for _ in 0..1000 {
+        let theta_1 = rng.uniform(-10.0, 10.0);
+        // Away from the stretched and folded arm, where acos loses digits.
+        let theta_2 = rng.uniform(0.05, 3.0) * if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+        let tip = arm::tip(theta_1, theta_2, p.l_1, p.l_2);
+        let (t1, t2) = arm::inverse(tip, p.l_1, p.l_2, theta_2.signum(), theta_1 + 0.5).unwrap();
+        worst = worst.max((t1 - theta_1).abs()).max((t2 - theta_2).abs());
+        assert!((arm::tip(t1, t2, p.l_1, p.l_2) - tip).norm() <= 1e-14);
+    }
+    println!("IK round trip: max angle error {worst:.2e} rad");
+    assert!(worst <= 1e-12, "{worst:e}");
+    let far = Vector2::new(p.l_1 + p.l_2 + 1e-9, 0.0);
+    let near = Vector2::new((p.l_1 - p.l_2).abs() * 0.5, 0.0);
+    for out in [far, near] {
+        let err = arm::inverse(out, p.l_1, p.l_2, 1.0, 0.0).unwrap_err();
+        assert_eq!(err.reach, ((p.l_1 - p.l_2).abs(), p.l_1 + p.l_2));
+    }
+}

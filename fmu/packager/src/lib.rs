@@ -49,9 +49,17 @@ pub fn documentation<M: Model>(readme: &str) -> String {
     )
 }
 
+/// What an FMU crate ships besides its library: its readme (the documentation page) and the
+/// reference result of its default experiment (`documentation/<id>_ref.csv`, computed
+/// independently by `mobman.reference`).
+pub struct Docs {
+    pub readme: &'static str,
+    pub reference_csv: &'static str,
+}
+
 /// Zips `out/<id>.fmu` with the library `lib_dir/<library>`.
 pub fn package<M: Model>(
-    readme: &str,
+    docs: &Docs,
     library: &str,
     lib_dir: &Path,
     out: &Path,
@@ -73,12 +81,16 @@ pub fn package<M: Model>(
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, Vec<u8>); 3] = [
+    let entries: [(String, Vec<u8>); 4] = [
         ("modelDescription.xml".into(), xml.into_bytes()),
         (format!("binaries/linux64/{id}.so"), binary),
         (
             "documentation/index.html".into(),
-            documentation::<M>(readme).into_bytes(),
+            documentation::<M>(docs.readme).into_bytes(),
+        ),
+        (
+            format!("documentation/{id}_ref.csv"),
+            docs.reference_csv.as_bytes().to_vec(),
         ),
     ];
     for (name, data) in entries {
@@ -126,10 +138,10 @@ enum What {
 
 /// `package-<id> fmu [--lib-dir DIR] [--out DIR]` or `package-<id> xml [--out DIR]`; an
 /// unknown flag is an error (clap).
-pub fn main<M: Model>(readme: &str, library: &str) {
+pub fn main<M: Model>(docs: &Docs, library: &str) {
     let cli = <Cli as clap::Parser>::parse();
     let done = match cli.what {
-        What::Fmu { lib_dir, out } => package::<M>(readme, library, &lib_dir, &out),
+        What::Fmu { lib_dir, out } => package::<M>(docs, library, &lib_dir, &out),
         What::Xml { out } => write_xml::<M>(&out),
     };
     match done {

@@ -1,5 +1,9 @@
 //! `package-mobman_plant fmu` zips `dist/mobman_plant.fmu`; `package-mobman_plant xml` writes `modelDescription/mobman_plant.xml` (see `mobman_packager::main`).
 
 fn main() {
-    mobman_packager::main::<mobman_plant::Plant>(mobman_plant::README, "libmobman_plant.so");
+    let docs = mobman_packager::Docs {
+        readme: mobman_plant::README,
+        reference_csv: include_str!("../../mobman_plant_ref.csv"),
+    };
+    mobman_packager::main::<mobman_plant::Plant>(&docs, "libmobman_plant.so");
 }

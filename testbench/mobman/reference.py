@@ -1,0 +1,173 @@
+"""Reference results of each FMU's default experiment, computed independently of the Rust code.
+
+Like the Modelica Reference FMUs' ``<id>_ref.csv``: what ``fmpy simulate`` must give for each
+FMU alone with its defaults, from closed forms written here from SPEC §1-§2 and the paper:
+
+- ``mobman_trajectory``: the reference of SPEC §2 (the rest-to-rest time law, the crack on the
+  chord, the F parabola with its tangent condition) and its first two time derivatives, by
+  the chain rule, and the start of F implied by the start posture;
+- ``mobman_plant``: with no torque the plant stays at rest where it starts: its outputs are the
+  forward kinematics (Eqs. 2-6) of the start configuration, all rates and the energy zero;
+- ``mobman_controller``: with its default inputs (all zero but ``theta_2``) the error and the
+  torques are zero and ``det_J_a = l_G l_1 l_2 r^2 sin(theta_2) / b`` (Eq. 12, SPEC §1).
+
+``python -m mobman.reference --out DIR`` writes ``DIR/<id>/<id>_ref.csv``; the packager ships
+each as ``documentation/<id>_ref.csv``, and a test compares fmpy's run of every ``.fmu`` with it.
+"""
+
+import argparse
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+from fmpy import read_model_description
+
+#: Output times of the reference results (s): every 10 ms of the 8 s default experiment.
+OUTPUT_INTERVAL = 0.01
+
+
+def _starts(md):
+    return {
+        v.name: (float(v.start) if v.type == "Real" else int(v.start)) for v in md.modelVariables if v.start
+    }
+
+
+def times(md):
+    exp = md.defaultExperiment
+    n = round((float(exp.stopTime) - float(exp.startTime)) / OUTPUT_INTERVAL)
+    return float(exp.startTime) + OUTPUT_INTERVAL * np.arange(n + 1)
+
+
+def arm_tip(theta_1, theta_2, l_1, l_2):
+    return (
+        l_1 * math.cos(theta_1) + l_2 * math.cos(theta_1 + theta_2),
+        l_1 * math.sin(theta_1) + l_2 * math.sin(theta_1 + theta_2),
+    )
+
+
+def trajectory(md):
+    """Columns of the trajectory FMU's default run, by output name."""
+    p = _starts(md)
+    t = times(md)
+    big_t = p["motion_time"]
+    tau = np.clip(t / big_t, 0.0, 1.0)
+    moving = t < big_t - 1e-9
+    s = 3 * tau**2 - 2 * tau**3
+    s_d = np.where(moving, (6 * tau - 6 * tau**2) / big_t, 0.0)
+    s_dd = np.where(moving, (6 - 12 * tau) / big_t**2, 0.0)
+    phi0, th1, th2 = p["phi_start"], p["theta_1_start"], p["theta_2_start"]
+    ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
+    c, sn = math.cos(phi0), math.sin(phi0)
+    x_f0 = p["x_E_start"] - (c * ax - sn * ay)
+    y_f0 = p["y_E_start"] - (sn * ax + c * ay)
+    # y_F = c0 + c1 x + c2 x^2 through both ends, tangent at F0 along the start heading.
+    x_ff, y_ff = p["x_F_end"], p["y_F_end"]
+    a = np.array([[1.0, x_f0, x_f0**2], [1.0, x_ff, x_ff**2], [0.0, 1.0, 2 * x_f0]])
+    c0, c1, c2 = np.linalg.solve(a, [y_f0, y_ff, math.tan(phi0)])
+    dx_f = x_ff - x_f0
+    x_f = x_f0 + dx_f * s
+    x_f_d, x_f_dd = dx_f * s_d, dx_f * s_dd
+    slope = c1 + 2 * c2 * x_f
+    dx_e, dy_e = p["x_E_end"] - p["x_E_start"], p["y_E_end"] - p["y_E_start"]
+    w, amp = 2 * math.pi * p["crack_waves"], p["crack_amplitude"]
+    # x_E moves with s, and u = s on the chord: y_E = y_E0 + dy s + A sin(w s).
+    dy_ds = dy_e + amp * w * np.cos(w * s)
+    d2y_ds2 = -amp * w**2 * np.sin(w * s)
+    return {
+        "x_E_d": p["x_E_start"] + dx_e * s,
+        "y_E_d": p["y_E_start"] + dy_e * s + amp * np.sin(w * s),
+        "x_F_d": x_f,
+        "y_F_d": c0 + c1 * x_f + c2 * x_f**2,
+        "x_E_dot_d": dx_e * s_d,
+        "y_E_dot_d": dy_ds * s_d,
+        "x_F_dot_d": x_f_d,
+        "y_F_dot_d": slope * x_f_d,
+        "x_E_ddot_d": dx_e * s_dd,
+        "y_E_ddot_d": dy_ds * s_dd + d2y_ds2 * s_d**2,
+        "x_F_ddot_d": x_f_dd,
+        "y_F_ddot_d": slope * x_f_dd + 2 * c2 * x_f_d**2,
+        "x_F_start": np.full_like(t, x_f0),
+        "y_F_start": np.full_like(t, y_f0),
+    }
+
+
+def plant(md):
+    """Columns of the plant FMU's default run (no torque: at rest at its start)."""
+    p = _starts(md)
+    t = times(md)
+    x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
+    th1, th2 = p["theta_1_start"], p["theta_2_start"]
+    ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
+    c, s = math.cos(phi), math.sin(phi)
+    constant = {
+        "x_E": x_f + c * ax - s * ay,
+        "y_E": y_f + s * ax + c * ay,
+        "x_F": x_f,
+        "y_F": y_f,
+        "phi": phi,
+        "theta_1": th1,
+        "theta_2": th2,
+    }
+    zero = [
+        "x_E_dot",
+        "y_E_dot",
+        "x_F_dot",
+        "y_F_dot",
+        "phi_dot",
+        "theta_l_dot",
+        "theta_r_dot",
+        "theta_1_dot",
+        "theta_2_dot",
+        "kinetic_energy",
+        "constraint_residual",
+    ]
+    out = {n: np.full_like(t, v) for n, v in constant.items()}
+    out.update({n: np.zeros_like(t) for n in zero})
+    return out
+
+
+def controller(md):
+    """Columns of the controller FMU's default run (constant default inputs)."""
+    p = _starts(md)
+    t = times(md)
+    det = p["l_G"] * p["l_1"] * p["l_2"] * p["r"] ** 2 * math.sin(p["theta_2"]) / p["b"]
+    zero = ["tau_l", "tau_r", "tau_1", "tau_2", "e_x_E", "e_y_E", "e_x_F", "e_y_F"]
+    out = {n: np.zeros_like(t) for n in zero}
+    out["det_J_a"] = np.full_like(t, det)
+    return out
+
+
+REFERENCES = {"mobman_trajectory": trajectory, "mobman_plant": plant, "mobman_controller": controller}
+
+
+def reference(fmu_or_xml):
+    """``(time, {output: column})`` of the reference result of a ``.fmu`` (or its XML)."""
+    md = read_model_description(str(fmu_or_xml))
+    columns = REFERENCES[md.coSimulation.modelIdentifier](md)
+    return times(md), columns
+
+
+def write_csv(path, t, columns):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time", *columns])
+        for k, tk in enumerate(t):
+            w.writerow([repr(float(tk)), *(repr(float(columns[n][k])) for n in columns)])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--xml", default="modelDescription", help="the checked-in model descriptions")
+    ap.add_argument("--out", default="fmu", help="writes OUT/<crate>/<id>_ref.csv")
+    args = ap.parse_args(argv)
+    for fmu_id in REFERENCES:
+        t, columns = reference(Path(args.xml) / f"{fmu_id}.xml")
+        path = Path(args.out) / fmu_id.removeprefix("mobman_") / f"{fmu_id}_ref.csv"
+        write_csv(path, t, columns)
+        print(path)
+
+
+if __name__ == "__main__":
+    main()
