@@ -201,7 +201,12 @@ fn inverse_kinematics_round_trip() {
     for _ in 0..1000 {
         let theta_1 = rng.uniform(-10.0, 10.0);
         // Away from the stretched and folded arm, where acos loses digits.
-        let theta_2 = rng.uniform(0.05, 3.0) * if rng.uniform(0.0, 1.0) < 0.5 { -1.0 } else { 1.0 };
+        let theta_2 = rng.uniform(0.05, 3.0)
+            * if rng.uniform(0.0, 1.0) < 0.5 {
+                -1.0
+            } else {
+                1.0
+            };
         let tip = arm::tip(theta_1, theta_2, p.l_1, p.l_2);
         let (t1, t2) = arm::inverse(tip, p.l_1, p.l_2, theta_2.signum(), theta_1 + 0.5).unwrap();
         worst = worst.max((t1 - theta_1).abs()).max((t2 - theta_2).abs());
