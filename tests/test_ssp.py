@@ -10,8 +10,9 @@ from fmpy import read_model_description
 from conftest import DIST
 from mobman import ClosedLoop, parameter_error_set
 from mobman.engines import read_ssd, run_ecos, run_libcosim
+from mobman.scenario import initial_offset, plant_start_names
 from mobman.sensitivity import nominal_parameters
-from mobman.ssp import SETS, validate
+from mobman.ssp import SETS, SSDS, validate
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
@@ -43,6 +44,9 @@ def test_package_is_valid_ssp_1_0(ssp, tmp_path):
     names = set(zipfile.ZipFile(ssp).namelist())
     assert {
         "SystemStructure.ssd",
+        "param_error.ssd",
+        "resources/paper.ssv",
+        "resources/param_error.ssv",
         *(f"resources/mobman_{r}.fmu" for r in ("plant", "controller", "trajectory")),
     } <= names
     # The check can fail: a connection to nowhere is not SSP.
@@ -57,10 +61,10 @@ def test_package_is_valid_ssp_1_0(ssp, tmp_path):
     assert validate(broken)
 
 
-def test_structure_wires_outputs_to_inputs_by_name(ssp):
-    desc = read_ssd(ssp)
+@pytest.mark.parametrize("case", SETS)
+def test_structure_wires_outputs_to_inputs_by_name(ssp, case):
+    desc = read_ssd(ssp, SSDS[case])
     assert set(desc["components"]) == {"trajectory", "controller", "plant"}
-    assert set(desc["sets"]) == set(SETS) == {"paper", "param_error"}
     mds = {r: read_model_description(str(DIST / f"mobman_{r}.fmu")) for r in desc["components"]}
     causality = {r: {v.name: v.causality for v in md.modelVariables} for r, md in mds.items()}
     assert len(desc["connections"]) == 12 + 15 + 4
@@ -71,15 +75,62 @@ def test_structure_wires_outputs_to_inputs_by_name(ssp):
     for r in ("controller", "plant"):
         inputs = [n for n, c in causality[r].items() if c == "input"]
         assert sorted(n for b, n in sinks if b == r) == sorted(inputs)
-    text = zipfile.ZipFile(ssp).read("SystemStructure.ssd").decode()
+    text = zipfile.ZipFile(ssp).read(SSDS[case]).decode()
     assert 'version="1.0"' in text and "<ssd:DefaultExperiment" in text and "Enumeration" not in text
-    # param_error: the controller's estimates; paper: the truth; both: the SPEC §2 plant start.
+
+
+def spec_values():
+    """What each case must bind, computed here: SPEC §2's plant start (q_d(0) from the
+    trajectory FMU plus the offset), the truth for the controller, or its 3-5 % estimates."""
+    from mobman.fmu import FmuInstance
+
+    traj = FmuInstance(DIST / "mobman_trajectory.fmu", "trajectory")
+    try:
+        traj.enter_initialization(0.0, None)
+        traj.exit_initialization(0.0)
+        q_d0 = traj.get_reals(["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"])
+    finally:
+        traj.free()
+    start = {n: q + dq for n, q, dq in zip(plant_start_names(), q_d0, initial_offset(), strict=True)}
     truth = nominal_parameters()
-    assert desc["sets"]["param_error"]["controller"]["m_0"][1] == pytest.approx(
-        truth["m_0"] * 1.05, rel=1e-15
-    )
-    assert desc["sets"]["paper"]["controller"]["m_0"][1] == truth["m_0"]
-    assert desc["sets"]["paper"]["plant"] == desc["sets"]["param_error"]["plant"]
+    return {
+        "paper": {"plant": start, "controller": truth},
+        "param_error": {"plant": start, "controller": parameter_error_set(truth)},
+    }
+
+
+@pytest.mark.parametrize("case", SETS)
+def test_each_system_binds_exactly_its_case(ssp, case, tmp_path):
+    # Issue 9: an engine applies every binding of a component in order (SSP 1.0), so what a
+    # standards-following reader ends up with must be exactly the case's values: the default
+    # SystemStructure.ssd the paper case, the variant param_error.ssd the 3-5 % set.
+    desc = read_ssd(ssp, SSDS[case])
+    assert desc["sets"] == [case]
+    want = spec_values()[case]
+    got = {comp: {n: v for n, (_, v) in values.items()} for comp, values in desc["values"].items()}
+    assert got == {"trajectory": {}, **want}
+    # fmpy's own SSD reader reads it too (it reads an archive's SystemStructure.ssd, so the
+    # variant is given to it as the default system of an archive of its own).
+    from fmpy.ssp.ssd import read_ssd as fmpy_read_ssd
+
+    view = tmp_path / f"{case}.ssp"
+    with zipfile.ZipFile(ssp) as src, zipfile.ZipFile(view, "w") as dst:
+        dst.writestr("SystemStructure.ssd", src.read(SSDS[case]))
+    system = fmpy_read_ssd(str(view)).system
+    for comp in system.elements:
+        applied = {}
+        for binding in comp.parameterBindings:
+            for ps in binding.parameterValues:
+                assert ps.name == case
+                applied.update({p.name: float(p.value) for p in ps.parameters})
+        assert applied == want.get(comp.name, {}), comp.name
+    # The standalone SSV carries the same values, named <component>.<parameter>.
+    from lxml import etree
+
+    root = etree.fromstring(zipfile.ZipFile(ssp).read(f"resources/{case}.ssv"))
+    ssv = {p.get("name"): float(p[0].get("value")) for p in root.iter("{*}Parameter")}
+    assert root.get("name") == case
+    assert ssv == {f"{comp}.{n}": v for comp, values in want.items() for n, v in values.items()}
 
 
 @pytest.fixture(scope="module")

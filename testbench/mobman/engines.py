@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman.ssp import NS, temporary_unpacked
+from mobman.ssp import NS, SSDS, temporary_unpacked
 
 #: What the comparisons record.
 SIGNALS = (
@@ -27,29 +27,33 @@ SIGNALS = (
 )
 
 
-def read_ssd(ssp):
-    """Components, connections and parameter sets of an ``.ssp``, as written by :mod:`mobman.ssp`.
+def read_ssd(ssp, ssd="SystemStructure.ssd"):
+    """Components, connections and parameter values of one system description of an ``.ssp``,
+    read as the SSP standard says an engine applies them: every ``ParameterBinding`` of a
+    component, in document order, each parameter overriding what an earlier one set.
 
     Returns
     -------
     dict
-        ``components`` ``{name: resource path}``, ``connections`` (4-tuples), ``sets``
-        ``{set: {component: {name: (type, value)}}}``.
+        ``components`` ``{name: resource path}``, ``connections`` (4-tuples), ``values``
+        ``{component: {parameter: (type, value)}}`` as applied, ``sets`` the names of the
+        parameter sets bound, in order.
     """
     with zipfile.ZipFile(ssp) as z:
-        root = ET.fromstring(z.read("SystemStructure.ssd"))
-    ns = {k: v for k, v in NS.items()}
-    out = {"components": {}, "connections": [], "sets": {}}
+        root = ET.fromstring(z.read(ssd))
+    ns = dict(NS)
+    out = {"components": {}, "connections": [], "values": {}, "sets": []}
     for comp in root.iterfind("ssd:System/ssd:Elements/ssd:Component", ns):
         name = comp.get("name")
         out["components"][name] = comp.get("source")
-        for ps in comp.iterfind(
-            "ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", ns
-        ):
-            values = out["sets"].setdefault(ps.get("name"), {}).setdefault(name, {})
-            for p in ps.iterfind("ssv:Parameters/ssv:Parameter", ns):
-                typed = next(iter(p))
-                values[p.get("name")] = (typed.tag.split("}")[1], float(typed.get("value")))
+        applied = out["values"].setdefault(name, {})
+        for binding in comp.iterfind("ssd:ParameterBindings/ssd:ParameterBinding", ns):
+            for ps in binding.iterfind("ssd:ParameterValues/ssv:ParameterSet", ns):
+                if ps.get("name") not in out["sets"]:
+                    out["sets"].append(ps.get("name"))
+                for p in ps.iterfind("ssv:Parameters/ssv:Parameter", ns):
+                    typed = next(iter(p))
+                    applied[p.get("name")] = (typed.tag.split("}")[1], float(typed.get("value")))
     for c in root.iterfind("ssd:System/ssd:Connections/ssd:Connection", ns):
         out["connections"].append(
             (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
@@ -61,17 +65,36 @@ def _record(n_points):
     return {"time": np.zeros(n_points), **{f"{r}.{v}": np.zeros(n_points) for r, v in SIGNALS}}
 
 
-def run_ecos(ssp, parameter_set="paper", step=1e-3, stop_time=8.0):
-    """ecos reads the ``.ssp`` itself and applies the named parameter set."""
-    from ecospy import EcosLib, EcosSimulation
+def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
+    """ecos. It reads only an SSP's default system, ``SystemStructure.ssd``, and applies a
+    parameter set named at initialization: the ``paper`` case is that. For a variant, the same
+    system is built through ecos's structure API (``EcosSimulationStructure``: models,
+    connections, and the variant's values as a named parameter set), read from the variant's SSD."""
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
     EcosLib.set_log_level("warn")
     n = round(stop_time / step)
     rec = _record(n + 1)
     ids = [(f"{r}.{v}", f"{r}::{v}") for r, v in SIGNALS]
-    sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
+    if SSDS[case] == "SystemStructure.ssd":
+        sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
+    else:
+        unpacked = temporary_unpacked(ssp)
+        desc = read_ssd(ssp, SSDS[case])
+        structure = EcosSimulationStructure()
+        for name, src in desc["components"].items():
+            structure.add_model(name, str(Path(unpacked) / src))
+        for a, an, b, bn in desc["connections"]:
+            structure.make_real_connection(f"{a}::{an}", f"{b}::{bn}")
+        values = {
+            f"{comp}::{name}": (int(v) if kind == "Integer" else v)
+            for comp, params in desc["values"].items()
+            for name, (kind, v) in params.items()
+        }
+        structure.add_parameter_set(case, values)
+        sim = EcosSimulation(structure=structure, step_size=step)
     try:
-        sim.init(parameter_set=parameter_set)
+        sim.init(parameter_set=case)
         for k in range(n + 1):
             if k:
                 sim.step()
@@ -84,38 +107,19 @@ def run_ecos(ssp, parameter_set="paper", step=1e-3, stop_time=8.0):
     return rec
 
 
-def run_libcosim(ssp, parameter_set="paper", step=1e-3, stop_time=8.0):
-    """libcosim: its own SSP reader on the unpacked package (which applies the first parameter
-    set, ``paper``); for another set, the same system built through libcosim's API from the SSD."""
+def run_libcosim(ssp, case="paper", step=1e-3, stop_time=8.0):
+    """libcosim: its own SSP reader on the unpacked package, given the case's system description
+    (libcosim loads a ``.ssd`` file as well as a folder holding ``SystemStructure.ssd``)."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
-    from libcosimpy.CosimSlave import CosimLocalSlave
 
     log_output_level(CosimLogLevel.WARNING)
     ns_step = round(step * 1e9)
     unpacked = temporary_unpacked(ssp)
-    desc = read_ssd(ssp)
-    first = next(iter(desc["sets"]))
-    if parameter_set == first:
-        ex = CosimExecution.from_ssp_file(str(unpacked), step_size=ns_step)
-        index = {s.name.decode(): s.index for s in ex.slave_infos()}
-        refs = {r: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for r, i in index.items()}
-    else:
-        ex = CosimExecution.from_step_size(step_size=ns_step)
-        index = {
-            name: ex.add_local_slave(CosimLocalSlave(fmu_path=str(Path(unpacked) / src), instance_name=name))
-            for name, src in desc["components"].items()
-        }
-        refs = {r: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for r, i in index.items()}
-        for a, an, b, bn in desc["connections"]:
-            ex.connect_real_variables(index[a], refs[a][an], index[b], refs[b][bn])
-        for comp, values in desc["sets"][parameter_set].items():
-            for name, (kind, value) in values.items():
-                if kind == "Integer":
-                    ex.integer_initial_value(index[comp], refs[comp][name], int(value))
-                else:
-                    ex.real_initial_value(index[comp], refs[comp][name], value)
+    ex = CosimExecution.from_ssp_file(str(Path(unpacked) / SSDS[case]), step_size=ns_step)
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    refs = {r: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for r, i in index.items()}
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
     n = round(stop_time / step)

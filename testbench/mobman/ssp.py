@@ -3,16 +3,21 @@
 Generated from the FMUs' model descriptions (which are generated from their variable tables):
 components ``trajectory``, ``controller`` and ``plant`` with the ``.fmu`` files in
 ``resources/``, a connector for every input, output and bound parameter, every connection of the
-loop by shared names, two named parameter sets and a ``DefaultExperiment``:
+loop by shared names and a ``DefaultExperiment``, in two system descriptions, one per case:
 
-* ``paper`` (the default): SPEC §2 with exact parameters; the plant starts at rest at
-  ``q_d(0)`` plus SPEC §2's offset (``q_d(0)`` read from the trajectory FMU);
-* ``param_error``: the same start, and the controller's estimates off by SPEC §2's 3-5 %.
+* ``SystemStructure.ssd``, the SSP's default system: the ``paper`` case, SPEC §2 with exact
+  parameters; the plant starts at rest at ``q_d(0)`` plus SPEC §2's offset (``q_d(0)`` read from
+  the trajectory FMU);
+* ``param_error.ssd``, a variant (the standard's way to ship variants of one system): the same
+  start, and the controller's estimates off by SPEC §2's 3-5 %.
 
-Each component carries one ``ParameterBinding`` per set, its ``ssv:ParameterSet`` named after the
-set: engines with named parameter sets (ecos) pick one; the values of ``paper`` that differ from
-the FMUs' start values are only the plant's start. Connectors are Real or Integer (libcosim
-aborts on Enumeration connectors).
+An SSP engine applies *all* of a component's parameter bindings, in order, later values winning
+(SSP 1.0), so each SSD binds its own case only: one ``ParameterBinding`` per component, its
+``ssv:ParameterSet`` named after the case (for engines that select a set by name, as ecos does).
+Both sets are also shipped on their own as ``resources/paper.ssv`` and
+``resources/param_error.ssv`` (parameters named ``<component>.<parameter>``), for a user or tool
+that binds one explicitly; the SSDs do not reference them. Connectors are Real or Integer
+(libcosim aborts on Enumeration connectors).
 """
 
 import shutil
@@ -37,7 +42,9 @@ NS = {
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
 }
-SETS = ("paper", "param_error")
+#: The system description of each case: the default system, and its variant.
+SSDS = {"paper": "SystemStructure.ssd", "param_error": "param_error.ssd"}
+SETS = tuple(SSDS)
 
 
 def _descriptions(paths):
@@ -84,27 +91,40 @@ def _value(kind, value):
     return repr(float(value)) if kind == "Real" else str(int(value))
 
 
-def ssd_text(mds, sets, stop_time=8.0):
-    """The ``SystemStructure.ssd`` document."""
+def _parameter_lines(md, values, indent):
+    lines = []
+    for n, v in values.items():
+        kind = _type(md, n)
+        lines.append(
+            f'{indent}<ssv:Parameter name="{n}"><ssv:{kind} value="{_value(kind, v)}"/></ssv:Parameter>'
+        )
+    return lines
+
+
+def ssd_text(mds, values, set_name, stop_time=8.0):
+    """The system description of one case: ``values`` is ``{role: {name: value}}`` of the set
+    ``set_name``, bound inline, one binding per component."""
     names = _names(mds)
-    bound = {role: sorted({n for s in sets.values() for n in s.get(role, {})}) for role in ROLES}
+    title = "paper case (SPEC 2, exact parameters)" if set_name == "paper" else f"variant {set_name}"
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<ssd:SystemStructureDescription "
         + " ".join(f'xmlns:{k}="{v}"' for k, v in NS.items())
         + ' version="1.0" name="mobman_closed_loop" generationTool="mobman-testbench">',
-        '  <ssd:System name="closed_loop" description="Papadopoulos &amp; Poulakakis: trajectory, model-based controller and nonholonomic plant (SPEC 2)">',
+        '  <ssd:System name="closed_loop" description="Papadopoulos &amp; Poulakakis: trajectory, '
+        f'model-based controller and nonholonomic plant; {title}">',
         "    <ssd:Elements>",
     ]
     for role in ROLES:
         md = mds[role]
         ident = md.coSimulation.modelIdentifier
+        bound = values.get(role, {})
         lines.append(
             f'      <ssd:Component name="{role}" type="application/x-fmu-sharedlibrary" source="resources/{ident}.fmu">'
         )
         lines.append("        <ssd:Connectors>")
         for kind, items in (
-            ("parameter", bound[role]),
+            ("parameter", list(bound)),
             ("input", names[role]["input"]),
             ("output", names[role]["output"]),
         ):
@@ -113,23 +133,20 @@ def ssd_text(mds, sets, stop_time=8.0):
                     f'          <ssd:Connector name="{n}" kind="{kind}"><ssc:{_type(md, n)}/></ssd:Connector>'
                 )
         lines.append("        </ssd:Connectors>")
-        lines.append("        <ssd:ParameterBindings>")
-        for set_name in SETS:
-            values = sets[set_name].get(role, {})
-            lines.append("          <ssd:ParameterBinding>")
-            lines.append("            <ssd:ParameterValues>")
-            lines.append(f'              <ssv:ParameterSet version="1.0" name="{set_name}">')
-            lines.append("                <ssv:Parameters>")
-            for n, v in values.items():
-                kind = _type(md, n)
-                lines.append(
-                    f'                  <ssv:Parameter name="{n}"><ssv:{kind} value="{_value(kind, v)}"/></ssv:Parameter>'
-                )
-            lines.append("                </ssv:Parameters>")
-            lines.append("              </ssv:ParameterSet>")
-            lines.append("            </ssd:ParameterValues>")
-            lines.append("          </ssd:ParameterBinding>")
-        lines.append("        </ssd:ParameterBindings>")
+        if bound:
+            lines += [
+                "        <ssd:ParameterBindings>",
+                "          <ssd:ParameterBinding>",
+                "            <ssd:ParameterValues>",
+                f'              <ssv:ParameterSet version="1.0" name="{set_name}">',
+                "                <ssv:Parameters>",
+                *_parameter_lines(md, bound, "                  "),
+                "                </ssv:Parameters>",
+                "              </ssv:ParameterSet>",
+                "            </ssd:ParameterValues>",
+                "          </ssd:ParameterBinding>",
+                "        </ssd:ParameterBindings>",
+            ]
         lines.append("      </ssd:Component>")
     lines.append("    </ssd:Elements>")
     lines.append("    <ssd:Connections>")
@@ -145,8 +162,27 @@ def ssd_text(mds, sets, stop_time=8.0):
     return "\n".join(lines) + "\n"
 
 
+def ssv_text(mds, values, set_name):
+    """One case as a standalone SSV file, parameters named ``<component>.<parameter>``."""
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8"?>',
+        f'<ssv:ParameterSet xmlns:ssv="{NS["ssv"]}" version="1.0" name="{set_name}">',
+        "  <ssv:Parameters>",
+    ]
+    for role in ROLES:
+        prefixed = {f"{role}.{n}": v for n, v in values.get(role, {}).items()}
+        for n, v in prefixed.items():
+            kind = _type(mds[role], n.split(".", 1)[1])
+            lines.append(
+                f'    <ssv:Parameter name="{n}"><ssv:{kind} value="{_value(kind, v)}"/></ssv:Parameter>'
+            )
+    lines += ["  </ssv:Parameters>", "</ssv:ParameterSet>"]
+    return "\n".join(lines) + "\n"
+
+
 def write_ssp(out, fmus=None, unpacked=None):
-    """Writes the ``.ssp`` (a zip of ``SystemStructure.ssd`` and ``resources/*.fmu``).
+    """Writes the ``.ssp``: a zip of the SSDs of :data:`SSDS`, ``resources/*.ssv`` and
+    ``resources/*.fmu``.
 
     Parameters
     ----------
@@ -164,11 +200,13 @@ def write_ssp(out, fmus=None, unpacked=None):
     """
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
     mds = _descriptions(paths)
-    text = ssd_text(mds, parameter_sets(paths, mds))
+    sets = parameter_sets(paths, mds)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        z.writestr("SystemStructure.ssd", text)
+        for set_name, ssd in SSDS.items():
+            z.writestr(ssd, ssd_text(mds, sets[set_name], set_name))
+            z.writestr(f"resources/{set_name}.ssv", ssv_text(mds, sets[set_name], set_name))
         for role in ROLES:
             z.write(paths[role], f"resources/{Path(paths[role]).name}")
     if unpacked is not None:
@@ -186,17 +224,22 @@ def unpack(ssp, directory):
 
 
 def validate(ssp):
-    """Problems found by fmpy's SSP 1.0 schema check of ``SystemStructure.ssd`` (empty if none)."""
+    """Problems fmpy's SSP 1.0 schemas find in every SSD and SSV of the package (empty if none)."""
     from fmpy.ssp.ssd import validate_tree
     from lxml import etree
 
+    problems = []
     with zipfile.ZipFile(ssp) as z:
-        root = etree.fromstring(z.read("SystemStructure.ssd"))
-    try:
-        validate_tree(root, "SystemStructureDescription.xsd")
-    except Exception as exc:
-        return [str(exc)]
-    return []
+        for name in z.namelist():
+            schema = {".ssd": "SystemStructureDescription.xsd", ".ssv": "SystemStructureParameterValues.xsd"}
+            xsd = schema.get(Path(name).suffix)
+            if xsd is None:
+                continue
+            try:
+                validate_tree(etree.fromstring(z.read(name)), xsd)
+            except Exception as exc:
+                problems.append(f"{name}: {exc}")
+    return problems
 
 
 def temporary_unpacked(ssp):
