@@ -39,6 +39,25 @@ impl PlantOutputs {
         }
     }
 
+    /// Whether every output is a finite number. A state can be finite while an output
+    /// overflows (the kinetic energy of rates beyond 1e154 rad/s), so the plant checks both.
+    pub fn is_finite(&self) -> bool {
+        let scalars = [
+            self.phi,
+            self.theta_1,
+            self.theta_2,
+            self.phi_dot,
+            self.kinetic_energy,
+            self.constraint_residual,
+        ];
+        self.x
+            .iter()
+            .chain(self.x_dot.iter())
+            .chain(self.v_dot.iter())
+            .chain(scalars.iter())
+            .all(|v| v.is_finite())
+    }
+
     /// The part of the outputs the controller reads.
     pub fn measurement(&self) -> Measurement {
         Measurement {

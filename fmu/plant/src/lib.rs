@@ -73,14 +73,23 @@ pub struct Plant {
 }
 
 impl Plant {
-    fn write_outputs(&self, v: &mut Values) {
+    /// Writes the outputs of the current state; a state whose outputs overflow `f64` (torques
+    /// far beyond the physical, integrated without error control) is a failed step, never a NaN
+    /// handed to the importer (found by the fuzzer: 1e9 N m over 1 ms).
+    fn write_outputs(&self, v: &mut Values) -> mobman_fmi2::error::Result {
         let o = PlantOutputs::new(&self.state, &self.params);
+        if !o.is_finite() {
+            return Err(Error::failed(
+                "the plant's outputs overflow (the torques drove the rates beyond f64's range)",
+            ));
+        }
         v.set_reals(Vr::x_E, o.x.as_slice());
         v.set_reals(Vr::x_E_dot, o.x_dot.as_slice());
         v.set_reals(Vr::phi, &[o.phi, o.theta_1, o.theta_2, o.phi_dot]);
         v.set_reals(Vr::theta_l_dot, o.v_dot.as_slice());
         v.set_real(Vr::kinetic_energy, o.kinetic_energy);
         v.set_real(Vr::constraint_residual, o.constraint_residual);
+        Ok(())
     }
 }
 
@@ -112,8 +121,7 @@ impl Model for Plant {
             state: PlantState::at_rest(Q::from(q)),
             max_step,
         };
-        self.write_outputs(v);
-        Ok(())
+        self.write_outputs(v)
     }
 
     fn update_outputs(
@@ -143,8 +151,7 @@ impl Model for Plant {
                 _ => Error::failed(format!("the plant integration failed over h = {h}: {e}")),
             })?;
         self.state = next;
-        self.write_outputs(v);
-        Ok(())
+        self.write_outputs(v)
     }
 }
 

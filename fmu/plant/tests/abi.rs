@@ -102,3 +102,25 @@ fn outputs_equal_the_model_crate() {
     }
     assert!(worst <= 1e-12, "largest difference {worst:e}");
 }
+
+/// Issue 14, found by the fuzzer: torques of 1e9 N m drive the rates beyond f64's range within
+/// one 1 ms step, while the state itself stays finite; the kinetic energy then read NaN with
+/// fmi2OK. Now the step fails (fmi2Error, the Error state, a message) and every value read
+/// afterwards is the last finite one.
+#[test]
+fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
+    let fmu = Fmu::load("mobman_plant");
+    let i = fmu.instantiate("overflow");
+    i.initialize(&[]);
+    let names = ["tau_l", "tau_r", "tau_1", "tau_2"];
+    assert_eq!(i.set_reals(&names, &[1013582300.5938833; 4]), fmi2OK);
+    assert_eq!(i.do_step(0.0, 1e-3), fmi2Error);
+    let msgs = i.take_messages();
+    assert!(msgs.iter().any(|m| m.text.contains("overflow")), "{msgs:?}");
+    assert!(i.all_reals().iter().all(|v| v.is_finite()));
+    assert_eq!(
+        i.do_step(1e-3, 1e-3),
+        fmi2Error,
+        "no step in the Error state"
+    );
+}
