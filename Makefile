@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory
 RELEASE := target/release
 
-.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz references test-quick venv clean
+.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools venv clean
 
 all: demo
 
@@ -21,11 +21,33 @@ demo: fmus venv
 build:
 	$(CARGO) build --release --workspace
 
-## dist/<modelIdentifier>.fmu for the three FMUs, and dist/mobman_scenario.json (SPEC §2's
-## error set and start offset, from the model crate, for the test-bench).
-fmus: build
-	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) --out dist || exit 1; done
+## dist/<modelIdentifier>.fmu for the three FMUs with linux64 and win64 binaries (the
+## shipping profile `dist`: optimized, no debug info, stripped; win64 cross-compiled with
+## MinGW-w64), and dist/mobman_scenario.json (SPEC §2's error set and start offset, from the
+## model crate, for the test-bench).
+WIN := x86_64-pc-windows-gnu
+FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
+fmus: build windows-toolchain
+	$(CARGO) build --profile dist --lib $(FMU_PKGS)
+	$(CARGO) build --profile dist --lib --target $(WIN) $(FMU_PKGS)
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir target/dist \
+	  --win-lib-dir target/$(WIN)/dist --out dist || exit 1; done
 	@$(RELEASE)/mobman-scenario --out dist
+
+## The Rust target and Debian's MinGW-w64 for the win64 binaries, and Wine to test them.
+windows-toolchain:
+	@rustup target list --installed | grep -qx $(WIN) || rustup target add $(WIN)
+	@command -v x86_64-w64-mingw32-gcc >/dev/null && command -v wine >/dev/null || { \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	  gcc-mingw-w64-x86-64 wine64; }
+
+## The Windows test importer (fmu-wine.exe), the guard probe's DLL and the stand-in
+## bcryptprimitives.dll that Wine 8.0 lacks, for tests/test_windows.py.
+wine-tools: windows-toolchain
+	$(CARGO) build --release --target $(WIN) -p mobman-testkit --bin fmu-wine -p mobman-guard-probe --lib
+	@mkdir -p target/wine
+	x86_64-w64-mingw32-gcc -shared -O2 -o target/wine/bcryptprimitives.dll \
+	  fmu/testkit/wine/bcryptprimitives.c -ladvapi32
 
 ## dist/mobman_closed_loop.ssp: the closed loop as an SSP 1.0 package (schema-checked).
 ssp: fmus venv
@@ -34,6 +56,7 @@ ssp: fmus venv
 ## Regenerate the checked-in modelDescription/*.xml from the variable tables (then commit them).
 model-descriptions: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id xml --out modelDescription || exit 1; done
+	$(CARGO) test --release -q -p mobman-guard-probe -- --ignored write_model_description
 
 ## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
 ## computed independently of the Rust code by mobman.reference (then commit them).
@@ -61,7 +84,7 @@ lint: venv
 cargo-test: build
 	$(CARGO) test --workspace --release
 
-pytest: ssp
+pytest: ssp wine-tools
 	cd tests && ../$(VPY) -m pytest -q .
 
 ## The quick part of the checks: Rust tests and pytest without the tests marked slow.

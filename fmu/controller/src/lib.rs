@@ -125,7 +125,7 @@ impl ControllerFmu {
             log.warning(&format!(
                 "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {} rad, det_J_a = {:.3e} m^4): \
                  the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
-                m.theta_2.sin().abs(),
+                mobman_model::math::sin(m.theta_2).abs(),
                 c.damping_threshold,
                 m.theta_2,
                 out.det_j_a

@@ -3,70 +3,10 @@
 
 use mobman_fmi2::sys::fmi2Status::{fmi2OK, fmi2Warning};
 use mobman_model::{Controller, Measurement, Params, Reference, V4};
-use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
-const MEASUREMENT: [&str; 15] = [
-    "x_E",
-    "y_E",
-    "x_F",
-    "y_F",
-    "x_E_dot",
-    "y_E_dot",
-    "x_F_dot",
-    "y_F_dot",
-    "phi",
-    "theta_1",
-    "theta_2",
-    "theta_l_dot",
-    "theta_r_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-];
-const REFERENCE: [&str; 12] = [
-    "x_E_d",
-    "y_E_d",
-    "x_F_d",
-    "y_F_d",
-    "x_E_dot_d",
-    "y_E_dot_d",
-    "x_F_dot_d",
-    "y_F_dot_d",
-    "x_E_ddot_d",
-    "y_E_ddot_d",
-    "x_F_ddot_d",
-    "y_F_ddot_d",
-];
-
-/// A measurement and a reference that change with `k` (the theta_2 entry stays off the singularity).
-fn values(k: usize, which: usize) -> Vec<f64> {
-    let t = k as f64 * 1e-3 + which as f64;
-    (0..27)
-        .map(|i| {
-            if i == 10 {
-                -0.6 + 0.1 * t.sin()
-            } else {
-                0.3 * (t + i as f64).sin()
-            }
-        })
-        .collect()
-}
-
-fn inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
-    MEASUREMENT
-        .iter()
-        .chain(REFERENCE.iter())
-        .copied()
-        .zip(values(k, which))
-        .collect()
-}
-
-const SPEC: Spec = Spec {
-    id: "mobman_controller",
-    inputs,
-    bad_parameter: ("l_G", 0.0, "l_G"),
-    // Its steps cannot fail: it never reaches the Error state.
-    to_error: None,
+use mobman_testkit::specs::{
+    controller_values as values, CONTROLLER as SPEC, MEASUREMENT, REFERENCE,
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_controller::ControllerFmu);

@@ -1,18 +1,19 @@
 //! The planar two-link arm on its base F, in the platform frame (Eq. 5).
 
+use crate::math::{acos, atan2, sin_cos};
 use nalgebra::{Matrix2, Vector2};
 
 /// Position of E relative to F in the platform frame: `[l_1 c_1 + l_2 c_12, l_1 s_1 + l_2 s_12]`.
 pub fn tip(theta_1: f64, theta_2: f64, l_1: f64, l_2: f64) -> Vector2<f64> {
-    let (s1, c1) = theta_1.sin_cos();
-    let (s12, c12) = (theta_1 + theta_2).sin_cos();
+    let (s1, c1) = sin_cos(theta_1);
+    let (s12, c12) = sin_cos(theta_1 + theta_2);
     Vector2::new(l_1 * c1 + l_2 * c12, l_1 * s1 + l_2 * s12)
 }
 
 /// Fixed-base arm Jacobian `[[J11, J12], [J21, J22]]` of Eq. (5); `det = l_1 l_2 sin(theta_2)`.
 pub fn jacobian(theta_1: f64, theta_2: f64, l_1: f64, l_2: f64) -> Matrix2<f64> {
-    let (s1, c1) = theta_1.sin_cos();
-    let (s12, c12) = (theta_1 + theta_2).sin_cos();
+    let (s1, c1) = sin_cos(theta_1);
+    let (s12, c12) = sin_cos(theta_1 + theta_2);
     Matrix2::new(
         -l_1 * s1 - l_2 * s12,
         -l_2 * s12,
@@ -30,8 +31,8 @@ pub fn jacobian_dot(
     l_1: f64,
     l_2: f64,
 ) -> Matrix2<f64> {
-    let (s1, c1) = theta_1.sin_cos();
-    let (s12, c12) = (theta_1 + theta_2).sin_cos();
+    let (s1, c1) = sin_cos(theta_1);
+    let (s12, c12) = sin_cos(theta_1 + theta_2);
     let w12 = theta_1_dot + theta_2_dot;
     Matrix2::new(
         -l_1 * c1 * theta_1_dot - l_2 * c12 * w12,
@@ -70,9 +71,9 @@ pub fn inverse(
             reach: ((l_1 - l_2).abs(), l_1 + l_2),
         });
     }
-    let theta_2 = elbow_sign.signum() * c2.acos();
-    let (s2, c2) = theta_2.sin_cos();
-    let theta_1 = p.y.atan2(p.x) - (l_2 * s2).atan2(l_1 + l_2 * c2);
+    let theta_2 = elbow_sign.signum() * acos(c2);
+    let (s2, c2) = sin_cos(theta_2);
+    let theta_1 = atan2(p.y, p.x) - atan2(l_2 * s2, l_1 + l_2 * c2);
     Ok((unwrap_near(theta_1, theta_1_near), theta_2))
 }
 

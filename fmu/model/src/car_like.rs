@@ -4,6 +4,7 @@
 //! `Omega = [theta_1_dot, theta_2_dot, omega cos(gamma), omega sin(gamma)]` (Eq. 11), with
 //! `omega` the front-wheel rate and `gamma` the steering angle.
 
+use crate::math::{atan, cos, hypot, sin, sin_cos};
 use crate::{arm, diff_drive, M4, Q, V4};
 use nalgebra::Matrix3x2;
 
@@ -23,11 +24,11 @@ pub struct CarGeometry {
 /// Eq. (8): `[x_F_dot, y_F_dot, phi_dot] = W(phi, gamma) [v_F, gamma_dot]`.
 pub fn platform_jacobian(phi: f64, gamma: f64, l: f64) -> Matrix3x2<f64> {
     Matrix3x2::new(
-        (phi + gamma).cos(),
+        cos(phi + gamma),
         0.0,
-        (phi + gamma).sin(),
+        sin(phi + gamma),
         0.0,
-        gamma.sin() / l,
+        sin(gamma) / l,
         0.0,
     )
 }
@@ -63,7 +64,7 @@ pub fn j2(q: &Q, g: &CarGeometry) -> M4 {
 
 /// Eq. (13): `det J_b = l_1 l_2 r^2 sin(theta_2)` (m^4).
 pub fn det_j_b(theta_2: f64, g: &CarGeometry) -> f64 {
-    g.l_1 * g.l_2 * g.r * g.r * theta_2.sin()
+    g.l_1 * g.l_2 * g.r * g.r * sin(theta_2)
 }
 
 /// Platform rotation rate from `Omega` (third row of Eq. 8: `phi_dot = r omega sin(gamma) / l`).
@@ -73,7 +74,7 @@ pub fn phi_dot(omega_rates: &V4, g: &CarGeometry) -> f64 {
 
 /// `[omega cos(gamma), omega sin(gamma)]` from the wheel rate and steering angle.
 pub fn omega_components(omega: f64, gamma: f64) -> (f64, f64) {
-    let (s, c) = gamma.sin_cos();
+    let (s, c) = sin_cos(gamma);
     (omega * c, omega * s)
 }
 
@@ -81,13 +82,13 @@ pub fn omega_components(omega: f64, gamma: f64) -> (f64, f64) {
 /// `(-90°, 90°]` and `omega` signed (negative while the platform reverses). `None` when both
 /// components vanish (the steering angle is then undefined).
 pub fn wheel_from_components(oc: f64, os: f64) -> Option<(f64, f64)> {
-    let n = oc.hypot(os);
+    let n = hypot(oc, os);
     if n == 0.0 || !n.is_finite() {
         return None;
     }
     if oc == 0.0 {
         return Some((os, std::f64::consts::FRAC_PI_2));
     }
-    let gamma = (os / oc).atan();
+    let gamma = atan(os / oc);
     Some((oc.signum() * n, gamma))
 }

@@ -5,6 +5,7 @@
 //! `tau = M* J1^-1 (x_ddot* - J1_dot v_dot) + V*`: one 4x4 solve, no inverse of `M*`, and the
 //! same value (a test checks it against the `M_bar`, `V_bar` form).
 
+use crate::math::{sin};
 use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
 use serde::{Deserialize, Serialize};
 
@@ -164,7 +165,7 @@ impl Controller {
     /// `J_a^-1 y`, damped below the threshold; the flag says whether damping was used.
     fn solve_j_a(&self, theta_1: f64, theta_2: f64, y: &V4) -> (V4, bool) {
         let ja = diff_drive::j_a(theta_1, theta_2, &self.params);
-        let s = theta_2.sin().abs();
+        let s = sin(theta_2).abs();
         if s >= self.damping_threshold {
             if let Some(u) = ja.lu().solve(y) {
                 return (u, false);

@@ -4,18 +4,19 @@
 //! coordinates `x = [x_E, y_E, x_F, y_F]`. The left wheel is at `+b/2` along the axle, so
 //! `phi_dot = r (theta_r_dot - theta_l_dot) / b` (third row of Eq. 2).
 
+use crate::math::{cos, sin, sin_cos};
 use crate::{arm, Params, M4, Q, V4};
 use nalgebra::{Matrix2, Matrix3x2, Vector2};
 
 /// Planar rotation by `phi`.
 pub fn rot(phi: f64) -> Matrix2<f64> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     Matrix2::new(c, -s, s, c)
 }
 
 /// Eq. (2): `[x_F_dot, y_F_dot, phi_dot] = W(phi) [theta_l_dot, theta_r_dot]`.
 pub fn platform_jacobian(phi: f64, p: &Params) -> Matrix3x2<f64> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     let (h, g) = (p.r / 2.0, p.l_g * p.r / p.b);
     Matrix3x2::new(
         h * c + g * s,
@@ -112,7 +113,7 @@ pub fn j1_dot(q: &Q, v_dot: &V4, p: &Params) -> M4 {
 
 /// Eq. (12): `det J_a = l_G l_1 l_2 r^2 sin(theta_2) / b` (m^4).
 pub fn det_j_a(theta_2: f64, p: &Params) -> f64 {
-    p.l_g * p.l_1 * p.l_2 * p.r * p.r * theta_2.sin() / p.b
+    p.l_g * p.l_1 * p.l_2 * p.r * p.r * sin(theta_2) / p.b
 }
 
 /// Operational coordinates `x = [x_E, y_E, x_F, y_F]` of configuration `q`.
@@ -143,13 +144,13 @@ pub struct BodyPoints {
 /// Positions of G, F, both centres of mass, elbow, E and the wheels (SPEC §1 geometry).
 pub fn body_points(q: &Q, p: &Params) -> BodyPoints {
     let f = Vector2::new(q[0], q[1]);
-    let (s, c) = q[2].sin_cos();
+    let (s, c) = sin_cos(q[2]);
     let heading = Vector2::new(c, s);
     let left = Vector2::new(-s, c);
     let a1 = q[2] + q[3];
     let a2 = a1 + q[4];
-    let u1 = Vector2::new(a1.cos(), a1.sin());
-    let u2 = Vector2::new(a2.cos(), a2.sin());
+    let u1 = Vector2::new(cos(a1), sin(a1));
+    let u2 = Vector2::new(cos(a2), sin(a2));
     let g = f - p.l_g * heading;
     let elbow = f + p.l_1 * u1;
     BodyPoints {

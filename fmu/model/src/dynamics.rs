@@ -6,6 +6,7 @@
 //! then `M = sum m_i J_i^T J_i + J_i w_i w_i^T` and, because `J_i` is a true Jacobian,
 //! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
 
+use crate::math::{cos, sin, sin_cos};
 use crate::{Params, Q, V4};
 use nalgebra::{
     Matrix2x4, Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector4, RowVector5, Vector2, Vector5,
@@ -13,7 +14,7 @@ use nalgebra::{
 
 /// 1x5 constraint matrix `A(q) = [sin phi, -cos phi, l_G, 0, 0]` of Eq. (14).
 pub fn a_matrix(q: &Q, p: &Params) -> RowVector5<f64> {
-    let (s, c) = q[2].sin_cos();
+    let (s, c) = sin_cos(q[2]);
     RowVector5::new(s, -c, p.l_g, 0.0, 0.0)
 }
 
@@ -24,7 +25,7 @@ pub fn constraint_residual(q: &Q, q_dot: &Q, p: &Params) -> f64 {
 
 /// Null-space basis `S(q)` of Eq. (19): `q_dot = S(q) v_dot`.
 pub fn s_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
-    let (s, c) = q[2].sin_cos();
+    let (s, c) = sin_cos(q[2]);
     let (h, g, k) = (p.r / 2.0, p.l_g * p.r / p.b, p.r / p.b);
     let mut m = Matrix5x4::zeros();
     m[(0, 0)] = h * c + g * s;
@@ -40,7 +41,7 @@ pub fn s_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
 
 /// `S_dot = dS/dphi * phi_dot`.
 pub fn s_dot(q: &Q, phi_dot: f64, p: &Params) -> Matrix5x4<f64> {
-    let (s, c) = q[2].sin_cos();
+    let (s, c) = sin_cos(q[2]);
     let (h, g) = (p.r / 2.0, p.l_g * p.r / p.b);
     let mut m = Matrix5x4::zeros();
     m[(0, 0)] = (-h * s + g * c) * phi_dot;
@@ -53,7 +54,7 @@ pub fn s_dot(q: &Q, phi_dot: f64, p: &Params) -> Matrix5x4<f64> {
 /// Input matrix `E(q)` of Eq. (17) (SPEC §1): wheel torques act as traction forces `tau/r` at
 /// the contacts; `S^T E = I`.
 pub fn e_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
-    let (s, c) = q[2].sin_cos();
+    let (s, c) = sin_cos(q[2]);
     let mut m = Matrix5x4::zeros();
     m[(0, 0)] = c / p.r;
     m[(0, 1)] = c / p.r;
@@ -75,11 +76,11 @@ struct Bodies {
 }
 
 fn unit(a: f64) -> Vector2<f64> {
-    Vector2::new(a.cos(), a.sin())
+    Vector2::new(cos(a), sin(a))
 }
 
 fn normal(a: f64) -> Vector2<f64> {
-    Vector2::new(-a.sin(), a.cos())
+    Vector2::new(-sin(a), cos(a))
 }
 
 fn bodies(q: &Q, p: &Params) -> Bodies {
@@ -164,8 +165,8 @@ pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
 pub fn m_star_v_star(q: &Q, v_dot: &V4, p: &Params) -> (Matrix4<f64>, V4) {
     let (h, k) = (p.r / 2.0, p.r / p.b);
     let g = p.l_g * k;
-    let (s1, c1) = q[3].sin_cos();
-    let (s12, c12) = (q[3] + q[4]).sin_cos();
+    let (s1, c1) = sin_cos(q[3]);
+    let (s12, c12) = sin_cos(q[3] + q[4]);
     // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
     let a0 = RowVector4::new(-k, k, 0.0, 0.0);
     let a1 = RowVector4::new(-k, k, 1.0, 0.0);

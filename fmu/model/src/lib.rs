@@ -29,6 +29,7 @@ pub mod controller;
 pub mod diff_drive;
 pub mod dynamics;
 pub mod integrator;
+pub mod math;
 pub mod operational;
 pub mod params;
 pub mod planner;

@@ -11,6 +11,7 @@
 //! kinematics (the elbow branch of the start posture), the actuator rates by inverting `J1`
 //! (Eq. 6) or `J2` (Eq. 11).
 
+use crate::math::{cos, sin, sin_cos, tan};
 use crate::car_like::{self, CarGeometry};
 use crate::integrator::rk6_step;
 use crate::{arm, diff_drive, ParamError, Params, Q, V4};
@@ -287,7 +288,7 @@ impl Plan {
         let e0 = Vector2::new(sc.x_e_start, sc.y_e_start);
         let f0 = e0 - diff_drive::rot(sc.phi_start) * tip;
         let dx = sc.x_f_end - f0.x;
-        let cos_phi = sc.phi_start.cos();
+        let cos_phi = cos(sc.phi_start);
         if cos_phi.abs() < 1e-9 {
             return Err(PlanError::DegeneratePath(
                 "the start heading is vertical, so no parabola y_F(x_F) is tangent to it",
@@ -296,7 +297,7 @@ impl Plan {
         if dx.abs() < 1e-9 {
             return Err(PlanError::DegeneratePath("x_F_end equals the start x_F"));
         }
-        let slope = sc.phi_start.tan();
+        let slope = tan(sc.phi_start);
         let curv = (sc.y_f_end - f0.y - slope * dx) / (dx * dx);
         let mut plan = Plan {
             scenario: sc,
@@ -381,7 +382,7 @@ impl Plan {
         let sc = &self.scenario;
         let (dxe, dye) = (sc.x_e_end - sc.x_e_start, sc.y_e_end - sc.y_e_start);
         let w = std::f64::consts::TAU * sc.crack_waves;
-        let (sw, cw) = (w * s).sin_cos();
+        let (sw, cw) = sin_cos(w * s);
         let a = sc.crack_amplitude;
         let dxf = sc.x_f_end - self.f0.x;
         let u = dxf * s;
@@ -420,7 +421,7 @@ impl Plan {
         // Only F's tangent enters: [dx, (slope + 2 curv u) dx] with u = dx s.
         let dx = self.scenario.x_f_end - self.f0.x;
         let dy = (self.slope + 2.0 * self.curv * dx * s) * dx;
-        let (sp, cp) = phi.sin_cos();
+        let (sp, cp) = sin_cos(phi);
         (-sp * dx + cp * dy) / self.lever()
     }
 
@@ -466,10 +467,10 @@ impl Plan {
                     reach_min: o.reach.0,
                     reach_max: o.reach.1,
                 })?;
-        if th2.sin().abs() < margin {
+        if sin(th2).abs() < margin {
             return Err(PlanError::NearSingularity {
                 t: 0.0,
-                sin_theta_2: th2.sin().abs(),
+                sin_theta_2: sin(th2).abs(),
                 theta_2_deg: th2.to_degrees(),
                 margin,
             });
@@ -486,7 +487,7 @@ impl Plan {
             match self.check(s, phi, th1, margin) {
                 Ok((t1, t2)) => {
                     th1 = t1;
-                    self.min_sin_theta_2 = self.min_sin_theta_2.min(t2.sin().abs());
+                    self.min_sin_theta_2 = self.min_sin_theta_2.min(sin(t2).abs());
                 }
                 Err(err) => return Err(self.locate(err, i, ds, th1, margin)),
             }

@@ -30,14 +30,14 @@ fn variable_row(v: &Variable) -> String {
 }
 
 /// `documentation/index.html`: what the FMU computes (its readme) and the variable table.
-pub fn documentation<M: Model>(readme: &str) -> String {
+pub fn documentation<M: Model>(readme: &str, platforms: &str) -> String {
     let info = M::info();
     let rows: String = M::variables().iter().map(variable_row).collect();
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id}</title>\n\
          <style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}td,th{{padding:2px 8px;text-align:left}}\
          tr:nth-child(even){{background:#f4f4f4}}pre{{white-space:pre-wrap}}</style></head>\n<body>\n\
-         <h1>{id}</h1>\n<p>{name}. {descr}</p>\n<p>GUID <code>{guid}</code>; FMI 2.0 Co-Simulation, linux64.</p>\n\
+         <h1>{id}</h1>\n<p>{name}. {descr}</p>\n<p>GUID <code>{guid}</code>; FMI 2.0 Co-Simulation, binaries for {platforms}.</p>\n\
          <h2>What it computes</h2>\n<pre>{readme}</pre>\n<h2>Variables</h2>\n\
          <table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n\
          </body>\n</html>\n",
@@ -46,6 +46,7 @@ pub fn documentation<M: Model>(readme: &str) -> String {
         descr = escape(info.description),
         guid = mobman_fmi2::guid::<M>(),
         readme = escape(readme),
+        platforms = escape(platforms),
     )
 }
 
@@ -57,42 +58,55 @@ pub struct Docs {
     pub reference_csv: &'static str,
 }
 
-/// Zips `out/<id>.fmu` with the library `lib_dir/<library>`.
+fn read_binary(path: &Path) -> std::io::Result<Vec<u8>> {
+    std::fs::read(path).map_err(|e| {
+        std::io::Error::new(
+            e.kind(),
+            format!("{}: {e} (build it first: make fmus)", path.display()),
+        )
+    })
+}
+
+/// Zips `out/<id>.fmu` with the linux64 library `lib_dir/lib<id>.so` and, with `win_lib_dir`,
+/// the win64 one `win_lib_dir/<id>.dll`.
 pub fn package<M: Model>(
     docs: &Docs,
-    library: &str,
     lib_dir: &Path,
+    win_lib_dir: Option<&Path>,
     out: &Path,
 ) -> std::io::Result<PathBuf> {
     let id = M::info().model_identifier;
     let xml = model_description::<M>();
-    let lib = lib_dir.join(library);
-    let binary = std::fs::read(&lib).map_err(|e| {
-        std::io::Error::new(
-            e.kind(),
-            format!(
-                "{}: {e} (build it first: cargo build --release)",
-                lib.display()
-            ),
-        )
-    })?;
+    let mut binaries = vec![(
+        format!("binaries/linux64/{id}.so"),
+        read_binary(&lib_dir.join(format!("lib{id}.so")))?,
+    )];
+    if let Some(dir) = win_lib_dir {
+        binaries.push((
+            format!("binaries/win64/{id}.dll"),
+            read_binary(&dir.join(format!("{id}.dll")))?,
+        ));
+    }
     std::fs::create_dir_all(out)?;
     let path = out.join(format!("{id}.fmu"));
     let mut zip = zip::ZipWriter::new(std::fs::File::create(&path)?);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
-    let entries: [(String, Vec<u8>); 4] = [
-        ("modelDescription.xml".into(), xml.into_bytes()),
-        (format!("binaries/linux64/{id}.so"), binary),
-        (
-            "documentation/index.html".into(),
-            documentation::<M>(docs.readme).into_bytes(),
-        ),
-        (
-            format!("documentation/{id}_ref.csv"),
-            docs.reference_csv.as_bytes().to_vec(),
-        ),
-    ];
+    let platforms = if win_lib_dir.is_some() {
+        "linux64 and win64 (x86-64)"
+    } else {
+        "linux64"
+    };
+    let mut entries = vec![("modelDescription.xml".to_string(), xml.into_bytes())];
+    entries.extend(binaries);
+    entries.push((
+        "documentation/index.html".into(),
+        documentation::<M>(docs.readme, platforms).into_bytes(),
+    ));
+    entries.push((
+        format!("documentation/{id}_ref.csv"),
+        docs.reference_csv.as_bytes().to_vec(),
+    ));
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(std::io::Error::other)?;
         zip.write_all(&data)?;
@@ -119,11 +133,14 @@ struct Cli {
 
 #[derive(clap::Subcommand)]
 enum What {
-    /// Zip OUT/<modelIdentifier>.fmu from the built library.
+    /// Zip OUT/<modelIdentifier>.fmu from the built libraries.
     Fmu {
-        /// Directory of the built cdylib.
-        #[arg(long, default_value = "target/release")]
+        /// Directory of the linux64 cdylib (lib<id>.so).
+        #[arg(long, default_value = "target/dist")]
         lib_dir: PathBuf,
+        /// Directory of the win64 DLL (<id>.dll); without it the .fmu is linux64 only.
+        #[arg(long)]
+        win_lib_dir: Option<PathBuf>,
         /// Directory the .fmu is written to.
         #[arg(long, default_value = "dist")]
         out: PathBuf,
@@ -136,12 +153,16 @@ enum What {
     },
 }
 
-/// `package-<id> fmu [--lib-dir DIR] [--out DIR]` or `package-<id> xml [--out DIR]`; an
-/// unknown flag is an error (clap).
-pub fn main<M: Model>(docs: &Docs, library: &str) {
+/// `package-<id> fmu [--lib-dir DIR] [--win-lib-dir DIR] [--out DIR]` or
+/// `package-<id> xml [--out DIR]`; an unknown flag is an error (clap).
+pub fn main<M: Model>(docs: &Docs) {
     let cli = <Cli as clap::Parser>::parse();
     let done = match cli.what {
-        What::Fmu { lib_dir, out } => package::<M>(docs, library, &lib_dir, &out),
+        What::Fmu {
+            lib_dir,
+            win_lib_dir,
+            out,
+        } => package::<M>(docs, &lib_dir, win_lib_dir.as_deref(), &out),
         What::Xml { out } => write_xml::<M>(&out),
     };
     match done {

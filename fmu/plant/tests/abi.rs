@@ -3,44 +3,9 @@
 use mobman_fmi2::sys::fmi2Status::{fmi2Error, fmi2OK};
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
-use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
-fn torques(k: usize, which: usize) -> [f64; 4] {
-    let t = k as f64 * 1e-3;
-    let s = 1.0 + which as f64;
-    [
-        s * (3.0 * t).sin(),
-        -s * (2.0 * t).cos(),
-        0.5 * s,
-        -0.2 * s * t,
-    ]
-}
-
-fn inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
-    let u = torques(k, which);
-    vec![
-        ("tau_l", u[0]),
-        ("tau_r", u[1]),
-        ("tau_1", u[2]),
-        ("tau_2", u[3]),
-    ]
-}
-
-/// Torques of 1e300 N m make the integration overflow: the step fails, the instance is in
-/// the Error state (FMI 2.0 section 4.2.4).
-fn to_error(i: &mobman_testkit::Instance) {
-    let names = ["tau_l", "tau_r", "tau_1", "tau_2"];
-    assert_eq!(i.set_reals(&names, &[1e300; 4]), fmi2OK);
-    assert_eq!(i.do_step(0.0, 1e-3), fmi2Error, "{:?}", i.take_messages());
-}
-
-const SPEC: Spec = Spec {
-    id: "mobman_plant",
-    inputs,
-    bad_parameter: ("l_G", 0.0, "l_G"),
-    to_error: Some(to_error),
-};
+use mobman_testkit::specs::{plant_torques as torques, PLANT as SPEC};
 
 mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);
 

@@ -942,3 +942,40 @@ pub fn model_description_is_checked_in<M: mobman_fmi2::Model>() {
         path.display()
     );
 }
+
+/// Issue 10: a panic inside a model never crosses the C boundary, on every platform: with the
+/// guard probe (`fmu/guard_probe`) panicking in initialization, in `fmi2DoStep` or in the
+/// output update, the call returns `fmi2Fatal` with a message naming the call and the panic,
+/// later calls are refused (the Fatal state), and the instance can still be freed.
+pub fn panics_become_fatal(probe: &Fmu) {
+    use fmi2Status::*;
+    for (place, what) in [(1, "initialization"), (2, "fmi2DoStep"), (3, "output update")] {
+        let i = probe.instantiate("probe");
+        assert_eq!(i.setup(0.0, None), fmi2OK);
+        assert_eq!(i.enter_init(), fmi2OK);
+        assert_eq!(i.set_integer("panic_in", place), fmi2OK);
+        let status = match place {
+            1 => i.exit_init(),
+            2 => {
+                assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.take_messages());
+                i.do_step(0.0, STEP)
+            }
+            _ => {
+                assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.take_messages());
+                assert_eq!(i.set_reals(&["u"], &[1.0]), fmi2OK);
+                i.try_reals(&["y"]).0
+            }
+        };
+        let msgs = i.take_messages();
+        assert_eq!(status, fmi2Fatal, "a panic in {what}: {msgs:?}");
+        assert!(
+            msgs.iter().any(|m| m.status == fmi2Fatal
+                && m.text.contains("panic")
+                && m.text.contains(what.split(' ').next().unwrap_or(what))),
+            "a panic in {what}: {msgs:?}"
+        );
+        assert_eq!(i.do_step(0.0, STEP), fmi2Error, "after fmi2Fatal");
+        assert_eq!(unsafe { (probe.api.reset)(i.c) }, fmi2Error, "fmi2Reset after fmi2Fatal");
+        // Dropping the instance calls fmi2FreeInstance, which is still allowed.
+    }
+}

@@ -7,6 +7,7 @@
 pub mod conformance;
 pub mod fuzz;
 pub mod master;
+pub mod specs;
 pub mod watchdog;
 
 use libc::{c_char, c_int, c_void};
@@ -172,6 +173,8 @@ pub struct Fmu {
     pub guid: String,
     pub variables: Vec<ScalarVariable>,
     by_name: HashMap<String, usize>,
+    /// `fmuResourceLocation` given to `fmi2Instantiate`.
+    pub resource_uri: String,
     _lib: libloading::Library,
 }
 
@@ -182,12 +185,29 @@ fn attr(e: &quick_xml::events::BytesStart, name: &str) -> Option<String> {
         .map(|a| a.unescape_value().unwrap_or_default().into_owned())
 }
 
+/// Where the FMU binaries of this platform live in an unpacked `.fmu`, and their suffix.
+#[cfg(windows)]
+pub const PLATFORM: (&str, &str) = ("win64", "dll");
+#[cfg(not(windows))]
+pub const PLATFORM: (&str, &str) = ("linux64", "so");
+
 impl Fmu {
-    /// Loads `lib<id>.so` of the current profile with `modelDescription/<id>.xml`.
+    /// Loads FMU `id`: from `$MOBMAN_FMU_DIR/<id>/` when set (an unpacked `.fmu`: its
+    /// `binaries/<platform>/<id>.<ext>` and `modelDescription.xml`, as an importer finds them),
+    /// else `lib<id>.so` of the current cargo profile with `modelDescription/<id>.xml`.
     ///
     /// `cargo test` builds only the rlib of the package under test, so the cdylib must come
     /// from `cargo build` (the Makefile does both); a library older than the sources is refused.
     pub fn load(id: &str) -> Self {
+        if let Some(dir) = std::env::var_os("MOBMAN_FMU_DIR") {
+            let root = PathBuf::from(dir).join(id);
+            let (platform, ext) = PLATFORM;
+            let lib = root.join("binaries").join(platform).join(format!("{id}.{ext}"));
+            let xml_path = root.join("modelDescription.xml");
+            let xml = std::fs::read_to_string(&xml_path)
+                .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
+            return Self::from_files(id, &lib, &xml, &root.join("resources"));
+        }
         let path = profile_dir().join(format!("lib{id}.so"));
         check_fresh(&path, id);
         let xml_path = repo_root()
@@ -195,23 +215,35 @@ impl Fmu {
             .join(format!("{id}.xml"));
         let xml = std::fs::read_to_string(&xml_path)
             .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
-        let (guid, variables) = parse(&xml);
+        Self::from_files(id, &path, &xml, &repo_root().join("resources"))
+    }
+
+    /// Loads the library `lib` with the model description `xml`; instances get `resources` as
+    /// a `file:` URI (absolute, percent-encoded, a drive letter on Windows).
+    pub fn from_files(id: &str, lib: &Path, xml: &str, resources: &Path) -> Self {
+        let (guid, variables) = parse(xml);
         // SAFETY: loading our own FMU library; its initializers are Rust statics only.
-        let lib = unsafe { libloading::Library::new(&path) }
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let api = unsafe { Api::load(&lib) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
+        let library = unsafe { libloading::Library::new(lib) }
+            .unwrap_or_else(|e| panic!("{}: {e}", lib.display()));
+        let api =
+            unsafe { Api::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
         let by_name = variables
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
+        let absolute = std::path::absolute(resources).unwrap_or_else(|_| resources.to_path_buf());
+        let resource_uri = url::Url::from_directory_path(&absolute)
+            .map(String::from)
+            .unwrap_or_else(|_| panic!("{} as a file URI", absolute.display()));
         Fmu {
             id: id.to_string(),
             api,
             guid,
             variables,
             by_name,
-            _lib: lib,
+            resource_uri,
+            _lib: library,
         }
     }
 
@@ -248,7 +280,7 @@ impl Fmu {
             componentEnvironment: &*sink as *const Sink as *mut c_void,
         });
         let (n, g) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
-        let res = CString::new(format!("file://{}/resources", repo_root().display())).unwrap();
+        let res = CString::new(self.resource_uri.clone()).unwrap();
         let c = unsafe {
             (self.api.instantiate)(
                 n.as_ptr(),

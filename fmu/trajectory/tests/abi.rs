@@ -3,21 +3,9 @@
 
 use mobman_fmi2::sys::fmi2Status::fmi2OK;
 use mobman_model::{Params, Plan, Platform, Scenario};
-use mobman_testkit::conformance::Spec;
 use mobman_testkit::Fmu;
 
-fn inputs(_: usize, _: usize) -> Vec<(&'static str, f64)> {
-    Vec::new()
-}
-
-const SPEC: Spec = Spec {
-    id: "mobman_trajectory",
-    inputs,
-    // SPEC §4: the refusal names the time.
-    bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
-    // Its steps cannot fail: it never reaches the Error state.
-    to_error: None,
-};
+use mobman_testkit::specs::TRAJECTORY as SPEC;
 
 mobman_testkit::conformance_tests!(SPEC, mobman_trajectory::Trajectory);
 

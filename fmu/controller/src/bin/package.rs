@@ -5,5 +5,5 @@ fn main() {
         readme: mobman_controller::README,
         reference_csv: include_str!("../../mobman_controller_ref.csv"),
     };
-    mobman_packager::main::<mobman_controller::ControllerFmu>(&docs, "libmobman_controller.so");
+    mobman_packager::main::<mobman_controller::ControllerFmu>(&docs);
 }

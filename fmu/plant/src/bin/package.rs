@@ -5,5 +5,5 @@ fn main() {
         readme: mobman_plant::README,
         reference_csv: include_str!("../../mobman_plant_ref.csv"),
     };
-    mobman_packager::main::<mobman_plant::Plant>(&docs, "libmobman_plant.so");
+    mobman_packager::main::<mobman_plant::Plant>(&docs);
 }

@@ -5,5 +5,5 @@ fn main() {
         readme: mobman_trajectory::README,
         reference_csv: include_str!("../../mobman_trajectory_ref.csv"),
     };
-    mobman_packager::main::<mobman_trajectory::Trajectory>(&docs, "libmobman_trajectory.so");
+    mobman_packager::main::<mobman_trajectory::Trajectory>(&docs);
 }

@@ -1,0 +1,128 @@
+//! What the generic conformance checks need to know of each FMU of this repository (the
+//! inputs to drive it with, a parameter it must refuse, how to make it fail), in one place so
+//! that the FMU crates' tests and the Windows run under Wine check the same things.
+
+use crate::conformance::Spec;
+use crate::Instance;
+use mobman_fmi2::sys::fmi2Status::{fmi2Error, fmi2OK};
+
+/// Smooth torques (N m) for step `k` of instance `which`.
+pub fn plant_torques(k: usize, which: usize) -> [f64; 4] {
+    let t = k as f64 * 1e-3;
+    let s = 1.0 + which as f64;
+    [
+        s * (3.0 * t).sin(),
+        -s * (2.0 * t).cos(),
+        0.5 * s,
+        -0.2 * s * t,
+    ]
+}
+
+/// [`plant_torques`] by input name.
+pub fn plant_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    let u = plant_torques(k, which);
+    vec![
+        ("tau_l", u[0]),
+        ("tau_r", u[1]),
+        ("tau_1", u[2]),
+        ("tau_2", u[3]),
+    ]
+}
+
+/// Torques of 1e300 N m make the integration overflow: the step fails, the instance is in
+/// the Error state (FMI 2.0 section 4.2.4).
+fn plant_to_error(i: &Instance) {
+    let names = ["tau_l", "tau_r", "tau_1", "tau_2"];
+    assert_eq!(i.set_reals(&names, &[1e300; 4]), fmi2OK);
+    assert_eq!(i.do_step(0.0, 1e-3), fmi2Error, "{:?}", i.take_messages());
+}
+
+pub const PLANT: Spec = Spec {
+    id: "mobman_plant",
+    inputs: plant_inputs,
+    bad_parameter: ("l_G", 0.0, "l_G"),
+    to_error: Some(plant_to_error),
+};
+
+/// The controller's measurement inputs, in the order of [`controller_values`].
+pub const MEASUREMENT: [&str; 15] = [
+    "x_E",
+    "y_E",
+    "x_F",
+    "y_F",
+    "x_E_dot",
+    "y_E_dot",
+    "x_F_dot",
+    "y_F_dot",
+    "phi",
+    "theta_1",
+    "theta_2",
+    "theta_l_dot",
+    "theta_r_dot",
+    "theta_1_dot",
+    "theta_2_dot",
+];
+
+/// The controller's reference inputs, after the measurement in [`controller_values`].
+pub const REFERENCE: [&str; 12] = [
+    "x_E_d",
+    "y_E_d",
+    "x_F_d",
+    "y_F_d",
+    "x_E_dot_d",
+    "y_E_dot_d",
+    "x_F_dot_d",
+    "y_F_dot_d",
+    "x_E_ddot_d",
+    "y_E_ddot_d",
+    "x_F_ddot_d",
+    "y_F_ddot_d",
+];
+
+/// A measurement and a reference that change with `k` (the theta_2 entry stays off the
+/// singularity).
+pub fn controller_values(k: usize, which: usize) -> Vec<f64> {
+    let t = k as f64 * 1e-3 + which as f64;
+    (0..27)
+        .map(|i| {
+            if i == 10 {
+                -0.6 + 0.1 * t.sin()
+            } else {
+                0.3 * (t + i as f64).sin()
+            }
+        })
+        .collect()
+}
+
+pub fn controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    MEASUREMENT
+        .iter()
+        .chain(REFERENCE.iter())
+        .copied()
+        .zip(controller_values(k, which))
+        .collect()
+}
+
+pub const CONTROLLER: Spec = Spec {
+    id: "mobman_controller",
+    inputs: controller_inputs,
+    bad_parameter: ("l_G", 0.0, "l_G"),
+    // Its steps cannot fail: it never reaches the Error state.
+    to_error: None,
+};
+
+fn no_inputs(_: usize, _: usize) -> Vec<(&'static str, f64)> {
+    Vec::new()
+}
+
+pub const TRAJECTORY: Spec = Spec {
+    id: "mobman_trajectory",
+    inputs: no_inputs,
+    // SPEC §4: the refusal names the time.
+    bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
+    // Its steps cannot fail: it never reaches the Error state.
+    to_error: None,
+};
+
+/// The three, in the order of [`crate::FMU_IDS`].
+pub const ALL: [Spec; 3] = [PLANT, CONTROLLER, TRAJECTORY];
