@@ -34,16 +34,18 @@ fmus: build windows-toolchain
 	  --win-lib-dir target/$(WIN)/dist --out dist || exit 1; done
 	@$(RELEASE)/mobman-scenario --out dist
 
-## The Rust target and Debian's MinGW-w64 for the win64 binaries, and Wine to test them.
+## The Rust target and Debian's MinGW-w64 for the win64 binaries (installed when missing:
+## Debian's packages need root; rustup needs the Rust distribution server).
+APT_INSTALL = if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+  apt-get install -y -qq $(1); else echo "missing: Debian packages $(1) (install them as root)" >&2; exit 1; fi
 windows-toolchain:
 	@rustup target list --installed | grep -qx $(WIN) || rustup target add $(WIN)
-	@command -v x86_64-w64-mingw32-gcc >/dev/null && command -v wine >/dev/null || { \
-	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-	  gcc-mingw-w64-x86-64 wine64; }
+	@command -v x86_64-w64-mingw32-gcc >/dev/null || { $(call APT_INSTALL,gcc-mingw-w64-x86-64); }
 
 ## The Windows test importer (fmu-wine.exe), the guard probe's DLL and the stand-in
 ## bcryptprimitives.dll that Wine 8.0 lacks, for tests/test_windows.py.
 wine-tools: windows-toolchain
+	@command -v wine64 >/dev/null || test -x /usr/lib/wine/wine64 || { $(call APT_INSTALL,wine64); }
 	$(CARGO) build --release --target $(WIN) -p mobman-testkit --bin fmu-wine -p mobman-guard-probe --lib
 	@mkdir -p target/wine
 	x86_64-w64-mingw32-gcc -shared -O2 -o target/wine/bcryptprimitives.dll \

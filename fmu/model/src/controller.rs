@@ -5,7 +5,7 @@
 //! `tau = M* J1^-1 (x_ddot* - J1_dot v_dot) + V*`: one 4x4 solve, no inverse of `M*`, and the
 //! same value (a test checks it against the `M_bar`, `V_bar` form).
 
-use crate::math::{sin};
+use crate::math::sin;
 use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
 use serde::{Deserialize, Serialize};
 

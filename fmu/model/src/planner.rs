@@ -11,9 +11,9 @@
 //! kinematics (the elbow branch of the start posture), the actuator rates by inverting `J1`
 //! (Eq. 6) or `J2` (Eq. 11).
 
-use crate::math::{cos, sin, sin_cos, tan};
 use crate::car_like::{self, CarGeometry};
 use crate::integrator::rk6_step;
+use crate::math::{cos, sin, sin_cos, tan};
 use crate::{arm, diff_drive, ParamError, Params, Q, V4};
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};

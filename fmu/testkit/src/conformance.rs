@@ -949,7 +949,11 @@ pub fn model_description_is_checked_in<M: mobman_fmi2::Model>() {
 /// later calls are refused (the Fatal state), and the instance can still be freed.
 pub fn panics_become_fatal(probe: &Fmu) {
     use fmi2Status::*;
-    for (place, what) in [(1, "initialization"), (2, "fmi2DoStep"), (3, "output update")] {
+    for (place, what) in [
+        (1, "initialization"),
+        (2, "fmi2DoStep"),
+        (3, "output update"),
+    ] {
         let i = probe.instantiate("probe");
         assert_eq!(i.setup(0.0, None), fmi2OK);
         assert_eq!(i.enter_init(), fmi2OK);
@@ -975,7 +979,11 @@ pub fn panics_become_fatal(probe: &Fmu) {
             "a panic in {what}: {msgs:?}"
         );
         assert_eq!(i.do_step(0.0, STEP), fmi2Error, "after fmi2Fatal");
-        assert_eq!(unsafe { (probe.api.reset)(i.c) }, fmi2Error, "fmi2Reset after fmi2Fatal");
+        assert_eq!(
+            unsafe { (probe.api.reset)(i.c) },
+            fmi2Error,
+            "fmi2Reset after fmi2Fatal"
+        );
         // Dropping the instance calls fmi2FreeInstance, which is still allowed.
     }
 }

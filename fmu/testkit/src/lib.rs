@@ -202,7 +202,10 @@ impl Fmu {
         if let Some(dir) = std::env::var_os("MOBMAN_FMU_DIR") {
             let root = PathBuf::from(dir).join(id);
             let (platform, ext) = PLATFORM;
-            let lib = root.join("binaries").join(platform).join(format!("{id}.{ext}"));
+            let lib = root
+                .join("binaries")
+                .join(platform)
+                .join(format!("{id}.{ext}"));
             let xml_path = root.join("modelDescription.xml");
             let xml = std::fs::read_to_string(&xml_path)
                 .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
@@ -225,8 +228,7 @@ impl Fmu {
         // SAFETY: loading our own FMU library; its initializers are Rust statics only.
         let library = unsafe { libloading::Library::new(lib) }
             .unwrap_or_else(|e| panic!("{}: {e}", lib.display()));
-        let api =
-            unsafe { Api::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
+        let api = unsafe { Api::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
         let by_name = variables
             .iter()
             .enumerate()

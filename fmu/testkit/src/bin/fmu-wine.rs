@@ -19,7 +19,10 @@ use std::time::Instant;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    assert!(args.len() == 3, "usage: fmu-wine <unpacked FMUs> <closed-loop csv>");
+    assert!(
+        args.len() == 3,
+        "usage: fmu-wine <unpacked FMUs> <closed-loop csv>"
+    );
     let (dir, csv) = (PathBuf::from(&args[1]), PathBuf::from(&args[2]));
     // Every `Fmu::load` below reads the unpacked FMUs, as an importer would.
     std::env::set_var("MOBMAN_FMU_DIR", &dir);
