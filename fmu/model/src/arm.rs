@@ -1,19 +1,21 @@
 //! The planar two-link arm on its base F, in the platform frame (Eq. 5).
 
-use crate::math::{acos, atan2, sin_cos};
+use crate::math::{acos, atan2, c, sin_cos, Real};
 use nalgebra::{Matrix2, Vector2};
 
 /// Position of E relative to F in the platform frame: `[l_1 c_1 + l_2 c_12, l_1 s_1 + l_2 s_12]`.
-pub fn tip(theta_1: f64, theta_2: f64, l_1: f64, l_2: f64) -> Vector2<f64> {
+pub fn tip<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Vector2<T> {
     let (s1, c1) = sin_cos(theta_1);
     let (s12, c12) = sin_cos(theta_1 + theta_2);
+    let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     Vector2::new(l_1 * c1 + l_2 * c12, l_1 * s1 + l_2 * s12)
 }
 
 /// Fixed-base arm Jacobian `[[J11, J12], [J21, J22]]` of Eq. (5); `det = l_1 l_2 sin(theta_2)`.
-pub fn jacobian(theta_1: f64, theta_2: f64, l_1: f64, l_2: f64) -> Matrix2<f64> {
+pub fn jacobian<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Matrix2<T> {
     let (s1, c1) = sin_cos(theta_1);
     let (s12, c12) = sin_cos(theta_1 + theta_2);
+    let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     Matrix2::new(
         -l_1 * s1 - l_2 * s12,
         -l_2 * s12,
@@ -23,16 +25,17 @@ pub fn jacobian(theta_1: f64, theta_2: f64, l_1: f64, l_2: f64) -> Matrix2<f64> 
 }
 
 /// Time derivative of [`jacobian`] for joint rates `theta_1_dot`, `theta_2_dot`.
-pub fn jacobian_dot(
-    theta_1: f64,
-    theta_2: f64,
-    theta_1_dot: f64,
-    theta_2_dot: f64,
+pub fn jacobian_dot<T: Real>(
+    theta_1: T,
+    theta_2: T,
+    theta_1_dot: T,
+    theta_2_dot: T,
     l_1: f64,
     l_2: f64,
-) -> Matrix2<f64> {
+) -> Matrix2<T> {
     let (s1, c1) = sin_cos(theta_1);
     let (s12, c12) = sin_cos(theta_1 + theta_2);
+    let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     let w12 = theta_1_dot + theta_2_dot;
     Matrix2::new(
         -l_1 * c1 * theta_1_dot - l_2 * c12 * w12,

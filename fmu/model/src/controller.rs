@@ -5,44 +5,45 @@
 //! `tau = M* J1^-1 (x_ddot* - J1_dot v_dot) + V*`: one 4x4 solve, no inverse of `M*`, and the
 //! same value (a test checks it against the `M_bar`, `V_bar` form).
 
-use crate::math::sin;
+use crate::math::{c, sin, Real};
 use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
+use nalgebra::{Matrix4, SVector, Vector4};
 use serde::{Deserialize, Serialize};
 
 /// What the controller measures of the plant (SPEC §3: the controller's measurement inputs).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Measurement {
+pub struct Measurement<T: Real = f64> {
     /// Operational coordinates `[x_E, y_E, x_F, y_F]` (m).
-    pub x: V4,
+    pub x: Vector4<T>,
     /// Their rates (m/s).
-    pub x_dot: V4,
+    pub x_dot: Vector4<T>,
     /// Platform heading (rad).
-    pub phi: f64,
+    pub phi: T,
     /// Shoulder angle (rad).
-    pub theta_1: f64,
+    pub theta_1: T,
     /// Elbow angle (rad).
-    pub theta_2: f64,
+    pub theta_2: T,
     /// Actuator rates `[theta_l_dot, theta_r_dot, theta_1_dot, theta_2_dot]` (rad/s).
-    pub v_dot: V4,
+    pub v_dot: Vector4<T>,
 }
 
 /// The reference the planner gives: `x_d`, `x_dot_d`, `x_ddot_d`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Reference {
-    pub x: V4,
-    pub x_dot: V4,
-    pub x_ddot: V4,
+pub struct Reference<T: Real = f64> {
+    pub x: Vector4<T>,
+    pub x_dot: Vector4<T>,
+    pub x_ddot: Vector4<T>,
 }
 
 /// What one evaluation of the control law gives.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ControlOutput {
+pub struct ControlOutput<T: Real = f64> {
     /// `[tau_l, tau_r, tau_1, tau_2]` (N m).
-    pub tau: V4,
+    pub tau: Vector4<T>,
     /// Position error `e = x_d - x` (m).
-    pub e: V4,
+    pub e: Vector4<T>,
     /// `det J_a` of the estimated model at the measured elbow angle (Eq. 12, m^4).
-    pub det_j_a: f64,
+    pub det_j_a: T,
     /// True when `|sin theta_2|` was below the damping threshold (damped inverse used).
     pub damped: bool,
 }
@@ -138,18 +139,27 @@ impl Controller {
     }
 
     /// The auxiliary acceleration `x_ddot*` of Eq. (24) and the error `e`.
-    pub fn x_ddot_star(&self, m: &Measurement, r: &Reference) -> (V4, V4) {
+    pub fn x_ddot_star<T: Real>(
+        &self,
+        m: &Measurement<T>,
+        r: &Reference<T>,
+    ) -> (Vector4<T>, Vector4<T>) {
         let e = r.x - m.x;
         let e_dot = r.x_dot - m.x_dot;
-        (r.x_ddot + self.k_v * e_dot + self.k_p * e, e)
+        (
+            r.x_ddot + e_dot * c::<T>(self.k_v) + e * c::<T>(self.k_p),
+            e,
+        )
     }
 
     /// Eqs. (23)-(24) (Eq. 26 when `params` are estimates). Finite for finite inputs, also at
     /// the arm singularity, where `J_a^-1` becomes the damped `J_a^T (J_a J_a^T + mu^2 I)^-1`.
-    pub fn control(&self, m: &Measurement, r: &Reference) -> ControlOutput {
+    /// Generic over the scalar: with dual numbers it gives the exact directional derivatives
+    /// of the torques, errors and `det J_a` along the inputs' directions (SPEC §3.3).
+    pub fn control<T: Real>(&self, m: &Measurement<T>, r: &Reference<T>) -> ControlOutput<T> {
         let p = &self.params;
         let (x_star, e) = self.x_ddot_star(m, r);
-        let q = Q::new(m.x[2], m.x[3], m.phi, m.theta_1, m.theta_2);
+        let q = SVector::<T, 5>::new(m.x[2], m.x[3], m.phi, m.theta_1, m.theta_2);
         let j1_dot = diff_drive::j1_dot(&q, &m.v_dot, p);
         let body = diff_drive::r_matrix(m.phi).transpose() * (x_star - j1_dot * m.v_dot);
         let (u, damped) = self.solve_j_a(m.theta_1, m.theta_2, &body);
@@ -163,20 +173,20 @@ impl Controller {
     }
 
     /// `J_a^-1 y`, damped below the threshold; the flag says whether damping was used.
-    fn solve_j_a(&self, theta_1: f64, theta_2: f64, y: &V4) -> (V4, bool) {
+    fn solve_j_a<T: Real>(&self, theta_1: T, theta_2: T, y: &Vector4<T>) -> (Vector4<T>, bool) {
         let ja = diff_drive::j_a(theta_1, theta_2, &self.params);
         let s = sin(theta_2).abs();
-        if s >= self.damping_threshold {
+        if s.value() >= self.damping_threshold {
             if let Some(u) = ja.lu().solve(y) {
                 return (u, false);
             }
         }
         let fade = if self.damping_threshold > 0.0 {
-            (1.0 - (s / self.damping_threshold).powi(2)).max(0.0)
+            (T::one() - (s / c::<T>(self.damping_threshold)).powi(2)).max(T::zero())
         } else {
-            1.0
+            T::one()
         };
-        let mu2 = self.damping_max * self.damping_max * fade;
+        let mu2 = fade * c::<T>(self.damping_max * self.damping_max);
         (damped_solve(&ja, y, mu2), true)
     }
 }
@@ -189,14 +199,14 @@ const SVD_MAX_ITERATIONS: usize = 200;
 /// `J^T (J J^T + mu2 I)^-1 y`; with `mu2 = 0` at an exact singularity, the minimum-norm
 /// least-squares answer (by SVD), so the result is finite for any finite `J`; NaN (which the
 /// FMU refuses) when there is no answer.
-fn damped_solve(j: &M4, y: &V4, mu2: f64) -> V4 {
-    let a = j * j.transpose() + M4::identity() * mu2;
+fn damped_solve<T: Real>(j: &Matrix4<T>, y: &Vector4<T>, mu2: T) -> Vector4<T> {
+    let a = j * j.transpose() + Matrix4::identity() * mu2;
     match a.cholesky() {
-        Some(c) => j.transpose() * c.solve(y),
+        Some(ch) => j.transpose() * ch.solve(y),
         None => j
-            .try_svd(true, true, f64::EPSILON, SVD_MAX_ITERATIONS)
-            .and_then(|svd| svd.solve(y, 1e-12).ok())
-            .unwrap_or_else(|| V4::repeat(f64::NAN)),
+            .try_svd(true, true, c::<T>(f64::EPSILON), SVD_MAX_ITERATIONS)
+            .and_then(|svd| svd.solve(y, c::<T>(1e-12)).ok())
+            .unwrap_or_else(|| Vector4::repeat(c::<T>(f64::NAN))),
     }
 }
 

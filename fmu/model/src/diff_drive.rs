@@ -4,12 +4,12 @@
 //! coordinates `x = [x_E, y_E, x_F, y_F]`. The left wheel is at `+b/2` along the axle, so
 //! `phi_dot = r (theta_r_dot - theta_l_dot) / b` (third row of Eq. 2).
 
-use crate::math::{cos, sin, sin_cos};
-use crate::{arm, Params, M4, Q, V4};
-use nalgebra::{Matrix2, Matrix3x2, Vector2};
+use crate::math::{c, cos, sin, sin_cos, Real};
+use crate::{arm, Params, Q};
+use nalgebra::{Matrix2, Matrix3x2, Matrix4, SVector, Vector2, Vector4};
 
 /// Planar rotation by `phi`.
-pub fn rot(phi: f64) -> Matrix2<f64> {
+pub fn rot<T: Real>(phi: T) -> Matrix2<T> {
     let (s, c) = sin_cos(phi);
     Matrix2::new(c, -s, s, c)
 }
@@ -29,62 +29,62 @@ pub fn platform_jacobian(phi: f64, p: &Params) -> Matrix3x2<f64> {
 }
 
 /// Platform rotation rate from the wheel rates (third row of Eq. 2).
-pub fn phi_dot(v_dot: &V4, p: &Params) -> f64 {
-    p.r / p.b * (v_dot[1] - v_dot[0])
+pub fn phi_dot<T: Real>(v_dot: &Vector4<T>, p: &Params) -> T {
+    c::<T>(p.r / p.b) * (v_dot[1] - v_dot[0])
 }
 
 /// `J_a` of Eq. (6b): body-frame operational velocities from the actuator rates.
-pub fn j_a(theta_1: f64, theta_2: f64, p: &Params) -> M4 {
+pub fn j_a<T: Real>(theta_1: T, theta_2: T, p: &Params) -> Matrix4<T> {
     let j = arm::jacobian(theta_1, theta_2, p.l_1, p.l_2);
-    let k = p.r / p.b;
-    let h = p.r / 2.0;
-    M4::new(
+    let k = c::<T>(p.r / p.b);
+    let h = c::<T>(p.r / 2.0);
+    let l_g = c::<T>(p.l_g);
+    let z = T::zero();
+    Matrix4::new(
         h - j[(0, 0)] * k,
         h + j[(0, 0)] * k,
         j[(0, 0)],
         j[(0, 1)],
-        -(p.l_g + j[(1, 0)]) * k,
-        (p.l_g + j[(1, 0)]) * k,
+        -(l_g + j[(1, 0)]) * k,
+        (l_g + j[(1, 0)]) * k,
         j[(1, 0)],
         j[(1, 1)],
         h,
         h,
-        0.0,
-        0.0,
-        -p.l_g * k,
-        p.l_g * k,
-        0.0,
-        0.0,
+        z,
+        z,
+        -l_g * k,
+        l_g * k,
+        z,
+        z,
     )
 }
 
 /// Time derivative of [`j_a`] at joint rates `theta_1_dot`, `theta_2_dot`.
-pub fn j_a_dot(theta_1: f64, theta_2: f64, theta_1_dot: f64, theta_2_dot: f64, p: &Params) -> M4 {
+pub fn j_a_dot<T: Real>(
+    theta_1: T,
+    theta_2: T,
+    theta_1_dot: T,
+    theta_2_dot: T,
+    p: &Params,
+) -> Matrix4<T> {
     let jd = arm::jacobian_dot(theta_1, theta_2, theta_1_dot, theta_2_dot, p.l_1, p.l_2);
-    let k = p.r / p.b;
-    M4::new(
-        -jd[(0, 0)] * k,
-        jd[(0, 0)] * k,
-        jd[(0, 0)],
-        jd[(0, 1)],
-        -jd[(1, 0)] * k,
-        jd[(1, 0)] * k,
-        jd[(1, 0)],
-        jd[(1, 1)],
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-        0.0,
-    )
+    let k = c::<T>(p.r / p.b);
+    let mut m = Matrix4::zeros();
+    m[(0, 0)] = -jd[(0, 0)] * k;
+    m[(0, 1)] = jd[(0, 0)] * k;
+    m[(0, 2)] = jd[(0, 0)];
+    m[(0, 3)] = jd[(0, 1)];
+    m[(1, 0)] = -jd[(1, 0)] * k;
+    m[(1, 1)] = jd[(1, 0)] * k;
+    m[(1, 2)] = jd[(1, 0)];
+    m[(1, 3)] = jd[(1, 1)];
+    m
 }
 
 /// `R` of Eq. (6a): `diag(rot(phi), rot(phi))`.
-pub fn r_matrix(phi: f64) -> M4 {
-    let mut m = M4::zeros();
+pub fn r_matrix<T: Real>(phi: T) -> Matrix4<T> {
+    let mut m = Matrix4::zeros();
     let r = rot(phi);
     m.fixed_view_mut::<2, 2>(0, 0).copy_from(&r);
     m.fixed_view_mut::<2, 2>(2, 2).copy_from(&r);
@@ -92,34 +92,35 @@ pub fn r_matrix(phi: f64) -> M4 {
 }
 
 /// `J1 = R J_a` (Eq. 6b): `x_dot = J1(q) v_dot`.
-pub fn j1(q: &Q, p: &Params) -> M4 {
+pub fn j1<T: Real>(q: &SVector<T, 5>, p: &Params) -> Matrix4<T> {
     r_matrix(q[2]) * j_a(q[3], q[4], p)
 }
 
 /// `J1_dot = R_dot J_a + R J_a_dot`, so that `x_ddot = J1 v_ddot + J1_dot v_dot`.
-pub fn j1_dot(q: &Q, v_dot: &V4, p: &Params) -> M4 {
+pub fn j1_dot<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Matrix4<T> {
     let w = phi_dot(v_dot, p);
     let r = r_matrix(q[2]);
     // d/dt rot(phi) = phi_dot rot(phi) [[0, -1], [1, 0]], block by block.
-    let quarter = M4::new(
+    let quarter = Matrix4::new(
         0.0, -1.0, 0.0, 0.0, //
         1.0, 0.0, 0.0, 0.0, //
         0.0, 0.0, 0.0, -1.0, //
         0.0, 0.0, 1.0, 0.0,
-    );
+    )
+    .map(c::<T>);
     let r_dot = r * quarter * w;
     r_dot * j_a(q[3], q[4], p) + r * j_a_dot(q[3], q[4], v_dot[2], v_dot[3], p)
 }
 
 /// Eq. (12): `det J_a = l_G l_1 l_2 r^2 sin(theta_2) / b` (m^4).
-pub fn det_j_a(theta_2: f64, p: &Params) -> f64 {
-    p.l_g * p.l_1 * p.l_2 * p.r * p.r * sin(theta_2) / p.b
+pub fn det_j_a<T: Real>(theta_2: T, p: &Params) -> T {
+    c::<T>(p.l_g * p.l_1 * p.l_2 * p.r * p.r / p.b) * sin(theta_2)
 }
 
 /// Operational coordinates `x = [x_E, y_E, x_F, y_F]` of configuration `q`.
-pub fn forward_kinematics(q: &Q, p: &Params) -> V4 {
+pub fn forward_kinematics<T: Real>(q: &SVector<T, 5>, p: &Params) -> Vector4<T> {
     let e = Vector2::new(q[0], q[1]) + rot(q[2]) * arm::tip(q[3], q[4], p.l_1, p.l_2);
-    V4::new(e.x, e.y, q[0], q[1])
+    Vector4::new(e.x, e.y, q[0], q[1])
 }
 
 /// Planar positions of the body points of configuration `q` (all in the world frame).

@@ -6,36 +6,41 @@
 //! then `M = sum m_i J_i^T J_i + J_i w_i w_i^T` and, because `J_i` is a true Jacobian,
 //! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
 
-use crate::math::{cos, sin, sin_cos};
+use crate::math::{c, cos, sin, sin_cos, Real};
 use crate::{Params, Q, V4};
 use nalgebra::{
-    Matrix2x4, Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector4, RowVector5, Vector2, Vector5,
+    Matrix2x4, Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector4, RowVector5, SVector, Vector2,
+    Vector4, Vector5,
 };
 
 /// 1x5 constraint matrix `A(q) = [sin phi, -cos phi, l_G, 0, 0]` of Eq. (14).
-pub fn a_matrix(q: &Q, p: &Params) -> RowVector5<f64> {
-    let (s, c) = sin_cos(q[2]);
-    RowVector5::new(s, -c, p.l_g, 0.0, 0.0)
+pub fn a_matrix<T: Real>(q: &SVector<T, 5>, p: &Params) -> RowVector5<T> {
+    let (s, co) = sin_cos(q[2]);
+    RowVector5::new(s, -co, c(p.l_g), T::zero(), T::zero())
 }
 
 /// Constraint residual `A(q) q_dot` (m/s): the lateral slip velocity of the wheel axle.
-pub fn constraint_residual(q: &Q, q_dot: &Q, p: &Params) -> f64 {
+pub fn constraint_residual<T: Real>(q: &SVector<T, 5>, q_dot: &SVector<T, 5>, p: &Params) -> T {
     (a_matrix(q, p) * q_dot)[0]
 }
 
 /// Null-space basis `S(q)` of Eq. (19): `q_dot = S(q) v_dot`.
-pub fn s_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
-    let (s, c) = sin_cos(q[2]);
-    let (h, g, k) = (p.r / 2.0, p.l_g * p.r / p.b, p.r / p.b);
+pub fn s_matrix<T: Real>(q: &SVector<T, 5>, p: &Params) -> Matrix5x4<T> {
+    let (s, co) = sin_cos(q[2]);
+    let (h, g, k) = (
+        c::<T>(p.r / 2.0),
+        c::<T>(p.l_g * p.r / p.b),
+        c::<T>(p.r / p.b),
+    );
     let mut m = Matrix5x4::zeros();
-    m[(0, 0)] = h * c + g * s;
-    m[(0, 1)] = h * c - g * s;
-    m[(1, 0)] = h * s - g * c;
-    m[(1, 1)] = h * s + g * c;
+    m[(0, 0)] = h * co + g * s;
+    m[(0, 1)] = h * co - g * s;
+    m[(1, 0)] = h * s - g * co;
+    m[(1, 1)] = h * s + g * co;
     m[(2, 0)] = -k;
     m[(2, 1)] = k;
-    m[(3, 2)] = 1.0;
-    m[(4, 3)] = 1.0;
+    m[(3, 2)] = T::one();
+    m[(4, 3)] = T::one();
     m
 }
 
@@ -162,36 +167,42 @@ pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
 /// In the platform frame the velocity of each centre of mass is `X_i v_dot` (2x4) and its
 /// acceleration at `v_ddot = 0` is `c_i`; then `M* = sum m_i X_i^T X_i + J_i a_i^T a_i` and
 /// `V* = sum m_i X_i^T c_i`, with `a_i` the rate rows of the absolute angles.
-pub fn m_star_v_star(q: &Q, v_dot: &V4, p: &Params) -> (Matrix4<f64>, V4) {
-    let (h, k) = (p.r / 2.0, p.r / p.b);
-    let g = p.l_g * k;
+pub fn m_star_v_star<T: Real>(
+    q: &SVector<T, 5>,
+    v_dot: &Vector4<T>,
+    p: &Params,
+) -> (Matrix4<T>, Vector4<T>) {
+    let k = p.r / p.b;
+    let (h, g) = (c::<T>(p.r / 2.0), c::<T>(p.l_g * k));
     let (s1, c1) = sin_cos(q[3]);
     let (s12, c12) = sin_cos(q[3] + q[4]);
     // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
-    let a0 = RowVector4::new(-k, k, 0.0, 0.0);
-    let a1 = RowVector4::new(-k, k, 1.0, 0.0);
-    let a2 = RowVector4::new(-k, k, 1.0, 1.0);
+    let a0 = RowVector4::new(-k, k, 0.0, 0.0).map(c::<T>);
+    let a1 = RowVector4::new(-k, k, 1.0, 0.0).map(c::<T>);
+    let a2 = RowVector4::new(-k, k, 1.0, 1.0).map(c::<T>);
     // G moves along the heading only; F adds the lateral l_G phi_dot.
-    let xg = Matrix2x4::new(h, h, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    let xf = Matrix2x4::new(h, h, 0.0, 0.0, -g, g, 0.0, 0.0);
+    let z = T::zero();
+    let xg = Matrix2x4::new(h, h, z, z, z, z, z, z);
+    let xf = Matrix2x4::new(h, h, z, z, -g, g, z, z);
     let (n1, n2) = (Vector2::new(-s1, c1), Vector2::new(-s12, c12));
-    let xa = xf + p.l_c1 * n1 * a1;
-    let xb = xf + p.l_1 * n1 * a1 + p.l_c2 * n2 * a2;
+    let (l_g, l_1, l_c1, l_c2) = (c::<T>(p.l_g), c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
+    let xa = xf + n1 * a1 * l_c1;
+    let xb = xf + n1 * a1 * l_1 + n2 * a2 * l_c2;
     let (w0, w1, w2) = ((a0 * v_dot)[0], (a1 * v_dot)[0], (a2 * v_dot)[0]);
     let v_g = h * (v_dot[0] + v_dot[1]);
     let (u1, u2) = (Vector2::new(c1, s1), Vector2::new(c12, s12));
-    let cf = Vector2::new(-p.l_g * w0 * w0, v_g * w0);
-    let cg = Vector2::new(0.0, v_g * w0);
-    let ca = cf - p.l_c1 * w1 * w1 * u1;
-    let cb = cf - p.l_1 * w1 * w1 * u1 - p.l_c2 * w2 * w2 * u2;
-    let m_star = p.m_0 * xg.transpose() * xg
-        + p.m_1 * xa.transpose() * xa
-        + p.m_2 * xb.transpose() * xb
-        + p.J_0 * a0.transpose() * a0
-        + p.J_1 * a1.transpose() * a1
-        + p.J_2 * a2.transpose() * a2;
-    let v_star =
-        p.m_0 * xg.transpose() * cg + p.m_1 * xa.transpose() * ca + p.m_2 * xb.transpose() * cb;
+    let cf = Vector2::new(-l_g * w0 * w0, v_g * w0);
+    let cg = Vector2::new(z, v_g * w0);
+    let ca = cf - u1 * (l_c1 * w1 * w1);
+    let cb = cf - u1 * (l_1 * w1 * w1) - u2 * (l_c2 * w2 * w2);
+    let (m_0, m_1, m_2) = (c::<T>(p.m_0), c::<T>(p.m_1), c::<T>(p.m_2));
+    let m_star = xg.transpose() * xg * m_0
+        + xa.transpose() * xa * m_1
+        + xb.transpose() * xb * m_2
+        + a0.transpose() * a0 * c::<T>(p.J_0)
+        + a1.transpose() * a1 * c::<T>(p.J_1)
+        + a2.transpose() * a2 * c::<T>(p.J_2);
+    let v_star = xg.transpose() * cg * m_0 + xa.transpose() * ca * m_1 + xb.transpose() * cb * m_2;
     (m_star, v_star)
 }
 
@@ -221,15 +232,21 @@ pub enum DynamicsError {
 }
 
 /// Forward dynamics `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`), by Cholesky.
-pub fn forward_dynamics(q: &Q, v_dot: &V4, tau: &V4, p: &Params) -> Result<V4, DynamicsError> {
+pub fn forward_dynamics<T: Real>(
+    q: &SVector<T, 5>,
+    v_dot: &Vector4<T>,
+    tau: &Vector4<T>,
+    p: &Params,
+) -> Result<Vector4<T>, DynamicsError> {
     let (ms, vs) = m_star_v_star(q, v_dot, p);
     let chol = ms.cholesky().ok_or(DynamicsError::NotPositiveDefinite)?;
     Ok(chol.solve(&(tau - vs)))
 }
 
 /// Kinetic energy `1/2 v_dot^T M* v_dot` (J).
-pub fn kinetic_energy(q: &Q, v_dot: &V4, p: &Params) -> f64 {
-    0.5 * v_dot.dot(&(m_star(q, p) * v_dot))
+pub fn kinetic_energy<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> T {
+    let m_star = m_star_v_star(q, &Vector4::zeros(), p).0;
+    v_dot.dot(&(m_star * v_dot)) * c::<T>(0.5)
 }
 
 /// Lagrange multiplier `lambda` of Eq. (17): the lateral force (N) the wheels exert so as not

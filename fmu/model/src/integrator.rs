@@ -17,7 +17,9 @@
 //! The constraint `A(q) q_dot = 0` holds by construction: `q_dot = S(q) v_dot` for any state.
 
 use crate::dynamics::{self, DynamicsError};
+use crate::math::Real;
 use crate::{Params, Q, V4};
+use nalgebra::{SVector, Vector4};
 use serde::{Deserialize, Serialize};
 
 /// The 9 plant states: configuration `q` and independent velocities `v_dot`.
@@ -50,12 +52,25 @@ pub const DEFAULT_MAX_STEP: f64 = 0.005;
 
 /// Time derivative of the state under torques `tau`.
 pub fn rhs(x: &PlantState, tau: &V4, p: &Params) -> Result<PlantState, DynamicsError> {
-    let q_dot = dynamics::s_matrix(&x.q, p) * x.v_dot;
-    let v_ddot = dynamics::forward_dynamics(&x.q, &x.v_dot, tau, p)?;
+    let (q_dot, v_ddot) = derivatives(&x.q, &x.v_dot, tau, p)?;
     Ok(PlantState {
         q: q_dot,
         v_dot: v_ddot,
     })
+}
+
+/// `(q_dot, v_ddot)`: `q_dot = S(q) v_dot` and `v_ddot = M*^-1 (tau - V*)` (Eqs. 19, 21), for
+/// any scalar: with dual numbers, the exact directional derivative of the right-hand side
+/// (the plant's Model Exchange derivatives and their Jacobian, SPEC §3.2-3.3).
+pub fn derivatives<T: Real>(
+    q: &SVector<T, 5>,
+    v_dot: &Vector4<T>,
+    tau: &Vector4<T>,
+    p: &Params,
+) -> Result<(SVector<T, 5>, Vector4<T>), DynamicsError> {
+    let q_dot = dynamics::s_matrix(q, p) * v_dot;
+    let v_ddot = dynamics::forward_dynamics(q, v_dot, tau, p)?;
+    Ok((q_dot, v_ddot))
 }
 
 // Butcher (1964), 7 stages, order 6; the order conditions are checked by `tests/integrator.rs`
