@@ -132,3 +132,15 @@ pub fn acos<T: Real>(x: T) -> T {
 pub fn hypot<T: Real>(x: T, y: T) -> T {
     x.hypot_of(y)
 }
+
+/// `f(x)` and its exact directional derivative `J(x) v`, from one evaluation of `f` with dual
+/// numbers `x + v ε`.
+pub fn directional<const N: usize, const M: usize, E>(
+    x: &[f64; N],
+    v: &[f64; N],
+    f: impl Fn(&[Dual; N]) -> Result<[Dual; M], E>,
+) -> Result<([f64; M], [f64; M]), E> {
+    let seeded: [Dual; N] = std::array::from_fn(|i| Dual::new(x[i], v[i]));
+    let out = f(&seeded)?;
+    Ok((out.map(|d| d.re), out.map(|d| d.eps)))
+}

@@ -1,8 +1,9 @@
 //! What the plant shows of its state (SPEC §3, `mobman_plant` outputs).
 
 use crate::controller::Measurement;
+use crate::dynamics::DynamicsError;
 use crate::math::Real;
-use crate::{diff_drive, dynamics, Params, PlantState};
+use crate::{diff_drive, dynamics, integrator, Params, PlantState};
 use nalgebra::{SVector, Vector4};
 
 /// Every output of the plant, computed from its state and true parameters.
@@ -89,4 +90,19 @@ impl<T: Real> PlantOutputs<T> {
             v_dot: self.v_dot,
         }
     }
+}
+
+/// The plant as one map of its 9 states `[q, v_dot]` and 4 torques: the 9 state derivatives
+/// `[q_dot, v_ddot]` (Model Exchange) and the 18 outputs (in the FMU table's order). Generic, so
+/// that dual numbers give its exact directional derivatives (SPEC §3.3).
+pub fn evaluate<T: Real>(
+    state: &[T; 9],
+    tau: &[T; 4],
+    p: &Params,
+) -> Result<([T; 9], [T; 18]), DynamicsError> {
+    let q = SVector::<T, 5>::from_column_slice(&state[..5]);
+    let v_dot = Vector4::from_column_slice(&state[5..]);
+    let (q_dot, v_ddot) = integrator::derivatives(&q, &v_dot, &Vector4::from(*tau), p)?;
+    let der = std::array::from_fn(|i| if i < 5 { q_dot[i] } else { v_ddot[i - 5] });
+    Ok((der, PlantOutputs::of(&q, &v_dot, p).to_array()))
 }

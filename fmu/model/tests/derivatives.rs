@@ -1,0 +1,225 @@
+//! Issue 13: the exact derivatives the model gives with dual numbers, against central finite
+//! differences of the same functions over a sweep of step sizes, and against the hand-derived
+//! pieces (`S`, `M*^-1`, `S_dot`, `J1`) that are a second, independent way to the same numbers.
+
+mod common;
+
+use common::{params, Rng};
+use mobman_model::math::directional;
+use mobman_model::plant::evaluate;
+use mobman_model::{diff_drive, dynamics, Controller, Measurement, Reference, V4};
+
+/// The plant map `[state (9), tau (4)] -> [derivatives (9), outputs (18)]` in f64.
+fn plant(x: &[f64; 13]) -> [f64; 27] {
+    let (d, o) = evaluate(
+        &x[..9].try_into().unwrap(),
+        &x[9..].try_into().unwrap(),
+        &params(),
+    )
+    .unwrap();
+    std::array::from_fn(|i| if i < 9 { d[i] } else { o[i - 9] })
+}
+
+fn plant_dual(x: &[mobman_model::math::Dual; 13]) -> Result<[mobman_model::math::Dual; 27], ()> {
+    let (d, o) = evaluate(
+        &x[..9].try_into().unwrap(),
+        &x[9..].try_into().unwrap(),
+        &params(),
+    )
+    .map_err(|_| ())?;
+    Ok(std::array::from_fn(|i| if i < 9 { d[i] } else { o[i - 9] }))
+}
+
+fn random_point(rng: &mut Rng) -> [f64; 13] {
+    let (q, v, tau) = (rng.q(), rng.v_dot(), rng.v4(20.0));
+    std::array::from_fn(|i| match i {
+        0..5 => q[i],
+        5..9 => v[i - 5],
+        _ => tau[i - 9],
+    })
+}
+
+/// Central difference of `f` at `x` along unit direction `j` with step `h`.
+fn central<const N: usize, const M: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; M],
+    x: &[f64; N],
+    j: usize,
+    h: f64,
+) -> [f64; M] {
+    let (mut a, mut b) = (*x, *x);
+    a[j] += h;
+    b[j] -= h;
+    let (fa, fb) = (f(&a), f(&b));
+    std::array::from_fn(|i| (fa[i] - fb[i]) / (2.0 * h))
+}
+
+fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
+}
+
+#[test]
+fn plant_jacobian_matches_central_differences_falling_as_h_squared() {
+    let mut rng = Rng::new(13);
+    let steps = [1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6];
+    let mut worst_best = 0.0f64;
+    for _ in 0..40 {
+        let x = random_point(&mut rng);
+        for j in 0..13 {
+            let mut v = [0.0; 13];
+            v[j] = 1.0;
+            let (value, exact) = directional(&x, &v, plant_dual).unwrap();
+            // The dual's value part is the f64 evaluation (num-dual divides through a
+            // reciprocal, so to rounding, not bit for bit: the FMUs take values from f64).
+            assert!(rel(&value, &plant(&x)) <= 1e-14, "value part");
+            let errors: Vec<f64> = steps
+                .iter()
+                .map(|&h| rel(&central(plant, &x, j, h), &exact))
+                .collect();
+            let best = errors.iter().cloned().fold(f64::INFINITY, f64::min);
+            worst_best = worst_best.max(best);
+            assert!(
+                best <= 1e-7,
+                "direction {j}: best FD agreement {best:e} ({errors:?})"
+            );
+            // Truncation regime: tenfold smaller steps, about hundredfold smaller error.
+            if errors[0] > 1e-6 {
+                let ratio = errors[0] / errors[2];
+                assert!(
+                    (30.0..300.0).contains(&ratio),
+                    "direction {j}: h^2 ratio {ratio} ({errors:?})"
+                );
+            }
+        }
+    }
+    println!("plant: worst best-step FD agreement {worst_best:.2e} (relative)");
+}
+
+#[test]
+fn plant_jacobian_blocks_are_the_hand_derived_matrices() {
+    let p = params();
+    let mut rng = Rng::new(31);
+    for _ in 0..50 {
+        let x = random_point(&mut rng);
+        let q = mobman_model::Q::from_column_slice(&x[..5]);
+        let v_dot = V4::from_column_slice(&x[5..9]);
+        let jac = |j: usize| {
+            let mut v = [0.0; 13];
+            v[j] = 1.0;
+            directional(&x, &v, plant_dual).unwrap().1
+        };
+        let s = dynamics::s_matrix(&q, &p);
+        let m_inv = dynamics::m_star(&q, &p).try_inverse().unwrap();
+        let s_dot_phi = dynamics::s_dot(&q, 1.0, &p) * v_dot;
+        let j1 = diff_drive::j1(&q, &p);
+        for k in 0..4 {
+            let col_v = jac(5 + k);
+            let col_tau = jac(9 + k);
+            for i in 0..5 {
+                // d q_dot / d v_dot = S (Eq. 19).
+                assert!((col_v[i] - s[(i, k)]).abs() <= 1e-14, "dq_dot/dv_dot");
+            }
+            for i in 0..4 {
+                // d v_ddot / d tau = M*^-1 (Eq. 21).
+                assert!(
+                    (col_tau[5 + i] - m_inv[(i, k)]).abs() <= 1e-12 * m_inv.amax(),
+                    "dv_ddot/dtau"
+                );
+                // The outputs do not depend on the torques (no direct feedthrough).
+                assert_eq!(col_tau[9 + i], 0.0);
+            }
+        }
+        // d q_dot / d phi = dS/dphi v_dot (the hand-derived S_dot at phi_dot = 1).
+        let col_phi = jac(2);
+        for i in 0..5 {
+            assert!((col_phi[i] - s_dot_phi[i]).abs() <= 1e-13 * s_dot_phi.amax().max(1.0));
+        }
+        // Along q_dot = S u the operational outputs move by J1 u (Eqs. 4-6).
+        let u = rng.v4(1.0);
+        let qd = s * u;
+        let mut dir = [0.0; 13];
+        dir[..5].copy_from_slice(qd.as_slice());
+        let moved = directional(&x, &dir, plant_dual).unwrap().1;
+        let want = j1 * u;
+        for i in 0..4 {
+            assert!(
+                (moved[9 + i] - want[i]).abs() <= 1e-13 * want.amax().max(1.0),
+                "x along S u"
+            );
+        }
+    }
+}
+
+fn controller_inputs(rng: &mut Rng) -> [f64; 27] {
+    let q = rng.q();
+    std::array::from_fn(|i| match i {
+        10 => q[4],
+        8 => q[2],
+        9 => q[3],
+        _ => rng.uniform(-1.0, 1.0),
+    })
+}
+
+fn control<T: mobman_model::math::Real>(c: &Controller, u: &[T; 27]) -> [T; 9] {
+    let v4 = |k: usize| nalgebra::Vector4::new(u[k], u[k + 1], u[k + 2], u[k + 3]);
+    let m = Measurement {
+        x: v4(0),
+        x_dot: v4(4),
+        phi: u[8],
+        theta_1: u[9],
+        theta_2: u[10],
+        v_dot: v4(11),
+    };
+    let r = Reference {
+        x: v4(15),
+        x_dot: v4(19),
+        x_ddot: v4(23),
+    };
+    let o = c.control(&m, &r);
+    [
+        o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j_a,
+    ]
+}
+
+#[test]
+fn controller_jacobian_matches_central_differences() {
+    let c = Controller::new(params().paper_estimate());
+    let mut rng = Rng::new(23);
+    let steps = [1e-3, 1e-4, 1e-5, 1e-6];
+    for _ in 0..40 {
+        let u = controller_inputs(&mut rng);
+        for j in 0..27 {
+            let mut v = [0.0; 27];
+            v[j] = 1.0;
+            let (value, exact) = directional(&u, &v, |x| Ok::<_, ()>(control(&c, x))).unwrap();
+            assert!(rel(&value, &control(&c, &u)) <= 1e-14, "value part");
+            let best = steps
+                .iter()
+                .map(|&h| rel(&central(|x| control(&c, x), &u, j, h), &exact))
+                .fold(f64::INFINITY, f64::min);
+            assert!(best <= 1e-7, "input {j}: {best:e}");
+        }
+        // The error is x_d - x: exactly -1 along x, +1 along x_d, per axis.
+        for a in 0..4 {
+            let mut v = [0.0; 27];
+            v[a] = 1.0;
+            assert_eq!(
+                directional(&u, &v, |x| Ok::<_, ()>(control(&c, x)))
+                    .unwrap()
+                    .1[4 + a],
+                -1.0
+            );
+            v[a] = 0.0;
+            v[15 + a] = 1.0;
+            assert_eq!(
+                directional(&u, &v, |x| Ok::<_, ()>(control(&c, x)))
+                    .unwrap()
+                    .1[4 + a],
+                1.0
+            );
+        }
+    }
+}
