@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{16ba937d-9bc0-55a0-b56c-4f9860dc177a}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="mobman_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="mobman plant: differential-drive mobile manipulator" guid="{8e27c3df-a1bb-5491-8122-677c428dd9b5}" description="Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos &amp; Poulakakis, Eq. 21)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="mobman_plant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="mobman_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -27,6 +28,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -118,10 +122,10 @@
     <ScalarVariable name="y_E" valueReference="24" description="End effector y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x_F" valueReference="25" description="Arm base F x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_F" valueReference="25" description="Arm base F x (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_F" valueReference="26" description="Arm base F y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_F" valueReference="26" description="Arm base F y (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="x_E_dot" valueReference="27" description="End effector x velocity" causality="output" variability="continuous" initial="calculated">
@@ -136,28 +140,28 @@
     <ScalarVariable name="y_F_dot" valueReference="30" description="Arm base y velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="31" description="Platform heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="31" description="Platform heading (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_1" valueReference="32" description="Shoulder angle, from the heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_1" valueReference="32" description="Shoulder angle, from the heading (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_2" valueReference="33" description="Elbow angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_2" valueReference="33" description="Elbow angle (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi_dot" valueReference="34" description="Platform rotation rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_l_dot" valueReference="35" description="Left wheel rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_l_dot" valueReference="35" description="Left wheel rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_r_dot" valueReference="36" description="Right wheel rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_r_dot" valueReference="36" description="Right wheel rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_1_dot" valueReference="37" description="Shoulder rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_1_dot" valueReference="37" description="Shoulder rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_2_dot" valueReference="38" description="Elbow rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_2_dot" valueReference="38" description="Elbow rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="kinetic_energy" valueReference="39" description="Kinetic energy 1/2 v_dot^T M* v_dot" causality="output" variability="continuous" initial="calculated">
@@ -166,28 +170,66 @@
     <ScalarVariable name="constraint_residual" valueReference="40" description="Nonholonomic constraint residual A(q) q_dot" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(x_F)" valueReference="41" description="Time derivative of x_F" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="26" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y_F)" valueReference="42" description="Time derivative of y_F" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="27" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi)" valueReference="43" description="Time derivative of phi" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="32" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_1)" valueReference="44" description="Time derivative of theta_1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="33" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_2)" valueReference="45" description="Time derivative of theta_2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="34" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_l_dot)" valueReference="46" description="Left wheel acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="36" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_r_dot)" valueReference="47" description="Right wheel acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="37" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_1_dot)" valueReference="48" description="Shoulder acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="38" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_2_dot)" valueReference="49" description="Elbow acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="39" unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies=""/>
-      <Unknown index="25" dependencies=""/>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="24" dependencies="26 32 33 34"/>
+      <Unknown index="25" dependencies="27 32 33 34"/>
+      <Unknown index="26" dependencies="26"/>
+      <Unknown index="27" dependencies="27"/>
+      <Unknown index="28" dependencies="32 33 34 36 37 38 39"/>
+      <Unknown index="29" dependencies="32 33 34 36 37 38 39"/>
+      <Unknown index="30" dependencies="32 36 37"/>
+      <Unknown index="31" dependencies="32 36 37"/>
+      <Unknown index="32" dependencies="32"/>
+      <Unknown index="33" dependencies="33"/>
+      <Unknown index="34" dependencies="34"/>
+      <Unknown index="35" dependencies="36 37"/>
+      <Unknown index="36" dependencies="36"/>
+      <Unknown index="37" dependencies="37"/>
+      <Unknown index="38" dependencies="38"/>
+      <Unknown index="39" dependencies="39"/>
+      <Unknown index="40" dependencies="33 34 36 37 38 39"/>
+      <Unknown index="41" dependencies="32 36 37"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="42" dependencies="32 36 37"/>
+      <Unknown index="43" dependencies="32 36 37"/>
+      <Unknown index="44" dependencies="36 37"/>
+      <Unknown index="45" dependencies="38"/>
+      <Unknown index="46" dependencies="39"/>
+      <Unknown index="47" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="48" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="49" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="50" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="24" dependencies="10 11 14 15 16 17 18"/>
       <Unknown index="25" dependencies="10 11 14 15 16 17 18"/>
@@ -207,6 +249,15 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies="32 36 37"/>
+      <Unknown index="43" dependencies="32 36 37"/>
+      <Unknown index="44" dependencies="36 37"/>
+      <Unknown index="45" dependencies="38"/>
+      <Unknown index="46" dependencies="39"/>
+      <Unknown index="47" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="48" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="49" dependencies="33 34 36 37 38 39 20 21 22 23"/>
+      <Unknown index="50" dependencies="33 34 36 37 38 39 20 21 22 23"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{0d772ba5-920f-5ff8-ac6a-c099ac173975}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{5ed60245-e5ac-5c2a-b97f-ba1b0041b04f}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

@@ -6,7 +6,9 @@ use mobman_fmi2::error::Result;
 use mobman_fmi2::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::controller::GAIN_RANGE;
-use mobman_model::{Controller, Measurement, Reference, V4};
+use mobman_model::math::{directional, Real};
+use mobman_model::{Controller, Measurement, Reference};
+use nalgebra::Vector4;
 use serde::{Deserialize, Serialize};
 
 /// Every input: the torques depend on all of them.
@@ -106,19 +108,7 @@ impl ControllerFmu {
         let c = self
             .controller
             .ok_or_else(|| Error::failed("the controller is not initialized"))?;
-        let m = Measurement {
-            x: V4::from(v.reals::<4>(Vr::x_E)),
-            x_dot: V4::from(v.reals::<4>(Vr::x_E_dot)),
-            phi: v.real(Vr::phi),
-            theta_1: v.real(Vr::theta_1),
-            theta_2: v.real(Vr::theta_2),
-            v_dot: V4::from(v.reals::<4>(Vr::theta_l_dot)),
-        };
-        let r = Reference {
-            x: V4::from(v.reals::<4>(Vr::x_E_d)),
-            x_dot: V4::from(v.reals::<4>(Vr::x_E_dot_d)),
-            x_ddot: V4::from(v.reals::<4>(Vr::x_E_ddot_d)),
-        };
+        let (m, r) = split_inputs(&v.reals::<27>(Vr::x_E));
         let out = c.control(&m, &r);
         if out.damped && !self.warned {
             self.warned = true;
@@ -142,6 +132,28 @@ impl ControllerFmu {
         v.set_real(Vr::det_J_a, out.det_j_a);
         Ok(())
     }
+}
+
+/// The 27 inputs (rows `x_E ... y_F_ddot_d`, in table order) as the law's measurement and
+/// reference, for any scalar.
+fn split_inputs<T: Real>(u: &[T; 27]) -> (Measurement<T>, Reference<T>) {
+    let v4 = |k: usize| Vector4::new(u[k], u[k + 1], u[k + 2], u[k + 3]);
+    let m = Measurement {
+        x: v4(0),
+        x_dot: v4(4),
+        phi: u[8],
+        theta_1: u[9],
+        theta_2: u[10],
+        v_dot: v4(11),
+    };
+    (
+        m,
+        Reference {
+            x: v4(15),
+            x_dot: v4(19),
+            x_ddot: v4(23),
+        },
+    )
 }
 
 impl Model for ControllerFmu {
@@ -174,6 +186,41 @@ impl Model for ControllerFmu {
 
     fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
         // Memoryless: the outputs already answer the inputs held since t.
+        Ok(())
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// Exact, by one evaluation of the control law with dual numbers (a static map of the
+    /// inputs: torques, errors and `det_J_a`).
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result {
+        let c = self
+            .controller
+            .ok_or_else(|| Error::failed("the controller is not initialized"))?;
+        let first = Vr::x_E as u32;
+        let mut seed = [0.0; 27];
+        for (&vr, &d) in knowns.iter().zip(dv_known) {
+            // The layer admits inputs only, rows x_E ... y_F_ddot_d.
+            seed[(vr - first) as usize] += d;
+        }
+        let (_, jv) = directional(&v.reals::<27>(Vr::x_E), &seed, |u| {
+            let (m, r) = split_inputs(u);
+            let o = c.control(&m, &r);
+            Ok::<_, Error>([
+                o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j_a,
+            ])
+        })?;
+        let out = Vr::tau_l as u32;
+        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            *o = jv[(vr - out) as usize];
+        }
         Ok(())
     }
 }

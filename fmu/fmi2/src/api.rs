@@ -12,7 +12,7 @@ use crate::instance::{tag, Core, Instance, StateBox};
 use crate::logger::{log_without_instance, Logger};
 use crate::model::Model;
 use crate::serialize;
-use crate::state::{Call, FsmState};
+use crate::state::{Call, FsmState, Interface};
 use crate::sys::*;
 use crate::variables::{Causality, Variable};
 use std::ffi::CStr;
@@ -30,7 +30,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 
 /// The guard around every instance call. The call's status is `fmi2OK`, raised to
 /// `fmi2Warning` by any warning logged during it, or the error's status.
-fn entry<M: Model>(
+pub(crate) fn entry<M: Model>(
     c: fmi2Component,
     call: Call,
     f: impl FnOnce(&mut Instance<M>) -> Result,
@@ -44,11 +44,15 @@ fn entry<M: Model>(
     if inst.tag != tag::<M>() {
         return fmi2Error;
     }
-    if !call.allowed_in(inst.core.state) {
+    if !call.allowed_in(inst.core.state, inst.core.interface) {
+        let section = match inst.core.interface {
+            Interface::CoSimulation => "Co-Simulation, section 4.2.4",
+            Interface::ModelExchange => "Model Exchange, section 3.2.3",
+        };
         inst.log.status(
             fmi2Error,
             &format!(
-                "{} is not allowed in state {:?} (FMI 2.0, section 4.2.4)",
+                "{} is not allowed in state {:?} (FMI 2.0 {section})",
                 call.name(),
                 inst.core.state
             ),
@@ -87,7 +91,7 @@ fn null(what: &str, n: usize) -> Error {
     )
 }
 
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -98,7 +102,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]> {
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -117,7 +121,11 @@ unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
     unsafe { CStr::from_ptr(p) }.to_str().ok()
 }
 
-fn variable<M: Model>(vr: fmi2ValueReference, real: bool, call: Call) -> Result<&'static Variable> {
+pub(crate) fn variable<M: Model>(
+    vr: fmi2ValueReference,
+    real: bool,
+    call: Call,
+) -> Result<&'static Variable> {
     let var = M::variables().get(vr as usize);
     match var {
         Some(v) if v.is_real() == real => Ok(v),
@@ -185,12 +193,21 @@ pub unsafe fn instantiate<M: Model>(
         let Some(name) = name.filter(|n| !n.is_empty()) else {
             return fail("instanceName is NULL, empty or not UTF-8".into());
         };
-        if fmu_type != fmi2CoSimulation {
-            return fail(format!(
-                "{} supports Co-Simulation only (fmuType = {fmu_type})",
-                M::info().model_identifier
-            ));
-        }
+        let interface = match fmu_type {
+            x if x == fmi2CoSimulation => Interface::CoSimulation,
+            x if x == fmi2ModelExchange && M::N_STATES > 0 => Interface::ModelExchange,
+            _ => {
+                let what = if M::N_STATES > 0 {
+                    "Co-Simulation and Model Exchange"
+                } else {
+                    "Co-Simulation only"
+                };
+                return fail(format!(
+                    "{} supports {what} (fmuType = {fmu_type})",
+                    M::info().model_identifier
+                ));
+            }
+        };
         let expected = crate::xml::guid::<M>();
         match unsafe { c_str(guid) } {
             Some(g) if g == expected => {}
@@ -223,7 +240,7 @@ pub unsafe fn instantiate<M: Model>(
             name: name.to_string(),
             log,
             resource_dir,
-            core: Core::new(),
+            core: Core::new(interface),
         });
         Box::into_raw(inst) as fmi2Component
     }));
@@ -345,7 +362,10 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
         core.model = model;
         core.values = values;
         core.stale = false;
-        core.state = FsmState::StepComplete;
+        core.state = match core.interface {
+            Interface::CoSimulation => FsmState::StepComplete,
+            Interface::ModelExchange => FsmState::EventMode,
+        };
         Ok(())
     })
 }
@@ -361,7 +381,7 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     entry::<M>(c, Call::Reset, |inst| {
         inst.log.call("fmi2Reset");
-        inst.core = Core::new();
+        inst.core = Core::new(inst.core.interface);
         Ok(())
     })
 }
@@ -369,13 +389,13 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 // ---- values ------------------------------------------------------------------------------
 
 /// Brings the outputs up to date before they are read.
-fn fresh_values<M: Model>(
+pub(crate) fn fresh_values<M: Model>(
     inst: &mut Instance<M>,
     vrs: &[fmi2ValueReference],
 ) -> Result<Option<crate::Values>> {
     let wants_output = vrs
         .iter()
-        .any(|&vr| M::variables()[vr as usize].causality == Causality::Output);
+        .any(|&vr| M::variables()[vr as usize].is_computed());
     if !wants_output {
         return Ok(None);
     }
@@ -389,7 +409,9 @@ fn fresh_values<M: Model>(
                 .map_err(|e| e.context("the initial outputs cannot be computed"))?;
             Ok(Some(values))
         }
-        FsmState::StepComplete if core.stale => {
+        FsmState::StepComplete | FsmState::EventMode | FsmState::ContinuousTimeMode
+            if core.stale =>
+        {
             core.model
                 .update_outputs(&mut core.values, core.time, &mut inst.log)?;
             core.stale = false;
@@ -770,20 +792,75 @@ pub unsafe fn get_string_status<M: Model>(
 
 // ---- unsupported capabilities ------------------------------------------------------------
 
+/// Whether `vr` is a continuous state: a `der(...)` row names it.
+fn is_state<M: Model>(vr: u32) -> bool {
+    M::variables().iter().any(|d| d.derivative_of == Some(vr))
+}
+
 pub unsafe fn get_directional_derivative<M: Model>(
     c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetDirectionalDerivative, |_| {
-        Err(Error::new(
-            Kind::Unsupported,
-            "not supported (providesDirectionalDerivative=\"false\")",
-        ))
+    let call = Call::GetDirectionalDerivative;
+    entry::<M>(c, call, |inst| {
+        if !M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+            return Err(Error::new(
+                Kind::Unsupported,
+                "not supported (providesDirectionalDerivative=\"false\")",
+            ));
+        }
+        let unknowns = unsafe { slice(unknown, n_unknown, "vUnknown_ref")? };
+        let knowns = unsafe { slice(known, n_known, "vKnown_ref")? };
+        let dv = unsafe { slice(dv_known, n_known, "dvKnown")? };
+        let out = unsafe { slice_mut(dv_unknown, n_unknown, "dvUnknown")? };
+        let me = inst.core.interface == Interface::ModelExchange;
+        for &r in unknowns {
+            let var = variable::<M>(r, true, call)?;
+            if !var.is_computed() {
+                return Err(Error::new(
+                    Kind::UnknownVariable,
+                    format!(
+                        "{} (vr {r}) is not an unknown (an output or a derivative)",
+                        var.name
+                    ),
+                ));
+            }
+        }
+        for (&r, &x) in knowns.iter().zip(dv) {
+            let var = variable::<M>(r, true, call)?;
+            if !(var.causality == Causality::Input || me && is_state::<M>(r)) {
+                return Err(Error::new(
+                    Kind::UnknownVariable,
+                    format!(
+                        "{} (vr {r}) is not a known (an input{})",
+                        var.name,
+                        if me { " or a continuous state" } else { "" }
+                    ),
+                ));
+            }
+            if !x.is_finite() {
+                return Err(Error::new(
+                    Kind::BadValue,
+                    format!("dvKnown of {} (vr {r}) is {x}", var.name),
+                ));
+            }
+        }
+        if inst.core.state == FsmState::InitializationMode {
+            // At the start values, from a trial initialization (as fmi2GetReal answers there).
+            let (mut model, mut values) = (inst.core.model.clone(), inst.core.values.clone());
+            model
+                .initialize(&mut values, inst.core.time, &mut inst.log)
+                .map_err(|e| e.context("the initial values cannot be computed"))?;
+            return model.directional_derivative(&values, unknowns, knowns, dv, out);
+        }
+        inst.core
+            .model
+            .directional_derivative(&inst.core.values, unknowns, knowns, dv, out)
     })
 }
 
@@ -870,7 +947,17 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) ->
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
     entry::<M>(c, Call::SetFMUstate, |inst| {
         inst.log.call("fmi2SetFMUstate");
-        inst.core = unsafe { state_box::<M>(s)? }.core.clone();
+        let saved = &unsafe { state_box::<M>(s)? }.core;
+        if saved.interface != inst.core.interface {
+            return Err(Error::new(
+                Kind::BadFmuState,
+                format!(
+                    "the FMUstate was saved by a {:?} instance, this one is {:?}",
+                    saved.interface, inst.core.interface
+                ),
+            ));
+        }
+        inst.core = saved.clone();
         Ok(())
     })
 }

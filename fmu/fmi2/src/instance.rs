@@ -2,7 +2,7 @@
 
 use crate::logger::Logger;
 use crate::model::{Model, Values};
-use crate::state::FsmState;
+use crate::state::{FsmState, Interface};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -10,6 +10,7 @@ use std::path::PathBuf;
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct Core<M: Model> {
+    pub interface: Interface,
     pub state: FsmState,
     pub time: f64,
     pub start_time: f64,
@@ -22,8 +23,9 @@ pub struct Core<M: Model> {
 
 impl<M: Model> Core<M> {
     /// The state right after `fmi2Instantiate`: every start value.
-    pub fn new() -> Self {
+    pub fn new(interface: Interface) -> Self {
         Core {
+            interface,
             state: FsmState::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -37,7 +39,7 @@ impl<M: Model> Core<M> {
 
 impl<M: Model> Default for Core<M> {
     fn default() -> Self {
-        Self::new()
+        Self::new(Interface::CoSimulation)
     }
 }
 

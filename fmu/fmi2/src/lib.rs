@@ -10,6 +10,7 @@ pub mod api;
 pub mod error;
 pub mod instance;
 pub mod logger;
+pub mod me;
 pub mod model;
 pub mod serialize;
 pub mod state;
@@ -23,15 +24,17 @@ pub use model::{Model, Values};
 pub use variables::{Causality, Deps, ModelInfo, Start, Variability, Variable};
 pub use xml::{guid, model_description};
 
-/// Exports the FMI 2.0 co-simulation API for the [`Model`] type `$m` from this cdylib.
+/// Exports the FMI 2.0 API for the [`Model`] type `$m` from this cdylib: every Co-Simulation
+/// function, and the Model Exchange ones (which refuse, as `fmi2Instantiate` does, unless the
+/// model opts in with [`Model::N_STATES`] > 0).
 #[macro_export]
 macro_rules! export_fmu {
     ($m:ty) => {
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
-            use $crate::api;
             use $crate::sys::*;
+            use $crate::{api, me};
 
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
@@ -298,6 +301,76 @@ macro_rules! export_fmu {
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
                 unsafe { api::get_boolean_status::<$m>(c, k, v) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { me::enter_event_mode::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                unsafe { me::new_discrete_states::<$m>(c, info) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { me::enter_continuous_time_mode::<$m>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                no_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    me::completed_integrator_step::<$m>(c, no_prior, enter_event_mode, terminate)
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+                unsafe { me::set_time::<$m>(c, t) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::set_continuous_states::<$m>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::get_derivatives::<$m>(c, dx, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                unsafe { me::get_event_indicators::<$m>(c, z, ni) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::get_continuous_states::<$m>(c, x, nx) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::get_nominals_of_continuous_states::<$m>(c, x, nx) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(

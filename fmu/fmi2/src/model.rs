@@ -88,4 +88,54 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
 
     /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h`.
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Logger) -> Result;
+
+    // ---- Model Exchange, a capability a model opts into (SPEC §3.2) -------------------
+
+    /// Number of continuous states; 0: no Model Exchange. The state vector's order is that of
+    /// the table's `der(...)` rows.
+    const N_STATES: usize = 0;
+
+    /// The continuous states, into `x` (`N_STATES` long).
+    fn states(&self, _x: &mut [f64]) {}
+
+    /// Takes new continuous states (checked finite and `N_STATES` long by the layer).
+    fn set_states(&mut self, _x: &[f64]) -> Result {
+        Err(unsupported("Model Exchange"))
+    }
+
+    /// The derivatives of the states at the current states and inputs, into `dx`.
+    fn derivatives(&self, _v: &Values, _dx: &mut [f64]) -> Result {
+        Err(unsupported("Model Exchange"))
+    }
+
+    /// A nominal value of each state (its scale, for the importer's error control).
+    fn nominals(&self, x: &mut [f64]) {
+        x.fill(1.0);
+    }
+
+    // ---- Directional derivatives (SPEC §3.3) ------------------------------------------
+
+    /// Whether [`Model::directional_derivative`] is provided (`providesDirectionalDerivative`).
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
+
+    /// `dv_unknown = J dv_known`, `J` the exact partial derivatives of the `unknowns`
+    /// (outputs, `der(...)`) with respect to the `knowns` (inputs, states) at the current
+    /// values; the layer has checked the value references, lengths and finiteness.
+    fn directional_derivative(
+        &self,
+        _v: &Values,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _dv_known: &[f64],
+        _dv_unknown: &mut [f64],
+    ) -> Result {
+        Err(unsupported("directional derivatives"))
+    }
+}
+
+fn unsupported(what: &str) -> crate::Error {
+    crate::Error::new(
+        crate::Kind::Unsupported,
+        format!("{what}: not provided by this FMU"),
+    )
 }

@@ -1,9 +1,18 @@
-//! The FMI 2.0 co-simulation state machine (section 4.2.4): which call is legal in which state.
+//! The FMI 2.0 state machines: Co-Simulation (section 4.2.4) and Model Exchange (section
+//! 3.2.3), which call is legal in which state for each interface type.
 
 use serde::{Deserialize, Serialize};
 
-/// States of a co-simulation slave. `StepInProgress` and `StepCanceled` never occur: steps are
-/// synchronous (`canRunAsynchronuously="false"`).
+/// The interface an instance was made for (`fmi2Instantiate`'s `fmuType`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+/// States of an instance: Co-Simulation's `StepComplete`, `StepFailed` (`StepInProgress` and
+/// `StepCanceled` never occur: steps are synchronous), Model Exchange's `EventMode` and
+/// `ContinuousTimeMode`, and those both share.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FsmState {
     Instantiated,
@@ -13,11 +22,13 @@ pub enum FsmState {
     Terminated,
     Error,
     Fatal,
+    EventMode,
+    ContinuousTimeMode,
 }
 
 impl FsmState {
-    fn bit(self) -> u8 {
-        1 << (self as u8)
+    fn bit(self) -> u16 {
+        1 << (self as u16)
     }
 }
 
@@ -68,11 +79,21 @@ calls! {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 use FsmState::*;
 
-const fn mask(states: &[FsmState]) -> u8 {
+const fn mask(states: &[FsmState]) -> u16 {
     let mut m = 0;
     let mut i = 0;
     while i < states.len() {
@@ -82,26 +103,79 @@ const fn mask(states: &[FsmState]) -> u8 {
     m
 }
 
-const ANY_BUT_FATAL: u8 = mask(&[
+const ANY_BUT_FATAL: u16 = mask(&[
     Instantiated,
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
-const READABLE: u8 = mask(&[
+const READABLE: u16 = mask(&[
     InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
-const SETTABLE: u8 = mask(&[Instantiated, InitializationMode, StepComplete]);
-const STATUS: u8 = mask(&[StepComplete, StepFailed, Terminated]);
+const SETTABLE: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+]);
+const STATUS: u16 = mask(&[StepComplete, StepFailed, Terminated]);
+/// Model Exchange's reads of the continuous-time quantities (FMI 2.0 section 3.2.3).
+const ME_READABLE: u16 = mask(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+
+/// The calls of one interface only.
+const fn co_simulation_only(c: Call) -> bool {
+    use Call::*;
+    matches!(
+        c,
+        SetRealInputDerivatives
+            | GetRealOutputDerivatives
+            | DoStep
+            | CancelStep
+            | GetStatus
+            | GetRealStatus
+            | GetIntegerStatus
+            | GetBooleanStatus
+            | GetStringStatus
+    )
+}
+
+const fn model_exchange_only(c: Call) -> bool {
+    use Call::*;
+    matches!(
+        c,
+        EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep
+            | SetTime
+            | SetContinuousStates
+            | GetDerivatives
+            | GetEventIndicators
+            | GetContinuousStates
+            | GetNominalsOfContinuousStates
+    )
+}
 
 impl Call {
-    fn mask(self) -> u8 {
+    /// The states (both interfaces' together) in which the call is allowed.
+    fn mask(self) -> u16 {
         use Call::*;
         match self {
             SetDebugLogging | FreeInstance | Reset => ANY_BUT_FATAL,
@@ -109,10 +183,11 @@ impl Call {
             SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => ANY_BUT_FATAL,
             SetupExperiment | EnterInitializationMode => mask(&[Instantiated]),
             ExitInitializationMode => mask(&[InitializationMode]),
-            Terminate => mask(&[StepComplete, StepFailed]),
+            Terminate => mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]),
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
-            SetReal | SetInteger | SetBoolean | SetString => SETTABLE,
-            SetRealInputDerivatives => SETTABLE,
+            SetReal | SetRealInputDerivatives => SETTABLE,
+            // Model Exchange sets only Reals in Continuous-Time Mode.
+            SetInteger | SetBoolean | SetString => SETTABLE & !ContinuousTimeMode.bit(),
             GetRealOutputDerivatives => mask(&[StepComplete, StepFailed, Terminated, Error]),
             DoStep => mask(&[StepComplete]),
             // Only legal in StepInProgress, which a synchronous slave never enters.
@@ -120,11 +195,28 @@ impl Call {
             GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
                 STATUS
             }
+            EnterEventMode | CompletedIntegratorStep | SetContinuousStates => {
+                mask(&[ContinuousTimeMode])
+            }
+            NewDiscreteStates | EnterContinuousTimeMode => mask(&[EventMode]),
+            SetTime => mask(&[EventMode, ContinuousTimeMode]),
+            GetDerivatives | GetEventIndicators | GetContinuousStates => ME_READABLE,
+            GetNominalsOfContinuousStates => mask(&[
+                Instantiated,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
         }
     }
 
-    /// Whether the standard allows this call in `state`.
-    pub fn allowed_in(self, state: FsmState) -> bool {
-        self.mask() & state.bit() != 0
+    /// Whether the standard allows this call in `state` of an instance of `interface`.
+    pub fn allowed_in(self, state: FsmState, interface: Interface) -> bool {
+        let wrong_interface = match interface {
+            Interface::CoSimulation => model_exchange_only(self),
+            Interface::ModelExchange => co_simulation_only(self),
+        };
+        !wrong_interface && self.mask() & state.bit() != 0
     }
 }

@@ -69,3 +69,16 @@ pub struct fmi2CallbackFunctions {
 pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
 /// `fmi2Version` of this layer.
 pub const VERSION: &std::ffi::CStr = c"2.0";
+
+/// `fmi2EventInfo` (FMI 2.0 section 3.2.2).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+#[allow(non_snake_case)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}

@@ -7,6 +7,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// Computed, not an interface signal: the `der(...)` of Model Exchange.
+    Local,
 }
 
 /// FMI variability.
@@ -34,6 +36,8 @@ pub enum Deps {
     None,
     /// On exactly these.
     On(&'static [u32]),
+    /// On every known (the attribute left out).
+    All,
 }
 
 /// One variable of an FMU.
@@ -57,6 +61,9 @@ pub struct Variable {
     pub deps: Deps,
     /// Outputs: what the initial value depends on (`ModelStructure/InitialUnknowns`).
     pub initial_deps: Deps,
+    /// A `der(...)` row: the value reference of the continuous state it is the derivative of
+    /// (Model Exchange; the rows' order is the order of the state vector).
+    pub derivative_of: Option<u32>,
 }
 
 impl Variable {
@@ -82,6 +89,7 @@ impl Variable {
             description,
             deps: Deps::None,
             initial_deps: Deps::None,
+            derivative_of: None,
         }
     }
 
@@ -195,6 +203,39 @@ impl Variable {
         (self.min.is_finite() || self.max.is_finite()).then_some((self.min, self.max))
     }
 
+    /// The time derivative `name` (spelled `der(<state>)`) of the continuous state with value
+    /// reference `of`, depending on `deps` (states and inputs). `_ident` is the table's Rust
+    /// name for the row, which cannot spell the parentheses.
+    pub const fn derivative(
+        _ident: &'static str,
+        vr: u32,
+        name: &'static str,
+        of: u32,
+        unit: &'static str,
+        description: &'static str,
+        deps: Deps,
+    ) -> Self {
+        Variable {
+            deps,
+            initial_deps: deps,
+            derivative_of: Some(of),
+            ..Self::real(
+                name,
+                vr,
+                Causality::Local,
+                Variability::Continuous,
+                0.0,
+                unit,
+                description,
+            )
+        }
+    }
+
+    /// Computed by the FMU (outputs and `der(...)`), never set by the importer.
+    pub fn is_computed(&self) -> bool {
+        matches!(self.causality, Causality::Output | Causality::Local)
+    }
+
     pub fn is_real(&self) -> bool {
         matches!(self.start, Start::Real(_))
     }
@@ -203,9 +244,10 @@ impl Variable {
     pub fn settable_in(&self, state: crate::state::FsmState) -> bool {
         use crate::state::FsmState::*;
         match (self.causality, state) {
-            (Causality::Output, _) => false,
+            (Causality::Output | Causality::Local, _) => false,
             (_, Instantiated | InitializationMode) => true,
-            (Causality::Input, StepComplete) => true,
+            // Inputs at communication points (CS), in Event and Continuous-Time Mode (ME).
+            (Causality::Input, StepComplete | EventMode | ContinuousTimeMode) => true,
             _ => false,
         }
     }

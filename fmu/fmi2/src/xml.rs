@@ -16,6 +16,7 @@ fn base_unit(name: &str) -> Option<[i32; 4]> {
         "m/s" => [0, 1, -1, 0],
         "m/s2" => [0, 1, -2, 0],
         "rad/s" => [0, 0, -1, 1],
+        "rad/s2" => [0, 0, -2, 1],
         "N.m" | "J" => [1, 2, -2, 0],
         "kg.m2" => [1, 2, 0, 0],
         "m4" => [0, 4, 0, 0],
@@ -39,6 +40,7 @@ fn causality_word(c: Causality) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -71,6 +73,7 @@ pub fn interface_text<M: Model>() -> String {
             bits(v.min),
             bits(v.max),
             v.unit.into(),
+            v.derivative_of.map_or(String::new(), |d| d.to_string()),
         ];
         s += &fields.join(";");
         s.push('\n');
@@ -84,15 +87,16 @@ pub fn guid<M: Model>() -> String {
     format!("{{{u}}}")
 }
 
-fn deps_text(d: &Deps) -> String {
-    match d {
+fn deps_text(d: &Deps) -> Option<String> {
+    Some(match d {
+        Deps::All => return None,
         Deps::None => String::new(),
         Deps::On(list) => list
             .iter()
             .map(|vr| (vr + 1).to_string())
             .collect::<Vec<_>>()
             .join(" "),
-    }
+    })
 }
 
 type W = Writer<Vec<u8>>;
@@ -129,7 +133,7 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
     ];
     match v.causality {
         Causality::Parameter => attrs.push(("initial", "exact")),
-        Causality::Output => attrs.push(("initial", "calculated")),
+        Causality::Output | Causality::Local => attrs.push(("initial", "calculated")),
         Causality::Input => {}
     }
     start(w, "ScalarVariable", &attrs)?;
@@ -137,9 +141,13 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
         Start::Real(x) => {
             let s = x.to_string();
             let (lo, hi) = (v.min.to_string(), v.max.to_string());
+            let of = v.derivative_of.map(|vr| (vr + 1).to_string());
             let mut a: Vec<(&str, &str)> = Vec::new();
-            if v.causality != Causality::Output {
+            if !v.is_computed() {
                 a.push(("start", &s));
+            }
+            if let Some(of) = &of {
+                a.push(("derivative", of));
             }
             if !v.unit.is_empty() {
                 a.push(("unit", v.unit));
@@ -192,6 +200,27 @@ fn write<M: Model>() -> std::io::Result<Vec<u8>> {
             ("numberOfEventIndicators", "0"),
         ],
     )?;
+    let dd = if M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+        "true"
+    } else {
+        "false"
+    };
+    if M::N_STATES > 0 {
+        empty(
+            &mut w,
+            "ModelExchange",
+            &[
+                ("modelIdentifier", info.model_identifier),
+                ("needsExecutionTool", "false"),
+                ("completedIntegratorStepNotNeeded", "true"),
+                ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                ("canNotUseMemoryManagementFunctions", "true"),
+                ("canGetAndSetFMUstate", "true"),
+                ("canSerializeFMUstate", "true"),
+                ("providesDirectionalDerivative", dd),
+            ],
+        )?;
+    }
     empty(
         &mut w,
         "CoSimulation",
@@ -206,7 +235,7 @@ fn write<M: Model>() -> std::io::Result<Vec<u8>> {
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
+            ("providesDirectionalDerivative", dd),
         ],
     )?;
 
@@ -271,16 +300,25 @@ fn write<M: Model>() -> std::io::Result<Vec<u8>> {
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .collect();
-    for (section, initial) in [("Outputs", false), ("InitialUnknowns", true)] {
+    let derivatives: Vec<&Variable> = vars.iter().filter(|v| v.derivative_of.is_some()).collect();
+    let computed: Vec<&Variable> = vars.iter().filter(|v| v.is_computed()).collect();
+    for (section, list, initial) in [
+        ("Outputs", &outputs, false),
+        ("Derivatives", &derivatives, false),
+        ("InitialUnknowns", &computed, true),
+    ] {
+        if list.is_empty() {
+            continue;
+        }
         start(&mut w, section, &[])?;
-        for v in &outputs {
+        for v in list.iter() {
             let index = (v.vr + 1).to_string();
             let deps = deps_text(if initial { &v.initial_deps } else { &v.deps });
-            empty(
-                &mut w,
-                "Unknown",
-                &[("index", &index), ("dependencies", &deps)],
-            )?;
+            let mut attrs = vec![("index", index.as_str())];
+            if let Some(d) = &deps {
+                attrs.push(("dependencies", d));
+            }
+            empty(&mut w, "Unknown", &attrs)?;
         }
         end(&mut w, section)?;
     }

@@ -14,7 +14,7 @@ fn escape(s: &str) -> String {
 
 fn variable_row(v: &Variable) -> String {
     let start = match (v.causality, v.start) {
-        (Causality::Output, _) => String::new(),
+        (Causality::Output | Causality::Local, _) => String::new(),
         (_, Start::Real(x)) => x.to_string(),
         (_, Start::Integer(i)) => i.to_string(),
     };

@@ -9,6 +9,40 @@ use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use serde::{Deserialize, Serialize};
 
+// Exact dependencies on the states (Model Exchange) and inputs, by value reference.
+const V: u32 = Vr::theta_l_dot as u32;
+const PHI: u32 = Vr::phi as u32;
+const TH: [u32; 2] = [Vr::theta_1 as u32, Vr::theta_2 as u32];
+const WHEELS: &[u32] = &[V, V + 1];
+const HEADING_AND_WHEELS: &[u32] = &[PHI, V, V + 1];
+const ARM_AND_RATES: &[u32] = &[TH[0], TH[1], V, V + 1, V + 2, V + 3];
+const POSE_AND_RATES: &[u32] = &[PHI, TH[0], TH[1], V, V + 1, V + 2, V + 3];
+const ACCELERATION: &[u32] = &[
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
+    Vr::tau_l as u32,
+    Vr::tau_r as u32,
+    Vr::tau_1 as u32,
+    Vr::tau_2 as u32,
+];
+const fn own(vr: Vr) -> Deps {
+    Deps::On(match vr {
+        Vr::x_F => &[Vr::x_F as u32],
+        Vr::y_F => &[Vr::y_F as u32],
+        Vr::phi => &[Vr::phi as u32],
+        Vr::theta_1 => &[Vr::theta_1 as u32],
+        Vr::theta_2 => &[Vr::theta_2 as u32],
+        Vr::theta_l_dot => &[V],
+        Vr::theta_r_dot => &[V + 1],
+        Vr::theta_1_dot => &[V + 2],
+        _ => &[V + 3],
+    })
+}
+
 const E_START: &[u32] = &[
     pvr::l_1,
     pvr::l_2,
@@ -33,26 +67,49 @@ variables! {
         tau_r = input(0.0, "N.m", "Right wheel torque, held over the step"),
         tau_1 = input(0.0, "N.m", "Shoulder torque, held over the step"),
         tau_2 = input(0.0, "N.m", "Elbow torque, held over the step"),
-        x_E = output("m", "End effector x", Deps::None, Deps::On(E_START)),
-        y_E = output("m", "End effector y", Deps::None, Deps::On(E_START)),
-        x_F = output("m", "Arm base F x", Deps::None, Deps::On(&[Vr::x_F_start as u32])),
-        y_F = output("m", "Arm base F y", Deps::None, Deps::On(&[Vr::y_F_start as u32])),
-        x_E_dot = output("m/s", "End effector x velocity", Deps::None, Deps::None),
-        y_E_dot = output("m/s", "End effector y velocity", Deps::None, Deps::None),
-        x_F_dot = output("m/s", "Arm base x velocity", Deps::None, Deps::None),
-        y_F_dot = output("m/s", "Arm base y velocity", Deps::None, Deps::None),
-        phi = output("rad", "Platform heading", Deps::None, Deps::On(&[Vr::phi_start as u32])),
-        theta_1 = output("rad", "Shoulder angle, from the heading", Deps::None, Deps::On(&[Vr::theta_1_start as u32])),
-        theta_2 = output("rad", "Elbow angle", Deps::None, Deps::On(&[Vr::theta_2_start as u32])),
-        phi_dot = output("rad/s", "Platform rotation rate", Deps::None, Deps::None),
-        theta_l_dot = output("rad/s", "Left wheel rate", Deps::None, Deps::None),
-        theta_r_dot = output("rad/s", "Right wheel rate", Deps::None, Deps::None),
-        theta_1_dot = output("rad/s", "Shoulder rate", Deps::None, Deps::None),
-        theta_2_dot = output("rad/s", "Elbow rate", Deps::None, Deps::None),
-        kinetic_energy = output("J", "Kinetic energy 1/2 v_dot^T M* v_dot", Deps::None, Deps::None),
-        constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::None, Deps::None),
+        x_E = output("m", "End effector x", Deps::On(&[Vr::x_F as u32, PHI, TH[0], TH[1]]), Deps::On(E_START)),
+        y_E = output("m", "End effector y", Deps::On(&[Vr::y_F as u32, PHI, TH[0], TH[1]]), Deps::On(E_START)),
+        x_F = output("m", "Arm base F x (a continuous state)", own(Vr::x_F), Deps::On(&[Vr::x_F_start as u32])),
+        y_F = output("m", "Arm base F y (a continuous state)", own(Vr::y_F), Deps::On(&[Vr::y_F_start as u32])),
+        x_E_dot = output("m/s", "End effector x velocity", Deps::On(POSE_AND_RATES), Deps::None),
+        y_E_dot = output("m/s", "End effector y velocity", Deps::On(POSE_AND_RATES), Deps::None),
+        x_F_dot = output("m/s", "Arm base x velocity", Deps::On(HEADING_AND_WHEELS), Deps::None),
+        y_F_dot = output("m/s", "Arm base y velocity", Deps::On(HEADING_AND_WHEELS), Deps::None),
+        phi = output("rad", "Platform heading (a continuous state)", own(Vr::phi), Deps::On(&[Vr::phi_start as u32])),
+        theta_1 = output("rad", "Shoulder angle, from the heading (a continuous state)", own(Vr::theta_1), Deps::On(&[Vr::theta_1_start as u32])),
+        theta_2 = output("rad", "Elbow angle (a continuous state)", own(Vr::theta_2), Deps::On(&[Vr::theta_2_start as u32])),
+        phi_dot = output("rad/s", "Platform rotation rate", Deps::On(WHEELS), Deps::None),
+        theta_l_dot = output("rad/s", "Left wheel rate (a continuous state)", own(Vr::theta_l_dot), Deps::None),
+        theta_r_dot = output("rad/s", "Right wheel rate (a continuous state)", own(Vr::theta_r_dot), Deps::None),
+        theta_1_dot = output("rad/s", "Shoulder rate (a continuous state)", own(Vr::theta_1_dot), Deps::None),
+        theta_2_dot = output("rad/s", "Elbow rate (a continuous state)", own(Vr::theta_2_dot), Deps::None),
+        kinetic_energy = output("J", "Kinetic energy 1/2 v_dot^T M* v_dot", Deps::On(ARM_AND_RATES), Deps::None),
+        constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::On(HEADING_AND_WHEELS), Deps::None),
+        // Model Exchange (SPEC §3.2): the derivatives of the 9 states, in the state vector's order.
+        der_x_F = derivative("der(x_F)", Vr::x_F as u32, "m/s", "Time derivative of x_F", Deps::On(HEADING_AND_WHEELS)),
+        der_y_F = derivative("der(y_F)", Vr::y_F as u32, "m/s", "Time derivative of y_F", Deps::On(HEADING_AND_WHEELS)),
+        der_phi = derivative("der(phi)", PHI, "rad/s", "Time derivative of phi", Deps::On(WHEELS)),
+        der_theta_1 = derivative("der(theta_1)", TH[0], "rad/s", "Time derivative of theta_1", Deps::On(&[V + 2])),
+        der_theta_2 = derivative("der(theta_2)", TH[1], "rad/s", "Time derivative of theta_2", Deps::On(&[V + 3])),
+        der_theta_l_dot = derivative("der(theta_l_dot)", V, "rad/s2", "Left wheel acceleration", Deps::On(ACCELERATION)),
+        der_theta_r_dot = derivative("der(theta_r_dot)", V + 1, "rad/s2", "Right wheel acceleration", Deps::On(ACCELERATION)),
+        der_theta_1_dot = derivative("der(theta_1_dot)", V + 2, "rad/s2", "Shoulder acceleration", Deps::On(ACCELERATION)),
+        der_theta_2_dot = derivative("der(theta_2_dot)", V + 3, "rad/s2", "Elbow acceleration", Deps::On(ACCELERATION)),
     }
 }
+
+/// The continuous states, in the order of the `der(...)` rows (SPEC §3.2).
+const STATES: [u32; 9] = [
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    PHI,
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
+];
 
 static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
@@ -126,12 +183,12 @@ impl Model for Plant {
 
     fn update_outputs(
         &mut self,
-        _v: &mut Values,
+        v: &mut Values,
         _t: f64,
         _log: &mut mobman_fmi2::Logger,
     ) -> mobman_fmi2::error::Result {
-        // No output depends directly on the torques.
-        Ok(())
+        // No output depends on the torques; the states may have been set (Model Exchange).
+        self.write_outputs(v)
     }
 
     fn do_step(
@@ -152,6 +209,111 @@ impl Model for Plant {
             })?;
         self.state = next;
         self.write_outputs(v)
+    }
+
+    const N_STATES: usize = 9;
+
+    fn states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&self.state_array());
+    }
+
+    fn set_states(&mut self, x: &[f64]) -> mobman_fmi2::error::Result {
+        self.state = PlantState {
+            q: Q::from_column_slice(&x[..5]),
+            v_dot: V4::from_column_slice(&x[5..]),
+        };
+        Ok(())
+    }
+
+    fn derivatives(&self, v: &Values, dx: &mut [f64]) -> mobman_fmi2::error::Result {
+        let tau = v.reals::<4>(Vr::tau_l);
+        let (der, _) = mobman_model::plant::evaluate(&self.state_array(), &tau, &self.params)
+            .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
+        dx.copy_from_slice(&der);
+        Ok(())
+    }
+
+    fn nominals(&self, x: &mut [f64]) {
+        // Metres and radians for q, radians per second for the rates: all of order 1.
+        x.fill(1.0);
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// Exact, by one evaluation of the plant map with dual numbers (forward mode).
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> mobman_fmi2::error::Result {
+        let tau = v.reals::<4>(Vr::tau_l);
+        let s = self.state_array();
+        let x: [f64; 13] = std::array::from_fn(|i| if i < 9 { s[i] } else { tau[i - 9] });
+        let mut seed = [0.0; 13];
+        for (&vr, &d) in knowns.iter().zip(dv_known) {
+            let i = known_index(vr).ok_or_else(|| {
+                Error::new(
+                    Kind::UnknownVariable,
+                    format!("vr {vr} is not a state or input"),
+                )
+            })?;
+            seed[i] += d;
+        }
+        let params = &self.params;
+        let (_, jv) = mobman_model::math::directional(&x, &seed, |d| {
+            let (der, out) = mobman_model::plant::evaluate(
+                &std::array::from_fn(|i| d[i]),
+                &std::array::from_fn(|i| d[9 + i]),
+                params,
+            )?;
+            Ok::<[_; 27], mobman_model::dynamics::DynamicsError>(std::array::from_fn(|i| {
+                if i < 9 {
+                    der[i]
+                } else {
+                    out[i - 9]
+                }
+            }))
+        })
+        .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
+        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            let i = unknown_index(vr).ok_or_else(|| {
+                Error::new(
+                    Kind::UnknownVariable,
+                    format!("vr {vr} is not an output or derivative"),
+                )
+            })?;
+            *o = jv[i];
+        }
+        Ok(())
+    }
+}
+
+impl Plant {
+    fn state_array(&self) -> [f64; 9] {
+        let (q, v) = (&self.state.q, &self.state.v_dot);
+        std::array::from_fn(|i| if i < 5 { q[i] } else { v[i - 5] })
+    }
+}
+
+/// Where a value reference sits in the plant map's arguments `[states (9), torques (4)]`.
+fn known_index(vr: u32) -> Option<usize> {
+    let tau = Vr::tau_l as u32..=Vr::tau_2 as u32;
+    STATES.iter().position(|&s| s == vr).or_else(|| {
+        tau.contains(&vr)
+            .then(|| 9 + (vr - Vr::tau_l as u32) as usize)
+    })
+}
+
+/// Where a value reference sits in the plant map's results `[derivatives (9), outputs (18)]`.
+fn unknown_index(vr: u32) -> Option<usize> {
+    let (der, out) = (Vr::der_x_F as u32, Vr::x_E as u32);
+    match vr {
+        _ if (der..der + 9).contains(&vr) => Some((vr - der) as usize),
+        _ if (out..out + 18).contains(&vr) => Some(9 + (vr - out) as usize),
+        _ => None,
     }
 }
 

@@ -248,9 +248,10 @@ unsafe fn call(
                 (a.free_fmu_state)(c, &mut s);
                 (st, ok)
             }
+            // OK where the FMU provides them (an empty request), fmi2Error where not.
             "fmi2GetDirectionalDerivative" => (
                 (a.get_directional_derivative)(c, null(), 0, null(), 0, null(), null_mut()),
-                &[fmi2Error],
+                &[fmi2OK, fmi2Error],
             ),
             "fmi2SetRealInputDerivatives" => (
                 (a.set_real_input_derivatives)(c, null(), 0, null(), null()),

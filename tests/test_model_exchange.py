@@ -1,0 +1,236 @@
+"""Issue 13: the plant as Model Exchange, and the exact directional derivatives of the plant
+and the controller, checked from outside through fmpy."""
+
+import ctypes
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+from bench_helpers import Plant
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+from conftest import DIST
+
+PLANT = DIST / "mobman_plant.fmu"
+CONTROLLER = DIST / "mobman_controller.fmu"
+STATES = (
+    "x_F",
+    "y_F",
+    "phi",
+    "theta_1",
+    "theta_2",
+    "theta_l_dot",
+    "theta_r_dot",
+    "theta_1_dot",
+    "theta_2_dot",
+)
+TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
+
+
+def _vr(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+def test_the_model_description_declares_both_interfaces_and_the_states():
+    md = read_model_description(str(PLANT))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.providesDirectionalDerivative and md.coSimulation.providesDirectionalDerivative
+    # The state vector is the order of the derivatives (SPEC §3.2).
+    states = [d.variable.derivative.name for d in md.derivatives]
+    assert states == list(STATES)
+    assert [d.variable.name for d in md.derivatives] == [f"der({s})" for s in STATES]
+    assert md.numberOfEventIndicators == 0
+    assert read_model_description(str(CONTROLLER)).coSimulation.providesDirectionalDerivative
+
+
+def torque_signal(stop=2.0, grid=0.1):
+    """Torques piecewise constant on a 0.1 s grid (each switch listed twice: an input event)."""
+    rng = np.random.default_rng(13)
+    levels = rng.uniform(-3.0, 3.0, size=(round(stop / grid), 4))
+    rows = []
+    for k, level in enumerate(levels):
+        rows.append((k * grid, *level))
+        rows.append(((k + 1) * grid, *level))
+    return np.array(rows, dtype=[("time", "f8")] + [(n, "f8") for n in TORQUES]), levels
+
+
+def cosim_reference(levels, grid=0.1, h=0.01):
+    plant = Plant("cs")
+    try:
+        out = [plant.read(STATES)]
+        for level in levels:
+            for _ in range(round(grid / h)):
+                plant.step(level, h)
+                out.append(plant.read(STATES))
+    finally:
+        plant.free()
+    return np.array(out)
+
+
+def test_cvode_on_the_model_exchange_plant_reproduces_the_co_simulation_plant():
+    signal, levels = torque_signal()
+    me = simulate_fmu(
+        str(PLANT),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        input=signal,
+        output_interval=0.01,
+        stop_time=2.0,
+    )
+    cs = cosim_reference(levels)
+    # fmpy records the input events twice (before and after); the states are continuous there.
+    times = np.arange(len(cs)) * 0.01
+    rows = [np.nonzero(np.abs(me["time"] - t) < 1e-9)[0][-1] for t in times]
+    got = np.column_stack([me[n][rows] for n in STATES])
+    # To 1e-7 of each signal's range (CVode at rtol 1e-10 over 2 s of a plant spun up to
+    # 10 rad/s; measured 1.6e-8 relative, 1.7e-7 rad/s absolute on theta_2_dot).
+    scale = np.maximum(1.0, np.ptp(cs, axis=0))
+    assert (np.abs(got - cs).max(axis=0) / scale).max() <= 1e-7, np.abs(got - cs).max(axis=0)
+    assert np.abs(cs[-1, 5:]).max() > 1.0  # the plant did move
+
+
+def test_fmpy_command_line_runs_the_model_exchange_plant(tmp_path):
+    signal, levels = torque_signal(stop=1.0)
+    inp = tmp_path / "torques.csv"
+    np.savetxt(inp, signal.view((float, 5)), delimiter=",", header=",".join(signal.dtype.names), comments="")
+    out = tmp_path / "me.csv"
+    cmd = [
+        str(Path(sys.executable).parent / "fmpy"),
+        "simulate",
+        str(PLANT),
+        "--interface-type",
+        "ModelExchange",
+        "--solver",
+        "CVode",
+        "--relative-tolerance",
+        "1e-10",
+        "--stop-time",
+        "1",
+        "--output-interval",
+        "0.01",
+        "--input-file",
+        str(inp),
+        "--output-file",
+        str(out),
+    ]
+    r = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    data = np.genfromtxt(out, delimiter=",", names=True)
+    assert data["time"][-1] == 1.0
+    end = np.array([data[n][-1] for n in STATES])
+    cs = cosim_reference(levels)[-1]
+    assert (np.abs(end - cs) / np.maximum(1.0, np.abs(cs))).max() <= 1e-7
+
+
+class _Me:
+    """The plant as a Model Exchange instance, in Continuous-Time Mode."""
+
+    def __init__(self):
+        self.md = read_model_description(str(PLANT))
+        self.vr = _vr(self.md)
+        self.dir = extract(str(PLANT))
+        self.fmu = FMU2Model(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.modelExchange.modelIdentifier,
+            instanceName="me",
+        )
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.fmu.newDiscreteStates()
+        self.fmu.enterContinuousTimeMode()
+        self.x = np.zeros(9)
+
+    def at(self, x, tau):
+        self.fmu.setContinuousStates((ctypes.c_double * 9)(*x), 9)
+        self.fmu.setReal([self.vr[n] for n in TORQUES], list(tau))
+
+    def values(self, x, tau, unknowns):
+        self.at(x, tau)
+        dx = (ctypes.c_double * 9)()
+        self.fmu.getDerivatives(dx, 9)
+        outs = self.fmu.getReal([self.vr[n] for n in unknowns if not n.startswith("der(")])
+        ders = dict(zip([f"der({s})" for s in STATES], list(dx), strict=True))
+        it = iter(outs)
+        return np.array([ders[n] if n.startswith("der(") else next(it) for n in unknowns])
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def test_plant_directional_derivatives_are_the_limit_of_central_differences():
+    # At random states and torques, each column of the Jacobian of the derivatives and outputs
+    # with respect to the states and inputs, from fmi2GetDirectionalDerivative, against central
+    # differences of the same FMU over a sweep of steps: the error falls as h^2 to the FMU's
+    # value (and then rises with rounding); the best step agrees to 1e-7 relative.
+    me = _Me()
+    rng = np.random.default_rng(7)
+    unknowns = [f"der({s})" for s in STATES] + ["x_E", "y_E", "x_E_dot", "y_E_dot", "kinetic_energy"]
+    knowns = list(STATES) + list(TORQUES)
+    u_vr = [me.vr[n] for n in unknowns]
+    steps = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6]
+    try:
+        for _ in range(10):
+            elbow = rng.choice([-1, 1]) * rng.uniform(0.3, 2.8)
+            x = np.concatenate([rng.uniform(-2, 2, 2), rng.uniform(-3, 3, 2), [elbow], rng.uniform(-5, 5, 4)])
+            tau = rng.uniform(-5, 5, 4)
+            base = np.concatenate([x, tau])
+            for j, k in enumerate(knowns):
+                me.at(x, tau)
+                exact = np.array(me.fmu.getDirectionalDerivative(u_vr, [me.vr[k]], [1.0]))
+                errors = []
+                for h in steps:
+                    hi, lo = base.copy(), base.copy()
+                    hi[j] += h
+                    lo[j] -= h
+                    fd = (me.values(hi[:9], hi[9:], unknowns) - me.values(lo[:9], lo[9:], unknowns)) / (2 * h)
+                    errors.append(np.abs(fd - exact).max() / max(1e-3, np.abs(exact).max()))
+                assert min(errors) <= 1e-7, (k, errors)
+                if errors[0] > 1e-6:
+                    assert 30 <= errors[0] / errors[1] <= 300, (k, errors)
+    finally:
+        me.free()
+
+
+def test_controller_directional_derivatives_against_central_differences():
+    md = read_model_description(str(CONTROLLER))
+    vr = _vr(md)
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    d = extract(str(CONTROLLER))
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="mobman_controller", instanceName="c")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    rng = np.random.default_rng(5)
+    i_vr, o_vr = [vr[n] for n in inputs], [vr[n] for n in outputs]
+    try:
+        for _ in range(5):
+            u = rng.uniform(-1, 1, len(inputs))
+            u[inputs.index("theta_2")] = -rng.uniform(0.3, 2.8)
+
+            def f(point):
+                fmu.setReal(i_vr, list(point))
+                return np.array(fmu.getReal(o_vr))
+
+            for j in range(len(inputs)):
+                f(u)
+                exact = np.array(fmu.getDirectionalDerivative(o_vr, [i_vr[j]], [1.0]))
+                best = np.inf
+                for h in (1e-3, 1e-4, 1e-5, 1e-6):
+                    hi, lo = u.copy(), u.copy()
+                    hi[j] += h
+                    lo[j] -= h
+                    fd = (f(hi) - f(lo)) / (2 * h)
+                    best = min(best, np.abs(fd - exact).max() / max(1e-3, np.abs(exact).max()))
+                assert best <= 1e-7, (inputs[j], best)
+    finally:
+        fmu.terminate()
+        fmu.freeInstance()
