@@ -35,8 +35,9 @@ WINDOWS_DLLS = {
     "bcryptprimitives.dll",
     "api-ms-win-core-synch-l1-2-0.dll",
 }
-#: Every function of the FMI 2.0 co-simulation API (FMI 2.0, sections 2.1 and 4.2).
-FMI2_CS = {
+#: Every function of the FMI 2.0 API, both interface types (FMI 2.0 sections 2.1, 3.2, 4.2):
+#: each FMU exports them all (Model Exchange ones refuse unless the model opts in).
+FMI2 = {
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -71,6 +72,16 @@ FMI2_CS = {
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 }
 
 
@@ -109,11 +120,11 @@ def test_the_dll_needs_only_what_windows_ships_and_exports_exactly_fmi(binaries,
     imports, exports, _ = _pe(dll)
     assert imports <= WINDOWS_DLLS, imports - WINDOWS_DLLS
     assert not any(i.startswith(("libgcc", "libwinpthread", "libstdc++")) for i in imports)
-    assert exports == FMI2_CS
+    assert exports == FMI2
     dynsym = subprocess.run(
         ["objdump", "-T", str(so)], capture_output=True, text=True, check=True
     ).stdout.split()
-    assert {s for s in dynsym if s.startswith("fmi2")} == FMI2_CS
+    assert {s for s in dynsym if s.startswith("fmi2")} == FMI2
 
 
 @pytest.mark.parametrize("fmu_id", FMU_IDS)
