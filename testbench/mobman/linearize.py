@@ -1,0 +1,183 @@
+"""Exact linearizations of the FMUs and of the closed loop, as python-control ``StateSpace``.
+
+Every matrix comes from the FMUs' ``fmi2GetDirectionalDerivative`` (exact: forward-mode
+automatic differentiation inside the FMUs, SPEC §3.3), one column per known, never from finite
+differences:
+
+- the plant (Model Exchange): ``x_dot = f(x, tau)``, ``y = g(x)`` with the 9 states
+  ``x = [q, v_dot]`` (SPEC §3.2) and the 4 torques: ``A = df/dx``, ``B = df/dtau``,
+  ``C = dg/dx``, ``D = 0``;
+- the controller (a static map of its 27 inputs): the gains ``K_m = dtau/d(measurement)``
+  (4 x 15) and ``K_r = dtau/d(reference)`` (4 x 12);
+- the continuous closed loop: ``A_cl = A + B K_m C_m``, ``C_m`` the rows of ``C`` the controller
+  reads (its measurement inputs are the plant's outputs of the same names).
+
+Example (the plant at rest in the paper's end configuration, an LQR on it)::
+
+    from mobman.linearize import Linearizer
+    lin = Linearizer()
+    x = lin.rest_state()
+    plant = lin.plant(x, tau=[0, 0, 0, 0])         # control.StateSpace, 9 states
+    k, s, e = control.lqr(plant.A, plant.B, np.eye(9), np.eye(4))
+"""
+
+import ctypes
+
+import control
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Model, FMU2Slave
+
+from mobman.fmu import find_fmus
+
+TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
+
+
+class Linearizer:
+    """The plant (Model Exchange) and the controller (Co-Simulation), instantiated once.
+
+    Parameters
+    ----------
+    fmus : directory or dict, optional
+        Where the FMUs are (see :func:`mobman.fmu.find_fmus`).
+    controller_parameters : dict, optional
+        Parameters of the controller (its estimates, gains) by name.
+    """
+
+    def __init__(self, fmus=None, controller_parameters=None):
+        paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+        self.plant_md = read_model_description(str(paths["plant"]))
+        self.ctl_md = read_model_description(str(paths["controller"]))
+        self.states = [d.variable.derivative.name for d in self.plant_md.derivatives]
+        self.derivatives = [d.variable.name for d in self.plant_md.derivatives]
+        self.p_vr = {v.name: v.valueReference for v in self.plant_md.modelVariables}
+        self.c_vr = {v.name: v.valueReference for v in self.ctl_md.modelVariables}
+        self.p_out = [v.name for v in self.plant_md.modelVariables if v.causality == "output"]
+        c_in = [v.name for v in self.ctl_md.modelVariables if v.causality == "input"]
+        self.measurement = [n for n in c_in if n in self.p_out]
+        self.reference = [n for n in c_in if n not in self.p_out]
+        self._me = FMU2Model(
+            guid=self.plant_md.guid,
+            unzipDirectory=extract(str(paths["plant"])),
+            modelIdentifier=self.plant_md.modelExchange.modelIdentifier,
+            instanceName="linearized plant",
+        )
+        self._me.instantiate()
+        self._me.setupExperiment(startTime=0.0)
+        self._me.enterInitializationMode()
+        self._me.exitInitializationMode()
+        self._me.newDiscreteStates()
+        self._me.enterContinuousTimeMode()
+        self._ctl = FMU2Slave(
+            guid=self.ctl_md.guid,
+            unzipDirectory=extract(str(paths["controller"])),
+            modelIdentifier=self.ctl_md.coSimulation.modelIdentifier,
+            instanceName="linearized controller",
+        )
+        self._ctl.instantiate()
+        self._ctl.setupExperiment(startTime=0.0)
+        self._ctl.enterInitializationMode()
+        for name, value in (controller_parameters or {}).items():
+            self._ctl.setReal([self.c_vr[name]], [float(value)])
+        self._ctl.exitInitializationMode()
+
+    def _jacobian(self, fmu, vr, unknowns, knowns):
+        u = [vr[n] for n in unknowns]
+        cols = [fmu.getDirectionalDerivative(u, [vr[k]], [1.0]) for k in knowns]
+        return np.array(cols, dtype=float).T.reshape(len(unknowns), len(knowns))
+
+    def _at(self, x, tau):
+        self._me.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
+        self._me.setReal([self.p_vr[n] for n in TORQUES], [float(t) for t in tau])
+
+    def outputs(self, x, names=None):
+        """The plant's outputs ``names`` (all by default) in state ``x``."""
+        self._at(x, np.zeros(4))
+        names = self.p_out if names is None else names
+        return dict(zip(names, self._me.getReal([self.p_vr[n] for n in names]), strict=True))
+
+    def plant(self, x, tau):
+        """The plant linearized at state ``x`` and torques ``tau``: a ``StateSpace``."""
+        self._at(x, tau)
+        vr, ders = self.p_vr, self.derivatives
+        a = self._jacobian(self._me, vr, ders, self.states)
+        b = self._jacobian(self._me, vr, ders, TORQUES)
+        c = self._jacobian(self._me, vr, self.p_out, self.states)
+        d = self._jacobian(self._me, vr, self.p_out, TORQUES)
+        return control.ss(a, b, c, d, states=self.states, inputs=list(TORQUES), outputs=self.p_out)
+
+    def controller(self, measurement, reference):
+        """The controller's gains at the given inputs (dicts by name): ``(tau, K_m, K_r)``."""
+        vr = self.c_vr
+        values = {**measurement, **reference}
+        self._ctl.setReal([vr[n] for n in values], [float(v) for v in values.values()])
+        tau = np.array(self._ctl.getReal([vr[n] for n in TORQUES]))
+        k_m = self._jacobian(self._ctl, vr, TORQUES, self.measurement)
+        k_r = self._jacobian(self._ctl, vr, TORQUES, self.reference)
+        return tau, k_m, k_r
+
+    def closed_loop(self, x, reference):
+        """The continuous closed loop linearized at plant state ``x`` and reference values
+        ``reference`` (dict by name): ``A_cl = A + B K_m C_m``, a ``StateSpace`` with the
+        plant's states and outputs."""
+        measured = self.outputs(x, self.measurement)
+        tau, k_m, _ = self.controller(measured, reference)
+        p = self.plant(x, tau)
+        rows = [self.p_out.index(n) for n in self.measurement]
+        a_cl = p.A + p.B @ k_m @ p.C[rows, :]
+        return control.ss(a_cl, np.zeros((9, 1)), p.C, np.zeros((len(self.p_out), 1)), states=self.states)
+
+    def rest_state(self, q=None):
+        """A state at rest: ``q`` (default: the paper's end configuration, the trajectory's
+        plan at its end) with zero rates."""
+        if q is None:
+            q = _planned_end(self)
+        return np.concatenate([np.asarray(q, dtype=float), np.zeros(4)])
+
+    def rest_reference(self, x):
+        """The reference that holds the plant at rest in state ``x``: ``x_d`` its operational
+        position, zero rates and accelerations."""
+        out = self.outputs(x, ["x_E", "y_E", "x_F", "y_F"])
+        ref = {f"{n}_d": v for n, v in out.items()}
+        for n in self.reference:
+            ref.setdefault(n, 0.0)
+        return ref
+
+    def free(self):
+        for fmu in (self._me, self._ctl):
+            fmu.terminate()
+            fmu.freeInstance()
+
+
+def _planned_end(lin):
+    from mobman.fmu import FmuInstance
+
+    paths = find_fmus(None)
+    traj = FmuInstance(paths["trajectory"], "plan")
+    try:
+        traj.enter_initialization(0.0, None)
+        traj.exit_initialization(0.0)
+        step = traj.bind_step()
+        for k in range(8):
+            traj.check(step[0](step[1], float(k), 1.0, 1), "fmi2DoStep", float(k))
+        return traj.get_reals(["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"], 8.0)
+    finally:
+        traj.free()
+
+
+def rest_poles(lin, x=None):
+    """Poles of the exactly linearized continuous closed loop at rest (in ``x``, default the
+    paper's end configuration), and its characteristic polynomial's coefficients."""
+    x = lin.rest_state() if x is None else x
+    cl = lin.closed_loop(x, lin.rest_reference(x))
+    poles = np.sort_complex(control.poles(cl))
+    return poles, np.real(np.poly(cl.A))
+
+
+def designed_rest_polynomial(k_p, k_v, n_axes=4):
+    """``(s^2 + k_v s + k_p)^4 s``: four designed error axes and the heading, which nothing
+    restores while F is held (its pole is 0)."""
+    poly = np.array([1.0])
+    for _ in range(n_axes):
+        poly = np.polymul(poly, [1.0, k_v, k_p])
+    return np.polymul(poly, [1.0, 0.0])

@@ -1,0 +1,75 @@
+"""Issue 13: exact linearizations from the FMUs' directional derivatives (mobman.linearize),
+against the paper's design and the physics of the constraint."""
+
+import control
+import numpy as np
+import pytest
+
+from mobman import parameter_error_set
+from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
+from mobman.poles import default_gains
+from mobman.sensitivity import nominal_parameters
+
+
+@pytest.fixture(scope="module")
+def lin():
+    out = Linearizer()
+    yield out
+    out.free()
+
+
+def _start_configuration(lin):
+    # SPEC §2's start posture (F0 and the angles), another rest configuration.
+    return lin.rest_state(
+        [0.380292949836, -0.128892417275, np.radians(120), np.radians(-30), np.radians(-20)]
+    )
+
+
+@pytest.mark.parametrize("where", ["end", "start"])
+def test_at_rest_the_exact_closed_loop_has_the_designed_characteristic_polynomial(lin, where):
+    # With exact parameters the error dynamics are e_ddot + k_v e_dot + k_p e = 0 on four axes,
+    # and the heading is not restored while F is held: (s^2 + k_v s + k_p)^4 s, to 1e-9 in every
+    # coefficient, and python-control's poles of the assembled StateSpace agree.
+    x = lin.rest_state() if where == "end" else _start_configuration(lin)
+    poles, poly = rest_poles(lin, x)
+    k_p, k_v = default_gains()
+    want = designed_rest_polynomial(k_p, k_v)
+    assert np.all(np.abs(poly - want) <= 1e-9 * np.maximum(1.0, np.abs(want))), poly - want
+    near = poles[np.abs(poles) > 1e-6]
+    assert len(near) == 8 and np.abs(near + np.sqrt(k_p)).max() <= 1e-5, poles
+    assert np.abs(poles[np.abs(poles) <= 1e-6]).max() <= 1e-9
+
+
+def test_the_linearized_plant_cannot_move_against_its_constraint(lin):
+    # The nonholonomic constraint in the linearization at rest: A(q) q_dot = 0 makes
+    # A(q) dq = sin(phi) dx_F - cos(phi) dy_F + l_G dphi constant, so of the 9 states only 8 are
+    # controllable, and the missing direction is exactly the constraint row A(q) (Eq. 14).
+    x = lin.rest_state()
+    p = lin.plant(x, np.zeros(4))
+    ctrb = control.ctrb(p.A, p.B)
+    assert np.linalg.matrix_rank(ctrb) == 8
+    constraint = np.zeros(9)
+    constraint[:3] = [np.sin(x[2]), -np.cos(x[2]), nominal_parameters()["l_G"]]
+    assert np.abs(constraint @ ctrb).max() <= 1e-12 * np.abs(ctrb).max()
+
+
+def test_with_parameter_errors_the_rest_poles_move_and_stay_stable():
+    estimates = parameter_error_set(nominal_parameters())
+    lin = Linearizer(controller_parameters=estimates)
+    try:
+        poles, _ = rest_poles(lin)
+    finally:
+        lin.free()
+    moving = poles[np.abs(poles) > 1e-6]
+    assert len(moving) == 8 and moving.real.max() < 0
+    assert np.abs(moving + 6).max() > 1e-3  # the estimates do shift them
+
+
+def test_an_lqr_on_the_arm_of_the_linearized_plant(lin):
+    # The README's example: the joint subsystem (theta_1, theta_2 and their rates, driven by
+    # tau_1, tau_2) of the plant linearized at rest, an LQR on it: stable.
+    p = lin.plant(lin.rest_state(), np.zeros(4))
+    arm, joints = [3, 4, 7, 8], [2, 3]
+    sub = control.ss(p.A[np.ix_(arm, arm)], p.B[np.ix_(arm, joints)], np.eye(4), np.zeros((4, 2)))
+    k, _, closed = control.lqr(sub, np.diag([100.0, 100.0, 1.0, 1.0]), np.eye(2))
+    assert k.shape == (2, 4) and np.real(closed).max() < 0
