@@ -100,3 +100,11 @@ def test_ssp_command_writes_a_valid_package(tmp_path):
     from mobman.ssp import validate
 
     assert validate(out) == []
+
+
+def test_poles_by_the_exact_jacobian():
+    r = run("poles", "--method", "jacobian")
+    assert r.returncode == 0, r.stderr
+    gap = float(r.stdout.rsplit("largest relative gap", 1)[1].split()[0])
+    assert gap <= 1e-9, r.stdout
+    assert "the heading phi" in r.stdout

@@ -140,9 +140,41 @@ def cmd_demo(args):
     return 0
 
 
+def jacobian_report(args):
+    """The exact linearization at rest (SPEC §3.3): the closed loop's poles and what they are."""
+    from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
+    from mobman.poles import default_gains
+
+    params = {}
+    if args.param_error:
+        from mobman.sensitivity import nominal_parameters
+
+        params = parameter_error_set(nominal_parameters(args.fmus))
+    lin = Linearizer(args.fmus, controller_parameters=params)
+    try:
+        poles, poly = rest_poles(lin)
+    finally:
+        lin.free()
+    k_p, k_v = default_gains(args.fmus)
+    want = designed_rest_polynomial(k_p, k_v)
+    gap = float(np.max(np.abs(poly - want) / np.maximum(1.0, np.abs(want))))
+    errors = poles[np.abs(poles) > 1e-6]
+    lines = [
+        "exact linearization (fmi2GetDirectionalDerivative) of the continuous closed loop, at rest",
+        "in the plan's end configuration, in the plant's 9 states:",
+        "  8 error poles: " + ", ".join(f"{p.real:.6f}{p.imag:+.1e}j" for p in errors),
+        f"  1 pole at {poles[np.abs(poles) <= 1e-6][0].real:.1e}: the heading phi, which nothing restores while F is held",
+        f"  characteristic polynomial vs (s^2 + {k_v:g} s + {k_p:g})^4 s: largest relative gap {gap:.1e}",
+    ]
+    return "\n".join(lines)
+
+
 def cmd_poles(args):
     from mobman import poles
 
+    if args.method == "jacobian":
+        print(jacobian_report(args))
+        return 0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     report = poles.pole_report(_loop(args))
@@ -291,6 +323,13 @@ def parser():
     r.set_defaults(func=cmd_run)
     q = sub.add_parser("poles", help="closed-loop error poles against python-control")
     q.add_argument("--param-error", action="store_true")
+    q.add_argument(
+        "--method",
+        choices=("measured", "jacobian"),
+        default="measured",
+        help="measured: linearized co-simulations and identification (default); jacobian: the exact "
+        "linearization from the FMUs' directional derivatives, at rest",
+    )
     q.add_argument("--out", default="out")
     q.set_defaults(func=cmd_poles)
     s = sub.add_parser("sensitivity", help="parameter-error studies and the baseline check")
