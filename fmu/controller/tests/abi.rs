@@ -92,3 +92,8 @@ fn near_the_singularity_the_torques_stay_finite_and_one_warning_is_logged() {
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     assert!(warnings[0].text.contains("singularity") && warnings[0].text.contains("det_J_a"));
 }
+
+#[test]
+fn refuses_model_exchange() {
+    mobman_testkit::conformance::refuses_model_exchange(&Fmu::load("mobman_controller"));
+}

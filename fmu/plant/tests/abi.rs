@@ -89,3 +89,8 @@ fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
         "no step in the Error state"
     );
 }
+
+#[test]
+fn model_exchange_follows_its_state_machine() {
+    mobman_testkit::conformance::model_exchange_state_machine(&Fmu::load("mobman_plant"), 9);
+}

@@ -988,3 +988,208 @@ pub fn panics_become_fatal(probe: &Fmu) {
         // Dropping the instance calls fmi2FreeInstance, which is still allowed.
     }
 }
+
+/// Model Exchange states a test can reach, in the order of [`ME_TABLE`]'s columns.
+#[derive(Debug, Clone, Copy)]
+enum MeState {
+    Instantiated,
+    Initialization,
+    Event,
+    ContinuousTime,
+    Terminated,
+}
+
+/// FMI 2.0 section 3.2.3, written here from the standard: is the call allowed in
+/// [Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated]?
+/// Co-Simulation's calls are never allowed in a Model Exchange instance.
+const ME_TABLE: [(&str, [bool; 5]); 22] = [
+    ("fmi2SetupExperiment", [true, false, false, false, false]),
+    (
+        "fmi2EnterInitializationMode",
+        [true, false, false, false, false],
+    ),
+    (
+        "fmi2ExitInitializationMode",
+        [false, true, false, false, false],
+    ),
+    ("fmi2Terminate", [false, false, true, true, false]),
+    ("fmi2Reset", [true, true, true, true, true]),
+    ("fmi2GetReal", [false, true, true, true, true]),
+    ("fmi2SetReal", [true, true, true, true, false]),
+    ("fmi2SetInteger", [true, true, true, false, false]),
+    ("fmi2GetFMUstate", [true, true, true, true, true]),
+    (
+        "fmi2GetDirectionalDerivative",
+        [false, true, true, true, true],
+    ),
+    ("fmi2EnterEventMode", [false, false, false, true, false]),
+    ("fmi2NewDiscreteStates", [false, false, true, false, false]),
+    (
+        "fmi2EnterContinuousTimeMode",
+        [false, false, true, false, false],
+    ),
+    (
+        "fmi2CompletedIntegratorStep",
+        [false, false, false, true, false],
+    ),
+    ("fmi2SetTime", [false, false, true, true, false]),
+    (
+        "fmi2SetContinuousStates",
+        [false, false, false, true, false],
+    ),
+    ("fmi2GetDerivatives", [false, true, true, true, true]),
+    ("fmi2GetEventIndicators", [false, true, true, true, true]),
+    ("fmi2GetContinuousStates", [false, true, true, true, true]),
+    (
+        "fmi2GetNominalsOfContinuousStates",
+        [true, false, true, true, true],
+    ),
+    ("fmi2DoStep", [false, false, false, false, false]),
+    ("fmi2GetRealStatus", [false, false, false, false, false]),
+];
+
+fn bring_me<'a>(fmu: &'a Fmu, s: MeState) -> Instance<'a> {
+    use fmi2Status::fmi2OK;
+    let i = fmu.instantiate_me("me");
+    if matches!(s, MeState::Instantiated) {
+        return i;
+    }
+    assert_eq!(i.setup(0.0, None), fmi2OK);
+    assert_eq!(i.enter_init(), fmi2OK);
+    if matches!(s, MeState::Initialization) {
+        return i;
+    }
+    assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.take_messages());
+    let mut info = fmi2EventInfo::default();
+    assert_eq!(
+        unsafe { (fmu.api.new_discrete_states)(i.c, &mut info) },
+        fmi2OK
+    );
+    assert_eq!(info.newDiscreteStatesNeeded, 0);
+    match s {
+        MeState::Event => {}
+        MeState::ContinuousTime => {
+            assert_eq!(unsafe { (fmu.api.enter_continuous_time_mode)(i.c) }, fmi2OK)
+        }
+        _ => assert_eq!(unsafe { (fmu.api.terminate)(i.c) }, fmi2OK),
+    }
+    i
+}
+
+/// One call of [`ME_TABLE`] with harmless arguments: its status.
+unsafe fn me_call(i: &Instance, name: &str, n: usize, input: u32) -> fmi2Status {
+    let (a, c) = (&i.fmu.api, i.c);
+    let (mut x, mut b) = (vec![0.0f64; n.max(1)], [0i32; 2]);
+    let mut info = fmi2EventInfo::default();
+    let mut s: fmi2FMUstate = null_mut();
+    unsafe {
+        match name {
+            "fmi2SetupExperiment" => (a.setup_experiment)(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2EnterInitializationMode" => (a.enter_initialization_mode)(c),
+            "fmi2ExitInitializationMode" => (a.exit_initialization_mode)(c),
+            "fmi2Terminate" => (a.terminate)(c),
+            "fmi2Reset" => (a.reset)(c),
+            "fmi2GetReal" => (a.get_real)(c, &input, 1, x.as_mut_ptr()),
+            "fmi2SetReal" => (a.set_real)(c, &input, 1, &0.0),
+            "fmi2SetInteger" => (a.set_integer)(c, null(), 0, null()),
+            "fmi2GetFMUstate" => {
+                let st = (a.get_fmu_state)(c, &mut s);
+                (a.free_fmu_state)(c, &mut s);
+                st
+            }
+            "fmi2GetDirectionalDerivative" => {
+                (a.get_directional_derivative)(c, null(), 0, null(), 0, null(), null_mut())
+            }
+            "fmi2EnterEventMode" => (a.enter_event_mode)(c),
+            "fmi2NewDiscreteStates" => (a.new_discrete_states)(c, &mut info),
+            "fmi2EnterContinuousTimeMode" => (a.enter_continuous_time_mode)(c),
+            "fmi2CompletedIntegratorStep" => {
+                let (p, q) = b.split_at_mut(1);
+                (a.completed_integrator_step)(c, 1, p.as_mut_ptr(), q.as_mut_ptr())
+            }
+            "fmi2SetTime" => (a.set_time)(c, 0.0),
+            "fmi2SetContinuousStates" => {
+                let mut now = vec![0.0; n];
+                (a.get_continuous_states)(c, now.as_mut_ptr(), n);
+                (a.set_continuous_states)(c, now.as_ptr(), n)
+            }
+            "fmi2GetDerivatives" => (a.get_derivatives)(c, x.as_mut_ptr(), n),
+            "fmi2GetEventIndicators" => (a.get_event_indicators)(c, null_mut(), 0),
+            "fmi2GetContinuousStates" => (a.get_continuous_states)(c, x.as_mut_ptr(), n),
+            "fmi2GetNominalsOfContinuousStates" => {
+                (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), n)
+            }
+            "fmi2DoStep" => (a.do_step)(c, 0.0, STEP, 1),
+            "fmi2GetRealStatus" => (a.get_real_status)(c, fmi2LastSuccessfulTime, x.as_mut_ptr()),
+            other => panic!("no call {other}"),
+        }
+    }
+}
+
+/// Issue 13: a Model Exchange instance follows FMI 2.0 section 3.2.3 on every call, as the
+/// Co-Simulation one does its table: allowed calls succeed, illegal ones give `fmi2Error`, a
+/// message naming the call, and leave the instance as it was; the event functions report no
+/// events; a Co-Simulation-only FMU refuses to be instantiated for Model Exchange.
+pub fn model_exchange_state_machine(fmu: &Fmu, n_states: usize) {
+    use fmi2Status::*;
+    let input = fmu.vr(&fmu.names("input")[0]);
+    for (name, allowed) in ME_TABLE {
+        for (k, state) in [
+            MeState::Instantiated,
+            MeState::Initialization,
+            MeState::Event,
+            MeState::ContinuousTime,
+            MeState::Terminated,
+        ]
+        .iter()
+        .enumerate()
+        {
+            let i = bring_me(fmu, *state);
+            let before = i.serialized();
+            i.take_messages();
+            let status = unsafe { me_call(&i, name, n_states, input) };
+            let msgs = i.take_messages();
+            let refused = msgs
+                .iter()
+                .any(|m| m.text.contains("is not allowed in state"));
+            if allowed[k] {
+                assert!(
+                    !refused && status == fmi2OK,
+                    "{name} in {state:?}: {status:?} {msgs:?}"
+                );
+            } else {
+                assert_eq!(status, fmi2Error, "{name} in {state:?} must be refused");
+                assert!(
+                    refused && msgs.iter().any(|m| m.text.contains(name)),
+                    "{msgs:?}"
+                );
+                assert_eq!(
+                    i.serialized(),
+                    before,
+                    "refused {name} in {state:?} changed it"
+                );
+            }
+        }
+    }
+    // Wrong lengths are refused, naming the count.
+    let i = bring_me(fmu, MeState::ContinuousTime);
+    let mut x = vec![0.0; n_states + 1];
+    let st = unsafe { (fmu.api.get_derivatives)(i.c, x.as_mut_ptr(), n_states + 1) };
+    let before = i.serialized();
+    assert_refused(&i, st, "nx too large", "continuous states", &before);
+    let st = unsafe { (fmu.api.get_event_indicators)(i.c, x.as_mut_ptr(), 1) };
+    assert_refused(&i, st, "an event indicator", "no event indicators", &before);
+    x[0] = f64::NAN;
+    let st = unsafe { (fmu.api.set_continuous_states)(i.c, x.as_ptr(), n_states) };
+    assert_refused(&i, st, "a NaN state", "NaN", &before);
+}
+
+/// A Co-Simulation-only FMU refuses `fmi2Instantiate` for Model Exchange, saying why.
+pub fn refuses_model_exchange(fmu: &Fmu) {
+    let (none, msgs) = fmu.try_instantiate_as("me", &fmu.guid, fmi2ModelExchange);
+    assert!(none.is_none(), "{} gave a Model Exchange instance", fmu.id);
+    assert!(
+        msgs.iter().any(|m| m.text.contains("Co-Simulation only")),
+        "{msgs:?}"
+    );
+}

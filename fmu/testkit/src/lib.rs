@@ -151,6 +151,16 @@ api! {
     get_integer_status: b"fmi2GetIntegerStatus" => fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status;
     get_boolean_status: b"fmi2GetBooleanStatus" => fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
     get_string_status: b"fmi2GetStringStatus" => fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
+    enter_event_mode: b"fmi2EnterEventMode" => fn(fmi2Component) -> fmi2Status;
+    new_discrete_states: b"fmi2NewDiscreteStates" => fn(fmi2Component, *mut fmi2EventInfo) -> fmi2Status;
+    enter_continuous_time_mode: b"fmi2EnterContinuousTimeMode" => fn(fmi2Component) -> fmi2Status;
+    completed_integrator_step: b"fmi2CompletedIntegratorStep" => fn(fmi2Component, fmi2Boolean, *mut fmi2Boolean, *mut fmi2Boolean) -> fmi2Status;
+    set_time: b"fmi2SetTime" => fn(fmi2Component, fmi2Real) -> fmi2Status;
+    set_continuous_states: b"fmi2SetContinuousStates" => fn(fmi2Component, *const fmi2Real, usize) -> fmi2Status;
+    get_derivatives: b"fmi2GetDerivatives" => fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
+    get_event_indicators: b"fmi2GetEventIndicators" => fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
+    get_continuous_states: b"fmi2GetContinuousStates" => fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
+    get_nominals_of_continuous_states: b"fmi2GetNominalsOfContinuousStates" => fn(fmi2Component, *mut fmi2Real, usize) -> fmi2Status;
 }
 
 /// A scalar variable as the model description declares it.
@@ -273,6 +283,22 @@ impl Fmu {
 
     /// A new instance named `name` with the right GUID, or `None` with the messages.
     pub fn try_instantiate(&self, name: &str, guid: &str) -> (Option<Instance<'_>>, Vec<Message>) {
+        self.try_instantiate_as(name, guid, fmi2CoSimulation)
+    }
+
+    /// A Model Exchange instance (panics unless the FMU gives one).
+    pub fn instantiate_me(&self, name: &str) -> Instance<'_> {
+        let (inst, msgs) = self.try_instantiate_as(name, &self.guid, fmi2ModelExchange);
+        inst.unwrap_or_else(|| panic!("fmi2Instantiate(ModelExchange) failed: {msgs:?}"))
+    }
+
+    /// An instance of the interface `kind` (`fmi2CoSimulation` or `fmi2ModelExchange`).
+    pub fn try_instantiate_as(
+        &self,
+        name: &str,
+        guid: &str,
+        kind: fmi2Type,
+    ) -> (Option<Instance<'_>>, Vec<Message>) {
         let sink = Box::new(Sink::default());
         let callbacks = Box::new(fmi2CallbackFunctions {
             logger: Some(logger()),
@@ -286,7 +312,7 @@ impl Fmu {
         let c = unsafe {
             (self.api.instantiate)(
                 n.as_ptr(),
-                fmi2CoSimulation,
+                kind,
                 g.as_ptr(),
                 res.as_ptr(),
                 &*callbacks,

@@ -86,3 +86,8 @@ fn an_unknown_platform_code_is_refused() {
         .iter()
         .any(|m| m.text.contains("platform") && m.text.contains("[1, 2]")));
 }
+
+#[test]
+fn refuses_model_exchange() {
+    mobman_testkit::conformance::refuses_model_exchange(&Fmu::load("mobman_trajectory"));
+}
