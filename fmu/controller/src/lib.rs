@@ -5,10 +5,10 @@
 use mobman_fmi2::error::Result;
 use mobman_fmi2::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
+use mobman_model::controller::split_inputs;
 use mobman_model::controller::GAIN_RANGE;
-use mobman_model::math::{directional, Real};
-use mobman_model::{Controller, Measurement, Reference};
-use nalgebra::Vector4;
+use mobman_model::math::directional;
+use mobman_model::Controller;
 use serde::{Deserialize, Serialize};
 
 /// Every input: the torques depend on all of them.
@@ -132,28 +132,6 @@ impl ControllerFmu {
         v.set_real(Vr::det_J_a, out.det_j_a);
         Ok(())
     }
-}
-
-/// The 27 inputs (rows `x_E ... y_F_ddot_d`, in table order) as the law's measurement and
-/// reference, for any scalar.
-fn split_inputs<T: Real>(u: &[T; 27]) -> (Measurement<T>, Reference<T>) {
-    let v4 = |k: usize| Vector4::new(u[k], u[k + 1], u[k + 2], u[k + 3]);
-    let m = Measurement {
-        x: v4(0),
-        x_dot: v4(4),
-        phi: u[8],
-        theta_1: u[9],
-        theta_2: u[10],
-        v_dot: v4(11),
-    };
-    (
-        m,
-        Reference {
-            x: v4(15),
-            x_dot: v4(19),
-            x_ddot: v4(23),
-        },
-    )
 }
 
 impl Model for ControllerFmu {

@@ -48,6 +48,27 @@ pub struct ControlOutput<T: Real = f64> {
     pub damped: bool,
 }
 
+/// The controller's 27 inputs in SPEC §3's order (`x_E ... y_F_dot`, `phi theta_1 theta_2`,
+/// `theta_l_dot ... theta_2_dot`, then the reference `x_E_d ... y_F_ddot_d`) as the law's
+/// measurement and reference, for any scalar.
+pub fn split_inputs<T: Real>(u: &[T; 27]) -> (Measurement<T>, Reference<T>) {
+    let v4 = |k: usize| Vector4::new(u[k], u[k + 1], u[k + 2], u[k + 3]);
+    let m = Measurement {
+        x: v4(0),
+        x_dot: v4(4),
+        phi: u[8],
+        theta_1: u[9],
+        theta_2: u[10],
+        v_dot: v4(11),
+    };
+    let r = Reference {
+        x: v4(15),
+        x_dot: v4(19),
+        x_ddot: v4(23),
+    };
+    (m, r)
+}
+
 /// Why a controller configuration was refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]

@@ -7,7 +7,7 @@ mod common;
 use common::{params, Rng};
 use mobman_model::math::directional;
 use mobman_model::plant::evaluate;
-use mobman_model::{diff_drive, dynamics, Controller, Measurement, Reference, V4};
+use mobman_model::{diff_drive, dynamics, Controller, V4};
 
 /// The plant map `[state (9), tau (4)] -> [derivatives (9), outputs (18)]` in f64.
 fn plant(x: &[f64; 13]) -> [f64; 27] {
@@ -164,20 +164,7 @@ fn controller_inputs(rng: &mut Rng) -> [f64; 27] {
 }
 
 fn control<T: mobman_model::math::Real>(c: &Controller, u: &[T; 27]) -> [T; 9] {
-    let v4 = |k: usize| nalgebra::Vector4::new(u[k], u[k + 1], u[k + 2], u[k + 3]);
-    let m = Measurement {
-        x: v4(0),
-        x_dot: v4(4),
-        phi: u[8],
-        theta_1: u[9],
-        theta_2: u[10],
-        v_dot: v4(11),
-    };
-    let r = Reference {
-        x: v4(15),
-        x_dot: v4(19),
-        x_ddot: v4(23),
-    };
+    let (m, r) = mobman_model::controller::split_inputs(u);
     let o = c.control(&m, &r);
     [
         o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j_a,

@@ -233,11 +233,6 @@ impl Model for Plant {
         Ok(())
     }
 
-    fn nominals(&self, x: &mut [f64]) {
-        // Metres and radians for q, radians per second for the rates: all of order 1.
-        x.fill(1.0);
-    }
-
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
 
     /// Exact, by one evaluation of the plant map with dual numbers (forward mode).
