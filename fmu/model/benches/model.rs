@@ -50,6 +50,33 @@ fn bench(c: &mut Criterion) {
 
     c.bench_function("planner sample", |b| b.iter(|| plan.sample(black_box(2.5))));
 
+    // The plant's whole Jacobian (9 derivatives and 18 outputs by 9 states and 4 torques):
+    // 13 evaluations with dual numbers, as 13 fmi2GetDirectionalDerivative calls give it.
+    let point: [f64; 13] = std::array::from_fn(|i| match i {
+        0..5 => x.q[i],
+        5..9 => x.v_dot[i - 5],
+        _ => tau[i - 9],
+    });
+    c.bench_function("plant Jacobian, 13 directions (dual numbers)", |b| {
+        b.iter(|| {
+            for j in 0..13 {
+                let mut v = [0.0; 13];
+                v[j] = 1.0;
+                let _ =
+                    black_box(mobman_model::math::directional(&point, &v, |d| {
+                        let (der, out) = mobman_model::plant::evaluate(
+                            &std::array::from_fn(|i| d[i]),
+                            &std::array::from_fn(|i| d[9 + i]),
+                            &p,
+                        )?;
+                        Ok::<[_; 27], mobman_model::dynamics::DynamicsError>(std::array::from_fn(
+                            |i| if i < 9 { der[i] } else { out[i - 9] },
+                        ))
+                    }));
+            }
+        })
+    });
+
     let cl = ClosedLoop::paper(plan.clone(), p);
     let start = cl.paper_start();
     let mut g = c.benchmark_group("closed loop");
