@@ -217,7 +217,7 @@
       <Unknown index="38" dependencies="38"/>
       <Unknown index="39" dependencies="39"/>
       <Unknown index="40" dependencies="33 34 36 37 38 39"/>
-      <Unknown index="41" dependencies="32 36 37"/>
+      <Unknown index="41" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="42" dependencies="32 36 37"/>

@@ -73,3 +73,51 @@ def test_an_lqr_on_the_arm_of_the_linearized_plant(lin):
     sub = control.ss(p.A[np.ix_(arm, arm)], p.B[np.ix_(arm, joints)], np.eye(4), np.zeros((4, 2)))
     k, _, closed = control.lqr(sub, np.diag([100.0, 100.0, 1.0, 1.0]), np.eye(2))
     assert k.shape == (2, 4) and np.real(closed).max() < 0
+
+
+@pytest.fixture(scope="module")
+def motion():
+    from mobman import ClosedLoop
+
+    return ClosedLoop().run(5.6)
+
+
+def _state(lin, result, t0):
+    k = round(t0 / (result.time[1] - result.time[0]))
+    return np.array([result[f"plant.{n}"][k] for n in lin.states])
+
+
+@pytest.mark.parametrize("t0", [1.0, 2.5, 4.0, 5.5])
+def test_along_the_motion_the_transition_matrix_is_the_designed_one(lin, motion, t0):
+    # Continuous control: the variational equations of the exactly linearized loop over 0.1 s,
+    # mapped into z = [e, e_dot], give exp(A_design 0.1): the error dynamics are exactly the
+    # designed ones while the robot moves. Each axis' pair has its mean at -6 to 1e-6 (the
+    # double pole itself splits by ~1e-4, as a double root does under 1e-7 perturbations).
+    import scipy.linalg
+
+    from mobman.linearize import axis_poles, transition
+
+    k_p, k_v = default_gains()
+    delta = 0.1
+    phi_z = transition(lin, _state(lin, motion, t0), t0, delta=delta)
+    a = np.block([[np.zeros((4, 4)), np.eye(4)], [-k_p * np.eye(4), -k_v * np.eye(4)]])
+    assert np.abs(phi_z - scipy.linalg.expm(a * delta)).max() <= 1e-6
+    for _, mean in axis_poles(phi_z, delta):
+        assert abs(mean + np.sqrt(k_p)) <= 1e-6
+
+
+@pytest.mark.parametrize("t0", [1.0, 4.0])
+def test_under_the_1_ms_hold_the_pairs_are_python_controls_c2d_prediction(lin, motion, t0):
+    # The same with the torques held over 1 ms: each axis' pair against the ZOH discretization
+    # of the designed loop (python-control c2d: -6.358, -5.696): the pair's mean to 0.1 %,
+    # each pole to 3 % (measured: means within 2e-3 of -6.027, poles -6.30 ... -6.51 and
+    # -5.57 ... -5.74).
+    from mobman.linearize import axis_poles, transition
+    from mobman.poles import sampled_design
+
+    k_p, k_v = default_gains()
+    want = np.sort(sampled_design(k_p, k_v, 1e-3).real)
+    phi_z = transition(lin, _state(lin, motion, t0), t0, delta=0.1, hold=1e-3)
+    for pair, mean in axis_poles(phi_z, 0.1):
+        assert abs(mean - want.mean()) <= 1e-3 * abs(want.mean())
+        assert np.abs(np.sort(pair.real) - want).max() <= 0.03 * abs(want.mean())

@@ -234,3 +234,37 @@ def test_controller_directional_derivatives_against_central_differences():
     finally:
         fmu.terminate()
         fmu.freeInstance()
+
+
+def test_declared_dependencies_are_the_sparsity_of_the_exact_jacobian():
+    # ModelStructure's dependencies (SPEC §3.3) are exact: at random states and torques every
+    # entry outside them is exactly zero, and every declared one is nonzero somewhere.
+    me = _Me()
+    md = me.md
+    knowns = list(STATES) + list(TORQUES)
+    unknowns = md.outputs + md.derivatives
+    rng = np.random.default_rng(11)
+    seen = {u.variable.name: np.zeros(len(knowns)) for u in unknowns}
+    try:
+        for _ in range(5):
+            elbow = rng.choice([-1, 1]) * rng.uniform(0.3, 2.8)
+            x = np.concatenate([rng.uniform(-2, 2, 2), rng.uniform(-3, 3, 2), [elbow], rng.uniform(-5, 5, 4)])
+            me.at(x, rng.uniform(-5, 5, 4))
+            u_vr = [u.variable.valueReference for u in unknowns]
+            for j, k in enumerate(knowns):
+                col = me.fmu.getDirectionalDerivative(u_vr, [me.vr[k]], [1.0])
+                for u, value in zip(unknowns, col, strict=True):
+                    seen[u.variable.name][j] = max(seen[u.variable.name][j], abs(value))
+    finally:
+        me.free()
+    for u in unknowns:
+        declared = {d.name for d in u.dependencies}
+        for j, k in enumerate(knowns):
+            value = seen[u.variable.name][j]
+            if k in declared:
+                assert value > 0, f"{u.variable.name} is declared to depend on {k}"
+            else:
+                # constraint_residual = A(q) S(q) v_dot is identically zero: its derivative is
+                # rounding (1e-17), like its value; everything else is exactly zero.
+                limit = 1e-15 if u.variable.name == "constraint_residual" else 0.0
+                assert value <= limit, f"{u.variable.name} depends on {k} ({value}) but does not declare it"

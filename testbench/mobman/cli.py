@@ -150,9 +150,20 @@ def jacobian_report(args):
         from mobman.sensitivity import nominal_parameters
 
         params = parameter_error_set(nominal_parameters(args.fmus))
+    from mobman.linearize import transition
+    from mobman.poles import sampled_design
+
     lin = Linearizer(args.fmus, controller_parameters=params)
+    motion = ClosedLoop(fmus=args.fmus, parameters={"controller": params}).run(5.6)
+    along = []
     try:
         poles, poly = rest_poles(lin)
+        for t0 in (1.0, 2.5, 4.0, 5.5):
+            k = round(t0 / (motion.time[1] - motion.time[0]))
+            x0 = np.array([motion[f"plant.{n}"][k] for n in lin.states])
+            cont = transition(lin, x0, t0, delta=0.1, fmus=args.fmus)
+            held = transition(lin, x0, t0, delta=0.1, hold=1e-3, fmus=args.fmus)
+            along.append((t0, cont, held))
     finally:
         lin.free()
     k_p, k_v = default_gains(args.fmus)
@@ -165,7 +176,19 @@ def jacobian_report(args):
         "  8 error poles: " + ", ".join(f"{p.real:.6f}{p.imag:+.1e}j" for p in errors),
         f"  1 pole at {poles[np.abs(poles) <= 1e-6][0].real:.1e}: the heading phi, which nothing restores while F is held",
         f"  characteristic polynomial vs (s^2 + {k_v:g} s + {k_p:g})^4 s: largest relative gap {gap:.1e}",
+        "along the motion: the 8 error poles log(eig(Phi_z)) / 0.1 s of the transition matrix over",
+        "0.1 s in z = [e, e_dot] (real parts; a double pole shows as a close pair):",
     ]
+
+    def fmt(phi_z):
+        p = np.sort_complex(np.log(np.linalg.eigvals(phi_z).astype(complex)) / 0.1)
+        return " ".join(f"{x.real:7.3f}" for x in p)
+
+    for t0, cont, held in along:
+        lines.append(f"  t = {t0:g} s, continuous control:  {fmt(cont)}")
+        lines.append(f"  t = {t0:g} s, 1 ms sample and hold: {fmt(held)}")
+    sampled = sampled_design(k_p, k_v, 1e-3).real
+    lines.append(f"  python-control c2d of the design under the 1 ms hold: {sampled[0]:.3f}/{sampled[1]:.3f}")
     return "\n".join(lines)
 
 

@@ -181,3 +181,128 @@ def designed_rest_polynomial(k_p, k_v, n_axes=4):
     for _ in range(n_axes):
         poly = np.polymul(poly, [1.0, k_v, k_p])
     return np.polymul(poly, [1.0, 0.0])
+
+
+#: The plant outputs that make the error coordinates z = [e, e_dot] (with the reference's).
+OPERATIONAL = ("x_E", "y_E", "x_F", "y_F")
+OPERATIONAL_RATES = ("x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot")
+
+
+class _Reference:
+    """The trajectory FMU as a clock of reference values, sampled at increasing times."""
+
+    def __init__(self, paths, names):
+        from mobman.fmu import FmuInstance
+
+        self.fmu = FmuInstance(paths["trajectory"], "reference")
+        self.fmu.enter_initialization(0.0, None)
+        self.fmu.exit_initialization(0.0)
+        self.names, self.t = list(names), 0.0
+        self._step = self.fmu.bind_step()
+
+    def at(self, t):
+        if t > self.t:
+            self.fmu.check(self._step[0](self._step[1], self.t, t - self.t, 1), "fmi2DoStep", self.t)
+            self.t = t
+        return dict(zip(self.names, self.fmu.get_reals(self.names, t), strict=True))
+
+    def free(self):
+        self.fmu.free()
+
+
+def _stage(lin, x, ref):
+    """At plant state ``x`` and reference values ``ref``: ``(f, A, B, C, tau, K_m)``."""
+    measured = lin.outputs(x, lin.measurement)
+    tau, k_m, _ = lin.controller(measured, ref)
+    p = lin.plant(x, tau)
+    lin._at(x, tau)
+    dx = (ctypes.c_double * 9)()
+    lin._me.getDerivatives(dx, 9)
+    return np.array(dx), p.A, p.B, p.C, tau, k_m
+
+
+def _error_map(lin, c):
+    """``dz = Z dx``: the error coordinates' change for a change of state (e = x_d - x)."""
+    rows = [lin.p_out.index(n) for n in OPERATIONAL + OPERATIONAL_RATES]
+    return -c[rows, :]
+
+
+def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
+    """The transition matrix of the exactly linearized closed loop over ``[t0, t0 + delta]``,
+    along the loop's own motion from plant state ``x0``, in the error coordinates
+    ``z = [e, e_dot]``: ``Phi_z`` with ``dz(t0 + delta) = Phi_z dz(t0)``.
+
+    With ``hold=None`` the control is continuous: ``x`` and the variational equation
+    ``Phi' = (A + B K_m C_m) Phi`` are integrated together (classical Runge-Kutta, step ``h``,
+    5 ms by default). With ``hold = H`` the torques are sampled every ``H`` and held: over each
+    hold ``x' = f(x, tau_k)``, ``Phi_p' = A Phi_p``, ``Gamma' = A Gamma + B``, and the step's map
+    is ``Phi_p + Gamma K_m C_m``. Every matrix is from the FMUs' directional derivatives.
+    """
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+    clock = _Reference(paths, lin.reference)
+    rows_m = [lin.p_out.index(n) for n in lin.measurement]
+    try:
+        clock.at(t0)
+        x = np.asarray(x0, dtype=float).copy()
+        _, _, _, c0, _, _ = _stage(lin, x, clock.at(t0))
+        z0 = _error_map(lin, c0)
+        phi = np.eye(9)
+        if hold is None:
+            h = 5e-3 if h is None else h
+            n = round(delta / h)
+            for k in range(n):
+                t = t0 + k * h
+
+                def rhs(xs, ps, ts):
+                    f, a, b, c, _, k_m = _stage(lin, xs, clock.at(ts))
+                    return f, (a + b @ k_m @ c[rows_m, :]) @ ps
+
+                # RK4 stages at t, t + h/2 (twice), t + h: the clock only moves forward.
+                k1 = rhs(x, phi, t)
+                k2 = rhs(x + h / 2 * k1[0], phi + h / 2 * k1[1], t + h / 2)
+                k3 = rhs(x + h / 2 * k2[0], phi + h / 2 * k2[1], t + h / 2)
+                k4 = rhs(x + h * k3[0], phi + h * k3[1], t + h)
+                x = x + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+                phi = phi + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        else:
+            n = round(delta / hold)
+            for k in range(n):
+                t = t0 + k * hold
+                _, _, _, c, tau, k_m = _stage(lin, x, clock.at(t))
+
+                def rhs(xs, ps, gs, tau=tau):
+                    lin._at(xs, tau)
+                    dx = (ctypes.c_double * 9)()
+                    lin._me.getDerivatives(dx, 9)
+                    p = lin.plant(xs, tau)
+                    return np.array(dx), p.A @ ps, p.A @ gs + p.B
+
+                hs = hold
+                pp, gg = np.eye(9), np.zeros((9, 4))
+                k1 = rhs(x, pp, gg)
+                k2 = rhs(x + hs / 2 * k1[0], pp + hs / 2 * k1[1], gg + hs / 2 * k1[2])
+                k3 = rhs(x + hs / 2 * k2[0], pp + hs / 2 * k2[1], gg + hs / 2 * k2[2])
+                k4 = rhs(x + hs * k3[0], pp + hs * k3[1], gg + hs * k3[2])
+                x = x + hs / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+                pp = pp + hs / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+                gg = gg + hs / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2])
+                phi = (pp + gg @ k_m @ c[rows_m, :]) @ phi
+            clock.at(t0 + delta)
+        _, _, _, c1, _, _ = _stage(lin, x, clock.at(t0 + delta))
+        z1 = _error_map(lin, c1)
+    finally:
+        clock.free()
+    return z1 @ phi @ np.linalg.pinv(z0)
+
+
+def axis_poles(phi_z, delta):
+    """The pole pair of each error axis from its 2x2 block of ``Phi_z`` (``e_i``, ``e_dot_i``):
+    ``log`` of the block's eigenvalues over ``delta``, and the pair's mean
+    ``log(det) / (2 delta)`` (well conditioned where the pair is double)."""
+    out = []
+    for i in range(4):
+        block = phi_z[np.ix_([i, 4 + i], [i, 4 + i])]
+        pair = np.sort_complex(np.log(np.linalg.eigvals(block).astype(complex)) / delta)
+        mean = np.log(np.linalg.det(block)) / (2 * delta)
+        out.append((pair, float(mean)))
+    return out

@@ -84,7 +84,9 @@ variables! {
         theta_1_dot = output("rad/s", "Shoulder rate (a continuous state)", own(Vr::theta_1_dot), Deps::None),
         theta_2_dot = output("rad/s", "Elbow rate (a continuous state)", own(Vr::theta_2_dot), Deps::None),
         kinetic_energy = output("J", "Kinetic energy 1/2 v_dot^T M* v_dot", Deps::On(ARM_AND_RATES), Deps::None),
-        constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::On(HEADING_AND_WHEELS), Deps::None),
+        // A(q) S(q) v_dot vanishes identically (q_dot = S v_dot): it depends on nothing, what it
+        // shows is rounding.
+        constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::None, Deps::None),
         // Model Exchange (SPEC §3.2): the derivatives of the 9 states, in the state vector's order.
         der_x_F = derivative("der(x_F)", Vr::x_F as u32, "m/s", "Time derivative of x_F", Deps::On(HEADING_AND_WHEELS)),
         der_y_F = derivative("der(y_F)", Vr::y_F as u32, "m/s", "Time derivative of y_F", Deps::On(HEADING_AND_WHEELS)),
