@@ -351,7 +351,7 @@ def parser():
         choices=("measured", "jacobian"),
         default="measured",
         help="measured: linearized co-simulations and identification (default); jacobian: the exact "
-        "linearization from the FMUs' directional derivatives, at rest",
+        "linearization from the FMUs' directional derivatives, at rest and along the motion",
     )
     q.add_argument("--out", default="out")
     q.set_defaults(func=cmd_poles)
