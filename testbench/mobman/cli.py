@@ -195,8 +195,9 @@ def jacobian_report(args):
 def cmd_poles(args):
     from mobman import poles
 
-    if args.method == "jacobian":
+    if args.method in ("jacobian", "both"):
         print(jacobian_report(args))
+    if args.method == "jacobian":
         return 0
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -348,10 +349,11 @@ def parser():
     q.add_argument("--param-error", action="store_true")
     q.add_argument(
         "--method",
-        choices=("measured", "jacobian"),
-        default="measured",
-        help="measured: linearized co-simulations and identification (default); jacobian: the exact "
-        "linearization from the FMUs' directional derivatives, at rest and along the motion",
+        choices=("both", "measured", "jacobian"),
+        default="both",
+        help="measured: linearized co-simulations and identification; jacobian: the exact "
+        "linearization from the FMUs' directional derivatives, at rest and along the motion; "
+        "both (default)",
     )
     q.add_argument("--out", default="out")
     q.set_defaults(func=cmd_poles)
