@@ -108,3 +108,79 @@ def test_poles_by_the_exact_jacobian():
     gap = float(r.stdout.rsplit("largest relative gap", 1)[1].split()[0])
     assert gap <= 1e-9, r.stdout
     assert "the heading phi" in r.stdout
+
+
+# Issue 8: a command line that matches its README, and one clear line for every bad input.
+
+
+def _one_clear_line(r, *needles):
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert "Traceback" not in r.stderr, r.stderr
+    last = r.stderr.strip().splitlines()[-1]
+    for n in needles:
+        assert n in last, r.stderr
+
+
+def test_options_go_before_or_after_the_command_and_set_any_parameter(tmp_path):
+    import json
+
+    before = run("--step", "0.002", "run", "--stop", "0.2", "--out", str(tmp_path / "a"))
+    after = run(
+        "run",
+        "--stop",
+        "0.2",
+        "--step",
+        "0.002",
+        "--out",
+        str(tmp_path / "b"),
+        "--set",
+        "controller.k_p=25",
+        "--set",
+        "controller.k_v=10",
+        "--json",
+        str(tmp_path / "b.json"),
+    )
+    assert before.returncode == 0 and after.returncode == 0, before.stderr + after.stderr
+    a = np.genfromtxt(tmp_path / "a" / "exact.csv", delimiter=",", names=True, deletechars="")
+    b = np.genfromtxt(tmp_path / "b" / "exact.csv", delimiter=",", names=True, deletechars="")
+    assert len(a) == len(b) == 101  # 0.2 s at 2 ms, either way round
+    doc = json.loads((tmp_path / "b.json").read_text())
+    assert doc["parameters"] == {"controller": {"k_p": 25.0, "k_v": 10.0}}
+    # Softer gains: a larger error at the end (it decays as exp(-5 t), not exp(-6 t)).
+    assert doc["error_at_end"] == pytest.approx(
+        float(np.abs([b[f"controller.e_{x}"][-1] for x in ("x_E", "y_E", "x_F", "y_F")]).max())
+    )
+    assert doc["error_at_end"] > float(
+        np.abs([a[f"controller.e_{x}"][-1] for x in ("x_E", "y_E", "x_F", "y_F")]).max()
+    )
+    assert doc["max_error_after_1_5_s"] is None and "nan" not in after.stdout
+
+
+def test_version():
+    r = run("--version")
+    assert r.returncode == 0 and r.stdout.startswith("mobman ")
+
+
+def test_bad_numbers_are_refused_up_front():
+    _one_clear_line(run("run", "--step", "0.003", "--stop", "1"), "whole number of --step")
+    _one_clear_line(run("run", "--step", "-1"), "--step", "must be > 0")
+    _one_clear_line(run("sensitivity", "--samples", "0"), "--samples", "must be > 0")
+    _one_clear_line(run("bench", "--repeat", "0"), "--repeat", "must be > 0")
+    _one_clear_line(run("run", "--set", "plant"), "fmu.name=value")
+    _one_clear_line(run("run", "--set", "robot.m_0=3"), "robot")
+    _one_clear_line(run("sensitivity", "--check", "--samples", "3"), "baseline's study")
+
+
+def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):
+    import shutil
+
+    from conftest import DIST
+
+    for f in DIST.glob("mobman_*"):
+        if f.is_file():
+            shutil.copy(f, tmp_path)
+    (tmp_path / "mobman_plant.fmu").write_bytes((DIST / "mobman_plant.fmu").read_bytes()[:1000])
+    _one_clear_line(
+        run("run", "--fmus", str(tmp_path), "--stop", "0.1"), "mobman_plant.fmu", "not a valid .fmu"
+    )
+    _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "differential drive only")

@@ -208,3 +208,10 @@ def test_any_parameter_of_any_fmu_by_name():
     assert r.time[-1] == pytest.approx(0.2)
     with pytest.raises(KeyError, match="no variable nope"):
         ClosedLoop(parameters={"plant": {"nope": 1.0}}).run(0.1)
+
+
+def test_the_car_like_plan_is_refused_in_the_closed_loop():
+    # Issue 8: the plant and controller model the differential drive only; a car-like plan in
+    # the loop would give the differential drive's answer silently.
+    with pytest.raises(ValueError, match="differential drive only"):
+        ClosedLoop(parameters={"trajectory": {"platform": 2}})

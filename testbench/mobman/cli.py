@@ -13,45 +13,66 @@ import time
 from pathlib import Path
 
 import numpy as np
-from fmpy import read_model_description
 
 from mobman import figures
-from mobman.fmu import FmuError, find_fmus
+from mobman.fmu import FmuError, find_fmus, read_description
 from mobman.master import ClosedLoop
 from mobman.scenario import parameter_error_set
 
 
 def _geometry(paths):
-    md = read_model_description(str(paths["trajectory"]))
+    md = read_description(paths["trajectory"])
     return {
         v.name: float(v.start) for v in md.modelVariables if v.name in ("r", "b", "l_G", "l_1", "l_2", "l")
     }
 
 
-def _loop(args):
+def _parameters(args):
+    """``{fmu: {name: value}}``: SPEC §2's estimates with ``--param-error``, then every ``--set``."""
     parameters = {}
     if getattr(args, "param_error", False):
         from mobman.sensitivity import nominal_parameters
 
         parameters["controller"] = parameter_error_set(nominal_parameters(args.fmus))
-    return ClosedLoop(fmus=args.fmus, step=args.step, parameters=parameters)
+    for role, name, value in getattr(args, "settings", []):
+        parameters.setdefault(role, {})[name] = value
+    return parameters
+
+
+def _loop(args):
+    return ClosedLoop(fmus=args.fmus, step=args.step, parameters=_parameters(args))
+
+
+def summary(result):
+    """The figures of one run: the largest error after 1.5 s (None for a shorter run), the
+    error at the end, the largest torques, the largest constraint residual."""
+    e = np.abs(result.errors())
+    tau = np.abs(result.torques())
+    after = result.time >= 1.5
+    return {
+        "stop_time": float(result.time[-1]),
+        "max_error_after_1_5_s": float(e[after].max()) if after.any() else None,
+        "error_at_end": float(e[-1].max()),
+        "max_wheel_torque": float(tau[:, :2].max()),
+        "max_joint_torque": float(tau[:, 2:].max()),
+        "max_constraint_residual": float(np.abs(result["plant.constraint_residual"]).max()),
+        "warnings": len(result.warnings()),
+    }
 
 
 def summary_line(name, result):
     """One row of the summary table."""
-    e = np.abs(result.errors())
-    tau = np.abs(result.torques())
-    after = result.time >= 1.5
-    settled = e[after].max() if after.any() else float("nan")
-    res = np.abs(result["plant.constraint_residual"]).max()
+    f = summary(result)
+    settled = f["max_error_after_1_5_s"]
+    settled = f"{settled * 1e3:>12.4f} mm" if settled is not None else f"{'n/a (< 1.5 s)':>15}"
     return (
-        f"{name:<12}{settled * 1e3:>12.4f} mm{e[-1].max():>12.2e} m{tau[:, :2].max():>10.3f}"
-        f"{tau[:, 2:].max():>10.3f}{res:>12.1e}"
+        f"{name:<12}{settled}{f['error_at_end']:>12.2e} m{f['max_wheel_torque']:>10.3f}"
+        f"{f['max_joint_torque']:>10.3f}{f['max_constraint_residual']:>12.1e}"
     )
 
 
 SUMMARY_HEADER = (
-    f"{'case':<12}{'max|e| t>=1.5s':>15}{'|e(8 s)|':>14}{'|tau_lr|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
+    f"{'case':<12}{'max|e| t>=1.5s':>15}{'|e(end)|':>14}{'|tau_lr|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
 )
 
 
@@ -73,7 +94,8 @@ def run_scenario(args, param_error):
     start = time.perf_counter()
     result = loop.run(args.stop)
     wall = time.perf_counter() - start
-    report_messages(result, getattr(args, "verbose", False))
+    if not getattr(args, "quiet", False):
+        report_messages(result, getattr(args, "verbose", False))
     name = "param_error" if param_error else "exact"
     csv_path = out / f"{name}.csv"
     result.to_csv(csv_path)
@@ -113,15 +135,20 @@ def run_scenario(args, param_error):
     line = (
         summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
     )
-    return line, made
+    return line, made, result
 
 
 def cmd_run(args):
-    line, made = run_scenario(args, args.param_error)
+    line, made, result = run_scenario(args, args.param_error)
     print(SUMMARY_HEADER)
     print(line)
     for m in made:
         print(f"wrote {m}")
+    if args.json:
+        case = "param_error" if args.param_error else "exact"
+        doc = {"case": case, "step": args.step, "parameters": _parameters(args), **summary(result)}
+        Path(args.json).write_text(json.dumps(doc, indent=2) + "\n")
+        print(f"wrote {args.json}")
     return 0
 
 
@@ -129,7 +156,7 @@ def cmd_demo(args):
     """The paper's scenario with exact parameters and with SPEC §2's errors: one table."""
     rows, made = [], []
     for param_error in (False, True):
-        line, files = run_scenario(args, param_error)
+        line, files, _ = run_scenario(args, param_error)
         rows.append(line)
         made += files
     print(SUMMARY_HEADER)
@@ -216,8 +243,13 @@ def cmd_sensitivity(args):
 
     if args.samples is None and not args.check:
         args.samples = 20
-    if args.check and args.samples is None:
+    if args.check:
         stored = sensitivity.load_baseline()["figures"]["monte_carlo"]
+        if args.samples not in (None, stored["samples"]) or args.seed != stored["seed"]:
+            raise ValueError(
+                f"--check compares with the baseline's study ({stored['samples']} samples, seed "
+                f"{stored['seed']}): leave --samples and --seed out, or use those"
+            )
         args.samples, args.seed = stored["samples"], stored["seed"]
     figs = sensitivity.study(
         samples=args.samples, seed=args.seed, jobs=args.jobs, step=args.step, fmus=args.fmus
@@ -328,25 +360,107 @@ def cmd_ssp(args):
     return 1 if problems else 0
 
 
+def _positive(kind):
+    """An argparse type: a finite number > 0 (``kind`` float or int), else a clear error."""
+
+    def convert(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not (value > 0 and np.isfinite(value)):
+            raise argparse.ArgumentTypeError(f"{text} must be > 0")
+        return value
+
+    return convert
+
+
+def _setting(text):
+    """``--set fmu.name=value``: ``(fmu, name, value)``."""
+    from mobman.master import ROLES
+
+    target, sep, value = text.partition("=")
+    role, dot, name = target.partition(".")
+    if not (sep and dot and name):
+        raise argparse.ArgumentTypeError(f"{text!r} is not fmu.name=value (e.g. controller.k_p=25)")
+    if role not in ROLES:
+        raise argparse.ArgumentTypeError(f"{role!r} is not one of the FMUs {', '.join(ROLES)}")
+    try:
+        number = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{value!r} (for {target}) is not a number") from None
+    return role, name, number
+
+
+def _common(defaults):
+    """The options every command takes, before or after its name. With ``defaults`` False
+    (the subcommands' copy) an option not given leaves the main parser's value alone."""
+    keep = {} if defaults else {"default": argparse.SUPPRESS}
+    c = argparse.ArgumentParser(add_help=False)
+    c.add_argument(
+        "--fmus",
+        help="directory of the .fmu files (default: $MOBMAN_FMUS, else the repository's dist/)",
+        **({"default": None} if defaults else keep),
+    )
+    c.add_argument(
+        "--step",
+        type=_positive(float),
+        help="communication step, s (default: 0.001)",
+        **({"default": 1e-3} | keep),
+    )
+    c.add_argument(
+        "--set",
+        dest="settings",
+        action="append",
+        type=_setting,
+        metavar="FMU.NAME=VALUE",
+        help="set a parameter of an FMU, e.g. controller.k_p=25 (repeatable)",
+        **({"default": []} | keep),
+    )
+    c.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        help="print every message the FMUs log",
+        **({"default": False} | keep),
+    )
+    c.add_argument(
+        "-q", "--quiet", action="store_true", help="print no FMU warnings", **({"default": False} | keep)
+    )
+    c.add_argument(
+        "--debug", action="store_true", help="show the traceback of an error", **({"default": False} | keep)
+    )
+    return c
+
+
 def parser():
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        release = version("mobman-testbench")
+    except PackageNotFoundError:
+        release = "unknown"
     p = argparse.ArgumentParser(
-        prog="mobman", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="mobman",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        parents=[_common(True)],
     )
-    p.add_argument(
-        "--fmus", default=None, help="directory of the .fmu files (default: the repository's dist/)"
-    )
-    p.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
-    p.add_argument(
-        "-v", "--verbose", action="store_true", help="print every message the FMUs log (warnings always are)"
-    )
+    p.add_argument("--version", action="version", version=f"mobman {release}")
     sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="the paper's scenario: results and figures")
+    common = _common(False)
+
+    def command(name, **kw):
+        return sub.add_parser(name, parents=[common], **kw)
+
+    r = command("run", help="the paper's scenario: results and figures")
     r.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")
-    r.add_argument("--out", default="out", help="output directory")
-    r.add_argument("--stop", type=float, default=8.0, help="stop time (s)")
+    r.add_argument("--out", default="out", help="output directory (default: out)")
+    r.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
+    r.add_argument("--json", metavar="FILE", help="also write the summary as JSON to FILE")
     r.set_defaults(func=cmd_run)
-    q = sub.add_parser("poles", help="closed-loop error poles against python-control")
-    q.add_argument("--param-error", action="store_true")
+    q = command("poles", help="closed-loop error poles against python-control")
+    q.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")
     q.add_argument(
         "--method",
         choices=("both", "measured", "jacobian"),
@@ -355,40 +469,62 @@ def parser():
         "linearization from the FMUs' directional derivatives, at rest and along the motion; "
         "both (default)",
     )
-    q.add_argument("--out", default="out")
+    q.add_argument("--out", default="out", help="output directory (default: out)")
     q.set_defaults(func=cmd_poles)
-    s = sub.add_parser("sensitivity", help="parameter-error studies and the baseline check")
+    s = command("sensitivity", help="parameter-error studies and the baseline check")
     s.add_argument(
-        "--samples", type=int, default=None, help="Monte Carlo samples (20; with --check the baseline's)"
+        "--samples",
+        type=_positive(int),
+        default=None,
+        help="Monte Carlo samples (default 20; with --check the baseline's)",
     )
-    s.add_argument("--seed", type=int, default=1)
-    s.add_argument("--jobs", type=int, default=1, help="parallel processes")
-    s.add_argument("--out", default="out")
+    s.add_argument("--seed", type=int, default=1, help="Monte Carlo seed (default: 1)")
+    s.add_argument("--jobs", type=_positive(int), default=1, help="parallel processes (default: 1)")
+    s.add_argument("--out", default="out", help="output directory (default: out)")
     g = s.add_mutually_exclusive_group()
     g.add_argument("--check", action="store_true", help="compare with the stored baseline")
     g.add_argument("--update-baseline", action="store_true", help="store these figures as the baseline")
     s.set_defaults(func=cmd_sensitivity)
-    m = sub.add_parser(
-        "demo", help="the paper's scenario, exact and with parameter errors: table and figures"
-    )
-    m.add_argument("--out", default="out")
-    m.add_argument("--stop", type=float, default=8.0)
+    m = command("demo", help="the paper's scenario, exact and with parameter errors: table and figures")
+    m.add_argument("--out", default="out", help="output directory (default: out)")
+    m.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     m.set_defaults(func=cmd_demo)
-    x = sub.add_parser("ssp", help="the closed loop as an SSP 1.0 package (two parameter sets)")
-    x.add_argument("--out", default="dist/mobman_closed_loop.ssp")
+    x = command("ssp", help="the closed loop as an SSP 1.0 package (the paper case and its variant)")
+    x.add_argument(
+        "--out",
+        default="dist/mobman_closed_loop.ssp",
+        help="the .ssp to write (default: dist/mobman_closed_loop.ssp)",
+    )
     x.set_defaults(func=cmd_ssp)
-    b = sub.add_parser("bench", help="timing of the co-simulation (prints figures, asserts nothing)")
-    b.add_argument("--repeat", type=int, default=5)
+    b = command("bench", help="timing of the co-simulation (prints figures, asserts nothing)")
+    b.add_argument("--repeat", type=_positive(int), default=5, help="runs, the best counts (default: 5)")
     b.set_defaults(func=cmd_bench)
     return p
 
 
+def _check(args):
+    """Checks of the arguments that need several of them: one clear line, no traceback."""
+    stop = getattr(args, "stop", None)
+    if stop is not None:
+        steps = stop / args.step
+        if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
+            raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, SPEC §2)")
+
+
 def main(argv=None):
+    import zipfile
+
     args = parser().parse_args(argv)
     try:
+        _check(args)
         return args.func(args)
-    except (FmuError, FileNotFoundError, KeyError, ValueError) as exc:
-        print(f"mobman {args.command}: {exc}", file=sys.stderr)
+    except (FmuError, FileNotFoundError, KeyError, ValueError, zipfile.BadZipFile, OSError) as exc:
+        if args.debug:
+            raise
+        why = f"{exc.args[0] if isinstance(exc, KeyError) and exc.args else exc}"
+        if isinstance(exc, zipfile.BadZipFile):
+            why = f"an .fmu is not a readable zip archive ({exc}); rebuild it with `make fmus`"
+        print(f"mobman {args.command}: {why}", file=sys.stderr)
         return 2
 
 

@@ -57,6 +57,17 @@ _REALS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes
 _DO_STEP = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)
 
 
+def read_description(path):
+    """The model description of the ``.fmu`` (or XML) at ``path``; a file that is not one is a
+    ``ValueError`` naming it (not zipfile's or lxml's exception)."""
+    import zipfile
+
+    try:
+        return read_model_description(str(path))
+    except (zipfile.BadZipFile, KeyError) as exc:
+        raise ValueError(f"{path} is not a valid .fmu ({exc}); rebuild it with `make fmus`") from exc
+
+
 def fmu_dir(fmus=None):
     """The directory of the FMUs: ``fmus`` itself, the folder of ``fmus["plant"]`` when it is a
     dict of paths, ``$MOBMAN_FMUS``, or the repository's ``dist/``."""
@@ -110,7 +121,7 @@ class FmuInstance:
         self._live = False
         self.name = name
         self.path = Path(path)
-        self.model_description = read_model_description(str(self.path))
+        self.model_description = read_description(self.path)
         self.variables = {v.name: v for v in self.model_description.modelVariables}
         self.messages = []
         self._unzipdir = extract(str(self.path), unzipdir=tempfile.mkdtemp(prefix=f"mobman_{name}_"))

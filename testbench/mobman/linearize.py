@@ -25,10 +25,10 @@ import ctypes
 
 import control
 import numpy as np
-from fmpy import extract, read_model_description
+from fmpy import extract
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 
-from mobman.fmu import find_fmus
+from mobman.fmu import find_fmus, read_description
 
 TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
 
@@ -46,8 +46,8 @@ class Linearizer:
 
     def __init__(self, fmus=None, controller_parameters=None):
         paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
-        self.plant_md = read_model_description(str(paths["plant"]))
-        self.ctl_md = read_model_description(str(paths["controller"]))
+        self.plant_md = read_description(paths["plant"])
+        self.ctl_md = read_description(paths["controller"])
         self.states = [d.variable.derivative.name for d in self.plant_md.derivatives]
         self.derivatives = [d.variable.name for d in self.plant_md.derivatives]
         self.p_vr = {v.name: v.valueReference for v in self.plant_md.modelVariables}

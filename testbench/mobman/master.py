@@ -155,6 +155,14 @@ class ClosedLoop:
         unknown = set(parameters or {}) - set(ROLES)
         if unknown:
             raise KeyError(f"unknown FMU role(s) {sorted(unknown)}; use {ROLES}")
+        platform = self.parameters["trajectory"].get("platform", 1)
+        if int(platform) != 1:
+            # Issue 8: the plant and controller model the differential drive only; running them
+            # on a car-like plan would give a differential drive's answer without a word.
+            raise ValueError(
+                f"trajectory platform = {platform}: the closed loop models the differential drive only "
+                "(platform 1); the car-like plan (platform 2) runs in the trajectory FMU alone"
+            )
         self.plant_offset = tuple(initial_offset(self.paths) if plant_offset is None else plant_offset)
 
     def instantiate(self):

@@ -19,9 +19,8 @@ import math
 
 import control
 import numpy as np
-from fmpy import read_model_description
 
-from mobman.fmu import find_fmus
+from mobman.fmu import find_fmus, read_description
 
 AXES = ("x_E", "y_E", "x_F", "y_F")
 REFERENCE = tuple(f"{a}_d" for a in AXES)
@@ -32,7 +31,7 @@ MEASURED_RATE = tuple(f"{a[0]}_{a[2]}_dot" for a in AXES)
 
 def default_gains(fmus=None):
     """``(k_p, k_v)``: the controller FMU's defaults, read from its model description."""
-    md = read_model_description(str(find_fmus(fmus)["controller"]))
+    md = read_description(find_fmus(fmus)["controller"])
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("k_p", "k_v")}
     return start["k_p"], start["k_v"]
 

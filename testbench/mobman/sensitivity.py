@@ -19,9 +19,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from fmpy import read_model_description
 
-from mobman.fmu import find_fmus
+from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
 from mobman.scenario import paper_relative_errors, parameter_error_set, parameter_names
 
@@ -33,7 +32,7 @@ LEVELS = (-0.05, -0.03, 0.03, 0.05)
 def nominal_parameters(fmus=None):
     """The plant's true parameters: the start values its model description declares."""
     paths = find_fmus(fmus) if not isinstance(fmus, dict) else fmus
-    md = read_model_description(str(paths["plant"]))
+    md = read_description(paths["plant"])
     names = parameter_names(paths)
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in names}
     return {n: start[n] for n in names}

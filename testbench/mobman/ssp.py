@@ -26,9 +26,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from fmpy import read_model_description
-
-from mobman.fmu import FmuInstance, find_fmus
+from mobman.fmu import FmuInstance, find_fmus, read_description
 from mobman.master import ROLES, connections
 from mobman.scenario import (
     initial_offset,
@@ -48,7 +46,7 @@ SETS = tuple(SSDS)
 
 
 def _descriptions(paths):
-    return {role: read_model_description(str(paths[role])) for role in ROLES}
+    return {role: read_description(paths[role]) for role in ROLES}
 
 
 def _names(mds):

@@ -186,7 +186,8 @@ pub enum PlanError {
     },
     #[error(
         "the plan comes too close to the arm singularity (Eq. 12/13) at t = {t:.4} s: \
-         |sin theta_2| = {sin_theta_2:.6} < margin {margin} (theta_2 = {theta_2_deg:.3} deg)"
+         |sin theta_2| = {sin_theta_2:.6} < margin {margin} (theta_2 = {theta_2_deg:.3} deg; \
+         at 0 or 180 deg the arm is fully stretched or folded: singular)"
     )]
     NearSingularity {
         t: f64,
@@ -284,6 +285,16 @@ impl Plan {
         params.validate()?;
         scenario.validate()?;
         let sc = *scenario;
+        // The start posture is given in angles: check its margin from them, before the
+        // inverse kinematics of a fully stretched arm rounds it out of reach (issue 8).
+        if sin(sc.theta_2_start).abs() < margin {
+            return Err(PlanError::NearSingularity {
+                t: 0.0,
+                sin_theta_2: sin(sc.theta_2_start).abs(),
+                theta_2_deg: sc.theta_2_start.to_degrees(),
+                margin,
+            });
+        }
         let tip = arm::tip(sc.theta_1_start, sc.theta_2_start, params.l_1, params.l_2);
         let e0 = Vector2::new(sc.x_e_start, sc.y_e_start);
         let f0 = e0 - diff_drive::rot(sc.phi_start) * tip;

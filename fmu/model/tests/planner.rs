@@ -301,3 +301,25 @@ fn scenario_json_round_trip_uses_spec_names() {
     let back: Scenario = serde_json::from_str(&json).unwrap();
     assert_eq!(back, sc);
 }
+
+/// Issue 8: a fully stretched start posture is refused as singular at t = 0, not as a point
+/// rounded out of reach.
+#[test]
+fn a_stretched_start_is_refused_as_singular() {
+    let p = mobman_model::Params::default();
+    for theta_2 in [0.0, 1e-3, std::f64::consts::PI] {
+        let sc = mobman_model::Scenario {
+            theta_2_start: theta_2,
+            ..mobman_model::Scenario::paper(mobman_model::Platform::DifferentialDrive)
+        };
+        let err = mobman_model::Plan::new(&sc, &p).unwrap_err();
+        assert!(
+            matches!(err, mobman_model::PlanError::NearSingularity { t, .. } if t == 0.0),
+            "{err}"
+        );
+        assert!(
+            err.to_string().contains("fully stretched or folded"),
+            "{err}"
+        );
+    }
+}
