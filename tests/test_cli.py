@@ -184,3 +184,29 @@ def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):
         run("run", "--fmus", str(tmp_path), "--stop", "0.1"), "mobman_plant.fmu", "not a valid .fmu"
     )
     _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "differential drive only")
+
+
+def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path):
+    import json
+
+    from mobman.sensitivity import BASELINE
+
+    shipped = BASELINE.read_bytes()
+    mine = tmp_path / "mine.json"
+    r = run(
+        "sensitivity",
+        "--samples",
+        "1",
+        "--jobs",
+        "2",
+        "--update-baseline",
+        "--baseline",
+        str(mine),
+        "--out",
+        str(tmp_path),
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads(mine.read_text())["figures"]["monte_carlo"]["samples"] == 1
+    r = run("sensitivity", "--check", "--jobs", "2", "--baseline", str(mine), "--out", str(tmp_path))
+    assert r.returncode == 0 and "baseline check: passed" in r.stdout, r.stdout + r.stderr
+    assert BASELINE.read_bytes() == shipped

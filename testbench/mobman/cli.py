@@ -243,8 +243,9 @@ def cmd_sensitivity(args):
 
     if args.samples is None and not args.check:
         args.samples = 20
+    baseline = Path(args.baseline) if args.baseline else sensitivity.BASELINE
     if args.check:
-        stored = sensitivity.load_baseline()["figures"]["monte_carlo"]
+        stored = sensitivity.load_baseline(baseline)["figures"]["monte_carlo"]
         if args.samples not in (None, stored["samples"]) or args.seed != stored["seed"]:
             raise ValueError(
                 f"--check compares with the baseline's study ({stored['samples']} samples, seed "
@@ -260,11 +261,11 @@ def cmd_sensitivity(args):
     (out / "sensitivity.json").write_text(json.dumps(figs, indent=2) + "\n")
     print(f"wrote {out / 'sensitivity.json'}")
     if args.update_baseline:
-        sensitivity.write_baseline(figs)
-        print(f"updated {sensitivity.BASELINE}")
+        sensitivity.write_baseline(figs, baseline)
+        print(f"updated {baseline}")
         return 0
     if args.check:
-        bad = sensitivity.compare(figs, sensitivity.load_baseline())
+        bad = sensitivity.compare(figs, sensitivity.load_baseline(baseline))
         for path, value, ref in bad:
             print(f"outside its band: {path}: {value} (baseline {ref})")
         print("baseline check:", "passed" if not bad else f"{len(bad)} figure(s) out of band")
@@ -484,6 +485,11 @@ def parser():
     g = s.add_mutually_exclusive_group()
     g.add_argument("--check", action="store_true", help="compare with the stored baseline")
     g.add_argument("--update-baseline", action="store_true", help="store these figures as the baseline")
+    s.add_argument(
+        "--baseline",
+        metavar="FILE",
+        help="the baseline --check reads and --update-baseline writes (default: the one the package ships)",
+    )
     s.set_defaults(func=cmd_sensitivity)
     m = command("demo", help="the paper's scenario, exact and with parameter errors: table and figures")
     m.add_argument("--out", default="out", help="output directory (default: out)")
