@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from bench_helpers import Plant
+from bench_helpers import TORQUES, Plant
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 
@@ -26,7 +26,6 @@ STATES = (
     "theta_1_dot",
     "theta_2_dot",
 )
-TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
 
 
 def _vr(md):
