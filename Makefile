@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory
 RELEASE := target/release
 
-.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools venv clean
+.PHONY: all demo build fmus ssp model-descriptions test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools wheel venv clean
 
 all: demo
 
@@ -60,6 +60,15 @@ model-descriptions: build
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id xml --out modelDescription || exit 1; done
 	$(CARGO) test --release -q -p mobman-guard-probe -- --ignored write_model_description
 
+## dist/mobman_testbench-*.whl: the test-bench with the FMUs, the SSP and mobman_scenario.json
+## as package data, so that `pip install` of it works anywhere (built from a copy of testbench/).
+wheel: ssp venv
+	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
+	rm -rf target/wheel/testbench/*.egg-info target/wheel/testbench/build
+	mkdir -p target/wheel/testbench/mobman/fmus
+	cp dist/*.fmu dist/mobman_scenario.json dist/mobman_closed_loop.ssp target/wheel/testbench/mobman/fmus/
+	$(VPY) -m pip wheel -q --no-deps -w dist target/wheel/testbench
+
 ## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
 ## computed independently of the Rust code by mobman.reference (then commit them).
 references: venv
@@ -86,7 +95,7 @@ lint: venv
 cargo-test: build
 	$(CARGO) test --workspace --release
 
-pytest: ssp wine-tools
+pytest: ssp wine-tools wheel
 	cd tests && ../$(VPY) -m pytest -q .
 
 ## The quick part of the checks: Rust tests and pytest without the tests marked slow.

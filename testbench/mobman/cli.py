@@ -243,6 +243,11 @@ def cmd_sensitivity(args):
 
     if args.samples is None and not args.check:
         args.samples = 20
+    if args.update_baseline and not args.baseline:
+        raise ValueError(
+            "--update-baseline writes where you say: add --baseline FILE (in the checkout the "
+            f"one the package ships is {sensitivity.BASELINE})"
+        )
     baseline = Path(args.baseline) if args.baseline else sensitivity.BASELINE
     if args.check:
         stored = sensitivity.load_baseline(baseline)["figures"]["monte_carlo"]
@@ -488,7 +493,7 @@ def parser():
     s.add_argument(
         "--baseline",
         metavar="FILE",
-        help="the baseline --check reads and --update-baseline writes (default: the one the package ships)",
+        help="the baseline --check reads (default: the one the package ships) and --update-baseline writes",
     )
     s.set_defaults(func=cmd_sensitivity)
     m = command("demo", help="the paper's scenario, exact and with parameter errors: table and figures")

@@ -68,15 +68,24 @@ def read_description(path):
         raise ValueError(f"{path} is not a valid .fmu ({exc}); rebuild it with `make fmus`") from exc
 
 
+#: Where a wheel carries the FMUs (`make wheel`), as package data.
+PACKAGED = Path(__file__).resolve().with_name("fmus")
+
+
 def fmu_dir(fmus=None):
     """The directory of the FMUs: ``fmus`` itself, the folder of ``fmus["plant"]`` when it is a
-    dict of paths, ``$MOBMAN_FMUS``, or the repository's ``dist/``."""
+    dict of paths, ``$MOBMAN_FMUS``, the FMUs an installed wheel carries, or the repository's
+    ``dist/``."""
     if isinstance(fmus, dict):
         return Path(fmus["plant"]).parent
     if fmus is not None:
         return Path(fmus)
     env = os.environ.get("MOBMAN_FMUS")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "dist"
+    if env:
+        return Path(env)
+    if (PACKAGED / "mobman_plant.fmu").exists():
+        return PACKAGED
+    return Path(__file__).resolve().parents[2] / "dist"
 
 
 def find_fmus(dist=None):

@@ -1,0 +1,55 @@
+"""Issue 8: the test-bench installs anywhere. `make wheel` builds a wheel that carries the
+FMUs, the SSP and mobman_scenario.json; installed with pip into a fresh venv outside the
+checkout, `mobman demo` runs the paper's scenario from there."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import DIST, ROOT
+
+# Whole runs, studies or other engines: `make test-quick` leaves these out.
+pytestmark = pytest.mark.slow
+
+
+def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
+    wheels = sorted(DIST.glob("mobman_testbench-*.whl"))
+    if not wheels:
+        pytest.fail(f"no wheel in {DIST}: run `make wheel`")
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    pip = subprocess.run(
+        [str(venv / "bin" / "python"), "-m", "pip", "install", "-q", str(wheels[-1])],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=900,
+    )
+    assert pip.returncode == 0, pip.stderr[-3000:]
+    env = {k: v for k, v in os.environ.items() if k not in ("MOBMAN_FMUS", "PYTHONPATH")}
+    work = tmp_path / "elsewhere"
+    work.mkdir()
+    demo = subprocess.run(
+        [str(venv / "bin" / "mobman"), "demo", "--out", "out"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=600,
+    )
+    assert demo.returncode == 0, demo.stderr[-3000:]
+    assert "exact" in demo.stdout and "param_error" in demo.stdout
+    assert (work / "out" / "fig7_wheel_torques.png").stat().st_size > 10_000
+    # The FMUs came from the wheel, not from this checkout.
+    where = subprocess.run(
+        [str(venv / "bin" / "python"), "-c", "from mobman.fmu import fmu_dir; print(fmu_dir())"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.strip()
+    assert str(ROOT) not in where and where.endswith("mobman/fmus")
