@@ -1,6 +1,7 @@
 """The packaged FMUs in the eyes of importers: fmpy's validation, fmpy's simulation and CLI,
 and a second importer built on the FMI Library (libcosim, through libcosimpy)."""
 
+import re
 import subprocess
 import sys
 import zipfile
@@ -128,3 +129,14 @@ def test_trajectory_and_controller_step_in_libcosim():
     )
     assert ctl["e_x_E"] == pytest.approx(0.01)
     assert all(np.isfinite(v) for v in ctl.values()) and any(v != 0 for v in ctl.values())
+
+
+def test_documentation_is_rendered_and_self_contained(fmu_path):
+    # Issue 8: the readme rendered from Markdown (no raw Markdown in <pre>), and no reference to
+    # material the .fmu does not carry.
+    with zipfile.ZipFile(fmu_path) as z:
+        html = z.read("documentation/index.html").decode()
+    assert "<code>" in html and "`" not in html and "<pre>#" not in html
+    assert "SPEC" not in html
+    for src in re.findall(r'(?:src|href)="([^"#]+)"', html):
+        assert src.startswith("http") or src in z.namelist(), src

@@ -29,7 +29,20 @@ fn variable_row(v: &Variable) -> String {
     )
 }
 
-/// `documentation/index.html`: what the FMU computes (its readme) and the variable table.
+/// The FMU's readme as HTML (CommonMark, by pulldown-cmark; raw HTML in it is escaped).
+fn markdown(text: &str) -> String {
+    use pulldown_cmark::{Event, Parser};
+    let events = Parser::new(text).map(|e| match e {
+        Event::Html(h) | Event::InlineHtml(h) => Event::Text(h),
+        other => other,
+    });
+    let mut html = String::new();
+    pulldown_cmark::html::push_html(&mut html, events);
+    html
+}
+
+/// `documentation/index.html`: what the FMU computes (its readme, rendered) and the variable
+/// table, self-contained (no file the `.fmu` does not carry).
 pub fn documentation<M: Model>(readme: &str, platforms: &str) -> String {
     let info = M::info();
     let rows: String = M::variables().iter().map(variable_row).collect();
@@ -38,14 +51,14 @@ pub fn documentation<M: Model>(readme: &str, platforms: &str) -> String {
          <style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}td,th{{padding:2px 8px;text-align:left}}\
          tr:nth-child(even){{background:#f4f4f4}}pre{{white-space:pre-wrap}}</style></head>\n<body>\n\
          <h1>{id}</h1>\n<p>{name}. {descr}</p>\n<p>GUID <code>{guid}</code>; FMI 2.0 Co-Simulation, binaries for {platforms}.</p>\n\
-         <h2>What it computes</h2>\n<pre>{readme}</pre>\n<h2>Variables</h2>\n\
+         <h2>What it computes</h2>\n{readme}\n<h2>Variables</h2>\n\
          <table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n\
          </body>\n</html>\n",
         id = escape(info.model_identifier),
         name = escape(info.model_name),
         descr = escape(info.description),
         guid = mobman_fmi2::guid::<M>(),
-        readme = escape(readme),
+        readme = markdown(readme),
         platforms = escape(platforms),
     )
 }
