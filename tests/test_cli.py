@@ -102,12 +102,18 @@ def test_ssp_command_writes_a_valid_package(tmp_path):
     assert validate(out) == []
 
 
-def test_poles_by_the_exact_jacobian():
-    r = run("poles", "--method", "jacobian")
+def test_poles_by_the_exact_jacobian(tmp_path):
+    import json
+
+    r = run("poles", "--method", "jacobian", "--json", str(tmp_path / "poles.json"))
     assert r.returncode == 0, r.stderr
     gap = float(r.stdout.rsplit("largest relative gap", 1)[1].split()[0])
     assert gap <= 1e-9, r.stdout
     assert "the heading phi" in r.stdout
+    doc = json.loads((tmp_path / "poles.json").read_text())
+    rest = np.array([complex(*p) for p in doc["jacobian"]["rest"]["poles"]])
+    assert len(rest) == 9 and (np.abs(rest + 6) < 1e-5).sum() == 8 and np.abs(rest).min() < 1e-9
+    assert [a["t"] for a in doc["jacobian"]["along_the_motion"]] == [1.0, 2.5, 4.0, 5.5]
 
 
 # Issue 8: a command line that matches its README, and one clear line for every bad input.
@@ -207,6 +213,18 @@ def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path)
     )
     assert r.returncode == 0, r.stderr
     assert json.loads(mine.read_text())["figures"]["monte_carlo"]["samples"] == 1
-    r = run("sensitivity", "--check", "--jobs", "2", "--baseline", str(mine), "--out", str(tmp_path))
+    r = run(
+        "sensitivity",
+        "--check",
+        "--jobs",
+        "2",
+        "--baseline",
+        str(mine),
+        "--out",
+        str(tmp_path),
+        "--json",
+        str(tmp_path / "s.json"),
+    )
     assert r.returncode == 0 and "baseline check: passed" in r.stdout, r.stdout + r.stderr
+    assert json.loads((tmp_path / "s.json").read_text())["monte_carlo"]["samples"] == 1
     assert BASELINE.read_bytes() == shipped

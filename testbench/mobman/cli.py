@@ -167,8 +167,13 @@ def cmd_demo(args):
     return 0
 
 
+def _complex(values):
+    """Poles as ``[re, im]`` pairs, for JSON."""
+    return [[float(np.real(p)), float(np.imag(p))] for p in np.ravel(values)]
+
+
 def jacobian_report(args):
-    """The exact linearization at rest (SPEC §3.3): the closed loop's poles and what they are."""
+    """The exact linearization (SPEC §3.3), at rest and along the motion: ``(text, data)``."""
     from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
     from mobman.poles import default_gains
 
@@ -211,30 +216,51 @@ def jacobian_report(args):
         p = np.sort_complex(np.log(np.linalg.eigvals(phi_z).astype(complex)) / 0.1)
         return " ".join(f"{x.real:7.3f}" for x in p)
 
+    def eig(phi_z):
+        return np.sort_complex(np.log(np.linalg.eigvals(phi_z).astype(complex)) / 0.1)
+
     for t0, cont, held in along:
         lines.append(f"  t = {t0:g} s, continuous control:  {fmt(cont)}")
         lines.append(f"  t = {t0:g} s, 1 ms sample and hold: {fmt(held)}")
     sampled = sampled_design(k_p, k_v, 1e-3).real
     lines.append(f"  python-control c2d of the design under the 1 ms hold: {sampled[0]:.3f}/{sampled[1]:.3f}")
-    return "\n".join(lines)
+    data = {
+        "rest": {"poles": _complex(poles), "polynomial_gap": gap},
+        "along_the_motion": [
+            {"t": t0, "continuous": _complex(eig(cont)), "hold_1ms": _complex(eig(held))}
+            for t0, cont, held in along
+        ],
+        "c2d_design_1ms": _complex(sampled),
+    }
+    return "\n".join(lines), data
 
 
 def cmd_poles(args):
     from mobman import poles
 
+    doc = {"param_error": bool(args.param_error)}
+    stable = True
     if args.method in ("jacobian", "both"):
-        print(jacobian_report(args))
-    if args.method == "jacobian":
-        return 0
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    report = poles.pole_report(_loop(args))
-    print(poles.format_report(report))
-    name = "poles_param_error" if args.param_error else "poles"
-    figure = figures.pole_zero(report, out / f"{name}.png")
-    print(f"wrote {figure}")
-    stable = poles.stable(report)
-    print(f"all measured poles in the left half-plane: {stable}")
+        text, doc["jacobian"] = jacobian_report(args)
+        print(text)
+    if args.method in ("measured", "both"):
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        report = poles.pole_report(_loop(args))
+        print(poles.format_report(report))
+        name = "poles_param_error" if args.param_error else "poles"
+        figure = figures.pole_zero(report, out / f"{name}.png")
+        print(f"wrote {figure}")
+        stable = poles.stable(report)
+        print(f"all measured poles in the left half-plane: {stable}")
+        doc["measured"] = {
+            "linearized": [{"t": lin["t"], "poles": _complex(lin["poles"])} for lin in report["linearized"]],
+            "identified": _complex(report["identified"]),
+            "stable": bool(stable),
+        }
+    if args.json:
+        Path(args.json).write_text(json.dumps(doc, indent=2) + "\n")
+        print(f"wrote {args.json}")
     return 0 if stable else 1
 
 
@@ -263,8 +289,9 @@ def cmd_sensitivity(args):
     print(sensitivity.format_study(figs))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "sensitivity.json").write_text(json.dumps(figs, indent=2) + "\n")
-    print(f"wrote {out / 'sensitivity.json'}")
+    for target in [out / "sensitivity.json"] + ([Path(args.json)] if args.json else []):
+        target.write_text(json.dumps(figs, indent=2) + "\n")
+        print(f"wrote {target}")
     if args.update_baseline:
         sensitivity.write_baseline(figs, baseline)
         print(f"updated {baseline}")
@@ -476,6 +503,7 @@ def parser():
         "both (default)",
     )
     q.add_argument("--out", default="out", help="output directory (default: out)")
+    q.add_argument("--json", metavar="FILE", help="also write the poles as JSON to FILE")
     q.set_defaults(func=cmd_poles)
     s = command("sensitivity", help="parameter-error studies and the baseline check")
     s.add_argument(
@@ -487,6 +515,7 @@ def parser():
     s.add_argument("--seed", type=int, default=1, help="Monte Carlo seed (default: 1)")
     s.add_argument("--jobs", type=_positive(int), default=1, help="parallel processes (default: 1)")
     s.add_argument("--out", default="out", help="output directory (default: out)")
+    s.add_argument("--json", metavar="FILE", help="also write the figures as JSON to FILE")
     g = s.add_mutually_exclusive_group()
     g.add_argument("--check", action="store_true", help="compare with the stored baseline")
     g.add_argument("--update-baseline", action="store_true", help="store these figures as the baseline")
