@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{5ed60245-e5ac-5c2a-b97f-ba1b0041b04f}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman trajectory: end-effector and platform path planner" guid="{fd4898b4-04b3-5936-b83a-8bbc46ac3720}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -21,6 +21,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -166,6 +169,15 @@
     <ScalarVariable name="det_J_d" valueReference="42" description="det J_a (differential drive) or det J_b (car-like) along the plan" causality="output" variability="continuous" initial="calculated">
       <Real unit="m4"/>
     </ScalarVariable>
+    <ScalarVariable name="beta_d" valueReference="43" description="Direction of travel of the planned F path (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_dot_d" valueReference="44" description="Time derivative of beta_d (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_ddot_d" valueReference="45" description="Second time derivative of beta_d (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -193,6 +205,9 @@
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
@@ -219,6 +234,9 @@
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
       <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
       <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

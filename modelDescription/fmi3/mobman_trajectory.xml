@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="mobman trajectory: end-effector and platform path planner" instantiationToken="{7e397f09-6f44-5694-87d9-e2ee761496d7}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="mobman trajectory: end-effector and platform path planner" instantiationToken="{95744b7c-3c9c-5f6d-bf63-8c1214247821}" description="Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos &amp; Poulakakis, section 3)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="mobman_trajectory" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -22,6 +22,9 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -36,7 +39,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="43" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="46" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Int32 name="platform" valueReference="0" description="Platform: 1 differential drive, 2 car-like" causality="parameter" variability="fixed" initial="exact" start="1" min="1" max="2"/>
     <Float64 name="x_E_start" valueReference="1" description="Start of the end effector, x" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="m"/>
     <Float64 name="y_E_start" valueReference="2" description="Start of the end effector, y" causality="parameter" variability="fixed" initial="exact" start="0.5" unit="m"/>
@@ -80,6 +83,9 @@
     <Float64 name="x_F_start" valueReference="40" description="Start of F implied by the start posture, x" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="y_F_start" valueReference="41" description="Start of F implied by the start posture, y" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="det_J_d" valueReference="42" description="det J_a (differential drive) or det J_b (car-like) along the plan" causality="output" variability="continuous" initial="calculated" unit="m4"/>
+    <Float64 name="beta_d" valueReference="43" description="Direction of travel of the planned F path (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="beta_dot_d" valueReference="44" description="Time derivative of beta_d (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="beta_ddot_d" valueReference="45" description="Second time derivative of beta_d (car-like; 0 otherwise)" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="19" dependencies=""/>
@@ -106,6 +112,9 @@
     <Output valueReference="40" dependencies=""/>
     <Output valueReference="41" dependencies=""/>
     <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
     <InitialUnknown valueReference="19" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
     <InitialUnknown valueReference="20" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
     <InitialUnknown valueReference="21" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
@@ -130,5 +139,8 @@
     <InitialUnknown valueReference="40" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
     <InitialUnknown valueReference="41" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
     <InitialUnknown valueReference="42" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
+    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18"/>
   </ModelStructure>
 </fmiModelDescription>

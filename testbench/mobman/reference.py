@@ -89,6 +89,10 @@ def trajectory(md):
         "y_E_ddot_d": dy_ds * s_dd + d2y_ds2 * s_d**2,
         "x_F_ddot_d": x_f_dd,
         "y_F_ddot_d": slope * x_f_dd + 2 * c2 * x_f_d**2,
+        # SPEC §8: the car-like direction of travel; the default platform is the differential drive.
+        "beta_d": np.zeros_like(t),
+        "beta_dot_d": np.zeros_like(t),
+        "beta_ddot_d": np.zeros_like(t),
         "x_F_start": np.full_like(t, x_f0),
         "y_F_start": np.full_like(t, y_f0),
     }

@@ -62,7 +62,102 @@ pub enum CarParamError {
     },
 }
 
+/// Index in [`Params::NAMES`] of each car-like field but `J_s` and `l` (`b` is not used).
+const BASE_FIELDS: [usize; 12] = [0, 1, 2, 3, 4, 5, 6, 8, 9, 10, 11, 12];
+
+/// Where `J_s` and `l` sit in [`CarParams::NAMES`].
+const J_S: usize = 6;
+const L: usize = 8;
+
+const fn car_order<T: Copy>(base: [T; 13], j_s: T, l: T) -> [T; 14] {
+    let mut out = [j_s; 14];
+    let mut i = 0;
+    let mut k = 0;
+    while i < 14 {
+        out[i] = if i == J_S {
+            j_s
+        } else if i == L {
+            l
+        } else {
+            k += 1;
+            base[BASE_FIELDS[k - 1]]
+        };
+        i += 1;
+    }
+    out
+}
+
 impl CarParams {
+    /// SPEC §8 names of the car plant's parameters, in its FMU's order.
+    pub const NAMES: [&'static str; 14] = car_order(Params::NAMES, "J_s", "l");
+
+    /// SPEC §8 values, in the order of [`CarParams::NAMES`].
+    pub const DEFAULTS: [f64; 14] = car_order(Params::DEFAULTS, 0.05, 0.50);
+
+    /// SI units, in the order of [`CarParams::NAMES`].
+    pub const UNITS: [&'static str; 14] = car_order(Params::UNITS, "kg.m2", "m");
+
+    /// One-line meanings, in the order of [`CarParams::NAMES`].
+    pub const DESCRIPTIONS: [&'static str; 14] = {
+        let mut d = car_order(
+            Params::DESCRIPTIONS,
+            "Steering fork moment of inertia about the steering axis (> 0)",
+            "Wheelbase: from F (front wheel, steering axis) back to the rear axle",
+        );
+        d[7] = "Front (driven and steered) wheel radius";
+        d[9] = "Distance from the platform's centre of mass G forward to F";
+        d
+    };
+
+    /// Physical ranges, in the order of [`CarParams::NAMES`] (as for the differential drive).
+    pub const RANGES: [(f64, f64); 14] = car_order(
+        Params::RANGES,
+        (crate::params::MIN_INERTIA, crate::params::MAX_INERTIA),
+        crate::params::LENGTH_RANGE,
+    );
+
+    /// SPEC §8's 3-5 % estimate: SPEC §2's errors without `b`, plus `J_s +5 %`, `l -4 %`.
+    pub const PAPER_RELATIVE_ERRORS: [f64; 14] =
+        car_order(crate::params::PAPER_RELATIVE_ERRORS, 0.05, -0.04);
+
+    /// The values in the order of [`CarParams::NAMES`].
+    pub fn to_array(&self) -> [f64; 14] {
+        car_order(self.base.to_array(), self.J_s, self.l)
+    }
+
+    /// Inverse of [`CarParams::to_array`] (`b` keeps its default, unused); not validated.
+    pub fn from_array(a: [f64; 14]) -> Self {
+        let mut base = Params::DEFAULTS;
+        for (k, &i) in BASE_FIELDS.iter().enumerate() {
+            base[i] = a[if k < J_S {
+                k
+            } else if k + 1 < L {
+                k + 1
+            } else {
+                k + 2
+            }];
+        }
+        CarParams {
+            base: Params::from_array(base),
+            J_s: a[J_S],
+            l: a[L],
+        }
+    }
+
+    /// Every field multiplied by `1 + rel[i]` (in the order of [`CarParams::NAMES`]).
+    pub fn scaled(&self, rel: &[f64; 14]) -> Self {
+        let mut a = self.to_array();
+        for (v, e) in a.iter_mut().zip(rel) {
+            *v *= 1.0 + e;
+        }
+        Self::from_array(a)
+    }
+
+    /// The controller's estimates of SPEC §8's 3-5 % case.
+    pub fn paper_estimate(&self) -> Self {
+        self.scaled(&Self::PAPER_RELATIVE_ERRORS)
+    }
+
     /// The shared fields as the differential drive checks them (its track `b` is not used
     /// here, so only its range matters), then `J_s > 0` and `l > 0`.
     pub fn validate(&self) -> Result<(), CarParamError> {
@@ -77,6 +172,18 @@ impl CarParams {
         ] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(CarParamError::NotPositive { field, value, why });
+            }
+        }
+        for i in [J_S, L] {
+            let (field, value, (min, max)) = (Self::NAMES[i], self.to_array()[i], Self::RANGES[i]);
+            if !(min..=max).contains(&value) {
+                return Err(crate::ParamError::OutOfRange {
+                    field,
+                    value,
+                    min,
+                    max,
+                }
+                .into());
             }
         }
         Ok(())

@@ -352,3 +352,35 @@ fn with_exact_parameters_the_errors_of_e_and_p_are_the_designed_ones() {
     );
     assert!(min_det > 1e-4, "det J stayed away from 0 ({min_det:e})");
 }
+
+#[test]
+fn car_parameter_table_round_trips_and_names_every_field_once() {
+    let p = CarParams::default();
+    assert_eq!(CarParams::from_array(p.to_array()), p);
+    assert_eq!(
+        CarParams::NAMES,
+        [
+            "m_0", "m_1", "m_2", "J_0", "J_1", "J_2", "J_s", "r", "l", "l_G", "l_1", "l_2", "l_c1",
+            "l_c2"
+        ]
+    );
+    for (i, name) in CarParams::NAMES.iter().enumerate() {
+        let want = match *name {
+            "J_s" => p.J_s,
+            "l" => p.l,
+            n => p.base.get(n).unwrap(),
+        };
+        assert_eq!(p.to_array()[i], want, "{name}");
+        assert_eq!(CarParams::DEFAULTS[i], want, "{name}");
+    }
+    // SPEC §8: the differential drive's errors without b, J_s +5 %, l -4 %.
+    let e = p.paper_estimate();
+    assert_eq!(e.J_s, 0.05 * 1.05);
+    assert_eq!(e.l, 0.50 * 0.96);
+    assert_eq!(e.base.m_0, 50.0 * 1.05);
+    assert_eq!(e.base.l_c2, 0.175 * 1.03);
+    assert_eq!(e.base.b, p.base.b);
+    let mut bad = p;
+    bad.l = 1e3;
+    assert!(bad.validate().unwrap_err().to_string().contains("l = 1000"));
+}

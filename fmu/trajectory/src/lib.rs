@@ -60,6 +60,9 @@ variables! {
         x_F_start = output("m", "Start of F implied by the start posture, x", Deps::None, Deps::On(ALL_PARAMS)),
         y_F_start = output("m", "Start of F implied by the start posture, y", Deps::None, Deps::On(ALL_PARAMS)),
         det_J_d = output("m4", "det J_a (differential drive) or det J_b (car-like) along the plan", Deps::None, Deps::On(ALL_PARAMS)),
+        beta_d = output("rad", "Direction of travel of the planned F path (car-like; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        beta_dot_d = output("rad/s", "Time derivative of beta_d (car-like; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
+        beta_ddot_d = output("rad/s2", "Second time derivative of beta_d (car-like; 0 otherwise)", Deps::None, Deps::On(ALL_PARAMS)),
     }
 }
 
@@ -149,6 +152,11 @@ impl Trajectory {
                 s.det_j,
             ],
         );
+        let beta = match plan.scenario().platform {
+            Platform::CarLike => plan.beta(t),
+            Platform::DifferentialDrive => (0.0, 0.0, 0.0),
+        };
+        v.set_reals(Vr::beta_d, &[beta.0, beta.1, beta.2]);
         Ok(())
     }
 }

@@ -37,10 +37,18 @@ fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
             "x_F_start",
             "y_F_start",
             "det_J_d",
+            "beta_d",
+            "beta_dot_d",
+            "beta_ddot_d",
         ];
         let h = 0.01;
         for k in 0..700 {
             let s = plan.sample((k + 1) as f64 * h);
+            // SPEC §8: the direction of travel on the car-like plan, 0 on the differential drive.
+            let beta = match platform {
+                Platform::CarLike => plan.beta((k + 1) as f64 * h),
+                Platform::DifferentialDrive => (0.0, 0.0, 0.0),
+            };
             assert_eq!(i.do_step(k as f64 * h, h), fmi2OK);
             let want = [
                 s.x[0],
@@ -59,6 +67,9 @@ fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
                 plan.f_start().x,
                 plan.f_start().y,
                 s.det_j,
+                beta.0,
+                beta.1,
+                beta.2,
             ];
             let got = i.reals(&names);
             for ((n, g), w) in names.iter().zip(&got).zip(want) {

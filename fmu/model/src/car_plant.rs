@@ -1,0 +1,158 @@
+//! The car-like plant's state, its integration over a communication step and what it shows
+//! (SPEC §8, `mobman_car_plant` outputs). The integration is the differential drive's
+//! ([`integrator`]: Butcher's order-6 Runge-Kutta on equal substeps), on the car's 10 states.
+
+use crate::car_dynamics::{self as car, CarParams, Q6};
+use crate::dynamics::DynamicsError;
+use crate::integrator::{self, OdeState};
+use crate::V4;
+use serde::{Deserialize, Serialize};
+
+/// The 10 car plant states: `q = [x_F, y_F, phi, gamma, theta_1, theta_2]` and
+/// `v = [omega, gamma_dot, theta_1_dot, theta_2_dot]`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct CarState {
+    pub q: Q6,
+    pub v: V4,
+}
+
+impl CarState {
+    /// At rest in configuration `q`.
+    pub fn at_rest(q: Q6) -> Self {
+        CarState { q, v: V4::zeros() }
+    }
+
+    fn is_finite(&self) -> bool {
+        self.q.iter().chain(self.v.iter()).all(|x| x.is_finite())
+    }
+}
+
+impl OdeState for CarState {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        CarState {
+            q: self.q + d.q * h,
+            v: self.v + d.v * h,
+        }
+    }
+}
+
+/// Time derivative `(q_dot, v_dot) = (S v, M*^-1 (tau - V*))` under torques `tau`.
+pub fn rhs(x: &CarState, tau: &V4, p: &CarParams) -> Result<CarState, DynamicsError> {
+    let v_dot = car::forward_dynamics(&x.q, &x.v, tau, p)
+        .map_err(|_| DynamicsError::NotPositiveDefinite)?;
+    Ok(CarState {
+        q: car::s_matrix(&x.q, p) * x.v,
+        v: v_dot,
+    })
+}
+
+/// Advances `x` over `h` with torques `tau(t, x)` in [`integrator::substeps`] equal substeps
+/// from `t`; a non-finite result is refused.
+pub fn advance<F>(
+    x: &CarState,
+    t: f64,
+    h: f64,
+    max_step: f64,
+    p: &CarParams,
+    mut tau: F,
+) -> Result<CarState, DynamicsError>
+where
+    F: FnMut(f64, &CarState) -> V4,
+{
+    let n = integrator::substeps(h, max_step)?;
+    let dt = h / n as f64;
+    let mut y = *x;
+    for i in 0..n {
+        y = integrator::rk6_step(&y, t + i as f64 * dt, dt, &mut |ti, yi: &CarState| {
+            rhs(yi, &tau(ti, yi), p)
+        })?;
+        if !y.is_finite() {
+            return Err(DynamicsError::NonFinite);
+        }
+    }
+    Ok(y)
+}
+
+/// [`advance`] with the torques held over the step (a co-simulation step).
+pub fn advance_held(
+    x: &CarState,
+    h: f64,
+    max_step: f64,
+    tau: &V4,
+    p: &CarParams,
+) -> Result<CarState, DynamicsError> {
+    if !tau.iter().all(|v| v.is_finite()) {
+        return Err(DynamicsError::NonFinite);
+    }
+    advance(x, 0.0, h, max_step, p, |_, _| *tau)
+}
+
+/// Every output of the car plant, from its state and true parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CarOutputs {
+    /// `[x_E, y_E, x_F, y_F]` (m).
+    pub x: V4,
+    /// `[x_E_dot, y_E_dot, x_F_dot, y_F_dot]` (m/s).
+    pub x_dot: V4,
+    /// `[phi, gamma, theta_1, theta_2]` (rad).
+    pub angles: V4,
+    pub phi_dot: f64,
+    /// `[omega, gamma_dot, theta_1_dot, theta_2_dot]` (rad/s).
+    pub v: V4,
+    /// `1/2 v^T M* v` (J).
+    pub kinetic_energy: f64,
+    /// The larger magnitude of the two rows of `A(q) q_dot` (m/s).
+    pub constraint_residual: f64,
+}
+
+impl CarOutputs {
+    pub fn new(x: &CarState, p: &CarParams) -> Self {
+        let (q, v) = (&x.q, &x.v);
+        let q_dot = car::s_matrix(q, p) * v;
+        // E's rows of the look-ahead output do not depend on the look-ahead distance.
+        let e = car::output(q, p, 1.0);
+        let e_dot = car::j_matrix(q, p, 1.0) * v;
+        let res = car::constraint_residual(q, &q_dot, p);
+        CarOutputs {
+            x: V4::new(e[0], e[1], q[0], q[1]),
+            x_dot: V4::new(e_dot[0], e_dot[1], q_dot[0], q_dot[1]),
+            angles: V4::new(q[2], q[3], q[4], q[5]),
+            phi_dot: q_dot[2],
+            v: *v,
+            kinetic_energy: car::kinetic_energy(q, v, p),
+            constraint_residual: res[0].abs().max(res[1].abs()),
+        }
+    }
+
+    /// Every output in the car plant FMU's order (`x_E ... constraint_residual`).
+    pub fn to_array(&self) -> [f64; 19] {
+        let mut a = [0.0; 19];
+        a[..4].copy_from_slice(self.x.as_slice());
+        a[4..8].copy_from_slice(self.x_dot.as_slice());
+        a[8..12].copy_from_slice(self.angles.as_slice());
+        a[12] = self.phi_dot;
+        a[13..17].copy_from_slice(self.v.as_slice());
+        a[17] = self.kinetic_energy;
+        a[18] = self.constraint_residual;
+        a
+    }
+
+    /// Whether every output is a finite number.
+    pub fn is_finite(&self) -> bool {
+        self.to_array().iter().all(|v| v.is_finite())
+    }
+
+    /// What the car-like controller reads of them.
+    pub fn measurement(&self) -> car::CarMeasurement {
+        let a = &self.angles;
+        car::CarMeasurement {
+            e: [self.x[0], self.x[1]],
+            e_dot: [self.x_dot[0], self.x_dot[1]],
+            f: [self.x[2], self.x[3]],
+            f_dot: [self.x_dot[2], self.x_dot[3]],
+            q: Q6::from_column_slice(&[self.x[2], self.x[3], a[0], a[1], a[2], a[3]]),
+            v: self.v,
+            phi_dot: self.phi_dot,
+        }
+    }
+}
