@@ -5,7 +5,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 VENV := .venv
 VPY := $(VENV)/bin/python
-FMU_IDS := mobman_plant mobman_controller mobman_trajectory
+FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
 .PHONY: all demo build fmus ssp model-descriptions drawings test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools wheel venv clean

@@ -9,7 +9,10 @@ FMU alone with its defaults, from closed forms written here from SPEC §1-§2 an
 - ``mobman_plant``: with no torque the plant stays at rest where it starts: its outputs are the
   forward kinematics (Eqs. 2-6) of the start configuration, all rates and the energy zero;
 - ``mobman_controller``: with its default inputs (all zero but ``theta_2``) the error and the
-  torques are zero and ``det_J_a = l_G l_1 l_2 r^2 sin(theta_2) / b`` (Eq. 12, SPEC §1).
+  torques are zero and ``det_J_a = l_G l_1 l_2 r^2 sin(theta_2) / b`` (Eq. 12, SPEC §1);
+- ``mobman_car_plant``, ``mobman_car_controller`` (SPEC §8): the same two facts for the car-like
+  platform (at rest where it starts; zero errors and torques, ``det_J = d_look r l_1 l_2
+  sin(theta_2)``).
 
 ``python -m mobman.reference --out DIR`` writes ``DIR/<id>/<id>_ref.csv``; the packager ships
 each as ``documentation/<id>_ref.csv``, and a test compares fmpy's run of every ``.fmu`` with it.
@@ -144,7 +147,51 @@ def controller(md):
     return out
 
 
-REFERENCES = {"mobman_trajectory": trajectory, "mobman_plant": plant, "mobman_controller": controller}
+def car_plant(md):
+    """Columns of the car plant FMU's default run (no torque: at rest at its start, SPEC §8)."""
+    p = _starts(md)
+    t = times(md)
+    x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
+    th1, th2 = p["theta_1_start"], p["theta_2_start"]
+    ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
+    c, s = math.cos(phi), math.sin(phi)
+    constant = {
+        "x_E": x_f + c * ax - s * ay,
+        "y_E": y_f + s * ax + c * ay,
+        "x_F": x_f,
+        "y_F": y_f,
+        "phi": phi,
+        "gamma": p["gamma_start"],
+        "theta_1": th1,
+        "theta_2": th2,
+    }
+    zero = ["x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot", "phi_dot", "omega", "gamma_dot"]
+    zero += ["theta_1_dot", "theta_2_dot", "kinetic_energy", "constraint_residual"]
+    out = {n: np.full_like(t, v) for n, v in constant.items()}
+    out.update({n: np.zeros_like(t) for n in zero})
+    return out
+
+
+def car_controller(md):
+    """Columns of the car controller FMU's default run: with its default inputs (all zero but
+    ``theta_2``) P and its reference coincide, the errors and torques are zero, and
+    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (SPEC §8)."""
+    p = _starts(md)
+    t = times(md)
+    det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * math.sin(p["theta_2"])
+    zero = ["tau_w", "tau_g", "tau_1", "tau_2", "e_x_E", "e_y_E", "e_x_P", "e_y_P"]
+    out = {n: np.zeros_like(t) for n in [*zero, "e_x_F", "e_y_F"]}
+    out["det_J"] = np.full_like(t, det)
+    return out
+
+
+REFERENCES = {
+    "mobman_trajectory": trajectory,
+    "mobman_plant": plant,
+    "mobman_controller": controller,
+    "mobman_car_plant": car_plant,
+    "mobman_car_controller": car_controller,
+}
 
 
 def reference(fmu_or_xml):

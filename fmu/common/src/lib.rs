@@ -1,7 +1,9 @@
-//! Glue shared by the plant and controller FMUs: the 13 model parameters (SPEC §1) as the first
-//! rows (value references 0..12) of their variable tables, read back as one `Params`.
+//! Glue shared by the plant and controller FMUs: the 13 model parameters (SPEC §1), or the car
+//! platform's 14 (SPEC §8), as the first rows of their variable tables, read back as one
+//! `Params` or `CarParams`.
 
 use mobman_fmi::{Error, Values, Variable};
+use mobman_model::car_dynamics::CarParams;
 use mobman_model::Params;
 
 /// Value references of the parameter rows (the index in `Params::NAMES`).
@@ -29,38 +31,92 @@ pub mod vr {
 /// Number of model-parameter rows at the head of a table.
 pub const N_PARAMS: u32 = 13;
 
-/// The parameter rows, value references `0..13`, with SPEC names, units, defaults and the
-/// physical ranges the model enforces.
-pub const fn parameter_rows() -> [Variable; 13] {
-    let mut rows = [Variable::parameter("", 0, 0.0, "", ""); 13];
+/// Parameter rows `0..H` from a parameter set's names, defaults, ranges, units and meanings.
+const fn parameter_rows_of<const H: usize>(
+    names: &[&'static str; H],
+    defaults: &[f64; H],
+    ranges: &[(f64, f64); H],
+    units: &[&'static str; H],
+    descriptions: &[&'static str; H],
+) -> [Variable; H] {
+    let mut rows = [Variable::parameter("", 0, 0.0, "", ""); H];
     let mut i = 0;
-    while i < 13 {
+    while i < H {
         rows[i] = Variable::bounded_parameter(
-            Params::NAMES[i],
+            names[i],
             i as u32,
-            Params::DEFAULTS[i],
-            Params::RANGES[i].0,
-            Params::RANGES[i].1,
-            Params::UNITS[i],
-            Params::DESCRIPTIONS[i],
+            defaults[i],
+            ranges[i].0,
+            ranges[i].1,
+            units[i],
+            descriptions[i],
         );
         i += 1;
     }
     rows
 }
 
-/// A whole table: the parameter rows, then `tail` (whose first value reference is 13). Built at
-/// compile time, so the table needs no heap (nothing to leak when the library is unloaded).
-pub const fn table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
-    assert!(N == 13 + tail.len(), "N must be 13 + the number of rows");
-    let head = parameter_rows();
+/// The parameter rows, value references `0..13`, with SPEC names, units, defaults and the
+/// physical ranges the model enforces.
+pub const fn parameter_rows() -> [Variable; 13] {
+    parameter_rows_of(
+        &Params::NAMES,
+        &Params::DEFAULTS,
+        &Params::RANGES,
+        &Params::UNITS,
+        &Params::DESCRIPTIONS,
+    )
+}
+
+/// The car-like FMUs' parameter rows (SPEC §8), value references `0..14`.
+pub const fn car_parameter_rows() -> [Variable; 14] {
+    parameter_rows_of(
+        &CarParams::NAMES,
+        &CarParams::DEFAULTS,
+        &CarParams::RANGES,
+        &CarParams::UNITS,
+        &CarParams::DESCRIPTIONS,
+    )
+}
+
+/// `head` then `tail`, at compile time, so the table needs no heap (nothing to leak when the
+/// library is unloaded).
+const fn join<const H: usize, const N: usize>(
+    head: [Variable; H],
+    tail: &[Variable],
+) -> [Variable; N] {
+    assert!(
+        N == H + tail.len(),
+        "N must be the head's rows + the number of rows"
+    );
     let mut out = [head[0]; N];
     let mut i = 0;
     while i < N {
-        out[i] = if i < 13 { head[i] } else { tail[i - 13] };
+        out[i] = if i < H { head[i] } else { tail[i - H] };
         i += 1;
     }
     out
+}
+
+/// A whole table: the parameter rows, then `tail` (whose first value reference is 13).
+pub const fn table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
+    join(parameter_rows(), tail)
+}
+
+/// A car-like table: its 14 parameter rows, then `tail` (first value reference 14).
+pub const fn car_table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
+    join(car_parameter_rows(), tail)
+}
+
+/// Number of car-like parameter rows at the head of a car table.
+pub const N_CAR_PARAMS: u32 = 14;
+
+/// The car-like parameters as currently set, validated (refused naming the parameter at fault).
+pub fn car_params(v: &Values) -> Result<CarParams, Error> {
+    let p = CarParams::from_array(v.reals::<14>(0u32));
+    p.validate()
+        .map(|_| p)
+        .map_err(|e| Error::refused(e.to_string()))
 }
 
 /// The parameters as currently set, validated (refused naming the parameter at fault).

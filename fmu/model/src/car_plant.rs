@@ -2,6 +2,7 @@
 //! (SPEC §8, `mobman_car_plant` outputs). The integration is the differential drive's
 //! ([`integrator`]: Butcher's order-6 Runge-Kutta on equal substeps), on the car's 10 states.
 
+use crate::car_control;
 use crate::car_dynamics::{self as car, CarParams, Q6};
 use crate::dynamics::DynamicsError;
 use crate::integrator::{self, OdeState};
@@ -110,8 +111,8 @@ impl CarOutputs {
         let (q, v) = (&x.q, &x.v);
         let q_dot = car::s_matrix(q, p) * v;
         // E's rows of the look-ahead output do not depend on the look-ahead distance.
-        let e = car::output(q, p, 1.0);
-        let e_dot = car::j_matrix(q, p, 1.0) * v;
+        let e = car_control::output(q, p, 1.0);
+        let e_dot = car_control::j_matrix(q, p, 1.0) * v;
         let res = car::constraint_residual(q, &q_dot, p);
         CarOutputs {
             x: V4::new(e[0], e[1], q[0], q[1]),
@@ -143,9 +144,9 @@ impl CarOutputs {
     }
 
     /// What the car-like controller reads of them.
-    pub fn measurement(&self) -> car::CarMeasurement {
+    pub fn measurement(&self) -> car_control::CarMeasurement {
         let a = &self.angles;
-        car::CarMeasurement {
+        car_control::CarMeasurement {
             e: [self.x[0], self.x[1]],
             e_dot: [self.x_dot[0], self.x_dot[1]],
             f: [self.x[2], self.x[3]],

@@ -19,12 +19,14 @@
 //! | Eq. (18)-(19): `S(q)` | [`dynamics::s_matrix`], [`dynamics::s_dot`] |
 //! | Eq. (20)-(21): `M*`, `V*`, `E* = I` | [`dynamics::m_star`], [`dynamics::v_star`], [`dynamics::forward_dynamics`] |
 //! | SPEC §8: car-like `A`, `S`, `E`, `M`, `V`, `M*`, `V*` | [`car_dynamics`] |
+//! | SPEC §8: look-ahead output `[E, P]`, its `J`, the controller | [`car_control`] |
 //! | SPEC §8: the car plant's state, its step and outputs | [`car_plant`] |
 //! | Eq. (22): `M_bar`, `V_bar` | [`operational::m_bar`], [`operational::v_bar`] |
 //! | Eq. (23)-(24), (26) | [`controller::Controller::control`] |
 //! | Eq. (25), (27)-(28) | [`controller::error_disturbance`] |
 
 pub mod arm;
+pub mod car_control;
 pub mod car_dynamics;
 pub mod car_like;
 pub mod car_plant;

@@ -4,6 +4,7 @@
 //! solution of the 6-dof system whose `V` comes from finite differences of the Lagrangian, and
 //! energy conservation and the work of the torques over 8 s.
 
+use mobman_model::car_control as cc;
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};
 use mobman_model::V4;
 use nalgebra::{DMatrix, DVector, Matrix6};
@@ -219,19 +220,19 @@ fn the_look_ahead_jacobian_is_the_derivative_of_the_output_and_its_determinant_i
         let s = car::s_matrix(&q, &p);
         let h = 1e-6;
         // x_dot = J v: central differences of the output along q_dot = S v.
-        let fd = (car::output(&(q + h * s * v), &p, d) - car::output(&(q - h * s * v), &p, d))
-            / (2.0 * h);
-        let j = car::j_matrix(&q, &p, d);
+        let fd =
+            (cc::output(&(q + h * s * v), &p, d) - cc::output(&(q - h * s * v), &p, d)) / (2.0 * h);
+        let j = cc::j_matrix(&q, &p, d);
         assert!(
             (fd - j * v).amax() <= 1e-8 * v.amax().max(1.0),
             "J v: {fd} vs {}",
             j * v
         );
         // J_dot v: central differences of J(q(t)) v along the motion.
-        let jd = (car::j_matrix(&(q + h * s * v), &p, d) - car::j_matrix(&(q - h * s * v), &p, d))
+        let jd = (cc::j_matrix(&(q + h * s * v), &p, d) - cc::j_matrix(&(q - h * s * v), &p, d))
             / (2.0 * h)
             * v;
-        let an = car::j_dot_v(&q, &v, &p, d);
+        let an = cc::j_dot_v(&q, &v, &p, d);
         assert!(
             (jd - an).amax() <= 1e-6 * jd.amax().max(1.0),
             "J_dot v: {jd} vs {an}"
@@ -247,7 +248,7 @@ fn the_look_ahead_jacobian_is_the_derivative_of_the_output_and_its_determinant_i
 }
 
 /// A smooth reference: F along a wave, E ahead of it within the arm's reach.
-fn reference(t: f64) -> car::CarReference {
+fn reference(t: f64) -> cc::CarReference {
     let (s, c) = (0.5 * t).sin_cos();
     let f = [0.3 * t, 0.2 * s];
     let f_dot = [0.3, 0.1 * c];
@@ -260,7 +261,7 @@ fn reference(t: f64) -> car::CarReference {
     let n_dot = f_dot[0] * f_dddot[1] - f_dot[1] * f_dddot[0];
     let d_dot = 2.0 * (f_dot[0] * f_ddot[0] + f_dot[1] * f_ddot[1]);
     let (st, ct) = t.sin_cos();
-    car::CarReference {
+    cc::CarReference {
         e: [f[0] + 0.4 + 0.05 * st, f[1] + 0.3 + 0.05 * ct],
         e_dot: [f_dot[0] + 0.05 * ct, f_dot[1] - 0.05 * st],
         e_ddot: [f_ddot[0] - 0.05 * st, f_ddot[1] - 0.05 * ct],
@@ -273,11 +274,11 @@ fn reference(t: f64) -> car::CarReference {
     }
 }
 
-fn measure(q: &Q6, v: &V4, p: &CarParams, d: f64) -> car::CarMeasurement {
-    let x = car::output(q, p, d);
-    let x_dot = car::j_matrix(q, p, d) * v;
+fn measure(q: &Q6, v: &V4, p: &CarParams, d: f64) -> cc::CarMeasurement {
+    let x = cc::output(q, p, d);
+    let x_dot = cc::j_matrix(q, p, d) * v;
     let q_dot = car::s_matrix(q, p) * v;
-    car::CarMeasurement {
+    cc::CarMeasurement {
         e: [x[0], x[1]],
         e_dot: [x_dot[0], x_dot[1]],
         f: [q[0], q[1]],
@@ -306,11 +307,11 @@ fn with_exact_parameters_the_errors_of_e_and_p_are_the_designed_ones() {
     ]);
     let mut v = V4::zeros();
     let tau_of = |q: &Q6, v: &V4, t: f64| {
-        car::control(&measure(q, v, &p, d), &reference(t), &p, k_p, k_v, d).unwrap()
+        cc::control(&measure(q, v, &p, d), &reference(t), &p, k_p, k_v, d).unwrap()
     };
     let first = tau_of(&q, &v, 0.0);
     let e0 = first.e;
-    let x_dot0 = car::j_matrix(&q, &p, d) * v;
+    let x_dot0 = cc::j_matrix(&q, &p, d) * v;
     let r = reference(0.0);
     let (ub, nb) = ((r.beta.cos(), r.beta.sin()), (-r.beta.sin(), r.beta.cos()));
     let pd_dot = [

@@ -265,7 +265,8 @@ fn table(dd: bool) -> Vec<(&'static str, Probe, Vec<S>)> {
 /// with a message naming the call, and the instance unchanged (a state query still answers).
 pub fn state_machine(spec: &Spec) {
     let fmu = Fmu3::load(spec.id);
-    let dd = !fmu.names("input").is_empty();
+    // As the model description declares it (the importer decides by it too).
+    let dd = fmu.xml.contains("providesDirectionalDerivatives=\"true\"");
     let mut cells = 0;
     for (name, probe, allowed) in table(dd) {
         for s in STATES {

@@ -20,7 +20,13 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 /// The model identifiers of the FMUs of this repository.
-pub const FMU_IDS: [&str; 3] = ["mobman_plant", "mobman_controller", "mobman_trajectory"];
+pub const FMU_IDS: [&str; 5] = [
+    "mobman_plant",
+    "mobman_controller",
+    "mobman_trajectory",
+    "mobman_car_plant",
+    "mobman_car_controller",
+];
 
 /// The repository root (two levels above this crate).
 pub fn repo_root() -> PathBuf {

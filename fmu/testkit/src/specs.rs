@@ -121,5 +121,102 @@ pub const TRAJECTORY: Spec = Spec {
     failing_inputs: &[],
 };
 
-/// The three, in the order of [`crate::FMU_IDS`].
-pub const ALL: [Spec; 3] = [PLANT, CONTROLLER, TRAJECTORY];
+/// [`plant_torques`] by the car plant's input names.
+pub fn car_plant_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    let u = plant_torques(k, which);
+    vec![
+        ("tau_w", u[0]),
+        ("tau_g", 0.1 * u[1]),
+        ("tau_1", u[2]),
+        ("tau_2", u[3]),
+    ]
+}
+
+pub const CAR_PLANT: Spec = Spec {
+    id: "mobman_car_plant",
+    inputs: car_plant_inputs,
+    // SPEC §8: with J_s = 0 the reduced inertia is singular.
+    bad_parameter: ("J_s", 0.0, "J_s"),
+    failing_inputs: &[
+        ("tau_w", 1e300),
+        ("tau_g", 1e300),
+        ("tau_1", 1e300),
+        ("tau_2", 1e300),
+    ],
+};
+
+/// The car controller's measurement inputs (the car plant's outputs), in the order of
+/// [`car_controller_values`].
+pub const CAR_MEASUREMENT: [&str; 17] = [
+    "x_E",
+    "y_E",
+    "x_F",
+    "y_F",
+    "x_E_dot",
+    "y_E_dot",
+    "x_F_dot",
+    "y_F_dot",
+    "phi",
+    "gamma",
+    "theta_1",
+    "theta_2",
+    "phi_dot",
+    "omega",
+    "gamma_dot",
+    "theta_1_dot",
+    "theta_2_dot",
+];
+
+/// The car controller's reference inputs, after the measurement.
+pub const CAR_REFERENCE: [&str; 15] = [
+    "x_E_d",
+    "y_E_d",
+    "x_F_d",
+    "y_F_d",
+    "x_E_dot_d",
+    "y_E_dot_d",
+    "x_F_dot_d",
+    "y_F_dot_d",
+    "x_E_ddot_d",
+    "y_E_ddot_d",
+    "x_F_ddot_d",
+    "y_F_ddot_d",
+    "beta_d",
+    "beta_dot_d",
+    "beta_ddot_d",
+];
+
+/// A measurement and a reference that change with `k` (`theta_2`, entry 11, off the singularity).
+pub fn car_controller_values(k: usize, which: usize) -> Vec<f64> {
+    let t = k as f64 * 1e-3 + which as f64;
+    (0..32)
+        .map(|i| {
+            if i == 11 {
+                -0.6 + 0.1 * t.sin()
+            } else {
+                0.3 * (t + i as f64).sin()
+            }
+        })
+        .collect()
+}
+
+pub fn car_controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    CAR_MEASUREMENT
+        .iter()
+        .chain(CAR_REFERENCE.iter())
+        .copied()
+        .zip(car_controller_values(k, which))
+        .collect()
+}
+
+pub const CAR_CONTROLLER: Spec = Spec {
+    id: "mobman_car_controller",
+    inputs: car_controller_inputs,
+    // SPEC §8: P must be ahead of the wheel.
+    bad_parameter: ("d_look", 0.0, "d_look"),
+    // Memoryless, its steps cannot fail.
+    failing_inputs: &[],
+};
+
+/// Every FMU, in the order of [`crate::FMU_IDS`].
+pub const ALL: [Spec; 5] = [PLANT, CONTROLLER, TRAJECTORY, CAR_PLANT, CAR_CONTROLLER];

@@ -1,0 +1,233 @@
+//! `mobman_car_controller`: the look-ahead model-based controller of the car-like platform
+//! (SPEC §8: the paper's Eqs. 22-24 on the output `[E, P]`) as a co-simulation FMU (FMI 2.0 and
+//! 3.0), with its own parameter estimates. Direct feedthrough: the torques answer the inputs set
+//! at the same communication point.
+
+use mobman_fmi::Result;
+use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
+use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
+use mobman_model::car_control::{split_inputs, CarController, D_LOOK_DEFAULT};
+use mobman_model::controller::{DAMPING_THRESHOLD, GAIN_RANGE};
+use mobman_model::params::LENGTH_RANGE;
+use serde::{Deserialize, Serialize};
+
+/// Number of inputs: the car plant's 17 measured outputs, 12 reference rows, 3 of `beta_d`.
+const N_INPUTS: usize = 32;
+
+/// Every input: the torques depend on all of them.
+const ALL_INPUTS: &[u32] = &{
+    let mut a = [0u32; N_INPUTS];
+    let mut i = 0;
+    while i < N_INPUTS {
+        a[i] = Vr::x_E as u32 + i as u32;
+        i += 1;
+    }
+    a
+};
+/// Every parameter and input: what the initial torques depend on.
+const ALL_KNOWNS: &[u32] = &{
+    let mut a = [0u32; N_INPUTS + 17];
+    let mut i = 0;
+    while i < a.len() {
+        a[i] = i as u32;
+        i += 1;
+    }
+    a
+};
+const _: () = assert!(
+    Vr::x_E as u32 == 17 && Vr::beta_ddot_d as u32 == 17 + N_INPUTS as u32 - 1,
+    "parameters are rows 0..17, inputs 17..49"
+);
+/// `det J = d_look r l_1 l_2 sin(theta_2)`.
+const DET_DEPS: &[u32] = &[7, 10, 11, Vr::d_look as u32, Vr::theta_2 as u32];
+
+/// What an error output depends on: the measured and the desired coordinate.
+const fn pair(a: Vr, b: Vr) -> Deps {
+    Deps::On(match (a, b) {
+        (Vr::x_E, _) => &[Vr::x_E as u32, Vr::x_E_d as u32],
+        (Vr::y_E, _) => &[Vr::y_E as u32, Vr::y_E_d as u32],
+        (Vr::x_F, _) => &[Vr::x_F as u32, Vr::x_F_d as u32],
+        _ => &[Vr::y_F as u32, Vr::y_F_d as u32],
+    })
+}
+/// P's error depends on F and beta, measured and desired.
+const P_DEPS: &[u32] = &[
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    Vr::phi as u32,
+    Vr::gamma as u32,
+    Vr::x_F_d as u32,
+    Vr::y_F_d as u32,
+    Vr::beta_d as u32,
+];
+const P_INITIAL: &[u32] = &[
+    Vr::d_look as u32,
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    Vr::phi as u32,
+    Vr::gamma as u32,
+    Vr::x_F_d as u32,
+    Vr::y_F_d as u32,
+    Vr::beta_d as u32,
+];
+
+variables! {
+    pub enum Vr = N_CAR_PARAMS, pub const ROWS {
+        k_p = bounded_parameter(36.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s2", "Position gain, K_p = k_p I"),
+        k_v = bounded_parameter(12.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s", "Velocity gain, K_v = k_v I"),
+        d_look = bounded_parameter(D_LOOK_DEFAULT, LENGTH_RANGE.0, LENGTH_RANGE.1, "m", "Look-ahead distance: P = F + d_look (cos beta, sin beta), ahead of the front wheel (> 0)"),
+        x_E = input(0.0, "m", "Measured end effector x"),
+        y_E = input(0.0, "m", "Measured end effector y"),
+        x_F = input(0.0, "m", "Measured arm base (front wheel) x"),
+        y_F = input(0.0, "m", "Measured arm base (front wheel) y"),
+        x_E_dot = input(0.0, "m/s", "Measured end effector x velocity"),
+        y_E_dot = input(0.0, "m/s", "Measured end effector y velocity"),
+        x_F_dot = input(0.0, "m/s", "Measured arm base x velocity"),
+        y_F_dot = input(0.0, "m/s", "Measured arm base y velocity"),
+        phi = input(0.0, "rad", "Measured platform heading"),
+        gamma = input(0.0, "rad", "Measured steering angle"),
+        theta_1 = input(0.0, "rad", "Measured shoulder angle"),
+        theta_2 = input(-0.5, "rad", "Measured elbow angle"),
+        phi_dot = input(0.0, "rad/s", "Measured platform rotation rate"),
+        omega = input(0.0, "rad/s", "Measured front-wheel rate"),
+        gamma_dot = input(0.0, "rad/s", "Measured steering rate"),
+        theta_1_dot = input(0.0, "rad/s", "Measured shoulder rate"),
+        theta_2_dot = input(0.0, "rad/s", "Measured elbow rate"),
+        x_E_d = input(0.0, "m", "Desired end effector x"),
+        y_E_d = input(0.0, "m", "Desired end effector y"),
+        x_F_d = input(0.0, "m", "Desired arm base x"),
+        y_F_d = input(0.0, "m", "Desired arm base y"),
+        x_E_dot_d = input(0.0, "m/s", "Desired end effector x velocity"),
+        y_E_dot_d = input(0.0, "m/s", "Desired end effector y velocity"),
+        x_F_dot_d = input(0.0, "m/s", "Desired arm base x velocity"),
+        y_F_dot_d = input(0.0, "m/s", "Desired arm base y velocity"),
+        x_E_ddot_d = input(0.0, "m/s2", "Desired end effector x acceleration"),
+        y_E_ddot_d = input(0.0, "m/s2", "Desired end effector y acceleration"),
+        x_F_ddot_d = input(0.0, "m/s2", "Desired arm base x acceleration"),
+        y_F_ddot_d = input(0.0, "m/s2", "Desired arm base y acceleration"),
+        beta_d = input(0.0, "rad", "Desired direction of travel of F"),
+        beta_dot_d = input(0.0, "rad/s", "Time derivative of beta_d"),
+        beta_ddot_d = input(0.0, "rad/s2", "Second time derivative of beta_d"),
+        tau_w = output("N.m", "Front-wheel drive torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_g = output("N.m", "Steering torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_1 = output("N.m", "Shoulder torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        tau_2 = output("N.m", "Elbow torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+        e_x_E = output("m", "Error x_E_d - x_E (designed)", pair(Vr::x_E, Vr::x_E_d), pair(Vr::x_E, Vr::x_E_d)),
+        e_y_E = output("m", "Error y_E_d - y_E (designed)", pair(Vr::y_E, Vr::y_E_d), pair(Vr::y_E, Vr::y_E_d)),
+        e_x_P = output("m", "Error x_P_d - x_P of the look-ahead point (designed)", Deps::On(P_DEPS), Deps::On(P_INITIAL)),
+        e_y_P = output("m", "Error y_P_d - y_P of the look-ahead point (designed)", Deps::On(P_DEPS), Deps::On(P_INITIAL)),
+        e_x_F = output("m", "Error x_F_d - x_F (monitor: internal dynamics, not designed)", pair(Vr::x_F, Vr::x_F_d), pair(Vr::x_F, Vr::x_F_d)),
+        e_y_F = output("m", "Error y_F_d - y_F (monitor: internal dynamics, not designed)", pair(Vr::y_F, Vr::y_F_d), pair(Vr::y_F, Vr::y_F_d)),
+        det_J = output("m4", "det J = d_look r l_1 l_2 sin(theta_2) of the estimated model, singularity monitor", Deps::On(&[Vr::theta_2 as u32]), Deps::On(DET_DEPS)),
+    }
+}
+
+static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "mobman_car_controller",
+    model_name: "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
+    description: "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (SPEC §8, after Papadopoulos & Poulakakis Eqs. 22-24)",
+    default_experiment: (0.0, 8.0, 0.001),
+};
+
+/// The controller with its estimates, and whether the singularity warning was given.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct CarControllerFmu {
+    /// `[estimates (14), k_p, k_v, d_look]`, set when initialization ends.
+    settings: Option<[f64; 17]>,
+    warned: bool,
+}
+
+impl CarControllerFmu {
+    fn controller(&self) -> Result<CarController> {
+        let s = self
+            .settings
+            .ok_or_else(|| Error::failed("the car controller is not initialized"))?;
+        Ok(CarController {
+            params: mobman_model::car_dynamics::CarParams::from_array(std::array::from_fn(|i| {
+                s[i]
+            })),
+            k_p: s[14],
+            k_v: s[15],
+            d_look: s[16],
+        })
+    }
+
+    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+        let c = self.controller()?;
+        let (m, r) = split_inputs(&v.reals::<N_INPUTS>(Vr::x_E));
+        let sin_theta_2 = mobman_model::math::sin(m.q[5]);
+        if sin_theta_2.abs() < DAMPING_THRESHOLD && !self.warned {
+            self.warned = true;
+            log.warning(&format!(
+                "t = {t}: |sin theta_2| = {:.3e} is below {DAMPING_THRESHOLD} (theta_2 = {} rad): \
+                 the arm is near its singularity, where det J = d_look r l_1 l_2 sin(theta_2) \
+                 vanishes and the torques grow without bound (warned once)",
+                sin_theta_2.abs(),
+                m.q[5],
+            ));
+        }
+        let out = c.control(&m, &r).map_err(|e| {
+            Error::refused(format!(
+                "t = {t}: no torques: {e} (theta_2 = {} rad)",
+                m.q[5]
+            ))
+        })?;
+        if !out.tau.iter().all(|x| x.is_finite()) {
+            return Err(Error::refused(format!(
+                "the torques are not finite at t = {t}: {:?}",
+                out.tau.as_slice()
+            )));
+        }
+        v.set_reals(Vr::tau_w, out.tau.as_slice());
+        v.set_reals(Vr::e_x_E, out.e.as_slice());
+        v.set_reals(Vr::e_x_F, &out.e_f);
+        v.set_real(Vr::det_J, out.det_j);
+        Ok(())
+    }
+}
+
+impl Model for CarControllerFmu {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        &TABLE
+    }
+
+    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+        let p = car_params(v).map_err(|e| e.context("estimate"))?;
+        let c = CarController {
+            k_p: v.real(Vr::k_p),
+            k_v: v.real(Vr::k_v),
+            d_look: v.real(Vr::d_look),
+            ..CarController::new(p)
+        };
+        c.validate().map_err(|e| Error::refused(e.to_string()))?;
+        let mut settings = [0.0; 17];
+        settings[..14].copy_from_slice(&p.to_array());
+        settings[14..].copy_from_slice(&[c.k_p, c.k_v, c.d_look]);
+        *self = CarControllerFmu {
+            settings: Some(settings),
+            warned: false,
+        };
+        self.compute(v, t, log)
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+        self.compute(v, t, log)
+    }
+
+    fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
+        // Memoryless: the outputs already answer the inputs held since t.
+        Ok(())
+    }
+}
+
+/// The FMU's readme (equations and use), shipped as its documentation.
+pub const README: &str = include_str!("../README.md");
+
+mobman_fmi2::export_fmu!(CarControllerFmu);
+mobman_fmi3::export_fmu!(CarControllerFmu);

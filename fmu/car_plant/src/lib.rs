@@ -1,0 +1,189 @@
+//! `mobman_car_plant`: the reduced nonholonomic dynamics of the car-like (tricycle) mobile
+//! manipulator (SPEC §8) as a co-simulation FMU (FMI 2.0 and 3.0). Thin glue: the physics is
+//! `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the shared layer.
+
+use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
+use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
+use mobman_model::car_dynamics::{CarParams, Q6};
+use mobman_model::car_plant::{self, CarOutputs, CarState};
+use mobman_model::dynamics::DynamicsError;
+use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
+use mobman_model::V4;
+use serde::{Deserialize, Serialize};
+
+/// What E's initial position depends on: the arm's lengths and the start pose.
+const E_START: &[u32] = &[
+    10, // l_1
+    11, // l_2
+    Vr::x_F_start as u32,
+    Vr::y_F_start as u32,
+    Vr::phi_start as u32,
+    Vr::theta_1_start as u32,
+    Vr::theta_2_start as u32,
+];
+const _: () = assert!(
+    Vr::x_F_start as u32 == N_CAR_PARAMS,
+    "the car parameters are rows 0..14 (l_1 = 10, l_2 = 11)"
+);
+
+variables! {
+    pub enum Vr = N_CAR_PARAMS, pub const ROWS {
+        // SPEC §8's plant start: at rest at the car-like plan's q_d(0) plus SPEC §2's offset
+        // (0.02 m, -0.02 m, 0, +2°, -2° on x_F, y_F, phi, theta_1, theta_2), the fork along the
+        // first motion: gamma = beta_d(0) - phi_d(0) = -180°. A test checks them against the plan.
+        x_F_start = parameter(0.40029294983601593, "m", "Start of x_F (at rest)"),
+        y_F_start = parameter(-0.14889241727506783, "m", "Start of y_F (at rest)"),
+        phi_start = parameter(2.0943951023931953, "rad", "Start heading (at rest)"),
+        gamma_start = parameter(-std::f64::consts::PI, "rad", "Start steering angle (at rest; continuous, never wrapped)"),
+        theta_1_start = parameter(-0.4886921905584099, "rad", "Start shoulder angle (at rest)"),
+        theta_2_start = parameter(-0.3839724354387566, "rad", "Start elbow angle (at rest)"),
+        max_step = bounded_parameter(DEFAULT_MAX_STEP, MIN_MAX_STEP, f64::INFINITY, "s", "Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps"),
+        tau_w = input(0.0, "N.m", "Front-wheel drive torque, held over the step"),
+        tau_g = input(0.0, "N.m", "Steering torque (platform on fork), held over the step"),
+        tau_1 = input(0.0, "N.m", "Shoulder torque, held over the step"),
+        tau_2 = input(0.0, "N.m", "Elbow torque, held over the step"),
+        x_E = output("m", "End effector x", Deps::None, Deps::On(E_START)),
+        y_E = output("m", "End effector y", Deps::None, Deps::On(E_START)),
+        x_F = output("m", "Arm base F (front wheel) x", Deps::None, Deps::On(&[Vr::x_F_start as u32])),
+        y_F = output("m", "Arm base F (front wheel) y", Deps::None, Deps::On(&[Vr::y_F_start as u32])),
+        x_E_dot = output("m/s", "End effector x velocity", Deps::None, Deps::None),
+        y_E_dot = output("m/s", "End effector y velocity", Deps::None, Deps::None),
+        x_F_dot = output("m/s", "Arm base x velocity", Deps::None, Deps::None),
+        y_F_dot = output("m/s", "Arm base y velocity", Deps::None, Deps::None),
+        phi = output("rad", "Platform heading", Deps::None, Deps::On(&[Vr::phi_start as u32])),
+        gamma = output("rad", "Steering angle (continuous, never wrapped)", Deps::None, Deps::On(&[Vr::gamma_start as u32])),
+        theta_1 = output("rad", "Shoulder angle, from the heading", Deps::None, Deps::On(&[Vr::theta_1_start as u32])),
+        theta_2 = output("rad", "Elbow angle", Deps::None, Deps::On(&[Vr::theta_2_start as u32])),
+        phi_dot = output("rad/s", "Platform rotation rate r omega sin(gamma) / l", Deps::None, Deps::None),
+        omega = output("rad/s", "Front-wheel rate", Deps::None, Deps::None),
+        gamma_dot = output("rad/s", "Steering rate", Deps::None, Deps::None),
+        theta_1_dot = output("rad/s", "Shoulder rate", Deps::None, Deps::None),
+        theta_2_dot = output("rad/s", "Elbow rate", Deps::None, Deps::None),
+        kinetic_energy = output("J", "Kinetic energy 1/2 v^T M* v", Deps::None, Deps::None),
+        // Both rows of A(q) S(q) v vanish identically: what it shows is rounding.
+        constraint_residual = output("m/s", "Nonholonomic constraint residual: the larger of the two rows of A(q) q_dot", Deps::None, Deps::None),
+    }
+}
+
+static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
+
+static INFO: ModelInfo = ModelInfo {
+    model_identifier: "mobman_car_plant",
+    model_name: "mobman car plant: car-like (tricycle) mobile manipulator",
+    description: "Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (SPEC §8, after Papadopoulos & Poulakakis)",
+    default_experiment: (0.0, 8.0, 0.001),
+};
+
+/// The car plant: true parameters, the 10 states and the substep.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub struct CarPlant {
+    #[serde(with = "params_as_array")]
+    params: CarParams,
+    state: CarState,
+    max_step: f64,
+}
+
+/// `CarParams` in the FMU's order (the model crate keeps serde out of its parameter types).
+mod params_as_array {
+    use mobman_model::car_dynamics::CarParams;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(p: &CarParams, s: S) -> Result<S::Ok, S::Error> {
+        p.to_array().serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<CarParams, D::Error> {
+        Ok(CarParams::from_array(<[f64; 14]>::deserialize(d)?))
+    }
+}
+
+impl CarPlant {
+    /// Writes the outputs of the current state; outputs that overflow are a failed step, never
+    /// a NaN handed to the importer.
+    fn write_outputs(&self, v: &mut Values) -> mobman_fmi::Result {
+        let o = CarOutputs::new(&self.state, &self.params);
+        if !o.is_finite() {
+            return Err(Error::failed(
+                "the car plant's outputs overflow (the torques drove the rates beyond f64's range)",
+            ));
+        }
+        v.set_reals(Vr::x_E, &o.to_array());
+        Ok(())
+    }
+}
+
+impl Model for CarPlant {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        &TABLE
+    }
+
+    fn initialize(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        _log: &mut mobman_fmi::Logger,
+    ) -> mobman_fmi::Result {
+        let p = car_params(v)?;
+        let max_step = v.real(Vr::max_step);
+        if max_step.is_nan() || max_step < MIN_MAX_STEP {
+            return Err(Error::refused(format!(
+                "parameter max_step = {max_step} s is below its minimum {MIN_MAX_STEP} s"
+            )));
+        }
+        let q: [f64; 6] = v.reals(Vr::x_F_start);
+        if let Some(i) = q.iter().position(|x| !x.is_finite()) {
+            return Err(Error::refused(format!(
+                "start value {} = {} is not finite",
+                ROWS[i].name, q[i]
+            )));
+        }
+        *self = CarPlant {
+            params: p,
+            state: CarState::at_rest(Q6::from(q)),
+            max_step,
+        };
+        self.write_outputs(v)
+    }
+
+    fn update_outputs(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        _log: &mut mobman_fmi::Logger,
+    ) -> mobman_fmi::Result {
+        // No output depends on the torques.
+        self.write_outputs(v)
+    }
+
+    fn do_step(
+        &mut self,
+        v: &mut Values,
+        _t: f64,
+        h: f64,
+        _log: &mut mobman_fmi::Logger,
+    ) -> mobman_fmi::Result {
+        let tau = V4::from(v.reals::<4>(Vr::tau_w));
+        let next = car_plant::advance_held(&self.state, h, self.max_step, &tau, &self.params)
+            .map_err(|e| match e {
+                // Refused before any work: the instance stays as it was.
+                DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep(_) => {
+                    Error::new(Kind::TooMuchWork, e.to_string())
+                }
+                _ => Error::failed(format!(
+                    "the car plant integration failed over h = {h}: {e}"
+                )),
+            })?;
+        self.state = next;
+        self.write_outputs(v)
+    }
+}
+
+/// The FMU's readme (equations and use), shipped as its documentation.
+pub const README: &str = include_str!("../README.md");
+
+mobman_fmi2::export_fmu!(CarPlant);
+mobman_fmi3::export_fmu!(CarPlant);

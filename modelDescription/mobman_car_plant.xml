@@ -1,0 +1,223 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" guid="{a6f768a5-4238-5735-826e-d22d3f1203a0}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (SPEC §8, after Papadopoulos &amp; Poulakakis)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings (fmi2Warning)"/>
+    <Category name="logStatusDiscard" description="Discarded steps (fmi2Discard)"/>
+    <Category name="logStatusError" description="Errors (fmi2Error); always logged"/>
+    <Category name="logStatusFatal" description="Fatal errors (fmi2Fatal); always logged"/>
+    <Category name="logStatusPending" description="Pending asynchronous steps (never used: steps are synchronous)"/>
+    <Category name="logFmiCall" description="Every fmi2 call with its arguments"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="m_0" valueReference="0" description="Platform mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="50" unit="kg" min="0.000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_1" valueReference="1" description="Upper-arm mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4" unit="kg" min="0.000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_2" valueReference="2" description="Forearm mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.5" unit="kg" min="0.000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_0" valueReference="3" description="Platform moment of inertia about its centre of mass G" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.417" unit="kg.m2" min="0.000000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_1" valueReference="4" description="Upper-arm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.03" unit="kg.m2" min="0.000000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_2" valueReference="5" description="Forearm moment of inertia about its centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.036" unit="kg.m2" min="0.000000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_s" valueReference="6" description="Steering fork moment of inertia about the steering axis (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.05" unit="kg.m2" min="0.000000001" max="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="7" description="Front (driven and steered) wheel radius" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="8" description="Wheelbase: from F (front wheel, steering axis) back to the rear axle" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_G" valueReference="9" description="Distance from the platform&apos;s centre of mass G forward to F" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_1" valueReference="10" description="Upper-arm length" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_2" valueReference="11" description="Forearm length" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.35" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c1" valueReference="12" description="Shoulder to upper-arm centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.15" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c2" valueReference="13" description="Elbow to forearm centre of mass" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.175" unit="m" min="0.0001" max="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F_start" valueReference="14" description="Start of x_F (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.40029294983601593" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F_start" valueReference="15" description="Start of y_F (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.14889241727506783" unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_start" valueReference="16" description="Start heading (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.0943951023931953" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_start" valueReference="17" description="Start steering angle (at rest; continuous, never wrapped)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-3.141592653589793" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1_start" valueReference="18" description="Start shoulder angle (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.4886921905584099" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2_start" valueReference="19" description="Start elbow angle (at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.3839724354387566" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="20" description="Largest internal integration substep (order-6 Runge-Kutta); a step may take at most 100000 substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.005" unit="s" min="0.000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_w" valueReference="21" description="Front-wheel drive torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_g" valueReference="22" description="Steering torque (platform on fork), held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_1" valueReference="23" description="Shoulder torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_2" valueReference="24" description="Elbow torque, held over the step" causality="input" variability="continuous">
+      <Real start="0" unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_E" valueReference="25" description="End effector x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_E" valueReference="26" description="End effector y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F" valueReference="27" description="Arm base F (front wheel) x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F" valueReference="28" description="Arm base F (front wheel) y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_E_dot" valueReference="29" description="End effector x velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_E_dot" valueReference="30" description="End effector y velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_F_dot" valueReference="31" description="Arm base x velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_F_dot" valueReference="32" description="Arm base y velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="33" description="Platform heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma" valueReference="34" description="Steering angle (continuous, never wrapped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1" valueReference="35" description="Shoulder angle, from the heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2" valueReference="36" description="Elbow angle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_dot" valueReference="37" description="Platform rotation rate r omega sin(gamma) / l" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="38" description="Front-wheel rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_dot" valueReference="39" description="Steering rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_1_dot" valueReference="40" description="Shoulder rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_2_dot" valueReference="41" description="Elbow rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="kinetic_energy" valueReference="42" description="Kinetic energy 1/2 v^T M* v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="constraint_residual" valueReference="43" description="Nonholonomic constraint residual: the larger of the two rows of A(q) q_dot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="26" dependencies="11 12 15 16 17 19 20"/>
+      <Unknown index="27" dependencies="11 12 15 16 17 19 20"/>
+      <Unknown index="28" dependencies="15"/>
+      <Unknown index="29" dependencies="16"/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies="17"/>
+      <Unknown index="35" dependencies="18"/>
+      <Unknown index="36" dependencies="19"/>
+      <Unknown index="37" dependencies="20"/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
