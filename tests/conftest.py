@@ -7,7 +7,13 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 DIST = ROOT / "dist"
-FMU_IDS = ["mobman_plant", "mobman_controller", "mobman_trajectory"]
+FMU_IDS = [
+    "mobman_plant",
+    "mobman_controller",
+    "mobman_trajectory",
+    "mobman_car_plant",
+    "mobman_car_controller",
+]
 
 
 DIST3 = DIST / "fmi3"

@@ -166,7 +166,12 @@ def test_drawing_and_icon(fmu_path, tmp_path):
         for name in icons:
             (tmp_path / "icon.png").write_bytes(z.read(name))
             assert Image.open(tmp_path / "icon.png").size == (256, 256), name
-    drawing.frames_svg(tmp_path / "frames.svg")
+    car = fmu_path.stem.startswith("mobman_car_")
+    drawing.frames_svg(tmp_path / "frames.svg", car=car)
     fresh = (tmp_path / "frames.svg").read_text()
-    for label in ("φ", "θ₁", "θ₂", "l_G", "l₁", "l₂", "F", "E", "G", "x", "y"):
-        assert label in svg and label in fresh, label
+    assert svg == fresh, "the .fmu carries the drawing of its platform, as `make drawings` makes it"
+    labels = ["φ", "θ₁", "θ₂", "l_G", "l₁", "l₂", "F", "E", "G", "x", "y"]
+    # SPEC §8: the car's steering angle, wheelbase and look-ahead point.
+    labels += ["γ", "P", "car-like"] if car else ["b"]
+    for label in labels:
+        assert label in svg, label

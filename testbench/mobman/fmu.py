@@ -107,22 +107,37 @@ def fmu_dir(fmus=None, fmi_version=2):
     return Path(__file__).resolve().parents[2] / "dist" / edition
 
 
-def find_fmus(dist=None, fmi_version=2):
-    """Paths of the three FMUs in ``dist`` (default: :func:`fmu_dir` of the edition).
+#: The model identifier of each role of the closed loop, per platform: the paper's differential
+#: drive (``"diff"``) and the car-like platform of SPEC §8 (``"car"``); one trajectory plans both.
+MODEL_IDENTIFIERS = {
+    "diff": {"plant": "mobman_plant", "controller": "mobman_controller", "trajectory": "mobman_trajectory"},
+    "car": {
+        "plant": "mobman_car_plant",
+        "controller": "mobman_car_controller",
+        "trajectory": "mobman_trajectory",
+    },
+}
+
+
+def find_fmus(dist=None, fmi_version=2, platform="diff"):
+    """Paths of the closed loop's three FMUs of ``platform`` in ``dist`` (default:
+    :func:`fmu_dir` of the edition).
 
     Raises
     ------
     FileNotFoundError
         If one is missing (build them with ``make fmus``).
     ValueError
-        If ``fmi_version`` is not 2 or 3.
+        If ``fmi_version`` is not 2 or 3, or ``platform`` not ``"diff"`` or ``"car"``.
     """
     if int(fmi_version) not in (2, 3):
         raise ValueError(f"fmi_version must be 2 or 3, not {fmi_version}")
+    if platform not in MODEL_IDENTIFIERS:
+        raise ValueError(f"platform must be one of {tuple(MODEL_IDENTIFIERS)}, not {platform!r}")
     root = fmu_dir(dist, fmi_version)
     paths = {}
-    for role in ("plant", "controller", "trajectory"):
-        path = root / f"mobman_{role}.fmu"
+    for role, model_identifier in MODEL_IDENTIFIERS[platform].items():
+        path = root / f"{model_identifier}.fmu"
         if not path.exists():
             raise FileNotFoundError(f"{path} is missing: build the FMUs with `make fmus`")
         paths[role] = path

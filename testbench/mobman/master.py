@@ -15,9 +15,17 @@ import time as _time
 import numpy as np
 
 from mobman.fmu import FmuInstance, find_fmus
-from mobman.scenario import initial_offset, planned_configuration_names, plant_start_names
+from mobman.scenario import PLATFORMS, configuration_names, initial_offset, plant_start_names
 
 ROLES = ("trajectory", "controller", "plant")
+
+#: The controller's designed errors ``e = x_d - x`` on the four axes of its output, and the
+#: torques it gives the plant, per platform (SPEC §3, §8). The car's output is ``[E, P]``, P the
+#: look-ahead point; its ``e_x_F e_y_F`` are monitors (:meth:`Result.base_errors`).
+ERRORS = {"diff": ("e_x_E", "e_y_E", "e_x_F", "e_y_F"), "car": ("e_x_E", "e_y_E", "e_x_P", "e_y_P")}
+TORQUES = {"diff": ("tau_l", "tau_r", "tau_1", "tau_2"), "car": ("tau_w", "tau_g", "tau_1", "tau_2")}
+#: The trajectory FMU's ``platform`` code of each platform.
+PLATFORM_CODES = {"diff": 1, "car": 2}
 
 
 def wiring(names):
@@ -83,10 +91,11 @@ class Result:
         at, the FMU and the message.
     """
 
-    def __init__(self, data, timing=None, messages=None):
+    def __init__(self, data, timing=None, messages=None, platform="diff"):
         self.data = data
         self.timing = timing or {}
         self.messages = list(messages or [])
+        self.platform = platform
 
     def warnings(self):
         """The messages of warning status or worse, as ``(time, fmu, message)``."""
@@ -108,12 +117,19 @@ class Result:
         return np.column_stack([self.data[f"{fmu}.{n}"] for n in names])
 
     def errors(self):
-        """``e = x_d - x`` on the four axes (m), as the controller reports it."""
-        return self.stack("controller", ("e_x_E", "e_y_E", "e_x_F", "e_y_F"))
+        """The designed errors ``e = x_d - x`` on the four axes (m), as the controller reports
+        them: ``[E, F]`` for the differential drive, ``[E, P]`` for the car (SPEC §8)."""
+        return self.stack("controller", ERRORS[self.platform])
+
+    def base_errors(self):
+        """F's error ``(e_x_F, e_y_F)`` (m): designed on the differential drive, a monitor of
+        the internal dynamics on the car."""
+        return self.stack("controller", ("e_x_F", "e_y_F"))
 
     def torques(self):
-        """``tau_l, tau_r, tau_1, tau_2`` (N m)."""
-        return self.stack("controller", ("tau_l", "tau_r", "tau_1", "tau_2"))
+        """``tau_l, tau_r, tau_1, tau_2`` (differential drive) or ``tau_w, tau_g, tau_1, tau_2``
+        (car) (N m): two platform torques, then the joints'."""
+        return self.stack("controller", TORQUES[self.platform])
 
     def to_csv(self, path):
         """Writes every signal, one column each, full precision."""
@@ -125,20 +141,24 @@ class Result:
 
 
 class ClosedLoop:
-    """The paper's closed loop (SPEC §2) co-simulated from the three FMUs.
+    """The paper's closed loop (SPEC §2) co-simulated from the three FMUs, on the differential
+    drive or on the car-like platform (SPEC §8).
 
     Parameters
     ----------
     fmus : dict or path-like, optional
         ``{"plant": path, "controller": path, "trajectory": path}`` or a directory holding
-        ``mobman_<role>.fmu``; the repository's ``dist/`` by default.
+        the platform's FMUs (``mobman_plant.fmu`` ..., ``mobman_car_plant.fmu`` ...); the
+        repository's ``dist/`` by default.
     step : float
         Communication step ``h`` (s).
     parameters : dict, optional
         ``{role: {name: value}}``: any parameter of any FMU, by name.
-    plant_offset : sequence of 5 floats, optional
-        The plant starts at rest at the planned ``q_d(0)`` plus this (SPEC §2's error by
-        default). Ignored for the start parameters given explicitly in ``parameters["plant"]``.
+    plant_offset : sequence of floats, optional
+        The plant starts at rest at the planned ``q_d(0)`` plus this, in the order of ``q``
+        (SPEC §2's error by default; 6 values for the car, whose planned steering state is
+        ``beta_d(0) - phi_d(0)``, SPEC §8). Ignored for the start parameters given explicitly in
+        ``parameters["plant"]``.
     jacobi : bool
         Give the plant, over ``[t_k, t_k+1)``, the torques of ``t_k-1`` (of ``t_0`` for the first
         step): the one step of delay of engines that step every FMU from the values exchanged at
@@ -151,6 +171,9 @@ class ClosedLoop:
         compiled executor of the same call schedule (:mod:`mobman.executor`: the same calls,
         the same results bit for bit, faster). ``auto``: compiled when its library is there
         and no ``perturb`` is given.
+    platform : {"diff", "car"}
+        The paper's differential drive, or the car-like platform (the car FMUs, the
+        trajectory's ``platform = 2`` plan and the look-ahead controller of SPEC §8).
     """
 
     def __init__(
@@ -162,12 +185,16 @@ class ClosedLoop:
         jacobi=False,
         fmi_version=2,
         executor="auto",
+        platform="diff",
     ):
         if executor not in ("auto", "python", "compiled"):
             raise ValueError(f"executor must be auto, python or compiled, not {executor!r}")
+        if platform not in PLATFORMS:
+            raise ValueError(f"platform must be one of {PLATFORMS}, not {platform!r}")
+        self.platform = platform
         self.executor = executor
         self.jacobi = bool(jacobi)
-        self.paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version)
+        self.paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version, platform)
         if not (step > 0 and np.isfinite(step)):
             raise ValueError(f"the communication step must be > 0, not {step}")
         self.step = float(step)
@@ -175,15 +202,30 @@ class ClosedLoop:
         unknown = set(parameters or {}) - set(ROLES)
         if unknown:
             raise KeyError(f"unknown FMU role(s) {sorted(unknown)}; use {ROLES}")
-        platform = self.parameters["trajectory"].get("platform", 1)
-        if int(platform) != 1:
-            # Issue 8: the plant and controller model the differential drive only; running them
-            # on a car-like plan would give a differential drive's answer without a word.
-            raise ValueError(
-                f"trajectory platform = {platform}: the closed loop models the differential drive only "
-                "(platform 1); the car-like plan (platform 2) runs in the trajectory FMU alone"
+        code = PLATFORM_CODES[platform]
+        planned = self.parameters["trajectory"].setdefault("platform", code)
+        if int(planned) != code:
+            # Issue 8: a plant and controller of one platform on the other's plan would give an
+            # answer without a word.
+            other = (
+                next(p for p, c in PLATFORM_CODES.items() if c == int(planned))
+                if int(planned) in (1, 2)
+                else None
             )
-        self.plant_offset = tuple(initial_offset(self.paths) if plant_offset is None else plant_offset)
+            hint = f": use platform={other!r}" if other else ""
+            raise ValueError(
+                f"trajectory platform = {planned} does not plan for the {platform!r} closed loop "
+                f"(its FMUs need platform = {code}){hint}"
+            )
+        self.parameters["trajectory"]["platform"] = int(planned)
+        self.configuration = configuration_names(self.paths, platform)
+        offset = initial_offset(self.paths, platform) if plant_offset is None else plant_offset
+        self.plant_offset = tuple(offset)
+        if len(self.plant_offset) != len(self.configuration):
+            raise ValueError(
+                f"plant_offset has {len(self.plant_offset)} values; q = {self.configuration} has "
+                f"{len(self.configuration)}"
+            )
 
     def instantiate(self):
         """The three instances, initialized for a run from 0 (the caller frees them)."""
@@ -203,8 +245,8 @@ class ClosedLoop:
         traj.enter_initialization(0.0, stop_time)
         traj.set_parameters(self.parameters["trajectory"])
         traj.exit_initialization(0.0)
-        q_d0 = traj.get_reals(planned_configuration_names(self.paths))
-        names = plant_start_names(self.paths)
+        q_d0 = self.planned_start(traj)
+        names = plant_start_names(self.paths, self.platform)
         start = {n: q + dq for n, q, dq in zip(names, q_d0, self.plant_offset, strict=True)}
         start.update(self.parameters["plant"])
         plant.enter_initialization(0.0, stop_time)
@@ -213,6 +255,19 @@ class ClosedLoop:
         ctl.enter_initialization(0.0, stop_time)
         ctl.set_parameters(self.parameters["controller"])
         ctl.exit_initialization(0.0)
+
+    def planned_start(self, traj):
+        """``q_d(0)`` from an initialized trajectory instance, in the order of ``q``. For the car
+        the steering state is ``gamma = beta_d(0) - phi_d(0)``, the fork along the first motion
+        (SPEC §8): the trajectory's ``gamma_d`` lies in (-90 deg, 90 deg] and jumps at the cusp,
+        it is not a steering state."""
+        planned = {n: f"{n}_d" for n in self.configuration}
+        if self.platform == "car":
+            planned["gamma"] = "beta_d"
+        values = dict(zip(self.configuration, traj.get_reals(list(planned.values())), strict=True))
+        if self.platform == "car":
+            values["gamma"] -= values["phi"]
+        return [values[n] for n in self.configuration]
 
     @staticmethod
     def layout(fmus):
@@ -315,7 +370,10 @@ class ClosedLoop:
             _collect(order, t0 + n * h, log)
             dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
             return Result(
-                rows.view(dtype).reshape(n + 1), {"loop": elapsed, "steps": n, "executor": "compiled"}, log
+                rows.view(dtype).reshape(n + 1),
+                {"loop": elapsed, "steps": n, "executor": "compiled"},
+                log,
+                self.platform,
             )
         start = _time.perf_counter()
         for k in range(n + 1):
@@ -351,7 +409,10 @@ class ClosedLoop:
         _collect(order, t0 + n * h, log)
         dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
         return Result(
-            rows.view(dtype).reshape(n + 1), {"loop": elapsed, "steps": n, "executor": "python"}, log
+            rows.view(dtype).reshape(n + 1),
+            {"loop": elapsed, "steps": n, "executor": "python"},
+            log,
+            self.platform,
         )
 
     def _compiled(self, perturb):

@@ -12,6 +12,10 @@ measured poles come from the FMUs in two ways:
   ``log(eig(Phi)) / (m h)``.
 * **Identification.** A second-order autoregression fitted to the recorded ``e(t)`` of each axis
   (decimated) gives its discrete poles, mapped to continuous time the same way.
+
+On the car-like platform (SPEC §8) the axes are ``[E, P]``, P the look-ahead point
+``F + d_look u(beta)``: offsetting the reference of F offsets P's by the same amount, and
+``e_dot`` of P is formed from the measured and planned F rates and ``beta_dot``.
 """
 
 import cmath
@@ -23,6 +27,8 @@ import numpy as np
 from mobman.fmu import find_fmus, read_description
 
 AXES = ("x_E", "y_E", "x_F", "y_F")
+#: The designed axes, per platform (SPEC §3, §8).
+PLATFORM_AXES = {"diff": AXES, "car": ("x_E", "y_E", "x_P", "y_P")}
 REFERENCE = tuple(f"{a}_d" for a in AXES)
 REFERENCE_RATE = tuple(f"{a[0]}_{a[2]}_dot_d" for a in AXES)
 MEASURED = AXES
@@ -86,12 +92,29 @@ def sampled_design(k_p=None, k_v=None, h=1e-3):
     return np.sort_complex(np.log(control.poles(closed).astype(complex)) / h)
 
 
-def _error_state(row, names):
-    """``[e (4), e_dot (4)]`` of a result row (reference as the controller saw it)."""
+def look_ahead(paths, parameters=None):
+    """The car controller's ``d_look`` (m): as set, else its model description's default."""
+    if "d_look" in (parameters or {}):
+        return float(parameters["d_look"])
+    md = read_description(paths["controller"])
+    return next(float(v.start) for v in md.modelVariables if v.name == "d_look")
+
+
+def _error_state(row, names, d_look=None):
+    """``[e (4), e_dot (4)]`` of a result row (reference as the controller saw it); with
+    ``d_look``, the car's ``[E, P]`` (P's rate ``F_dot + d_look beta_dot n(beta)``)."""
     x_d = np.array([row[names[f"trajectory.{n}"]] for n in REFERENCE])
     xd_d = np.array([row[names[f"trajectory.{n}"]] for n in REFERENCE_RATE])
     x = np.array([row[names[f"plant.{n}"]] for n in MEASURED])
     xd = np.array([row[names[f"plant.{n}"]] for n in MEASURED_RATE])
+    if d_look is not None:
+        col = {n: row[names[n]] for n in names if n.startswith(("plant.", "trajectory."))}
+        beta, beta_d = col["plant.phi"] + col["plant.gamma"], col["trajectory.beta_d"]
+        rate = col["plant.phi_dot"] + col["plant.gamma_dot"]
+        x[2:] += d_look * np.array([np.cos(beta), np.sin(beta)])
+        x_d[2:] += d_look * np.array([np.cos(beta_d), np.sin(beta_d)])
+        xd[2:] += d_look * rate * np.array([-np.sin(beta), np.cos(beta)])
+        xd_d[2:] += d_look * col["trajectory.beta_dot_d"] * np.array([-np.sin(beta_d), np.cos(beta_d)])
     return np.concatenate([x_d - x, xd_d - xd])
 
 
@@ -122,6 +145,7 @@ def linearize(loop, times=(1.0, 2.5, 4.0, 5.5, 7.0), steps=100, delta=1e-5):
     """
     h = loop.step
     span = steps * h
+    d_look = look_ahead(loop.paths, loop.parameters["controller"]) if loop.platform == "car" else None
     fmus = loop.instantiate()
     out = []
     try:
@@ -132,7 +156,7 @@ def linearize(loop, times=(1.0, 2.5, 4.0, 5.5, 7.0), steps=100, delta=1e-5):
             states = {role: f.get_state() for role, f in fmus.items()}
             nominal = loop.run(stop_time=t_i + span, fmus=fmus, start_time=t_i)
             names = {n: i for i, n in enumerate(nominal.names)}
-            z_end = _error_state(nominal.data[-1], names)
+            z_end = _error_state(nominal.data[-1], names, d_look)
             phi = np.zeros((8, 8))
             for j in range(8):
                 for role, f in fmus.items():
@@ -151,7 +175,7 @@ def linearize(loop, times=(1.0, 2.5, 4.0, 5.5, 7.0), steps=100, delta=1e-5):
                         row[rate] += delta
 
                 res = loop.run(stop_time=t_i + span, fmus=fmus, start_time=t_i, perturb=offset)
-                phi[:, j] = (_error_state(res.data[-1], names) - z_end) / delta
+                phi[:, j] = (_error_state(res.data[-1], names, d_look) - z_end) / delta
             # Leave the instances on the unperturbed run, at t_i + span.
             for role, f in fmus.items():
                 f.set_state(states[role])
@@ -234,6 +258,7 @@ def pole_report(loop, result=None, times=(1.0, 2.5, 4.0, 5.5, 7.0)):
         "identified": identify(result.time, result.errors()),
         "result": result,
         "target": complex(summary["poles"][0]),
+        "axes": PLATFORM_AXES[loop.platform],
     }
 
 
@@ -255,7 +280,7 @@ def format_report(report):
     rows = [(f"linearized t = {lin['t']:.1f} s", lin["axes"]) for lin in report["linearized"]]
     rows.append(("identified from e(t)", report["identified"]))
     for label, axes in rows:
-        for i, (axis, pair) in enumerate(zip(AXES, axes, strict=True)):
+        for i, (axis, pair) in enumerate(zip(report.get("axes", AXES), axes, strict=True)):
             lines.append(
                 f"{label if i == 0 else '':<26}{axis:<6}{', '.join(_fmt(p) for p in pair):<24}"
                 f"{pair_gap(pair, target):>14.2%}{pole_gap(pair, sampled):>12.2%}"

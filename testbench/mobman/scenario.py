@@ -4,7 +4,8 @@ They come from ``mobman_scenario.json``, which the Rust build writes beside the 
 (``make fmus``) from the model crate, so nothing here is retyped: the 13 parameter names, the
 3-5 % error set of the controller's estimates, the order of ``q`` and the plant's start offset
 from the plan. Everything else (defaults, units, value references, gains) is read from the
-FMUs' model descriptions.
+FMUs' model descriptions. Each function takes ``platform``: ``"diff"`` (the paper's differential
+drive, SPEC §2) or ``"car"`` (the car-like platform, SPEC §8: the file's ``car`` section).
 """
 
 import functools
@@ -38,29 +39,53 @@ def scenario(fmus=None):
     return _read(str(fmu_dir(fmus) / SCENARIO_FILE))
 
 
-def parameter_names(fmus=None):
-    """The 13 model parameters, as the plant and controller FMUs name them (SPEC §1)."""
-    return tuple(scenario(fmus)["parameters"])
+PLATFORMS = ("diff", "car")
 
 
-def paper_relative_errors(fmus=None):
-    """SPEC §2's 3-5 % errors of the controller's estimates, by parameter."""
-    return dict(scenario(fmus)["parameter_error"])
+def _section(fmus, platform):
+    if platform not in PLATFORMS:
+        raise ValueError(f"platform must be one of {PLATFORMS}, not {platform!r}")
+    doc = scenario(fmus)
+    if platform == "diff":
+        return doc
+    if "car" not in doc:
+        raise ValueError(f"{fmu_dir(fmus) / SCENARIO_FILE} has no car section: rebuild with `make fmus`")
+    return doc["car"]
 
 
-def initial_offset(fmus=None):
-    """SPEC §2's initial error of the plant on q_d(0): (0.02 m, -0.02 m, 0, +2 deg, -2 deg)."""
-    return tuple(scenario(fmus)["initial_offset"])
+def parameter_names(fmus=None, platform="diff"):
+    """The model parameters, as the plant and controller FMUs name them (SPEC §1: 13; the car
+    FMUs', SPEC §8: 14)."""
+    return tuple(_section(fmus, platform)["parameters"])
 
 
-def plant_start_names(fmus=None):
+def paper_relative_errors(fmus=None, platform="diff"):
+    """The 3-5 % errors of the controller's estimates, by parameter (SPEC §2; SPEC §8's set
+    for the car: without ``b``, with ``J_s +5 %`` and ``l -4 %``)."""
+    return dict(_section(fmus, platform)["parameter_error"])
+
+
+def initial_offset(fmus=None, platform="diff"):
+    """The plant's initial error on q_d(0): (0.02 m, -0.02 m, 0, +2 deg, -2 deg) on
+    ``x_F, y_F, phi, theta_1, theta_2`` (SPEC §2), 0 on the car's ``gamma`` (SPEC §8)."""
+    return tuple(_section(fmus, platform)["initial_offset"])
+
+
+def configuration_names(fmus=None, platform="diff"):
+    """The order of ``q``: ``x_F, y_F, phi, theta_1, theta_2`` (with ``gamma`` after ``phi`` for
+    the car)."""
+    return tuple(_section(fmus, platform)["configuration"])
+
+
+def plant_start_names(fmus=None, platform="diff"):
     """The plant's start parameters, in the order of ``q`` (SPEC §3: ``<coordinate>_start``)."""
-    return tuple(f"{n}_start" for n in scenario(fmus)["configuration"])
+    return tuple(f"{n}_start" for n in configuration_names(fmus, platform))
 
 
 def planned_configuration_names(fmus=None):
-    """The trajectory outputs that give ``q_d``, in the order of ``q`` (``x_F_d ... theta_2_d``)."""
-    return tuple(f"{n}_d" for n in scenario(fmus)["configuration"])
+    """The trajectory outputs that give ``q_d`` of the differential drive, in the order of ``q``
+    (``x_F_d ... theta_2_d``)."""
+    return tuple(f"{n}_d" for n in configuration_names(fmus))
 
 
 def parameter_error_set(nominal, relative_errors=None):

@@ -127,7 +127,7 @@ static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_car_controller",
     model_name: "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
-    description: "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (SPEC §8, after Papadopoulos & Poulakakis Eqs. 22-24)",
+    description: "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 

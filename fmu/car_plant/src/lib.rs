@@ -70,7 +70,7 @@ static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 static INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_car_plant",
     model_name: "mobman car plant: car-like (tricycle) mobile manipulator",
-    description: "Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (SPEC §8, after Papadopoulos & Poulakakis)",
+    description: "Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos & Poulakakis, who plan it but give no dynamics)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 

@@ -157,3 +157,11 @@ impl CarOutputs {
         }
     }
 }
+
+/// SPEC §8's start offset of the car plant from the plan, in the order of `q`: SPEC §2's
+/// `(0.02 m, -0.02 m, 0, +2°, -2°)` on `x_F, y_F, phi, theta_1, theta_2`, none on `gamma` (the
+/// fork starts along the first motion).
+pub fn paper_initial_offset() -> Q6 {
+    let d = crate::closed_loop::paper_initial_offset();
+    Q6::from_column_slice(&[d[0], d[1], d[2], 0.0, d[3], d[4]])
+}

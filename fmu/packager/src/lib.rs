@@ -69,10 +69,25 @@ pub fn documentation<M: Model>(readme: &str, platforms: &str, edition: Edition) 
     )
 }
 
-/// The drawing of the frames and angles (`documentation/frames.svg`) and the icon every FMU
+/// The drawing of the frames and angles (`documentation/frames.svg`) and the icon an FMU
 /// carries, written by `make drawings` (`mobman.drawing`) and checked in.
-const FRAMES_SVG: &str = include_str!("../../common/assets/frames.svg");
-const ICON_PNG: &[u8] = include_bytes!("../../common/assets/model.png");
+#[derive(Debug, Clone, Copy)]
+pub struct Drawing {
+    pub frames_svg: &'static str,
+    pub icon_png: &'static [u8],
+}
+
+/// The differential drive's drawing and icon.
+pub const DIFF_DRIVE: Drawing = Drawing {
+    frames_svg: include_str!("../../common/assets/frames.svg"),
+    icon_png: include_bytes!("../../common/assets/model.png"),
+};
+
+/// The car-like platform's drawing (steering angle, wheelbase, look-ahead point) and icon.
+pub const CAR_LIKE: Drawing = Drawing {
+    frames_svg: include_str!("../../common/assets/car_frames.svg"),
+    icon_png: include_bytes!("../../common/assets/car_model.png"),
+};
 
 /// What an FMU crate ships besides its library: its readme (the documentation page) and the
 /// reference result of its default experiment (`documentation/<id>_ref.csv`, computed
@@ -80,6 +95,7 @@ const ICON_PNG: &[u8] = include_bytes!("../../common/assets/model.png");
 pub struct Docs {
     pub readme: &'static str,
     pub reference_csv: &'static str,
+    pub drawing: Drawing,
 }
 
 /// Which standard an `.fmu` is made for.
@@ -177,13 +193,16 @@ pub fn package<M: Model>(
     ));
     entries.push((
         "documentation/frames.svg".into(),
-        FRAMES_SVG.as_bytes().to_vec(),
+        docs.drawing.frames_svg.as_bytes().to_vec(),
     ));
     // The icon: FMI 2.0's `model.png`; FMI 3.0's `terminalsAndIcons/icon.png` (and `model.png`
     // for importers that look where 2.0 put it).
-    entries.push(("model.png".into(), ICON_PNG.to_vec()));
+    entries.push(("model.png".into(), docs.drawing.icon_png.to_vec()));
     if edition == Edition::Fmi3 {
-        entries.push(("terminalsAndIcons/icon.png".into(), ICON_PNG.to_vec()));
+        entries.push((
+            "terminalsAndIcons/icon.png".into(),
+            docs.drawing.icon_png.to_vec(),
+        ));
     }
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(std::io::Error::other)?;

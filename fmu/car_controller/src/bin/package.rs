@@ -4,6 +4,7 @@ fn main() {
     let docs = mobman_packager::Docs {
         readme: mobman_car_controller::README,
         reference_csv: include_str!("../../mobman_car_controller_ref.csv"),
+        drawing: mobman_packager::CAR_LIKE,
     };
     mobman_packager::main::<mobman_car_controller::CarControllerFmu>(&docs);
 }

@@ -4,6 +4,7 @@ fn main() {
     let docs = mobman_packager::Docs {
         readme: mobman_controller::README,
         reference_csv: include_str!("../../mobman_controller_ref.csv"),
+        drawing: mobman_packager::DIFF_DRIVE,
     };
     mobman_packager::main::<mobman_controller::ControllerFmu>(&docs);
 }

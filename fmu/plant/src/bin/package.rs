@@ -4,6 +4,7 @@ fn main() {
     let docs = mobman_packager::Docs {
         readme: mobman_plant::README,
         reference_csv: include_str!("../../mobman_plant_ref.csv"),
+        drawing: mobman_packager::DIFF_DRIVE,
     };
     mobman_packager::main::<mobman_plant::Plant>(&docs);
 }

@@ -4,6 +4,7 @@ fn main() {
     let docs = mobman_packager::Docs {
         readme: mobman_trajectory::README,
         reference_csv: include_str!("../../mobman_trajectory_ref.csv"),
+        drawing: mobman_packager::DIFF_DRIVE,
     };
     mobman_packager::main::<mobman_trajectory::Trajectory>(&docs);
 }
