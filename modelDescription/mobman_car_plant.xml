@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" guid="{a6f768a5-4238-5735-826e-d22d3f1203a0}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (SPEC §8, after Papadopoulos &amp; Poulakakis)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" guid="{a6f768a5-4238-5735-826e-d22d3f1203a0}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">

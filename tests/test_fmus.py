@@ -172,6 +172,6 @@ def test_drawing_and_icon(fmu_path, tmp_path):
     assert svg == fresh, "the .fmu carries the drawing of its platform, as `make drawings` makes it"
     labels = ["φ", "θ₁", "θ₂", "l_G", "l₁", "l₂", "F", "E", "G", "x", "y"]
     # SPEC §8: the car's steering angle, wheelbase and look-ahead point.
-    labels += ["γ", "P", "car-like"] if car else ["b"]
+    labels += ["\N{GREEK SMALL LETTER GAMMA}", "P", "car-like"] if car else ["b"]
     for label in labels:
         assert label in svg, label

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" instantiationToken="{a006a688-a15c-57f0-9c15-cb3bc752fdb6}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (SPEC §8, after Papadopoulos &amp; Poulakakis)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" instantiationToken="{a006a688-a15c-57f0-9c15-cb3bc752fdb6}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="J">

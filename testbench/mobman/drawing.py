@@ -150,7 +150,7 @@ def _car_robot(ax, labels):
     # gamma the direction the front wheel rolls); theta_1 from the heading; theta_2 from the
     # upper arm.
     _angle(ax, rear, 0.0, PHI, 0.16, "φ")
-    _angle(ax, f, PHI, GAMMA, 0.2, "γ")
+    _angle(ax, f, PHI, GAMMA, 0.2, "\N{GREEK SMALL LETTER GAMMA}")
     _angle(ax, f, PHI, THETA_1_CAR, 0.12, "θ₁")
     _angle(ax, elbow, PHI + THETA_1_CAR, THETA_2_CAR, 0.10, "θ₂")
     ax.plot(*np.array([f, f + 0.35 * heading]).T, "--", color="0.5", lw=0.8)

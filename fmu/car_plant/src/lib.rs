@@ -174,7 +174,10 @@ impl Model for CarPlant {
                     Error::new(Kind::TooMuchWork, e.to_string())
                 }
                 _ => Error::failed(format!(
-                    "the car plant integration failed over h = {h}: {e}"
+                    "the car plant integration failed over h = {h} under tau = {:?} N m: {e} \
+                     (the rates diverged: torques far beyond the physical, e.g. a controller \
+                     driving the arm through its singularity)",
+                    tau.as_slice()
                 )),
             })?;
         self.state = next;

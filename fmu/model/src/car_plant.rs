@@ -39,6 +39,11 @@ impl OdeState for CarState {
 
 /// Time derivative `(q_dot, v_dot) = (S v, M*^-1 (tau - V*))` under torques `tau`.
 pub fn rhs(x: &CarState, tau: &V4, p: &CarParams) -> Result<CarState, DynamicsError> {
+    // M* is positive definite at every finite state (J_s > 0): a failed factorization means
+    // a state that diverged within the step, and says so.
+    if !(x.is_finite() && tau.iter().all(|v| v.is_finite())) {
+        return Err(DynamicsError::NonFinite);
+    }
     let v_dot = car::forward_dynamics(&x.q, &x.v, tau, p)
         .map_err(|_| DynamicsError::NotPositiveDefinite)?;
     Ok(CarState {
