@@ -57,10 +57,13 @@ wine-tools: windows-toolchain
 	  fmu/testkit/wine/bcryptprimitives.c -ladvapi32
 
 ## dist/mobman_closed_loop.ssp and dist/fmi3/mobman_closed_loop.ssp: the closed loop as an SSP
-## 1.0 package of each edition's FMUs (schema-checked).
+## 1.0 package of each edition's FMUs (schema-checked); mobman_car_closed_loop.ssp beside each,
+## the car-like platform's loop (SPEC §8).
 ssp: fmus venv
 	$(VENV)/bin/mobman ssp --out dist/mobman_closed_loop.ssp
 	$(VENV)/bin/mobman ssp --fmi 3 --out dist/fmi3/mobman_closed_loop.ssp
+	$(VENV)/bin/mobman ssp --platform car --out dist/mobman_car_closed_loop.ssp
+	$(VENV)/bin/mobman ssp --platform car --fmi 3 --out dist/fmi3/mobman_car_closed_loop.ssp
 
 ## Regenerate the checked-in modelDescription/*.xml (FMI 2.0) and modelDescription/fmi3/*.xml
 ## (FMI 3.0) from the variable tables (then commit them).
@@ -75,8 +78,8 @@ wheel: ssp venv
 	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
 	rm -rf target/wheel/testbench/*.egg-info target/wheel/testbench/build
 	mkdir -p target/wheel/testbench/mobman/fmus/fmi3
-	cp dist/*.fmu dist/mobman_scenario.json dist/mobman_closed_loop.ssp target/wheel/testbench/mobman/fmus/
-	cp dist/fmi3/*.fmu dist/fmi3/mobman_scenario.json dist/fmi3/mobman_closed_loop.ssp \
+	cp dist/*.fmu dist/mobman_scenario.json dist/*.ssp target/wheel/testbench/mobman/fmus/
+	cp dist/fmi3/*.fmu dist/fmi3/mobman_scenario.json dist/fmi3/*.ssp \
 	  target/wheel/testbench/mobman/fmus/fmi3/
 	mkdir -p target/wheel/testbench/mobman/lib
 	cp $(RELEASE)/libmobman_executor.so target/wheel/testbench/mobman/lib/

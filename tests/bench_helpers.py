@@ -1,4 +1,5 @@
-"""Helpers for the test-bench tests: the plant FMU alone, driven with given torques."""
+"""Helpers for the test-bench tests: a plant FMU alone (differential drive or car), driven with
+given torques."""
 
 import numpy as np
 
@@ -20,17 +21,34 @@ STATE = (
 )
 
 
-class Plant:
-    """The plant FMU on its own: set torques, step, read outputs."""
+#: The car plant's torques and its state as outputs (SPEC §8): q, then v.
+CAR_TORQUES = ("tau_w", "tau_g", "tau_1", "tau_2")
+CAR_STATE = (
+    "x_F",
+    "y_F",
+    "phi",
+    "gamma",
+    "theta_1",
+    "theta_2",
+    "omega",
+    "gamma_dot",
+    "theta_1_dot",
+    "theta_2_dot",
+)
 
-    def __init__(self, name="plant"):
-        self.fmu = FmuInstance(find_fmus()["plant"], name)
+
+class Plant:
+    """A plant FMU on its own: set torques, step, read outputs."""
+
+    def __init__(self, name="plant", platform="diff"):
+        self.torques = CAR_TORQUES if platform == "car" else TORQUES
+        self.fmu = FmuInstance(find_fmus(platform=platform)["plant"], name)
         self.fmu.enter_initialization(0.0, None)
         self.fmu.exit_initialization(0.0)
         self.t = 0.0
 
     def step(self, tau, h):
-        self.fmu.set_parameters(dict(zip(TORQUES, tau, strict=True)), self.t)
+        self.fmu.set_parameters(dict(zip(self.torques, tau, strict=True)), self.t)
         self.fmu.step(self.t, h)
         self.t += h
 

@@ -180,3 +180,75 @@ def test_libcosim_and_ecos_agree(runs, case):
     # controller's outputs one point late (as of the inputs it stepped with).
     assert gap(lc, ec, PLANT) <= 1e-10
     assert gap(lc, ec, E + TAU, shift=1) <= 1e-9
+
+
+# ---- SPEC §8: the car-like loop's package -------------------------------------------------------
+
+CAR_SSP = DIST / "mobman_car_closed_loop.ssp"
+CAR_E = [f"controller.e_{a}" for a in ("x_E", "y_E", "x_P", "y_P")]
+CAR_PLANT = [
+    f"plant.{n}" for n in ("x_E", "y_E", "x_F", "y_F", "phi", "gamma", "theta_1", "theta_2", "omega")
+]
+
+
+@pytest.fixture(scope="module")
+def car_ssp():
+    if not CAR_SSP.exists():
+        pytest.fail(f"{CAR_SSP} is missing: run `make ssp`")
+    return CAR_SSP
+
+
+@pytest.mark.parametrize("case", SETS)
+def test_car_package_binds_the_car_plan_start_and_estimates(car_ssp, case):
+    from mobman.fmu import find_fmus
+    from mobman.scenario import paper_relative_errors
+
+    assert validate(car_ssp) == []
+    names = set(zipfile.ZipFile(car_ssp).namelist())
+    assert {f"resources/mobman_{r}.fmu" for r in ("car_plant", "car_controller", "trajectory")} <= names
+    desc = read_ssd(car_ssp, SSDS[case])
+    got = {comp: {n: v for n, (_, v) in values.items()} for comp, values in desc["values"].items()}
+    # The trajectory plans the car; the plant starts as the bench starts it (the fork along the
+    # first motion); the controller gets the truth or SPEC §8's 3-5 % set.
+    loop = ClosedLoop(platform="car")
+    assert got["trajectory"] == {"platform": 2}
+    assert got["plant"]["gamma_start"] == -np.pi
+    paths = find_fmus(platform="car")
+    truth = nominal_parameters(paths, "car")
+    want = truth if case == "paper" else parameter_error_set(truth, paper_relative_errors(paths, "car"))
+    assert got["controller"] == want
+    assert set(got["plant"]) == {f"{n}_start" for n in loop.configuration}
+    sinks = [(b, bn) for _, _, b, bn in desc["connections"]]
+    assert len(sinks) == 17 + 15 + 4 and ("controller", "beta_d") in sinks
+
+
+@pytest.fixture(scope="module")
+def car_runs(car_ssp):
+    from mobman.fmu import find_fmus
+    from mobman.scenario import paper_relative_errors
+
+    paths = find_fmus(platform="car")
+    truth = nominal_parameters(paths, "car")
+    paths_estimates = parameter_error_set(truth, paper_relative_errors(paths, "car"))
+    return {
+        ("jacobi", "paper"): ClosedLoop(platform="car", jacobi=True).run(8.0),
+        ("jacobi", "param_error"): ClosedLoop(
+            platform="car", jacobi=True, parameters={"controller": paths_estimates}
+        ).run(8.0),
+        ("ecos", "paper"): run_ecos(car_ssp, "paper", 1e-3),
+        ("ecos", "param_error"): run_ecos(car_ssp, "param_error", 1e-3),
+        ("libcosim", "paper"): run_libcosim(car_ssp, "paper", 1e-3),
+    }
+
+
+@pytest.mark.parametrize("case", ["paper", "param_error"])
+def test_ecos_runs_the_car_package_as_the_bench_with_one_step_of_delay(car_runs, case):
+    ecos, jacobi = car_runs[("ecos", case)], car_runs[("jacobi", case)]
+    assert gap(ecos, jacobi, CAR_E + CAR_PLANT) <= 1e-10
+    assert np.abs([ecos[x][-1] for x in CAR_E]).max() <= (1e-8 if case == "paper" else 1e-5)
+
+
+def test_libcosim_runs_the_car_package_as_ecos(car_runs):
+    lc, ec = car_runs[("libcosim", "paper")], car_runs[("ecos", "paper")]
+    assert gap(lc, ec, CAR_PLANT) <= 1e-10
+    assert gap(lc, ec, CAR_E, shift=1) <= 1e-9

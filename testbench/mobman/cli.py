@@ -1,7 +1,7 @@
 """``mobman``: the command line of the test-bench.
 
-mobman run [--param-error] [--out DIR] [--step H] [--stop T]
-mobman poles [--param-error] [--out DIR]
+mobman run [--platform diff|car] [--param-error] [--out DIR] [--step H] [--stop T]
+mobman poles [--platform diff|car] [--param-error] [--out DIR]
 mobman sensitivity [--samples N] [--seed S] [--jobs J] [--out DIR] [--check | --update-baseline]
 mobman bench [--repeat N]
 """
@@ -17,7 +17,7 @@ import numpy as np
 from mobman import figures
 from mobman.fmu import FmuError, find_fmus, read_description
 from mobman.master import ClosedLoop
-from mobman.scenario import parameter_error_set
+from mobman.scenario import paper_relative_errors, parameter_error_set
 
 
 def _geometry(paths):
@@ -33,14 +33,17 @@ def _parameters(args):
     if getattr(args, "param_error", False):
         from mobman.sensitivity import nominal_parameters
 
-        parameters["controller"] = parameter_error_set(nominal_parameters(args.fmus))
+        platform = args.platform
+        parameters["controller"] = parameter_error_set(
+            nominal_parameters(args.fmus, platform), paper_relative_errors(args.fmus, platform)
+        )
     for role, name, value in getattr(args, "settings", []):
         parameters.setdefault(role, {})[name] = value
     return parameters
 
 
 def _loop(args):
-    return ClosedLoop(fmus=args.fmus, step=args.step, parameters=_parameters(args))
+    return ClosedLoop(fmus=args.fmus, step=args.step, parameters=_parameters(args), platform=args.platform)
 
 
 def summary(result):
@@ -49,7 +52,7 @@ def summary(result):
     e = np.abs(result.errors())
     tau = np.abs(result.torques())
     after = result.time >= 1.5
-    return {
+    doc = {
         "stop_time": float(result.time[-1]),
         "max_error_after_1_5_s": float(e[after].max()) if after.any() else None,
         "error_at_end": float(e[-1].max()),
@@ -58,6 +61,14 @@ def summary(result):
         "max_constraint_residual": float(np.abs(result["plant.constraint_residual"]).max()),
         "warnings": len(result.warnings()),
     }
+    if result.platform == "car":
+        # SPEC §8: the errors above are E's and P's; F's is reported (internal dynamics).
+        e_f = np.abs(result.base_errors())
+        later = result.time >= 2.0
+        doc["platform"] = "car"
+        doc["max_base_error_after_2_s"] = float(e_f[later].max()) if later.any() else None
+        doc["base_error_at_end"] = float(e_f[-1].max())
+    return doc
 
 
 def summary_line(name, result):
@@ -65,15 +76,28 @@ def summary_line(name, result):
     f = summary(result)
     settled = f["max_error_after_1_5_s"]
     settled = f"{settled * 1e3:>12.4f} mm" if settled is not None else f"{'n/a (< 1.5 s)':>15}"
-    return (
+    line = (
         f"{name:<12}{settled}{f['error_at_end']:>12.2e} m{f['max_wheel_torque']:>10.3f}"
         f"{f['max_joint_torque']:>10.3f}{f['max_constraint_residual']:>12.1e}"
     )
+    if f.get("platform") == "car":
+        line += f"{f['base_error_at_end']:>12.2e} m"
+    return line
 
 
 SUMMARY_HEADER = (
     f"{'case':<12}{'max|e| t>=1.5s':>15}{'|e(end)|':>14}{'|tau_lr|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
 )
+#: The car's table (SPEC §8): e is E's and P's, the platform torques are tau_w and tau_g, and
+#: F's error at the end is reported.
+CAR_SUMMARY_HEADER = (
+    f"{'case':<12}{'max|e_EP| 1.5s':>15}{'|e_EP(end)|':>14}{'|tau_wg|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
+    f"{'|e_F(end)|':>14}"
+)
+
+
+def summary_header(platform):
+    return CAR_SUMMARY_HEADER if platform == "car" else SUMMARY_HEADER
 
 
 def report_messages(result, verbose=False, stream=None):
@@ -86,6 +110,8 @@ def report_messages(result, verbose=False, stream=None):
 
 def run_scenario(args, param_error):
     """One run of the paper's scenario; writes the CSV and its figures. Returns (row, files)."""
+    if args.platform == "car":
+        return run_car_scenario(args, param_error)
     paths = find_fmus(args.fmus)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -148,15 +174,83 @@ def run_scenario(args, param_error):
     return line, made, result
 
 
+def run_car_scenario(args, param_error):
+    """The car-like closed loop on the paper's car-like plan (SPEC §8); files named ``car_*``."""
+    from mobman.poles import look_ahead
+
+    paths = find_fmus(args.fmus, platform="car")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    args.param_error = param_error
+    loop = _loop(args)
+    start = time.perf_counter()
+    result = loop.run(args.stop)
+    wall = time.perf_counter() - start
+    if not getattr(args, "quiet", False):
+        report_messages(result, getattr(args, "verbose", False))
+    name = "param_error" if param_error else "exact"
+    csv_path = out / f"car_{name}.csv"
+    result.to_csv(csv_path)
+    made = [csv_path]
+    if param_error:
+        args.param_error = False
+        exact = _loop(args).run(args.stop)
+        args.param_error = True
+        made.append(figures.fig_car_errors(result, out / "car_errors_param_error.png", exact=exact))
+        for joints, what in ((False, "drive and steering"), (True, "manipulator")):
+            made.append(
+                figures.fig_torques(
+                    result,
+                    joints,
+                    f"car-like: {what} torques with 3-5 % parameter errors (dashed: exact)",
+                    out / f"car_{'joint' if joints else 'platform'}_torques_param_error.png",
+                    exact=exact,
+                )
+            )
+    else:
+        made.append(
+            figures.fig_car_paths(
+                result, look_ahead(paths, loop.parameters["controller"]), out / "car_paths.png"
+            )
+        )
+        made.append(
+            figures.fig_snapshots(
+                figures.plan(2, paths), 2, _geometry(paths), out / "car_snapshots.png", simulated=result
+            )
+        )
+        made.append(figures.fig_car_errors(result, out / "car_errors.png"))
+        made.append(figures.fig_car_steering(result, out / "car_steering.png"))
+        for joints, what in ((False, "drive and steering"), (True, "manipulator")):
+            made.append(
+                figures.fig_torques(
+                    result,
+                    joints,
+                    f"car-like: {what} torques",
+                    out / f"car_{'joint' if joints else 'platform'}_torques.png",
+                )
+            )
+    line = (
+        summary_line(f"car {name}", result)
+        + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
+    )
+    return line, made, result
+
+
 def cmd_run(args):
     line, made, result = run_scenario(args, args.param_error)
-    print(SUMMARY_HEADER)
+    print(summary_header(args.platform))
     print(line)
     for m in made:
         print(f"wrote {m}")
     if args.json:
         case = "param_error" if args.param_error else "exact"
-        doc = {"case": case, "step": args.step, "parameters": _parameters(args), **summary(result)}
+        doc = {
+            "case": case,
+            "platform": args.platform,
+            "step": args.step,
+            "parameters": _parameters(args),
+            **summary(result),
+        }
         Path(args.json).write_text(json.dumps(doc, indent=2) + "\n")
         print(f"wrote {args.json}")
     return 0
@@ -169,7 +263,7 @@ def cmd_demo(args):
         line, files, _ = run_scenario(args, param_error)
         rows.append(line)
         made += files
-    print(SUMMARY_HEADER)
+    print(summary_header(args.platform))
     print("\n".join(rows))
     print("figures and results:")
     for m in made:
@@ -248,8 +342,19 @@ def jacobian_report(args):
 def cmd_poles(args):
     from mobman import poles
 
-    doc = {"param_error": bool(args.param_error)}
+    doc = {"param_error": bool(args.param_error), "platform": args.platform}
     stable = True
+    if args.platform == "car":
+        # The exact linearization needs the FMUs' directional derivatives and a Model Exchange
+        # plant; the car FMUs (SPEC §8) provide neither.
+        if args.method == "jacobian":
+            raise ValueError(
+                "--method jacobian needs directional derivatives, which the car FMUs do not provide: "
+                "use --method measured"
+            )
+        if args.method == "both":
+            print("exact linearization: not for the car FMUs (no directional derivatives); measured poles:")
+            args.method = "measured"
     if args.method in ("jacobian", "both"):
         text, doc["jacobian"] = jacobian_report(args)
         print(text)
@@ -260,6 +365,8 @@ def cmd_poles(args):
         print(poles.format_report(report))
         name = "poles_param_error" if args.param_error else "poles"
         case = "with 3-5 % parameter errors" if args.param_error else "exact parameters"
+        if args.platform == "car":
+            name, case = f"car_{name}", f"car-like, {case}"
         figure = figures.pole_zero(report, out / f"{name}.png", f"Closed-loop error poles, {case}")
         print(f"wrote {figure}")
         stable = poles.stable(report)
@@ -291,7 +398,7 @@ def cmd_sensitivity(args):
         )
     baseline = Path(args.baseline) if args.baseline else sensitivity.BASELINE
     if args.check:
-        stored = sensitivity.load_baseline(baseline)["figures"]["monte_carlo"]
+        stored = sensitivity.load_baseline(baseline, args.platform)["figures"]["monte_carlo"]
         if args.samples not in (None, stored["samples"]) or args.seed != stored["seed"]:
             raise ValueError(
                 f"--check compares with the baseline's study ({stored['samples']} samples, seed "
@@ -306,20 +413,22 @@ def cmd_sensitivity(args):
         "fmus": args.fmus,
         "scheduler": args.scheduler,
         "output": args.output,
+        "platform": args.platform,
     }
+    prefix = "car_" if args.platform == "car" else ""
     if args.method in ("oat", "monte-carlo"):
         figs = sensitivity.part(args.method, **run)
         print(sensitivity.format_study(figs))
-        return _write_json(figs, args, "sensitivity.json")
+        return _write_json(figs, args, f"{prefix}sensitivity.json")
     figs = sensitivity.study(**run)
     print(sensitivity.format_study(figs))
-    _write_json(figs, args, "sensitivity.json")
+    _write_json(figs, args, f"{prefix}sensitivity.json")
     if args.update_baseline:
-        sensitivity.write_baseline(figs, baseline)
+        sensitivity.write_baseline(figs, baseline, args.platform)
         print(f"updated {baseline}")
         return 0
     if args.check:
-        bad = sensitivity.compare(figs, sensitivity.load_baseline(baseline))
+        bad = sensitivity.compare(figs, sensitivity.load_baseline(baseline, args.platform))
         for path, value, ref in bad:
             print(f"outside its band: {path}: {value} (baseline {ref})")
         print("baseline check:", "passed" if not bad else f"{len(bad)} figure(s) out of band")
@@ -346,7 +455,7 @@ def _global_sensitivity(args):
     samples = args.samples or (16 if args.method == "sobol" else 10)
     stored = None
     if args.check:
-        stored = sensitivity.load_baseline(baseline).get("global", {}).get(args.method)
+        stored = sensitivity.load_baseline(baseline, args.platform).get("global", {}).get(args.method)
         if stored is None:
             raise ValueError(f"{baseline} holds no {args.method} indices (store them with --update-baseline)")
         if args.samples not in (None, stored["samples"]) or args.seed != stored["seed"]:
@@ -365,14 +474,16 @@ def _global_sensitivity(args):
         progress=sys.stderr,
         scheduler=args.scheduler,
         output=args.output,
+        platform=args.platform,
     )
     print(gs.format_study(result))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    print(f"wrote {gs.bar_chart(result, out / f'{args.method}_indices.png')}")
-    _write_json(result, args, f"{args.method}.json")
+    prefix = "car_" if args.platform == "car" else ""
+    print(f"wrote {gs.bar_chart(result, out / f'{prefix}{args.method}_indices.png')}")
+    _write_json(result, args, f"{prefix}{args.method}.json")
     if args.update_baseline:
-        sensitivity.write_global_baseline(result, gs.WHY, baseline)
+        sensitivity.write_global_baseline(result, gs.WHY, baseline, args.platform)
         print(f"updated {baseline} ({args.method} indices)")
     if stored is not None:
         bad = gs.compare(result, stored)
@@ -437,7 +548,7 @@ def fmu_share(repeat):
 def cmd_bench(args):
     """The paper scenario end to end, and its two shares, each measured on its own; the
     stepping loop by the Python master and by the compiled executor of the same schedule."""
-    loop = ClosedLoop(fmus=args.fmus, step=args.step, executor="python")
+    loop = ClosedLoop(fmus=args.fmus, step=args.step, executor="python", platform=args.platform)
     totals, loops, masters = [], [], []
     for _ in range(args.repeat):
         start = time.perf_counter()
@@ -448,7 +559,8 @@ def cmd_bench(args):
     steps = result.timing["steps"]
     best, master = min(loops), min(masters)
     inside = fmu_share(args.repeat) if loop.step == 1e-3 else None
-    print(f"paper scenario, 8 s at {loop.step:g} s ({steps} steps), best of {args.repeat}:")
+    which = "car-like closed loop" if args.platform == "car" else "paper scenario"
+    print(f"{which}, 8 s at {loop.step:g} s ({steps} steps), best of {args.repeat}:")
     print(f"  end to end (unzip, instantiate, initialize, run, free): {min(totals) * 1e3:8.1f} ms")
     print(
         f"  stepping loop, Python master:                           {best * 1e3:8.1f} ms ({best / steps * 1e6:.2f} us per step)"
@@ -461,7 +573,7 @@ def cmd_bench(args):
     from mobman.executor import library_path
 
     if library_path() is not None:
-        compiled = ClosedLoop(fmus=args.fmus, step=args.step, executor="compiled")
+        compiled = ClosedLoop(fmus=args.fmus, step=args.step, executor="compiled", platform=args.platform)
         fast = min(compiled.run(8.0).timing["loop"] for _ in range(args.repeat))
         print(
             f"  stepping loop, compiled executor (same calls, same bits): {fast * 1e3:6.1f} ms ({best / fast:.1f}x faster)"
@@ -471,7 +583,7 @@ def cmd_bench(args):
     print(f"  for scale: a hand-written NumPy loop takes about 1700 ms ({1.7 / best:.0f}x the stepping loop)")
     from mobman.studies import Runner
 
-    runner = Runner(fmus=args.fmus, step=args.step)
+    runner = Runner(fmus=args.fmus, step=args.step, platform=args.platform)
     try:
         for _ in range(args.repeat + 1):
             runner.run({}, 8.0)
@@ -544,13 +656,14 @@ def cmd_report(args):
 
 def cmd_animate(args):
     """The paper's scenario (exact, or with --param-error) as a GIF of the simulated robot."""
-    paths = find_fmus(args.fmus)
+    paths = find_fmus(args.fmus, platform=args.platform)
     result = _loop(args).run(args.stop)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     name = "param_error" if args.param_error else "exact"
+    code, prefix = (2, "car_") if args.platform == "car" else (1, "")
     made = figures.animate(
-        result, figures.plan(1, paths), _geometry(paths), out / f"robot_{name}.gif", fps=args.fps
+        result, figures.plan(code, paths), _geometry(paths), out / f"{prefix}robot_{name}.gif", fps=args.fps
     )
     print(f"wrote {made}")
     return 0
@@ -611,7 +724,8 @@ def cmd_plan(args):
 def cmd_ssp(args):
     from mobman import ssp
 
-    out = ssp.write_ssp(args.out, fmus=args.fmus)
+    name = "mobman_car_closed_loop.ssp" if args.platform == "car" else "mobman_closed_loop.ssp"
+    out = ssp.write_ssp(args.out or Path("dist") / name, fmus=args.fmus, platform=args.platform)
     problems = ssp.validate(out)
     for p in problems:
         print(f"SSP 1.0 schema: {p}", file=sys.stderr)
@@ -667,6 +781,13 @@ def _common(defaults):
         choices=(2, 3),
         help="FMI edition of the FMUs: 2 (dist/) or 3 (dist/fmi3/) (default: 2)",
         **({"default": 2} | keep),
+    )
+    c.add_argument(
+        "--platform",
+        choices=("diff", "car"),
+        help="diff: the paper's differential drive; car: the car-like platform of SPEC §8 (its "
+        "plant and controller FMUs on the car-like plan) (default: diff)",
+        **({"default": "diff"} | keep),
     )
     c.add_argument(
         "--step",
@@ -804,7 +925,6 @@ def parser():
     a.add_argument("--out", default="out", help="output directory (default: out)")
     a.set_defaults(func=cmd_animate)
     n = command("plan", help="the planner alone (trajectory FMU), either platform: CSV and figures")
-    n.add_argument("--platform", choices=("diff", "car"), default="diff", help="diff or car (default: diff)")
     n.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     n.add_argument("--out", default="out", help="output directory (default: out)")
     n.add_argument("--json", metavar="FILE", help="also write the summary as JSON to FILE")
@@ -812,8 +932,9 @@ def parser():
     x = command("ssp", help="the closed loop as an SSP 1.0 package (the paper case and its variant)")
     x.add_argument(
         "--out",
-        default="dist/mobman_closed_loop.ssp",
-        help="the .ssp to write (default: dist/mobman_closed_loop.ssp)",
+        default=None,
+        help="the .ssp to write (default: dist/mobman_closed_loop.ssp, with --platform car "
+        "dist/mobman_car_closed_loop.ssp)",
     )
     x.set_defaults(func=cmd_ssp)
     b = command("bench", help="timing of the co-simulation (prints figures, asserts nothing)")

@@ -25,6 +25,23 @@ SIGNALS = (
         for n in ("x_E", "y_E", "x_F", "y_F", "phi", "theta_1", "theta_2", "theta_l_dot", "theta_r_dot")
     ]
 )
+#: The same for the car-like loop (SPEC §8): the designed errors of E and P, F's, the torques,
+#: the plant's positions, angles and rates.
+CAR_SIGNALS = (
+    [("controller", f"e_{a}") for a in ("x_E", "y_E", "x_P", "y_P", "x_F", "y_F")]
+    + [("controller", f"tau_{a}") for a in ("w", "g", "1", "2")]
+    + [
+        ("plant", n)
+        for n in ("x_E", "y_E", "x_F", "y_F", "phi", "gamma", "theta_1", "theta_2", "omega", "gamma_dot")
+    ]
+)
+
+
+def signals(ssp):
+    """What to record of an ``.ssp``: the car loop's signals if it carries the car plant."""
+    with zipfile.ZipFile(ssp) as z:
+        car = "resources/mobman_car_plant.fmu" in z.namelist()
+    return CAR_SIGNALS if car else SIGNALS
 
 
 def read_ssd(ssp, ssd="SystemStructure.ssd"):
@@ -61,8 +78,8 @@ def read_ssd(ssp, ssd="SystemStructure.ssd"):
     return out
 
 
-def _record(n_points):
-    return {"time": np.zeros(n_points), **{f"{r}.{v}": np.zeros(n_points) for r, v in SIGNALS}}
+def _record(n_points, recorded=SIGNALS):
+    return {"time": np.zeros(n_points), **{f"{r}.{v}": np.zeros(n_points) for r, v in recorded}}
 
 
 def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
@@ -74,8 +91,9 @@ def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
 
     EcosLib.set_log_level("warn")
     n = round(stop_time / step)
-    rec = _record(n + 1)
-    ids = [(f"{r}.{v}", f"{r}::{v}") for r, v in SIGNALS]
+    recorded = signals(ssp)
+    rec = _record(n + 1, recorded)
+    ids = [(f"{r}.{v}", f"{r}::{v}") for r, v in recorded]
     if SSDS[case] == "SystemStructure.ssd":
         sim = EcosSimulation(ssp_path=str(ssp), step_size=step)
     else:
@@ -123,9 +141,10 @@ def run_libcosim(ssp, case="paper", step=1e-3, stop_time=8.0):
     observer = CosimObserver.create_last_value()
     ex.add_observer(observer)
     n = round(stop_time / step)
-    rec = _record(n + 1)
+    recorded = signals(ssp)
+    rec = _record(n + 1, recorded)
     by_role = {}
-    for r, v in SIGNALS:
+    for r, v in recorded:
         by_role.setdefault(r, []).append(v)
     # libcosim initializes on its first step, so the record starts at t_1 (row 0 stays NaN).
     for key in rec:

@@ -62,9 +62,11 @@ def planned_pose(p, i):
 
 
 def simulated_pose(result, i):
-    """The plant's pose at communication point ``i`` of a closed-loop result."""
+    """The plant's pose at communication point ``i`` of a closed-loop result (the car's steering
+    angle last; 0 for the differential drive)."""
     names = ("x_F", "y_F", "phi", "theta_1", "theta_2")
-    return (*(result[f"plant.{n}"][i] for n in names), 0.0)
+    gamma = result["plant.gamma"][i] if "plant.gamma" in result.names else 0.0
+    return (*(result[f"plant.{n}"][i] for n in names), gamma)
 
 
 def _draw_pose(ax, pose, platform, geometry, alpha, color="C3", body="0.35", lw=1.0):
@@ -142,7 +144,7 @@ def fig_snapshots(p, platform, geometry, path, every=1.0, simulated=None, motion
     else:
         ax.plot([], [], color="C3", label=f"planned arm, every {every:g} s")
         ax.plot([], [], color="0.35", label="platform")
-        what = "the plan (the closed loop models the differential drive only)"
+        what = "the plan"
     name = "differential drive" if platform == 1 else "car-like platform"
     number = 5 if platform == 1 else 6
     ax.set(xlabel="x (m)", ylabel="y (m)", title=f"Fig. {number}: {name}, {what}")
@@ -155,9 +157,15 @@ def fig_snapshots(p, platform, geometry, path, every=1.0, simulated=None, motion
 
 def fig_torques(result, joints, title, path, exact=None):
     """Figs. 7-8, 10-11: wheel or joint torques; with ``exact`` (the exact-parameter run) also
-    its torques, dashed, so that the change the parameter errors make can be seen."""
-    names = ("tau_1", "tau_2") if joints else ("tau_l", "tau_r")
-    labels = ("shoulder tau_1", "elbow tau_2") if joints else ("left wheel tau_l", "right wheel tau_r")
+    its torques, dashed, so that the change the parameter errors make can be seen. On the car
+    (SPEC §8) the platform's torques are the drive ``tau_w`` and the steering ``tau_g``."""
+    car = getattr(result, "platform", "diff") == "car"
+    if joints:
+        names, labels = ("tau_1", "tau_2"), ("shoulder tau_1", "elbow tau_2")
+    elif car:
+        names, labels = ("tau_w", "tau_g"), ("front-wheel drive tau_w", "steering tau_g")
+    else:
+        names, labels = ("tau_l", "tau_r"), ("left wheel tau_l", "right wheel tau_r")
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, (n, label) in enumerate(zip(names, labels, strict=True)):
         ax.plot(result.time, result[f"controller.{n}"], color=f"C{k}", label=label)
@@ -251,13 +259,13 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
 def fig_error_vs_design(result, path):
     """Each axis of e(t) with exact parameters and python-control's designed response from the
     same e(0), e_dot(0): the curves lie on each other; the gap (right axis) is the sample and hold."""
-    from mobman.poles import design_response
+    from mobman.poles import PLATFORM_AXES, design_response
 
     e = result.errors()
     t = result.time
     rates = np.gradient(e, t[1] - t[0], axis=0)
     fig, (ax, gap) = plt.subplots(1, 2, figsize=(10, 4))
-    for i, axis in enumerate(("x_E", "y_E", "x_F", "y_F")):
+    for i, axis in enumerate(PLATFORM_AXES[getattr(result, "platform", "diff")]):
         want = design_response(t, e[0, i], rates[0, i])
         ax.plot(t, 1e3 * e[:, i], color=f"C{i}", label=f"e {axis}")
         ax.plot(t, 1e3 * want, ":", color="k", lw=0.8)
@@ -281,4 +289,85 @@ def fig_constraint(exact, with_errors, path):
     ax.set(xlabel="time (s)", ylabel="|A(q) q_dot| (m/s)", title="the nonholonomic constraint holds")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+# ---- the car-like closed loop (SPEC §8) -------------------------------------------------------
+
+
+def _look_ahead_points(x, y, beta, d):
+    return x + d * np.cos(beta), y + d * np.sin(beta)
+
+
+def fig_car_paths(result, d_look, path):
+    """The car-like loop's paths: E, the look-ahead point P and F, planned and simulated."""
+    fig, ax = plt.subplots(figsize=(7, 7))
+    r = result
+    p_d = _look_ahead_points(r["trajectory.x_F_d"], r["trajectory.y_F_d"], r["trajectory.beta_d"], d_look)
+    p = _look_ahead_points(r["plant.x_F"], r["plant.y_F"], r["plant.phi"] + r["plant.gamma"], d_look)
+    for (xd, yd), (x, y), label, k in (
+        ((r["trajectory.x_E_d"], r["trajectory.y_E_d"]), (r["plant.x_E"], r["plant.y_E"]), "E", 0),
+        (p_d, p, f"P (d_look = {d_look:g} m)", 2),
+        ((r["trajectory.x_F_d"], r["trajectory.y_F_d"]), (r["plant.x_F"], r["plant.y_F"]), "F", 1),
+    ):
+        ax.plot(xd, yd, ":", color=f"C{k}", lw=1.5, label=f"{label}, plan")
+        ax.plot(x, y, color=f"C{k}", lw=0.9, label=f"{label}, simulated")
+        ax.plot(x[0], y[0], "o", color=f"C{k}", ms=4)
+    ax.set(
+        xlabel="x (m)", ylabel="y (m)", title="car-like closed loop: paths of E, P and F (exact parameters)"
+    )
+    ax.title.set_fontsize(10)
+    ax.set_aspect("equal")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def fig_car_errors(result, path, exact=None):
+    """The car-like loop's errors: ``e_E`` and ``e_P`` (designed) and ``e_F`` (reported, the
+    fork's internal dynamics); with ``exact`` its designed errors dashed beside them."""
+    fig, (ax, base) = plt.subplots(1, 2, figsize=(11, 4))
+    for k, n in enumerate(("e_x_E", "e_y_E", "e_x_P", "e_y_P")):
+        ax.plot(result.time, 1e3 * result[f"controller.{n}"], color=f"C{k}", label=n.replace("_", " ", 1))
+        if exact is not None:
+            ax.plot(exact.time, 1e3 * exact[f"controller.{n}"], "--", color=f"C{k}", lw=0.8, alpha=0.7)
+    for k, n in enumerate(("e_x_F", "e_y_F")):
+        base.semilogy(
+            result.time, np.abs(result[f"controller.{n}"]) + 1e-16, color=f"C{k + 4}", label=f"|{n}|"
+        )
+        if exact is not None:
+            base.semilogy(
+                exact.time, np.abs(exact[f"controller.{n}"]) + 1e-16, "--", color=f"C{k + 4}", lw=0.8
+            )
+    case = "3-5 % parameter errors" if exact is not None else "exact parameters"
+    if exact is not None:
+        ax.plot([], [], "--", color="0.4", lw=0.8, label="exact parameters")
+    ax.set(xlabel="time (s)", ylabel="error (mm)", title=f"designed errors e_E, e_P, {case}")
+    base.axhline(2e-5, color="C3", ls=":", lw=0.8, label="2e-5 m")
+    base.set(xlabel="time (s)", ylabel="|e_F| (m)", title="F's error (internal dynamics, reported)")
+    for a in (ax, base):
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def fig_car_steering(result, path):
+    """The steering angle through the cusp and ``det J`` (SPEC §8: gamma passes -90 deg while
+    det J, which does not depend on it, stays away from 0)."""
+    fig, (ax, det) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    ax.plot(result.time, np.degrees(result["plant.gamma"]), label="gamma (plant)")
+    ax.plot(
+        result.time,
+        np.degrees(np.unwrap(result["trajectory.beta_d"] - result["trajectory.phi_d"])),
+        ":",
+        label="beta_d - phi_d (plan)",
+    )
+    ax.axhline(-90.0, color="0.5", lw=0.8)
+    ax.set(ylabel="steering angle (deg)", title="car-like closed loop: steering through the cusp")
+    det.plot(result.time, result["controller.det_J"], color="C2", label="det J")
+    det.axhline(0.0, color="0.5", lw=0.8)
+    det.set(xlabel="time (s)", ylabel="det J (m4)")
+    for a in (ax, det):
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
     return _save(fig, path)

@@ -67,20 +67,22 @@ def study(
     progress=None,
     scheduler=None,
     output=None,
+    platform="diff",
 ):
     """Runs the design and returns ``{method, samples, seed, runs, indices: {output: {name: ...}}}``.
 
     ``samples`` is SALib's ``N``: a power of 2 for Sobol (Saltelli's scheme balances then).
+    ``platform="car"``: the car-like loop's 14 parameters.
     """
-    names = parameter_names(fmus)
+    names = parameter_names(fmus, platform)
     x = sample(method, samples, seed, names)
-    _, torques = exact_run(fmus, step)
-    options = {"step": step, "reference_torques": torques, "stop_time": 8.0}
+    _, torques = exact_run(fmus, step, platform)
+    options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     tasks = [(f"{method} {i}", dict(zip(names, map(float, row), strict=True))) for i, row in enumerate(x)]
     if progress:
         progress.write(f"{method}: {len(tasks)} runs (N = {samples}, {len(names)} parameters, seed {seed})\n")
     done = figures(
-        run_tasks(tasks, nominal_parameters(fmus), options, jobs, scheduler, output, progress, fmus)
+        run_tasks(tasks, nominal_parameters(fmus, platform), options, jobs, scheduler, output, progress, fmus)
     )
     indices = {}
     for out in OUTPUTS:

@@ -82,12 +82,6 @@ def plant_start_names(fmus=None, platform="diff"):
     return tuple(f"{n}_start" for n in configuration_names(fmus, platform))
 
 
-def planned_configuration_names(fmus=None):
-    """The trajectory outputs that give ``q_d`` of the differential drive, in the order of ``q``
-    (``x_F_d ... theta_2_d``)."""
-    return tuple(f"{n}_d" for n in configuration_names(fmus))
-
-
 def parameter_error_set(nominal, relative_errors=None):
     """The controller's estimates: each nominal parameter times ``1 + error``.
 

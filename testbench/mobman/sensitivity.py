@@ -28,23 +28,24 @@ BASELINE = Path(__file__).with_name("baseline.json")
 LEVELS = (-0.05, -0.03, 0.03, 0.05)
 
 
-def nominal_parameters(fmus=None):
-    """The plant's true parameters: the start values its model description declares."""
-    paths = find_fmus(fmus) if not isinstance(fmus, dict) else fmus
+def nominal_parameters(fmus=None, platform="diff"):
+    """The plant's true parameters: the start values its model description declares (the car
+    plant's with ``platform="car"``)."""
+    paths = find_fmus(fmus, platform=platform) if not isinstance(fmus, dict) else fmus
     md = read_description(paths["plant"])
-    names = parameter_names(paths)
+    names = parameter_names(paths, platform)
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in names}
     return {n: start[n] for n in names}
 
 
-def tasks_one_at_a_time(fmus=None):
-    names = parameter_names(fmus)
+def tasks_one_at_a_time(fmus=None, platform="diff"):
+    names = parameter_names(fmus, platform)
     return [(f"{name} {level:+.0%}", {name: level}) for name in names for level in LEVELS]
 
 
-def tasks_monte_carlo(samples, seed, fmus=None):
+def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
     rng = np.random.default_rng(seed)
-    names = parameter_names(fmus)
+    names = parameter_names(fmus, platform)
     tasks = []
     for i in range(samples):
         signs = rng.choice([-1.0, 1.0], size=len(names))
@@ -53,9 +54,9 @@ def tasks_monte_carlo(samples, seed, fmus=None):
     return tasks
 
 
-def exact_run(fmus=None, step=1e-3):
+def exact_run(fmus=None, step=1e-3, platform="diff"):
     """The exact-parameter run's figures and torques (what the torque changes are against)."""
-    exact = ClosedLoop(fmus=fmus, step=step).run(8.0)
+    exact = ClosedLoop(fmus=fmus, step=step, platform=platform).run(8.0)
     torques = exact.torques()
     return summarize(exact, torques), torques
 
@@ -73,15 +74,26 @@ def distribution(results):
     }
 
 
-def study(samples=20, seed=1, jobs=1, step=1e-3, fmus=None, progress=sys.stderr, scheduler=None, output=None):
+def study(
+    samples=20,
+    seed=1,
+    jobs=1,
+    step=1e-3,
+    fmus=None,
+    progress=sys.stderr,
+    scheduler=None,
+    output=None,
+    platform="diff",
+):
     """The regression study (a), (b), (c). Returns a dict shaped like ``baseline.json``'s
     ``figures``. ``jobs``, ``scheduler`` and ``output`` as for :func:`mobman.studies.run_tasks`
-    (``output`` keeps every run; a rerun with it runs only what is missing)."""
-    exact_figs, torques = exact_run(fmus, step)
-    options = {"step": step, "reference_torques": torques, "stop_time": 8.0}
-    nominal = nominal_parameters(fmus)
-    oat, mc = tasks_one_at_a_time(fmus), tasks_monte_carlo(samples, seed, fmus)
-    tasks = [("paper", paper_relative_errors(fmus)), *oat, *mc]
+    (``output`` keeps every run; a rerun with it runs only what is missing); ``platform="car"``:
+    the car-like loop, its 14 parameters and SPEC §8's 3-5 % set."""
+    exact_figs, torques = exact_run(fmus, step, platform)
+    options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
+    nominal = nominal_parameters(fmus, platform)
+    oat, mc = tasks_one_at_a_time(fmus, platform), tasks_monte_carlo(samples, seed, fmus, platform)
+    tasks = [("paper", paper_relative_errors(fmus, platform)), *oat, *mc]
     if progress:
         progress.write(
             f"{len(tasks)} runs: the paper's set, one at a time, Monte Carlo ({samples}, seed {seed})\n"
@@ -100,15 +112,26 @@ def study(samples=20, seed=1, jobs=1, step=1e-3, fmus=None, progress=sys.stderr,
 
 
 def part(
-    method, samples=20, seed=1, jobs=1, step=1e-3, fmus=None, progress=sys.stderr, scheduler=None, output=None
+    method,
+    samples=20,
+    seed=1,
+    jobs=1,
+    step=1e-3,
+    fmus=None,
+    progress=sys.stderr,
+    scheduler=None,
+    output=None,
+    platform="diff",
 ):
     """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run."""
-    exact_figs, torques = exact_run(fmus, step)
-    options = {"step": step, "reference_torques": torques, "stop_time": 8.0}
-    tasks = tasks_one_at_a_time(fmus) if method == "oat" else tasks_monte_carlo(samples, seed, fmus)
-    done = figures(
-        run_tasks(tasks, nominal_parameters(fmus), options, jobs, scheduler, output, progress, fmus)
-    )
+    exact_figs, torques = exact_run(fmus, step, platform)
+    options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
+    if method == "oat":
+        tasks = tasks_one_at_a_time(fmus, platform)
+    else:
+        tasks = tasks_monte_carlo(samples, seed, fmus, platform)
+    nominal = nominal_parameters(fmus, platform)
+    done = figures(run_tasks(tasks, nominal, options, jobs, scheduler, output, progress, fmus))
     if method == "oat":
         return {"exact": exact_figs, "one_at_a_time": done}
     return {
@@ -117,26 +140,40 @@ def part(
     }
 
 
-def load_baseline(path=BASELINE):
-    return json.loads(Path(path).read_text())
+def load_baseline(path=BASELINE, platform="diff"):
+    """The baseline file; with ``platform="car"`` its ``car`` section (the car-like loop's
+    figures) with the file's tolerances."""
+    doc = json.loads(Path(path).read_text())
+    if platform == "diff":
+        return doc
+    if platform not in doc:
+        raise ValueError(f"{path} holds no {platform} figures (store them with --update-baseline)")
+    return {"tolerances": doc["tolerances"], **doc[platform]}
 
 
-def write_baseline(figures, path=BASELINE):
-    """Stores ``figures`` as the new baseline, keeping the tolerances and their reasons (and any
-    global indices)."""
-    old = load_baseline(path) if Path(path).exists() else {}
-    data = {**old, "tolerances": old.get("tolerances", DEFAULT_TOLERANCES), "figures": figures}
+def write_baseline(figures, path=BASELINE, platform="diff"):
+    """Stores ``figures`` as the new baseline (of ``platform``: the car's under ``car``), keeping
+    the tolerances and their reasons (and any global indices, and the other platform's)."""
+    old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
+    data = {**old, "tolerances": old.get("tolerances", DEFAULT_TOLERANCES)}
+    if platform == "diff":
+        data["figures"] = figures
+    else:
+        data[platform] = {**old.get(platform, {}), "figures": figures}
     Path(path).write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
 
 
-def write_global_baseline(result, why, path=BASELINE):
-    """Stores a Sobol or Morris result in the baseline's ``global`` section, with why its bands
-    are its confidence intervals; the rest of the file stays."""
-    old = load_baseline(path) if Path(path).exists() else {}
-    section = dict(old.get("global", {}))
+def write_global_baseline(result, why, path=BASELINE, platform="diff"):
+    """Stores a Sobol or Morris result in the baseline's ``global`` section (the car's under
+    ``car``), with why its bands are its confidence intervals; the rest of the file stays."""
+    old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
+    home = old if platform == "diff" else dict(old.get(platform, {}))
+    section = dict(home.get("global", {}))
     section[result["method"]] = result
     section["why"] = why
-    Path(path).write_text(json.dumps({**old, "global": section}, indent=2) + "\n")
+    home = {**home, "global": section}
+    data = home if platform == "diff" else {**old, platform: home}
+    Path(path).write_text(json.dumps(data, indent=2) + "\n")
 
 
 #: Bands of the regression checks, with why they are this wide.

@@ -11,6 +11,10 @@ loop by shared names and a ``DefaultExperiment``, in two system descriptions, on
 * ``param_error.ssd``, a variant (the standard's way to ship variants of one system): the same
   start, and the controller's estimates off by SPEC §2's 3-5 %.
 
+``mobman_car_closed_loop.ssp`` is the same for the car-like platform (SPEC §8): the car plant and
+controller, the trajectory bound to ``platform = 2``, the fork starting along the first motion
+(``gamma = beta_d(0) - phi_d(0)``) and SPEC §8's 3-5 % set in the variant.
+
 An SSP engine applies *all* of a component's parameter bindings, in order, later values winning
 (SSP 1.0), so each SSD binds its own case only: one ``ParameterBinding`` per component, its
 ``ssv:ParameterSet`` named after the case (for engines that select a set by name, as ecos does).
@@ -27,13 +31,8 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from mobman.fmu import FmuInstance, find_fmus, read_description
-from mobman.master import ROLES, connections
-from mobman.scenario import (
-    initial_offset,
-    parameter_error_set,
-    planned_configuration_names,
-    plant_start_names,
-)
+from mobman.master import ROLES, ClosedLoop, connections
+from mobman.scenario import paper_relative_errors, parameter_error_set, plant_start_names
 
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -56,28 +55,39 @@ def _names(mds):
     }
 
 
-def plant_start(paths):
-    """SPEC §2's plant start: ``q_d(0)`` from the trajectory FMU plus the offset."""
+def _plan_binding(platform):
+    """What the trajectory is bound to: nothing for the differential drive (its default plan),
+    ``platform = 2`` for the car."""
+    return {"platform": 2} if platform == "car" else {}
+
+
+def plant_start(paths, platform="diff"):
+    """The plant start of SPEC §2 (§8 for the car): ``q_d(0)`` from the trajectory FMU, as the
+    master forms it, plus the offset."""
+    loop = ClosedLoop(fmus=paths, platform=platform)
     traj = FmuInstance(paths["trajectory"], "trajectory")
     try:
         traj.enter_initialization(0.0, None)
+        traj.set_parameters(_plan_binding(platform))
         traj.exit_initialization(0.0)
-        q_d0 = traj.get_reals(planned_configuration_names(paths))
+        q_d0 = loop.planned_start(traj)
     finally:
         traj.free()
-    offset = initial_offset(paths)
-    return {n: q + dq for n, q, dq in zip(plant_start_names(paths), q_d0, offset, strict=True)}
+    names = plant_start_names(paths, platform)
+    return {n: q + dq for n, q, dq in zip(names, q_d0, loop.plant_offset, strict=True)}
 
 
-def parameter_sets(paths, mds):
+def parameter_sets(paths, mds, platform="diff"):
     """``{set: {role: {name: value}}}`` of the two parameter sets."""
     from mobman.sensitivity import nominal_parameters
 
-    start = plant_start(paths)
-    truth = nominal_parameters(paths)
+    start = plant_start(paths, platform)
+    truth = nominal_parameters(paths, platform)
+    estimate = parameter_error_set(truth, paper_relative_errors(paths, platform))
+    plan = _plan_binding(platform)
     return {
-        "paper": {"plant": start, "controller": truth},
-        "param_error": {"plant": start, "controller": parameter_error_set(truth)},
+        "paper": {"trajectory": plan, "plant": start, "controller": truth},
+        "param_error": {"trajectory": plan, "plant": start, "controller": estimate},
     }
 
 
@@ -107,12 +117,16 @@ def ssd_text(mds, values, set_name, stop_time=8.0):
     """The system description of one case: ``values`` is ``{role: {name: value}}`` of the set
     ``set_name``, bound inline, one binding per component."""
     names = _names(mds)
+    car = mds["plant"].coSimulation.modelIdentifier == "mobman_car_plant"
+    system = "mobman_car_closed_loop" if car else "mobman_closed_loop"
     title = "paper case (SPEC 2, exact parameters)" if set_name == "paper" else f"variant {set_name}"
+    if car:
+        title = "car-like platform (SPEC 8), " + ("exact parameters" if set_name == "paper" else title)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<ssd:SystemStructureDescription "
         + " ".join(f'xmlns:{k}="{v}"' for k, v in NS.items())
-        + ' version="1.0" name="mobman_closed_loop" generationTool="mobman-testbench">',
+        + f' version="1.0" name="{system}" generationTool="mobman-testbench">',
         '  <ssd:System name="closed_loop" description="Papadopoulos &amp; Poulakakis: trajectory, '
         f'model-based controller and nonholonomic plant; {title}">',
         "    <ssd:Elements>",
@@ -182,7 +196,7 @@ def ssv_text(mds, values, set_name):
     return "\n".join(lines) + "\n"
 
 
-def write_ssp(out, fmus=None, unpacked=None):
+def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     """Writes the ``.ssp``: a zip of the SSDs of :data:`SSDS`, ``resources/*.ssv`` and
     ``resources/*.fmu``.
 
@@ -194,15 +208,17 @@ def write_ssp(out, fmus=None, unpacked=None):
         Where the FMUs are (the repository's ``dist/`` by default).
     unpacked : path-like, optional
         Also lay the package out unzipped in this directory (libcosim reads that form).
+    platform : {"diff", "car"}
+        The differential drive's closed loop or the car-like one (SPEC §8).
 
     Returns
     -------
     pathlib.Path
         ``out``.
     """
-    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
     mds = _descriptions(paths)
-    sets = parameter_sets(paths, mds)
+    sets = parameter_sets(paths, mds, platform)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:

@@ -47,10 +47,12 @@ class Runner:
         Communication step (s).
     fmi_version : {2, 3}
         The edition, when ``fmus`` is a directory or left out.
+    platform : {"diff", "car"}
+        The differential drive or the car-like closed loop (SPEC §8).
     """
 
-    def __init__(self, fmus=None, step=1e-3, fmi_version=2):
-        self.loop = ClosedLoop(fmus=fmus, step=step, fmi_version=fmi_version)
+    def __init__(self, fmus=None, step=1e-3, fmi_version=2, platform="diff"):
+        self.loop = ClosedLoop(fmus=fmus, step=step, fmi_version=fmi_version, platform=platform)
         self.instances = None
         self.used = False
         self.overhead = []  # seconds outside the stepping loop, per run (reset + initialize)
@@ -68,7 +70,9 @@ class Runner:
             for fmu in self.instances.values():
                 fmu.reset()
         self.used = True
+        planned = self.loop.parameters["trajectory"]["platform"]
         self.loop.parameters = {role: dict(parameters.get(role, {})) for role in ROLES}
+        self.loop.parameters["trajectory"].setdefault("platform", planned)
         self.loop.initialize(self.instances, stop_time)
         self.overhead.append(time.perf_counter() - start)
         try:
@@ -120,16 +124,17 @@ def run_task(runner, task, nominal, options):
 # ---- the FMUs as bytes, for workers without the client's files ------------------------------
 
 
-def bundle(fmus=None, fmi_version=2):
-    """The three ``.fmu`` files and ``mobman_scenario.json`` as bytes, with their digest."""
-    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version)
-    files = {f"mobman_{role}.fmu": Path(paths[role]).read_bytes() for role in ROLES}
+def bundle(fmus=None, fmi_version=2, platform="diff"):
+    """The closed loop's three ``.fmu`` files and ``mobman_scenario.json`` as bytes, with their
+    digest."""
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version, platform)
+    files = {Path(paths[role]).name: Path(paths[role]).read_bytes() for role in ROLES}
     scenario = Path(paths["plant"]).with_name(SCENARIO_FILE)
     files[SCENARIO_FILE] = scenario.read_bytes()
     digest = hashlib.sha256()
     for name in sorted(files):
         digest.update(name.encode() + b"\0" + files[name])
-    return {"digest": digest.hexdigest(), "files": files}
+    return {"digest": digest.hexdigest(), "files": files, "platform": platform}
 
 
 #: This process's runners, by (bundle digest, step): a dask worker keeps them between tasks.
@@ -137,13 +142,13 @@ _RUNNERS = {}
 
 
 def _runner_for(blob, step):
-    key = (blob["digest"], step)
+    key = (blob["digest"], step, blob["platform"])
     runner = _RUNNERS.get(key)
     if runner is None:
         where = Path(tempfile.mkdtemp(prefix="mobman_worker_"))
         for name, data in blob["files"].items():
             (where / name).write_bytes(data)
-        runner = _RUNNERS[key] = Runner(fmus=where, step=step)
+        runner = _RUNNERS[key] = Runner(fmus=where, step=step, platform=blob["platform"])
     return runner
 
 
@@ -225,7 +230,7 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
         The true parameters the errors apply to.
     options : dict
         ``stop_time``, ``step``, ``reference_torques`` (for the torque-change figure),
-        ``fmi_version``.
+        ``fmi_version``, ``platform`` (``"diff"`` by default, or ``"car"``).
     jobs : int
         1: in this process; more: a local dask cluster of that many worker processes.
     scheduler : str, optional
@@ -243,7 +248,10 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
     try:
         if scheduler is None and jobs <= 1:
             runner = Runner(
-                fmus=fmus, step=options.get("step", 1e-3), fmi_version=options.get("fmi_version", 2)
+                fmus=fmus,
+                step=options.get("step", 1e-3),
+                fmi_version=options.get("fmi_version", 2),
+                platform=options.get("platform", "diff"),
             )
             try:
                 for task in todo:
@@ -268,7 +276,9 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
     client = Client(scheduler or cluster, set_as_default=False)
     try:
         # The FMUs and what every task shares travel once to each worker.
-        blob = client.scatter(bundle(fmus, options.get("fmi_version", 2)), broadcast=True)
+        blob = client.scatter(
+            bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")), broadcast=True
+        )
         context = client.scatter({"nominal": nominal, "options": options}, broadcast=True)
         # A task is a pure function of its arguments: dask may retry one whose worker died.
         futures = [client.submit(remote_task, task, blob, context, retries=2, pure=False) for task in todo]
