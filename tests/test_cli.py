@@ -191,7 +191,8 @@ def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):
     _one_clear_line(
         run("run", "--fmus", str(tmp_path), "--stop", "0.1"), "mobman_plant.fmu", "not a valid .fmu"
     )
-    _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "differential drive only")
+    _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "use platform='car'")
+    _one_clear_line(run("poles", "--platform", "car", "--method", "jacobian"), "use --method measured")
 
 
 def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path):

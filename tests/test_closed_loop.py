@@ -210,8 +210,8 @@ def test_any_parameter_of_any_fmu_by_name():
         ClosedLoop(parameters={"plant": {"nope": 1.0}}).run(0.1)
 
 
-def test_the_car_like_plan_is_refused_in_the_closed_loop():
-    # Issue 8: the plant and controller model the differential drive only; a car-like plan in
-    # the loop would give the differential drive's answer silently.
-    with pytest.raises(ValueError, match="differential drive only"):
+def test_the_car_like_plan_is_refused_in_the_differential_drive_loop():
+    # Issue 8: the differential drive's plant and controller on a car-like plan would give the
+    # differential drive's answer silently; the message names the loop that plans it (SPEC §8).
+    with pytest.raises(ValueError, match="use platform='car'"):
         ClosedLoop(parameters={"trajectory": {"platform": 2}})

@@ -46,12 +46,15 @@ def test_report_marks_every_check_and_its_images_load(tmp_path):
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     page = tmp_path / "report.html"
     text = page.read_text()
-    assert "SPEC §5 checks: 7 of 7 passed." in text
-    assert text.count('<td class="passed">passed</td>') == 7 and "FAILED" not in text
-    for table in ("max|e| t&gt;=1.5s", "design (python-control)", "Monte Carlo (8 samples, seed 1)"):
+    # SPEC §5's 7 checks and SPEC §8's 8 of the car-like loop.
+    assert "SPEC §5 and §8 checks: 15 of 15 passed." in text
+    assert text.count('<td class="passed">passed</td>') == 15 and "FAILED" not in text
+    assert text.count("car-like: ") >= 8
+    tables = ("max|e| t&gt;=1.5s", "design (python-control)", "Monte Carlo (8 samples, seed 1)", "|e_F(end)|")
+    for table in tables:
         assert table in text, table
     loaded, total = loaded_images(page)
-    assert total >= 13 and loaded == total, (loaded, total)
+    assert total >= 26 and loaded == total, (loaded, total)
     # The count can fail: one image's data cut short no longer loads.
     broken = tmp_path / "broken.html"
     broken.write_text(text.replace("base64,", "base64,AAAA", 1), encoding="utf-8")

@@ -230,8 +230,7 @@ def run_car_scenario(args, param_error):
                 )
             )
     line = (
-        summary_line(f"car {name}", result)
-        + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
+        summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
     )
     return line, made, result
 
@@ -627,6 +626,7 @@ def cmd_report(args):
         )
     figs = sensitivity.study(samples=8, seed=1, jobs=args.jobs, step=args.step, fmus=args.fmus, progress=None)
     bad = sensitivity.compare(figs, sensitivity.load_baseline())
+    car_checks, car_sections = _car_report(args, out)
     checks = [
         *report.error_checks(exact, with_errors, error_fig),
         *report.pole_checks(reports[False], reports[True], pole_figs),
@@ -636,6 +636,7 @@ def cmd_report(args):
             not bad,
             f"{len(bad)} figure(s) out of band" if bad else "all within 1e-3 relative, 1e-9 m",
         ),
+        *car_checks,
     ]
     page = report.write(
         out / "report.html",
@@ -646,12 +647,62 @@ def cmd_report(args):
             ("Poles, exact parameters", poles.format_report(reports[False]), []),
             ("Poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
             ("Sensitivity (8 Monte Carlo samples, seed 1)", sensitivity.format_study(figs), []),
+            *car_sections,
         ],
     )
     for c in checks:
         print(f"{'passed' if c.passed else 'FAILED'}: {c.name} ({c.detail})")
     print(f"wrote {page}")
     return 0 if all(c.passed for c in checks) else 1
+
+
+def _car_report(args, out):
+    """The car-like loop's part of the report (SPEC §8): its demo, figures, poles and checks."""
+    from mobman import poles, report
+
+    platform, param_error = args.platform, getattr(args, "param_error", False)
+    args.platform = "car"
+    try:
+        rows, made, results, reports, pole_figs = [], [], {}, {}, []
+        for case in (False, True):
+            line, files, results[case] = run_car_scenario(args, case)
+            rows.append(line)
+            made += files
+        for case in (False, True):
+            args.param_error = case
+            reports[case] = poles.pole_report(_loop(args), result=results[case])
+            name, what = (
+                ("car_poles_param_error", "3-5 % parameter errors") if case else ("car_poles", "exact")
+            )
+            pole_figs.append(
+                figures.pole_zero(reports[case], out / f"{name}.png", f"Car-like loop: error poles, {what}")
+            )
+        error_fig = figures.fig_error_vs_design(results[False], out / "car_error_vs_design.png")
+        paths = find_fmus(args.fmus, platform="car")
+        gif = figures.animate(
+            results[False], figures.plan(2, paths), _geometry(paths), out / "car_robot_exact.gif"
+        )
+        errors, steering = (out / "car_errors.png", out / "car_steering.png")
+        checks = [
+            *report.error_checks(results[False], results[True], error_fig, prefix="car-like: "),
+            *report.pole_checks(reports[False], reports[True], pole_figs, prefix="car-like: "),
+            *report.car_checks(results[False], results[True], [errors, steering]),
+        ]
+        table = "\n".join([CAR_SUMMARY_HEADER, *rows])
+        print(table)
+        sections = [
+            (
+                "The car-like platform (SPEC §8): look-ahead control of [E, P]",
+                table,
+                [m for m in made if str(m).endswith(".png")],
+            ),
+            ("The car-like loop following the crack", "", [gif]),
+            ("Car-like poles, exact parameters", poles.format_report(reports[False]), []),
+            ("Car-like poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
+        ]
+        return checks, sections
+    finally:
+        args.platform, args.param_error = platform, param_error
 
 
 def cmd_animate(args):

@@ -226,8 +226,9 @@ def pole_zero(report, path, title="Closed-loop error poles"):
 
 
 def animate(result, plan_p, geometry, path, fps=10, every=0.1):
-    """A GIF of the simulated differential-drive robot (a closed-loop result) over its plan:
+    """A GIF of the simulated robot (a closed-loop result, either platform) over its plan:
     one frame every ``every`` s of simulated time, played at ``fps`` frames per second."""
+    platform = 2 if getattr(result, "platform", "diff") == "car" else 1
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     fig, ax = plt.subplots(figsize=(5.5, 5.5))
@@ -244,7 +245,7 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
         ax.plot(plan_p["x_E_d"], plan_p["y_E_d"], color="C0", lw=0.8)
         ax.plot(plan_p["x_F_d"], plan_p["y_F_d"], "--", color="C1", lw=0.8)
         ax.plot(result["plant.x_E"][: k + 1], result["plant.y_E"][: k + 1], color="C3", lw=1.2)
-        _draw_pose(ax, simulated_pose(result, k), 1, geometry, alpha=1.0)
+        _draw_pose(ax, simulated_pose(result, k), platform, geometry, alpha=1.0)
         ax.set(xlim=limits[:2], ylim=limits[2:], xlabel="x (m)", ylabel="y (m)")
         ax.set_aspect("equal")
         ax.grid(True, alpha=0.3)
@@ -363,6 +364,11 @@ def fig_car_steering(result, path):
         label="beta_d - phi_d (plan)",
     )
     ax.axhline(-90.0, color="0.5", lw=0.8)
+    # The cusp: where the plan's signed steering angle in (-90, 90] jumps.
+    for k in np.nonzero(np.abs(np.diff(result["trajectory.gamma_d"])) > 1.0)[0]:
+        for a in (ax, det):
+            a.axvline(result.time[k], color="C3", ls=":", lw=0.8)
+        ax.annotate("cusp", (result.time[k], -170.0), xytext=(4, 0), textcoords="offset points", color="C3")
     ax.set(ylabel="steering angle (deg)", title="car-like closed loop: steering through the cusp")
     det.plot(result.time, result["controller.det_J"], color="C2", label="det J")
     det.axhline(0.0, color="0.5", lw=0.8)

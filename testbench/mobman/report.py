@@ -1,6 +1,7 @@
 """``mobman report``: one self-contained HTML page of the paper's scenario: every figure, the
 tables of ``demo``, ``poles`` and ``sensitivity``, and the checks of SPEC §5, each marked passed
-or failed beside the figure that shows it.
+or failed beside the figure that shows it; then the car-like platform's loop with the checks of
+SPEC §8.
 
 Images are embedded (data URIs), so the page can be mailed or archived alone; a script on the
 page counts the images that loaded (a test opens it in headless Chromium and reads the count).
@@ -22,9 +23,9 @@ class Check:
         self.name, self.passed, self.detail, self.figure = name, bool(passed), detail, figure
 
 
-def error_checks(exact, with_errors, figure):
+def error_checks(exact, with_errors, figure, prefix=""):
     """Error dynamics (exact parameters: within 1e-4 m of the design, ``|e(8 s)| <= 1e-8 m``) and
-    convergence with the 3-5 % set (``|e(8 s)| <= 1e-5 m``)."""
+    convergence with the 3-5 % set (``|e(8 s)| <= 1e-5 m``); ``prefix`` starts each name."""
     e = exact.errors()
     t = exact.time
     h = t[1] - t[0]
@@ -36,21 +37,23 @@ def error_checks(exact, with_errors, figure):
     worst = float(np.abs(with_errors.errors()[after]).max())
     return [
         Check(
-            "error dynamics, exact parameters: every axis within 1e-4 m of the designed response",
+            prefix + "error dynamics, exact parameters: every axis within 1e-4 m of the designed response",
             gap <= 1e-4,
             f"largest gap {gap:.2e} m",
             figure,
         ),
-        Check("exact parameters: |e(8 s)| <= 1e-8 m", end <= 1e-8, f"|e(8 s)| = {end:.2e} m", figure),
         Check(
-            "3-5 % parameter errors: the errors converge, |e(8 s)| <= 1e-5 m",
+            prefix + "exact parameters: |e(8 s)| <= 1e-8 m", end <= 1e-8, f"|e(8 s)| = {end:.2e} m", figure
+        ),
+        Check(
+            prefix + "3-5 % parameter errors: the errors converge, |e(8 s)| <= 1e-5 m",
             end_err <= 1e-5,
             f"|e(8 s)| = {end_err:.2e} m; largest error after 1.5 s {worst * 1e3:.3f} mm",
         ),
     ]
 
 
-def pole_checks(exact_report, error_report, figures):
+def pole_checks(exact_report, error_report, figures, prefix=""):
     """Measured poles within 1 % of the design's -6 (exact), in the left half-plane (3-5 %)."""
     target = exact_report["target"]
     pairs = [pair for lin in exact_report["linearized"] for pair in lin["axes"]] + list(
@@ -60,13 +63,14 @@ def pole_checks(exact_report, error_report, figures):
     worst = max(max(lin["poles"].real) for lin in error_report["linearized"])
     return [
         Check(
-            "poles measured from the FMUs (linearized and identified) within 1 % of the design, exact parameters",
+            prefix
+            + "poles measured from the FMUs (linearized and identified) within 1 % of the design, exact parameters",
             gap <= 0.01,
             f"largest gap of a pair's characteristic polynomial {gap:.2%}",
             figures[0],
         ),
         Check(
-            "poles with the 3-5 % set in the left half-plane",
+            prefix + "poles with the 3-5 % set in the left half-plane",
             stable(error_report),
             f"largest real part {worst:+.3f} 1/s",
             figures[1],
@@ -78,6 +82,43 @@ def invariant_checks(exact, with_errors, figure):
     """The nonholonomic constraint ``|A(q) q_dot| <= 1e-12 m/s`` throughout both runs."""
     worst = max(float(np.abs(r["plant.constraint_residual"]).max()) for r in (exact, with_errors))
     return [Check("|A(q) q_dot| <= 1e-12 m/s throughout", worst <= 1e-12, f"largest {worst:.1e} m/s", figure)]
+
+
+def car_checks(exact, with_errors, figures):
+    """SPEC §8's figures of the car-like loop besides its error and pole checks: F's error
+    below 2e-5 m from 2 s on (exact), the steering angle passing -90 deg near the cusp with
+    ``det J`` away from 0, and both constraint rows within 1e-12 m/s in both runs."""
+    t = exact.time
+    e_f = float(np.abs(exact.base_errors())[t >= 2.0].max())
+    e_f_err = float(np.abs(with_errors.base_errors()[-1]).max())
+    gamma = exact["plant.gamma"]
+    crossings = t[np.nonzero(np.diff(np.sign(gamma + np.pi / 2)))[0]]
+    cusp = t[np.nonzero(np.abs(np.diff(exact["trajectory.gamma_d"])) > 1.0)[0]]
+    near = len(crossings) == 1 and len(cusp) == 1 and abs(crossings[0] - cusp[0]) <= 0.5
+    det = float(np.abs(exact["controller.det_J"]).min())
+    residual = max(float(np.abs(r["plant.constraint_residual"]).max()) for r in (exact, with_errors))
+    where = (
+        f"-90 deg at t = {crossings[0]:.2f} s, cusp at {cusp[0]:.2f} s" if near else f"crossings {crossings}"
+    )
+    return [
+        Check(
+            "car-like: F's error (internal dynamics) below 2e-5 m from 2 s on, exact parameters",
+            e_f <= 2e-5,
+            f"largest {e_f:.2e} m; left at rest with the 3-5 % set: {e_f_err:.2e} m (reported)",
+            figures[0],
+        ),
+        Check(
+            "car-like: the steering angle passes -90 deg near the cusp, det J away from 0",
+            near and det > 0.0,
+            f"{where}; smallest |det J| {det:.2e} m4",
+            figures[1],
+        ),
+        Check(
+            "car-like: both constraint rows |A(q) q_dot| <= 1e-12 m/s throughout",
+            residual <= 1e-12,
+            f"largest {residual:.1e} m/s",
+        ),
+    ]
 
 
 def _image(path):
@@ -116,7 +157,7 @@ def write(path, checks, sections):
         '<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>mobman report</title>',
         f"<style>{_STYLE}</style><script>{_SCRIPT}</script></head><body>",
         "<h1>mobman: the paper's scenario through the FMUs</h1>",
-        f"<p>SPEC §5 checks: {passed} of {len(checks)} passed.</p>",
+        f"<p>SPEC §5 and §8 checks: {passed} of {len(checks)} passed.</p>",
         f"<table><tr><th></th><th>check</th><th>measured</th></tr>{rows}</table>",
     ]
     for c in checks:
