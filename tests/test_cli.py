@@ -278,3 +278,42 @@ def test_animate_writes_the_simulated_robot_moving_then_at_rest(tmp_path):
     # At rest only the GIF palette's rounding differs from frame to frame (measured: 1/19).
     moving, resting = np.mean(change[5:55]), np.mean(change[66:])
     assert moving > 0 and resting < moving / 10, (moving, resting)
+
+
+def test_the_car_like_loop_from_the_command_line(tmp_path):
+    # SPEC §8: `mobman run --platform car` runs the car FMUs on the car-like plan; its table
+    # and JSON report the designed errors of [E, P] and F's error apart.
+    r = run("run", "--platform", "car", "--out", str(tmp_path), "--json", str(tmp_path / "car.json"))
+    assert r.returncode == 0, r.stderr
+    assert "|e_F(end)|" in r.stdout
+    doc = json.loads((tmp_path / "car.json").read_text())
+    assert doc["platform"] == "car" and doc["case"] == "exact"
+    assert doc["error_at_end"] <= 1e-8 and doc["max_base_error_after_2_s"] <= 2e-5
+    data = np.genfromtxt(tmp_path / "car_exact.csv", delimiter=",", names=True, deletechars="")
+    assert "controller.e_x_P" in data.dtype.names and "plant.gamma" in data.dtype.names
+    for name in ("car_paths", "car_snapshots", "car_errors", "car_steering", "car_platform_torques"):
+        assert (tmp_path / f"{name}.png").stat().st_size > 10_000, name
+    r = run(
+        "run",
+        "--platform",
+        "car",
+        "--param-error",
+        "--stop",
+        "8",
+        "--out",
+        str(tmp_path),
+        "--json",
+        str(tmp_path / "e.json"),
+    )
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((tmp_path / "e.json").read_text())
+    assert doc["error_at_end"] <= 1e-5 and 1e-3 <= doc["max_error_after_1_5_s"] <= 1e-2
+    assert doc["parameters"]["controller"]["J_s"] == pytest.approx(0.05 * 1.05)
+    r = run("poles", "--platform", "car", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert "x_P" in r.stdout and "left half-plane: True" in r.stdout
+    r = run("sensitivity", "--platform", "car", "--check", "--jobs", "2", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    assert "baseline check: passed" in r.stdout
+    r = run("ssp", "--platform", "car", "--out", str(tmp_path / "car.ssp"))
+    assert r.returncode == 0 and "schema check: passed" in r.stdout, r.stdout + r.stderr

@@ -45,3 +45,35 @@ def test_the_paper_set_and_the_monte_carlo_converge(figures):
     assert figures["paper_set"]["error_at_end"] <= 1e-5
     assert 1e-3 <= figures["paper_set"]["max_error_after_1_5_s"] <= 1e-2
     assert figures["monte_carlo"]["distribution"]["error_at_end"]["max"] <= 1e-5
+
+
+# ---- SPEC §8: the car-like loop's regression study ------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def car_figures():
+    stored = load_baseline(platform="car")["figures"]["monte_carlo"]
+    return study(samples=stored["samples"], seed=stored["seed"], jobs=2, progress=None, platform="car")
+
+
+def test_car_figures_stay_in_their_baseline_bands(car_figures):
+    bad = compare(car_figures, load_baseline(platform="car"))
+    assert not bad, "\n".join(f"{p}: {v} (baseline {r})" for p, v, r in bad)
+
+
+def test_car_single_errors_converge_and_grow_with_their_size(car_figures):
+    # The car's 14 parameters (no b; J_s and l): each one off converges; a larger error moves
+    # the errors and torques more. r and l do not enter P or its rate (formed from measured
+    # quantities), only the model terms.
+    single = car_figures["one_at_a_time"]
+    names = parameter_names(platform="car")
+    assert "b" not in names and {"J_s", "l"} <= set(names)
+    assert len(single) == len(names) * len(LEVELS)
+    for f in single.values():
+        assert f["error_at_end"] <= 1e-5
+    for name in names:
+        for sign in (-1, 1):
+            small, large = single[f"{name} {sign * 0.03:+.0%}"], single[f"{name} {sign * 0.05:+.0%}"]
+            assert large["max_torque_change"] > small["max_torque_change"], name
+    assert car_figures["paper_set"]["error_at_end"] <= 1e-5
+    assert 1e-3 <= car_figures["paper_set"]["max_error_after_1_5_s"] <= 1e-2
