@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" guid="{a6f768a5-4238-5735-826e-d22d3f1203a0}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" guid="{cf60ef33-4841-56fa-8019-187ebe5aceeb}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi2 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="mobman_car_plant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -27,6 +28,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -124,10 +128,10 @@
     <ScalarVariable name="y_E" valueReference="26" description="End effector y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="x_F" valueReference="27" description="Arm base F (front wheel) x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_F" valueReference="27" description="Arm base F (front wheel) x (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_F" valueReference="28" description="Arm base F (front wheel) y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_F" valueReference="28" description="Arm base F (front wheel) y (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="x_E_dot" valueReference="29" description="End effector x velocity" causality="output" variability="continuous" initial="calculated">
@@ -142,31 +146,31 @@
     <ScalarVariable name="y_F_dot" valueReference="32" description="Arm base y velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="phi" valueReference="33" description="Platform heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="33" description="Platform heading (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma" valueReference="34" description="Steering angle (continuous, never wrapped)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gamma" valueReference="34" description="Steering angle, continuous, never wrapped (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_1" valueReference="35" description="Shoulder angle, from the heading" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_1" valueReference="35" description="Shoulder angle, from the heading (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_2" valueReference="36" description="Elbow angle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_2" valueReference="36" description="Elbow angle (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="phi_dot" valueReference="37" description="Platform rotation rate r omega sin(gamma) / l" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="38" description="Front-wheel rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega" valueReference="38" description="Front-wheel rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_dot" valueReference="39" description="Steering rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gamma_dot" valueReference="39" description="Steering rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_1_dot" valueReference="40" description="Shoulder rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_1_dot" valueReference="40" description="Shoulder rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_2_dot" valueReference="41" description="Elbow rate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_2_dot" valueReference="41" description="Elbow rate (a continuous state)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="kinetic_energy" valueReference="42" description="Kinetic energy 1/2 v^T M* v" causality="output" variability="continuous" initial="calculated">
@@ -175,29 +179,71 @@
     <ScalarVariable name="constraint_residual" valueReference="43" description="Nonholonomic constraint residual: the larger of the two rows of A(q) q_dot" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
+    <ScalarVariable name="der(x_F)" valueReference="44" description="Time derivative of x_F" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="28" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y_F)" valueReference="45" description="Time derivative of y_F" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="29" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi)" valueReference="46" description="Time derivative of phi" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="34" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(gamma)" valueReference="47" description="Time derivative of gamma" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="35" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_1)" valueReference="48" description="Time derivative of theta_1" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="36" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_2)" valueReference="49" description="Time derivative of theta_2" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="37" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega)" valueReference="50" description="Front-wheel acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="39" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(gamma_dot)" valueReference="51" description="Steering acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="40" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_1_dot)" valueReference="52" description="Shoulder acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="41" unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta_2_dot)" valueReference="53" description="Elbow acceleration" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="42" unit="rad/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
+      <Unknown index="26" dependencies="28 29 34 36 37"/>
+      <Unknown index="27" dependencies="28 29 34 36 37"/>
+      <Unknown index="28" dependencies="28"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="34 35 36 37 39 41 42"/>
+      <Unknown index="31" dependencies="34 35 36 37 39 41 42"/>
+      <Unknown index="32" dependencies="34 35 39"/>
+      <Unknown index="33" dependencies="34 35 39"/>
+      <Unknown index="34" dependencies="34"/>
+      <Unknown index="35" dependencies="35"/>
+      <Unknown index="36" dependencies="36"/>
+      <Unknown index="37" dependencies="37"/>
+      <Unknown index="38" dependencies="35 39"/>
+      <Unknown index="39" dependencies="39"/>
+      <Unknown index="40" dependencies="40"/>
+      <Unknown index="41" dependencies="41"/>
+      <Unknown index="42" dependencies="42"/>
+      <Unknown index="43" dependencies="35 36 37 39 40 41 42"/>
       <Unknown index="44" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="45" dependencies="34 35 39"/>
+      <Unknown index="46" dependencies="34 35 39"/>
+      <Unknown index="47" dependencies="35 39"/>
+      <Unknown index="48" dependencies="40"/>
+      <Unknown index="49" dependencies="41"/>
+      <Unknown index="50" dependencies="42"/>
+      <Unknown index="51" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="52" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="53" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="54" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="26" dependencies="11 12 15 16 17 19 20"/>
       <Unknown index="27" dependencies="11 12 15 16 17 19 20"/>
@@ -218,6 +264,16 @@
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies="34 35 39"/>
+      <Unknown index="46" dependencies="34 35 39"/>
+      <Unknown index="47" dependencies="35 39"/>
+      <Unknown index="48" dependencies="40"/>
+      <Unknown index="49" dependencies="41"/>
+      <Unknown index="50" dependencies="42"/>
+      <Unknown index="51" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="52" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="53" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
+      <Unknown index="54" dependencies="35 36 37 39 40 41 42 22 23 24 25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" instantiationToken="{a006a688-a15c-57f0-9c15-cb3bc752fdb6}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="mobman car plant: car-like (tricycle) mobile manipulator" instantiationToken="{ad9a1e16-8188-56b8-a795-840fedd96b83}" description="Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos &amp; Poulakakis, who plan it but give no dynamics)" generationTool="mobman-fmi3 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="mobman_car_plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
+  <CoSimulation modelIdentifier="mobman_car_plant" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -28,6 +29,9 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -42,7 +46,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="8" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="44" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="54" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="m_0" valueReference="0" description="Platform mass" causality="parameter" variability="fixed" initial="exact" start="50" unit="kg" min="0.000001" max="100000"/>
     <Float64 name="m_1" valueReference="1" description="Upper-arm mass" causality="parameter" variability="fixed" initial="exact" start="4" unit="kg" min="0.000001" max="100000"/>
     <Float64 name="m_2" valueReference="2" description="Forearm mass" causality="parameter" variability="fixed" initial="exact" start="3.5" unit="kg" min="0.000001" max="100000"/>
@@ -70,44 +74,64 @@
     <Float64 name="tau_2" valueReference="24" description="Elbow torque, held over the step" causality="input" variability="continuous" start="0" unit="N.m"/>
     <Float64 name="x_E" valueReference="25" description="End effector x" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="y_E" valueReference="26" description="End effector y" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="x_F" valueReference="27" description="Arm base F (front wheel) x" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y_F" valueReference="28" description="Arm base F (front wheel) y" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="x_F" valueReference="27" description="Arm base F (front wheel) x (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y_F" valueReference="28" description="Arm base F (front wheel) y (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="x_E_dot" valueReference="29" description="End effector x velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="y_E_dot" valueReference="30" description="End effector y velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="x_F_dot" valueReference="31" description="Arm base x velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="y_F_dot" valueReference="32" description="Arm base y velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="phi" valueReference="33" description="Platform heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="gamma" valueReference="34" description="Steering angle (continuous, never wrapped)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="theta_1" valueReference="35" description="Shoulder angle, from the heading" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="theta_2" valueReference="36" description="Elbow angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="phi" valueReference="33" description="Platform heading (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="gamma" valueReference="34" description="Steering angle, continuous, never wrapped (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="theta_1" valueReference="35" description="Shoulder angle, from the heading (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="theta_2" valueReference="36" description="Elbow angle (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="phi_dot" valueReference="37" description="Platform rotation rate r omega sin(gamma) / l" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="omega" valueReference="38" description="Front-wheel rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="gamma_dot" valueReference="39" description="Steering rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="theta_1_dot" valueReference="40" description="Shoulder rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="theta_2_dot" valueReference="41" description="Elbow rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="omega" valueReference="38" description="Front-wheel rate (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="gamma_dot" valueReference="39" description="Steering rate (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="theta_1_dot" valueReference="40" description="Shoulder rate (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="theta_2_dot" valueReference="41" description="Elbow rate (a continuous state)" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="kinetic_energy" valueReference="42" description="Kinetic energy 1/2 v^T M* v" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="constraint_residual" valueReference="43" description="Nonholonomic constraint residual: the larger of the two rows of A(q) q_dot" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="der(x_F)" valueReference="44" description="Time derivative of x_F" causality="local" variability="continuous" initial="calculated" derivative="27" unit="m/s"/>
+    <Float64 name="der(y_F)" valueReference="45" description="Time derivative of y_F" causality="local" variability="continuous" initial="calculated" derivative="28" unit="m/s"/>
+    <Float64 name="der(phi)" valueReference="46" description="Time derivative of phi" causality="local" variability="continuous" initial="calculated" derivative="33" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(gamma)" valueReference="47" description="Time derivative of gamma" causality="local" variability="continuous" initial="calculated" derivative="34" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(theta_1)" valueReference="48" description="Time derivative of theta_1" causality="local" variability="continuous" initial="calculated" derivative="35" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(theta_2)" valueReference="49" description="Time derivative of theta_2" causality="local" variability="continuous" initial="calculated" derivative="36" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="der(omega)" valueReference="50" description="Front-wheel acceleration" causality="local" variability="continuous" initial="calculated" derivative="38" unit="rad/s2"/>
+    <Float64 name="der(gamma_dot)" valueReference="51" description="Steering acceleration" causality="local" variability="continuous" initial="calculated" derivative="39" unit="rad/s2"/>
+    <Float64 name="der(theta_1_dot)" valueReference="52" description="Shoulder acceleration" causality="local" variability="continuous" initial="calculated" derivative="40" unit="rad/s2"/>
+    <Float64 name="der(theta_2_dot)" valueReference="53" description="Elbow acceleration" causality="local" variability="continuous" initial="calculated" derivative="41" unit="rad/s2"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
-    <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies=""/>
-    <Output valueReference="40" dependencies=""/>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="25" dependencies="27 28 33 35 36"/>
+    <Output valueReference="26" dependencies="27 28 33 35 36"/>
+    <Output valueReference="27" dependencies="27"/>
+    <Output valueReference="28" dependencies="28"/>
+    <Output valueReference="29" dependencies="33 34 35 36 38 40 41"/>
+    <Output valueReference="30" dependencies="33 34 35 36 38 40 41"/>
+    <Output valueReference="31" dependencies="33 34 38"/>
+    <Output valueReference="32" dependencies="33 34 38"/>
+    <Output valueReference="33" dependencies="33"/>
+    <Output valueReference="34" dependencies="34"/>
+    <Output valueReference="35" dependencies="35"/>
+    <Output valueReference="36" dependencies="36"/>
+    <Output valueReference="37" dependencies="34 38"/>
+    <Output valueReference="38" dependencies="38"/>
+    <Output valueReference="39" dependencies="39"/>
+    <Output valueReference="40" dependencies="40"/>
+    <Output valueReference="41" dependencies="41"/>
+    <Output valueReference="42" dependencies="34 35 36 38 39 40 41"/>
     <Output valueReference="43" dependencies=""/>
+    <ContinuousStateDerivative valueReference="44" dependencies="33 34 38"/>
+    <ContinuousStateDerivative valueReference="45" dependencies="33 34 38"/>
+    <ContinuousStateDerivative valueReference="46" dependencies="34 38"/>
+    <ContinuousStateDerivative valueReference="47" dependencies="39"/>
+    <ContinuousStateDerivative valueReference="48" dependencies="40"/>
+    <ContinuousStateDerivative valueReference="49" dependencies="41"/>
+    <ContinuousStateDerivative valueReference="50" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <ContinuousStateDerivative valueReference="51" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <ContinuousStateDerivative valueReference="52" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <ContinuousStateDerivative valueReference="53" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
     <InitialUnknown valueReference="25" dependencies="10 11 14 15 16 18 19"/>
     <InitialUnknown valueReference="26" dependencies="10 11 14 15 16 18 19"/>
     <InitialUnknown valueReference="27" dependencies="14"/>
@@ -127,5 +151,15 @@
     <InitialUnknown valueReference="41" dependencies=""/>
     <InitialUnknown valueReference="42" dependencies=""/>
     <InitialUnknown valueReference="43" dependencies=""/>
+    <InitialUnknown valueReference="44" dependencies="33 34 38"/>
+    <InitialUnknown valueReference="45" dependencies="33 34 38"/>
+    <InitialUnknown valueReference="46" dependencies="34 38"/>
+    <InitialUnknown valueReference="47" dependencies="39"/>
+    <InitialUnknown valueReference="48" dependencies="40"/>
+    <InitialUnknown valueReference="49" dependencies="41"/>
+    <InitialUnknown valueReference="50" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <InitialUnknown valueReference="51" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <InitialUnknown valueReference="52" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
+    <InitialUnknown valueReference="53" dependencies="34 35 36 38 39 40 41 21 22 23 24"/>
   </ModelStructure>
 </fmiModelDescription>

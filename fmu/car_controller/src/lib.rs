@@ -8,6 +8,7 @@ use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Varia
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{split_inputs, CarController, D_LOOK_DEFAULT};
 use mobman_model::controller::{DAMPING_THRESHOLD, GAIN_RANGE};
+use mobman_model::math::directional;
 use mobman_model::params::LENGTH_RANGE;
 use serde::{Deserialize, Serialize};
 
@@ -222,6 +223,42 @@ impl Model for CarControllerFmu {
 
     fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
         // Memoryless: the outputs already answer the inputs held since t.
+        Ok(())
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// Exact, by one evaluation of the control law with dual numbers (a static map of the
+    /// inputs: torques, errors and `det_J`).
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result {
+        let c = self.controller()?;
+        let first = Vr::x_E as u32;
+        let mut seed = [0.0; N_INPUTS];
+        for (&vr, &d) in knowns.iter().zip(dv_known) {
+            // The layer admits inputs only, rows x_E ... beta_ddot_d.
+            seed[(vr - first) as usize] += d;
+        }
+        let (_, jv) = directional(&v.reals::<N_INPUTS>(Vr::x_E), &seed, |u| {
+            let (m, r) = split_inputs(u);
+            let o = c
+                .control(&m, &r)
+                .map_err(|e| Error::refused(format!("no derivatives: {e}")))?;
+            Ok::<_, Error>([
+                o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.e_f[0],
+                o.e_f[1], o.det_j,
+            ])
+        })?;
+        let out = Vr::tau_w as u32;
+        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            *o = jv[(vr - out) as usize];
+        }
         Ok(())
     }
 }

@@ -1,6 +1,7 @@
 //! `mobman_car_plant`: the reduced nonholonomic dynamics of the car-like (tricycle) mobile
-//! manipulator (SPEC §8) as a co-simulation FMU (FMI 2.0 and 3.0). Thin glue: the physics is
-//! `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the shared layer.
+//! manipulator (SPEC §8) as a co-simulation and model-exchange FMU (FMI 2.0 and 3.0). Thin
+//! glue: the physics is `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the
+//! shared layer.
 
 use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
@@ -10,6 +11,45 @@ use mobman_model::dynamics::DynamicsError;
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
 use mobman_model::V4;
 use serde::{Deserialize, Serialize};
+
+// Exact dependencies on the states (Model Exchange) and inputs, by value reference.
+const PHI: u32 = Vr::phi as u32;
+const GAMMA: u32 = Vr::gamma as u32;
+const TH: [u32; 2] = [Vr::theta_1 as u32, Vr::theta_2 as u32];
+const V: u32 = Vr::omega as u32;
+const TURN: &[u32] = &[GAMMA, V];
+const ROLLING: &[u32] = &[PHI, GAMMA, V];
+const E_POSITION: &[u32] = &[Vr::x_F as u32, Vr::y_F as u32, PHI, TH[0], TH[1]];
+// E's velocity: F's rolling, the heading's turning, the joints (not gamma_dot).
+const E_RATE: &[u32] = &[PHI, GAMMA, TH[0], TH[1], V, V + 2, V + 3];
+const ENERGY: &[u32] = &[GAMMA, TH[0], TH[1], V, V + 1, V + 2, V + 3];
+const ACCELERATION: &[u32] = &[
+    GAMMA,
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
+    Vr::tau_w as u32,
+    Vr::tau_g as u32,
+    Vr::tau_1 as u32,
+    Vr::tau_2 as u32,
+];
+const fn own(vr: Vr) -> Deps {
+    Deps::On(match vr {
+        Vr::x_F => &[Vr::x_F as u32],
+        Vr::y_F => &[Vr::y_F as u32],
+        Vr::phi => &[PHI],
+        Vr::gamma => &[GAMMA],
+        Vr::theta_1 => &[TH[0]],
+        Vr::theta_2 => &[TH[1]],
+        Vr::omega => &[V],
+        Vr::gamma_dot => &[V + 1],
+        Vr::theta_1_dot => &[V + 2],
+        _ => &[V + 3],
+    })
+}
 
 /// What E's initial position depends on: the arm's lengths and the start pose.
 const E_START: &[u32] = &[
@@ -42,28 +82,53 @@ variables! {
         tau_g = input(0.0, "N.m", "Steering torque (platform on fork), held over the step"),
         tau_1 = input(0.0, "N.m", "Shoulder torque, held over the step"),
         tau_2 = input(0.0, "N.m", "Elbow torque, held over the step"),
-        x_E = output("m", "End effector x", Deps::None, Deps::On(E_START)),
-        y_E = output("m", "End effector y", Deps::None, Deps::On(E_START)),
-        x_F = output("m", "Arm base F (front wheel) x", Deps::None, Deps::On(&[Vr::x_F_start as u32])),
-        y_F = output("m", "Arm base F (front wheel) y", Deps::None, Deps::On(&[Vr::y_F_start as u32])),
-        x_E_dot = output("m/s", "End effector x velocity", Deps::None, Deps::None),
-        y_E_dot = output("m/s", "End effector y velocity", Deps::None, Deps::None),
-        x_F_dot = output("m/s", "Arm base x velocity", Deps::None, Deps::None),
-        y_F_dot = output("m/s", "Arm base y velocity", Deps::None, Deps::None),
-        phi = output("rad", "Platform heading", Deps::None, Deps::On(&[Vr::phi_start as u32])),
-        gamma = output("rad", "Steering angle (continuous, never wrapped)", Deps::None, Deps::On(&[Vr::gamma_start as u32])),
-        theta_1 = output("rad", "Shoulder angle, from the heading", Deps::None, Deps::On(&[Vr::theta_1_start as u32])),
-        theta_2 = output("rad", "Elbow angle", Deps::None, Deps::On(&[Vr::theta_2_start as u32])),
-        phi_dot = output("rad/s", "Platform rotation rate r omega sin(gamma) / l", Deps::None, Deps::None),
-        omega = output("rad/s", "Front-wheel rate", Deps::None, Deps::None),
-        gamma_dot = output("rad/s", "Steering rate", Deps::None, Deps::None),
-        theta_1_dot = output("rad/s", "Shoulder rate", Deps::None, Deps::None),
-        theta_2_dot = output("rad/s", "Elbow rate", Deps::None, Deps::None),
-        kinetic_energy = output("J", "Kinetic energy 1/2 v^T M* v", Deps::None, Deps::None),
+        x_E = output("m", "End effector x", Deps::On(E_POSITION), Deps::On(E_START)),
+        y_E = output("m", "End effector y", Deps::On(E_POSITION), Deps::On(E_START)),
+        x_F = output("m", "Arm base F (front wheel) x (a continuous state)", own(Vr::x_F), Deps::On(&[Vr::x_F_start as u32])),
+        y_F = output("m", "Arm base F (front wheel) y (a continuous state)", own(Vr::y_F), Deps::On(&[Vr::y_F_start as u32])),
+        x_E_dot = output("m/s", "End effector x velocity", Deps::On(E_RATE), Deps::None),
+        y_E_dot = output("m/s", "End effector y velocity", Deps::On(E_RATE), Deps::None),
+        x_F_dot = output("m/s", "Arm base x velocity", Deps::On(ROLLING), Deps::None),
+        y_F_dot = output("m/s", "Arm base y velocity", Deps::On(ROLLING), Deps::None),
+        phi = output("rad", "Platform heading (a continuous state)", own(Vr::phi), Deps::On(&[Vr::phi_start as u32])),
+        gamma = output("rad", "Steering angle, continuous, never wrapped (a continuous state)", own(Vr::gamma), Deps::On(&[Vr::gamma_start as u32])),
+        theta_1 = output("rad", "Shoulder angle, from the heading (a continuous state)", own(Vr::theta_1), Deps::On(&[Vr::theta_1_start as u32])),
+        theta_2 = output("rad", "Elbow angle (a continuous state)", own(Vr::theta_2), Deps::On(&[Vr::theta_2_start as u32])),
+        phi_dot = output("rad/s", "Platform rotation rate r omega sin(gamma) / l", Deps::On(TURN), Deps::None),
+        omega = output("rad/s", "Front-wheel rate (a continuous state)", own(Vr::omega), Deps::None),
+        gamma_dot = output("rad/s", "Steering rate (a continuous state)", own(Vr::gamma_dot), Deps::None),
+        theta_1_dot = output("rad/s", "Shoulder rate (a continuous state)", own(Vr::theta_1_dot), Deps::None),
+        theta_2_dot = output("rad/s", "Elbow rate (a continuous state)", own(Vr::theta_2_dot), Deps::None),
+        kinetic_energy = output("J", "Kinetic energy 1/2 v^T M* v", Deps::On(ENERGY), Deps::None),
         // Both rows of A(q) S(q) v vanish identically: what it shows is rounding.
         constraint_residual = output("m/s", "Nonholonomic constraint residual: the larger of the two rows of A(q) q_dot", Deps::None, Deps::None),
+        // Model Exchange: the derivatives of the 10 states, in the state vector's order.
+        der_x_F = derivative("der(x_F)", Vr::x_F as u32, "m/s", "Time derivative of x_F", Deps::On(ROLLING)),
+        der_y_F = derivative("der(y_F)", Vr::y_F as u32, "m/s", "Time derivative of y_F", Deps::On(ROLLING)),
+        der_phi = derivative("der(phi)", PHI, "rad/s", "Time derivative of phi", Deps::On(TURN)),
+        der_gamma = derivative("der(gamma)", GAMMA, "rad/s", "Time derivative of gamma", Deps::On(&[V + 1])),
+        der_theta_1 = derivative("der(theta_1)", TH[0], "rad/s", "Time derivative of theta_1", Deps::On(&[V + 2])),
+        der_theta_2 = derivative("der(theta_2)", TH[1], "rad/s", "Time derivative of theta_2", Deps::On(&[V + 3])),
+        der_omega = derivative("der(omega)", V, "rad/s2", "Front-wheel acceleration", Deps::On(ACCELERATION)),
+        der_gamma_dot = derivative("der(gamma_dot)", V + 1, "rad/s2", "Steering acceleration", Deps::On(ACCELERATION)),
+        der_theta_1_dot = derivative("der(theta_1_dot)", V + 2, "rad/s2", "Shoulder acceleration", Deps::On(ACCELERATION)),
+        der_theta_2_dot = derivative("der(theta_2_dot)", V + 3, "rad/s2", "Elbow acceleration", Deps::On(ACCELERATION)),
     }
 }
+
+/// The continuous states, in the order of the `der(...)` rows.
+const STATES: [u32; 10] = [
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    PHI,
+    GAMMA,
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
+];
 
 static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
@@ -182,6 +247,106 @@ impl Model for CarPlant {
             })?;
         self.state = next;
         self.write_outputs(v)
+    }
+
+    const N_STATES: usize = 10;
+
+    fn states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&self.state_array());
+    }
+
+    fn set_states(&mut self, x: &[f64]) -> mobman_fmi::Result {
+        self.state = CarState {
+            q: Q6::from_column_slice(&x[..6]),
+            v: V4::from_column_slice(&x[6..]),
+        };
+        Ok(())
+    }
+
+    fn derivatives(&self, v: &Values, dx: &mut [f64]) -> mobman_fmi::Result {
+        let tau = v.reals::<4>(Vr::tau_w);
+        let (der, _) = car_plant::evaluate(&self.state_array(), &tau, &self.params)
+            .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
+        dx.copy_from_slice(&der);
+        Ok(())
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// Exact, by one evaluation of the car plant map with dual numbers (forward mode).
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> mobman_fmi::Result {
+        let tau = v.reals::<4>(Vr::tau_w);
+        let s = self.state_array();
+        let x: [f64; 14] = std::array::from_fn(|i| if i < 10 { s[i] } else { tau[i - 10] });
+        let mut seed = [0.0; 14];
+        for (&vr, &d) in knowns.iter().zip(dv_known) {
+            let i = known_index(vr).ok_or_else(|| {
+                Error::new(
+                    Kind::UnknownVariable,
+                    format!("vr {vr} is not a state or input"),
+                )
+            })?;
+            seed[i] += d;
+        }
+        let params = &self.params;
+        let (_, jv) = mobman_model::math::directional(&x, &seed, |d| {
+            let (der, out) = car_plant::evaluate(
+                &std::array::from_fn(|i| d[i]),
+                &std::array::from_fn(|i| d[10 + i]),
+                params,
+            )?;
+            Ok::<[_; 29], DynamicsError>(std::array::from_fn(|i| {
+                if i < 10 {
+                    der[i]
+                } else {
+                    out[i - 10]
+                }
+            }))
+        })
+        .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
+        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
+            let i = unknown_index(vr).ok_or_else(|| {
+                Error::new(
+                    Kind::UnknownVariable,
+                    format!("vr {vr} is not an output or derivative"),
+                )
+            })?;
+            *o = jv[i];
+        }
+        Ok(())
+    }
+}
+
+impl CarPlant {
+    fn state_array(&self) -> [f64; 10] {
+        let (q, v) = (&self.state.q, &self.state.v);
+        std::array::from_fn(|i| if i < 6 { q[i] } else { v[i - 6] })
+    }
+}
+
+/// Where a value reference sits in the plant map's arguments `[states (10), torques (4)]`.
+fn known_index(vr: u32) -> Option<usize> {
+    let tau = Vr::tau_w as u32..=Vr::tau_2 as u32;
+    STATES.iter().position(|&s| s == vr).or_else(|| {
+        tau.contains(&vr)
+            .then(|| 10 + (vr - Vr::tau_w as u32) as usize)
+    })
+}
+
+/// Where a value reference sits in the plant map's results `[derivatives (10), outputs (19)]`.
+fn unknown_index(vr: u32) -> Option<usize> {
+    let (der, out) = (Vr::der_x_F as u32, Vr::x_E as u32);
+    match vr {
+        _ if (der..der + 10).contains(&vr) => Some((vr - der) as usize),
+        _ if (out..out + 19).contains(&vr) => Some(10 + (vr - out) as usize),
+        _ => None,
     }
 }
 

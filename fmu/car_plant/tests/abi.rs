@@ -124,6 +124,12 @@ fn fork_inertia_and_wheelbase_must_be_positive() {
 }
 
 #[test]
-fn refuses_model_exchange() {
-    mobman_testkit::conformance::refuses_model_exchange(&Fmu::load("mobman_car_plant"));
+fn model_exchange_follows_its_state_machine() {
+    mobman_testkit::conformance::model_exchange_state_machine(&Fmu::load("mobman_car_plant"), 10);
+}
+
+/// The FMI 3.0 Model Exchange door gives the 2.0 one's derivatives.
+#[test]
+fn fmi3_model_exchange_equals_fmi2() {
+    mobman_testkit::conformance3::model_exchange_equals_the_fmi2_edition(&SPEC, 10);
 }

@@ -7,29 +7,30 @@
 //! `d_look beta_dot`, which the steering torque drives directly. `det J = d_look r l_1 l_2
 //! sin(theta_2)` is singular only where the arm is.
 
-use crate::car_dynamics::{m_star, v_star, CarDynamicsError, CarParamError, CarParams, Q6};
+use crate::car_dynamics::{m_star_v_star, CarDynamicsError, CarParamError, CarParams, Q6};
 use crate::controller::GAIN_RANGE;
-use crate::math::sin_cos;
+use crate::math::{c, sin, sin_cos, Real};
 use crate::V4;
-use nalgebra::{Matrix4, Vector2};
+use nalgebra::{Matrix4, SVector, Vector2, Vector4};
 
 /// The operational output `x = [x_E, y_E, x_P, y_P]`: the end effector E and the point
 /// `P = F + d_look u(beta)` on the steering fork, a distance `d_look` ahead of the wheel.
-pub fn output(q: &Q6, p: &CarParams, d_look: f64) -> V4 {
+pub fn output<T: Real>(q: &SVector<T, 6>, p: &CarParams, d_look: f64) -> Vector4<T> {
     let b = &p.base;
     let (a1, a2) = (q[2] + q[4], q[2] + q[4] + q[5]);
     let beta = q[2] + q[3];
-    let e = Vector2::new(q[0], q[1]) + b.l_1 * unit(a1) + b.l_2 * unit(a2);
-    let pp = Vector2::new(q[0], q[1]) + d_look * unit(beta);
-    V4::new(e[0], e[1], pp[0], pp[1])
+    let f = Vector2::new(q[0], q[1]);
+    let e = f + unit(a1) * c::<T>(b.l_1) + unit(a2) * c::<T>(b.l_2);
+    let pp = f + unit(beta) * c::<T>(d_look);
+    Vector4::new(e[0], e[1], pp[0], pp[1])
 }
 
-fn unit(a: f64) -> Vector2<f64> {
+fn unit<T: Real>(a: T) -> Vector2<T> {
     let (s, c) = sin_cos(a);
     Vector2::new(c, s)
 }
 
-fn normal(a: f64) -> Vector2<f64> {
+fn normal<T: Real>(a: T) -> Vector2<T> {
     let (s, c) = sin_cos(a);
     Vector2::new(-s, c)
 }
@@ -39,129 +40,152 @@ fn normal(a: f64) -> Vector2<f64> {
 /// `beta_dot = phi_dot + gamma_dot`; E with the arm's absolute angles.
 /// `det J = d_look r l_1 l_2 sin(theta_2)`: singular only where the arm is.
 #[allow(non_snake_case)]
-pub fn j_matrix(q: &Q6, p: &CarParams, d_look: f64) -> Matrix4<f64> {
+pub fn j_matrix<T: Real>(q: &SVector<T, 6>, p: &CarParams, d_look: f64) -> Matrix4<T> {
     let b = &p.base;
+    let d = c::<T>(d_look);
     let (a1, a2, beta) = (q[2] + q[4], q[2] + q[4] + q[5], q[2] + q[3]);
-    let (n1, n2, nb) = (b.l_1 * normal(a1), b.l_2 * normal(a2), normal(beta));
-    let turn = b.r * crate::math::sin(q[3]) / p.l; // phi_dot per omega
-    let f = b.r * unit(beta);
-    let e_omega = f + turn * (n1 + n2);
-    let p_omega = f + d_look * turn * nb;
+    let (n1, n2, nb) = (
+        normal(a1) * c::<T>(b.l_1),
+        normal(a2) * c::<T>(b.l_2),
+        normal(beta),
+    );
+    let turn = c::<T>(b.r) * sin(q[3]) / c::<T>(p.l); // phi_dot per omega
+    let f = unit(beta) * c::<T>(b.r);
+    let e_omega = f + (n1 + n2) * turn;
+    let p_omega = f + nb * (d * turn);
     let mut j = Matrix4::zeros();
     for i in 0..2 {
         j[(i, 0)] = e_omega[i];
         j[(i, 2)] = n1[i] + n2[i];
         j[(i, 3)] = n2[i];
         j[(2 + i, 0)] = p_omega[i];
-        j[(2 + i, 1)] = d_look * nb[i];
+        j[(2 + i, 1)] = d * nb[i];
     }
     j
 }
 
 /// `J_dot v`: the output's acceleration at `v_dot = 0` (centripetal and steering terms).
-pub fn j_dot_v(q: &Q6, v: &V4, p: &CarParams, d_look: f64) -> V4 {
+pub fn j_dot_v<T: Real>(
+    q: &SVector<T, 6>,
+    v: &Vector4<T>,
+    p: &CarParams,
+    d_look: f64,
+) -> Vector4<T> {
     let b = &p.base;
+    let (r, l, d) = (c::<T>(b.r), c::<T>(p.l), c::<T>(d_look));
     let (a1, a2, beta) = (q[2] + q[4], q[2] + q[4] + q[5], q[2] + q[3]);
     let (sg, cg) = sin_cos(q[3]);
     let (omega, gamma_dot) = (v[0], v[1]);
-    let phi_dot = b.r * omega * sg / p.l;
-    let phi_ddot = b.r * omega * cg * gamma_dot / p.l; // at v_dot = 0
+    let phi_dot = r * omega * sg / l;
+    let phi_ddot = r * omega * cg * gamma_dot / l; // at v_dot = 0
     let beta_dot = phi_dot + gamma_dot;
     let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
-    let f_ddot = b.r * omega * beta_dot * normal(beta);
-    let e_ddot = f_ddot + phi_ddot * (b.l_1 * normal(a1) + b.l_2 * normal(a2))
-        - w1 * w1 * b.l_1 * unit(a1)
-        - w2 * w2 * b.l_2 * unit(a2);
-    let p_ddot = f_ddot + d_look * (phi_ddot * normal(beta) - beta_dot * beta_dot * unit(beta));
-    V4::new(e_ddot[0], e_ddot[1], p_ddot[0], p_ddot[1])
+    let (l_1, l_2) = (c::<T>(b.l_1), c::<T>(b.l_2));
+    let f_ddot = normal(beta) * (r * omega * beta_dot);
+    let e_ddot = f_ddot + (normal(a1) * l_1 + normal(a2) * l_2) * phi_ddot
+        - unit(a1) * (w1 * w1 * l_1)
+        - unit(a2) * (w2 * w2 * l_2);
+    let p_ddot = f_ddot + (normal(beta) * phi_ddot - unit(beta) * (beta_dot * beta_dot)) * d;
+    Vector4::new(e_ddot[0], e_ddot[1], p_ddot[0], p_ddot[1])
 }
 
 /// What the car-like controller measures (the car plant's outputs of these names).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct CarMeasurement {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CarMeasurement<T: Real = f64> {
     /// `x_E y_E` and `x_E_dot y_E_dot`.
-    pub e: [f64; 2],
-    pub e_dot: [f64; 2],
+    pub e: [T; 2],
+    pub e_dot: [T; 2],
     /// `x_F y_F` and `x_F_dot y_F_dot`.
-    pub f: [f64; 2],
-    pub f_dot: [f64; 2],
+    pub f: [T; 2],
+    pub f_dot: [T; 2],
     /// `q` (`x_F, y_F, phi, gamma, theta_1, theta_2`) and `v` (`omega, gamma_dot, theta_1_dot,
     /// theta_2_dot`) as measured, and `phi_dot`.
-    pub q: Q6,
-    pub v: V4,
-    pub phi_dot: f64,
+    pub q: SVector<T, 6>,
+    pub v: Vector4<T>,
+    pub phi_dot: T,
+}
+
+impl Default for CarMeasurement {
+    fn default() -> Self {
+        CarMeasurement {
+            e: [0.0; 2],
+            e_dot: [0.0; 2],
+            f: [0.0; 2],
+            f_dot: [0.0; 2],
+            q: Q6::zeros(),
+            v: V4::zeros(),
+            phi_dot: 0.0,
+        }
+    }
 }
 
 /// The reference: E's and F's planned position, velocity and acceleration, and the direction of
 /// travel `beta_d` of the planned F path with its first two derivatives.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct CarReference {
-    pub e: [f64; 2],
-    pub e_dot: [f64; 2],
-    pub e_ddot: [f64; 2],
-    pub f: [f64; 2],
-    pub f_dot: [f64; 2],
-    pub f_ddot: [f64; 2],
-    pub beta: f64,
-    pub beta_dot: f64,
-    pub beta_ddot: f64,
+pub struct CarReference<T: Real = f64> {
+    pub e: [T; 2],
+    pub e_dot: [T; 2],
+    pub e_ddot: [T; 2],
+    pub f: [T; 2],
+    pub f_dot: [T; 2],
+    pub f_ddot: [T; 2],
+    pub beta: T,
+    pub beta_dot: T,
+    pub beta_ddot: T,
 }
 
 /// The controller's answer: torques, the designed errors `e = [E, P]_d - [E, P]`, F's error
 /// (reported, not designed) and `det J`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CarControl {
-    pub tau: V4,
-    pub e: V4,
-    pub e_f: [f64; 2],
-    pub det_j: f64,
+pub struct CarControl<T: Real = f64> {
+    pub tau: Vector4<T>,
+    pub e: Vector4<T>,
+    pub e_f: [T; 2],
+    pub det_j: T,
 }
 
 /// Eqs. 22-24 with the output `[E, P]`: `tau = M* J^-1 (x_ddot* - J_dot v) + V*`,
 /// `x_ddot* = x_ddot_d + k_v (x_dot_d - x_dot) + k_p (x_d - x)`, from the estimates `est` and the
 /// measured angles and `v`. P and P_dot come from measured quantities only (F, F_dot, `beta =
-/// phi + gamma`, `beta_dot = phi_dot + gamma_dot`), never from the estimates of `r` or `l`.
-pub fn control(
-    m: &CarMeasurement,
-    r: &CarReference,
+/// phi + gamma`, `beta_dot = phi_dot + gamma_dot`), never from the estimates of `r` or `l`. For
+/// any scalar: with dual numbers, the exact derivatives of the law.
+pub fn control<T: Real>(
+    m: &CarMeasurement<T>,
+    r: &CarReference<T>,
     est: &CarParams,
     k_p: f64,
     k_v: f64,
     d_look: f64,
-) -> Result<CarControl, CarDynamicsError> {
+) -> Result<CarControl<T>, CarDynamicsError> {
+    let d = c::<T>(d_look);
     let beta = m.q[2] + m.q[3];
     let beta_dot = m.phi_dot + m.v[1];
     let (ub, nb) = (unit(beta), normal(beta));
-    let x = V4::new(
-        m.e[0],
-        m.e[1],
-        m.f[0] + d_look * ub[0],
-        m.f[1] + d_look * ub[1],
-    );
-    let x_dot = V4::new(
+    let x = Vector4::new(m.e[0], m.e[1], m.f[0] + d * ub[0], m.f[1] + d * ub[1]);
+    let x_dot = Vector4::new(
         m.e_dot[0],
         m.e_dot[1],
-        m.f_dot[0] + d_look * beta_dot * nb[0],
-        m.f_dot[1] + d_look * beta_dot * nb[1],
+        m.f_dot[0] + d * beta_dot * nb[0],
+        m.f_dot[1] + d * beta_dot * nb[1],
     );
     let (ubd, nbd) = (unit(r.beta), normal(r.beta));
-    let pd = |k: usize| r.f[k] + d_look * ubd[k];
-    let pd_dot = |k: usize| r.f_dot[k] + d_look * r.beta_dot * nbd[k];
+    let pd = |k: usize| r.f[k] + d * ubd[k];
+    let pd_dot = |k: usize| r.f_dot[k] + d * r.beta_dot * nbd[k];
     let pd_ddot =
-        |k: usize| r.f_ddot[k] + d_look * (r.beta_ddot * nbd[k] - r.beta_dot * r.beta_dot * ubd[k]);
-    let x_d = V4::new(r.e[0], r.e[1], pd(0), pd(1));
-    let x_dot_d = V4::new(r.e_dot[0], r.e_dot[1], pd_dot(0), pd_dot(1));
-    let x_ddot_d = V4::new(r.e_ddot[0], r.e_ddot[1], pd_ddot(0), pd_ddot(1));
+        |k: usize| r.f_ddot[k] + d * (r.beta_ddot * nbd[k] - r.beta_dot * r.beta_dot * ubd[k]);
+    let x_d = Vector4::new(r.e[0], r.e[1], pd(0), pd(1));
+    let x_dot_d = Vector4::new(r.e_dot[0], r.e_dot[1], pd_dot(0), pd_dot(1));
+    let x_ddot_d = Vector4::new(r.e_ddot[0], r.e_ddot[1], pd_ddot(0), pd_ddot(1));
     let e = x_d - x;
-    let x_ddot_star = x_ddot_d + k_v * (x_dot_d - x_dot) + k_p * e;
+    let x_ddot_star = x_ddot_d + (x_dot_d - x_dot) * c::<T>(k_v) + e * c::<T>(k_p);
     let j = j_matrix(&m.q, est, d_look);
-    let lu = j.lu();
-    let w = lu
+    let w = j
+        .lu()
         .solve(&(x_ddot_star - j_dot_v(&m.q, &m.v, est, d_look)))
         .ok_or(CarDynamicsError::Singular)?;
-    let tau = m_star(&m.q, est) * w + v_star(&m.q, &m.v, est);
+    let (ms, vs) = m_star_v_star(&m.q, &m.v, est);
     Ok(CarControl {
-        tau,
+        tau: ms * w + vs,
         e,
         e_f: [r.f[0] - m.f[0], r.f[1] - m.f[1]],
         det_j: j.determinant(),
@@ -234,11 +258,11 @@ impl CarController {
     }
 
     /// [`control`] with this controller's settings.
-    pub fn control(
+    pub fn control<T: Real>(
         &self,
-        m: &CarMeasurement,
-        r: &CarReference,
-    ) -> Result<CarControl, CarDynamicsError> {
+        m: &CarMeasurement<T>,
+        r: &CarReference<T>,
+    ) -> Result<CarControl<T>, CarDynamicsError> {
         control(m, r, &self.params, self.k_p, self.k_v, self.d_look)
     }
 }
@@ -246,16 +270,16 @@ impl CarController {
 /// The car controller FMU's 32 inputs, in its order, as a measurement and a reference: the car
 /// plant's outputs `x_E ... theta_2_dot` (17), then `x_E_d ... y_F_ddot_d` (12) and
 /// `beta_d beta_dot_d beta_ddot_d`.
-pub fn split_inputs(u: &[f64; 32]) -> (CarMeasurement, CarReference) {
+pub fn split_inputs<T: Real>(u: &[T; 32]) -> (CarMeasurement<T>, CarReference<T>) {
     let two = |i: usize| [u[i], u[i + 1]];
     let m = CarMeasurement {
         e: two(0),
         f: two(2),
         e_dot: two(4),
         f_dot: two(6),
-        q: Q6::from_column_slice(&[u[2], u[3], u[8], u[9], u[10], u[11]]),
+        q: SVector::<T, 6>::from_column_slice(&[u[2], u[3], u[8], u[9], u[10], u[11]]),
         phi_dot: u[12],
-        v: V4::new(u[13], u[14], u[15], u[16]),
+        v: Vector4::new(u[13], u[14], u[15], u[16]),
     };
     let r = CarReference {
         e: two(17),

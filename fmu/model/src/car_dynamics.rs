@@ -13,9 +13,11 @@
 //! constant and so adds nothing to `V`. `DYNAMICS.md` has the derivation.
 
 use crate::dynamics;
-use crate::math::sin_cos;
+use crate::math::{c, sin_cos, Real};
 use crate::{Params, Q, V4};
-use nalgebra::{Matrix2x6, Matrix4, Matrix6, Matrix6x4, SVector, Vector2};
+use nalgebra::{
+    Matrix2x4, Matrix2x6, Matrix4, Matrix6, Matrix6x4, RowVector4, SVector, Vector2, Vector4,
+};
 
 /// `q = [x_F, y_F, phi, gamma, theta_1, theta_2]`.
 pub type Q6 = SVector<f64, 6>;
@@ -219,16 +221,17 @@ pub fn constraint_residual(q: &Q6, q_dot: &Q6, p: &CarParams) -> Vector2<f64> {
 
 /// `q_dot = S(q) v`: `x_F_dot = r omega cos beta`, `y_F_dot = r omega sin beta`,
 /// `phi_dot = r omega sin(gamma) / l` (Eq. 8); `gamma_dot`, `theta_1_dot`, `theta_2_dot` pass.
-pub fn s_matrix(q: &Q6, p: &CarParams) -> Matrix6x4<f64> {
+/// Generic: with dual numbers it gives the derivatives of `q_dot` (Model Exchange).
+pub fn s_matrix<T: Real>(q: &SVector<T, 6>, p: &CarParams) -> Matrix6x4<T> {
     let (sb, cb) = sin_cos(q[2] + q[3]);
-    let r = p.base.r;
+    let r = c::<T>(p.base.r);
     let mut m = Matrix6x4::zeros();
     m[(0, 0)] = r * cb;
     m[(1, 0)] = r * sb;
-    m[(2, 0)] = r * crate::math::sin(q[3]) / p.l;
-    m[(3, 1)] = 1.0;
-    m[(4, 2)] = 1.0;
-    m[(5, 3)] = 1.0;
+    m[(2, 0)] = r * crate::math::sin(q[3]) / c::<T>(p.l);
+    m[(3, 1)] = T::one();
+    m[(4, 2)] = T::one();
+    m[(5, 3)] = T::one();
     m
 }
 
@@ -288,14 +291,15 @@ pub fn v_vector(q: &Q6, q_dot: &Q6, p: &CarParams) -> Q6 {
     ))
 }
 
-/// Reduced inertia `M* = S^T M S`: depends on `gamma, theta_1, theta_2` only.
+/// Reduced inertia `M* = S^T M S` (the definition, through the 6x6 `M`): depends on `gamma,
+/// theta_1, theta_2` only. [`m_star_v_star`] computes it without `M`, for any scalar.
 #[allow(non_snake_case)]
 pub fn m_star(q: &Q6, p: &CarParams) -> Matrix4<f64> {
     let s = s_matrix(q, p);
     s.transpose() * mass_matrix(q, p) * s
 }
 
-/// Reduced velocity forces `V* = S^T (M S_dot v + V(q, S v))`.
+/// Reduced velocity forces `V* = S^T (M S_dot v + V(q, S v))` (the definition).
 pub fn v_star(q: &Q6, v: &V4, p: &CarParams) -> V4 {
     let s = s_matrix(q, p);
     let q_dot = s * v;
@@ -310,13 +314,96 @@ pub enum CarDynamicsError {
     Singular,
 }
 
-/// `v_dot = M*^-1 (tau - V*)` (Cholesky: `M*` is symmetric positive definite for `J_s > 0`).
-pub fn forward_dynamics(q: &Q6, v: &V4, tau: &V4, p: &CarParams) -> Result<V4, CarDynamicsError> {
-    let chol = m_star(q, p).cholesky().ok_or(CarDynamicsError::Singular)?;
-    Ok(chol.solve(&(tau - v_star(q, v, p))))
+/// `M*` and `V*` together from the bodies' reduced Jacobians (Kane's form, `DYNAMICS.md`): the
+/// velocity of each centre of mass is `X_i v` (2x4) and its acceleration at `v_dot = 0` is
+/// `c_i`; each body turns at `a_i v` with `a_i_dot v = phi_ddot` at `v_dot = 0` (only the
+/// heading's row depends on `q`). Then `M* = sum m_i X_i^T X_i + J_i a_i^T a_i` and
+/// `V* = sum m_i X_i^T c_i + J_i a_i^T phi_ddot`. The same values as [`m_star`] and [`v_star`]
+/// (a test), for any scalar: with dual numbers, the exact derivatives of the dynamics.
+pub fn m_star_v_star<T: Real>(
+    q: &SVector<T, 6>,
+    v: &Vector4<T>,
+    p: &CarParams,
+) -> (Matrix4<T>, Vector4<T>) {
+    let b = &p.base;
+    let z = T::zero();
+    let (phi, gamma) = (q[2], q[3]);
+    let (a1, a2, beta) = (phi + q[4], phi + q[4] + q[5], phi + gamma);
+    let (sg, cg) = sin_cos(gamma);
+    let (r, l) = (c::<T>(b.r), c::<T>(p.l));
+    let turn = r * sg / l; // phi_dot per omega
+    let rate = |k: [f64; 3]| RowVector4::new(turn, c::<T>(k[0]), c::<T>(k[1]), c::<T>(k[2]));
+    // Rate rows of the heading, the links' absolute angles and the fork's (phi + gamma).
+    let (a0, r1, r2, rf) = (
+        rate([0.0; 3]),
+        rate([0.0, 1.0, 0.0]),
+        rate([0.0, 1.0, 1.0]),
+        rate([1.0, 0.0, 0.0]),
+    );
+    let (omega, gamma_dot) = (v[0], v[1]);
+    let phi_dot = turn * omega;
+    let phi_ddot = r * omega * cg * gamma_dot / l;
+    let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
+    let beta_dot = phi_dot + gamma_dot;
+    let (u_b, n_b) = (unit_of(beta), normal_of(beta));
+    let (u0, n0) = (unit_of(phi), normal_of(phi));
+    let (u1, n1) = (unit_of(a1), normal_of(a1));
+    let (u2, n2) = (unit_of(a2), normal_of(a2));
+    let (l_g, l_1, l_c1, l_c2) = (c::<T>(b.l_g), c::<T>(b.l_1), c::<T>(b.l_c1), c::<T>(b.l_c2));
+    // F rolls along beta.
+    let xf = Matrix2x4::new(r * u_b[0], z, z, z, r * u_b[1], z, z, z);
+    let cf = n_b * (r * omega * beta_dot);
+    // G = F - l_G u(phi); the links' centres from F along the arm.
+    let xg = xf - n0 * a0 * l_g;
+    let cg_ = cf - (n0 * phi_ddot - u0 * (phi_dot * phi_dot)) * l_g;
+    let xa = xf + n1 * r1 * l_c1;
+    let ca = cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_c1;
+    let xb = xf + n1 * r1 * l_1 + n2 * r2 * l_c2;
+    let cb = cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_1 + (n2 * phi_ddot - u2 * (w2 * w2)) * l_c2;
+    let (m_0, m_1, m_2) = (c::<T>(b.m_0), c::<T>(b.m_1), c::<T>(b.m_2));
+    let (j_0, j_1, j_2, j_s) = (c::<T>(b.J_0), c::<T>(b.J_1), c::<T>(b.J_2), c::<T>(p.J_s));
+    let m_star = xg.transpose() * xg * m_0
+        + xa.transpose() * xa * m_1
+        + xb.transpose() * xb * m_2
+        + a0.transpose() * a0 * j_0
+        + r1.transpose() * r1 * j_1
+        + r2.transpose() * r2 * j_2
+        + rf.transpose() * rf * j_s;
+    let turning =
+        (a0.transpose() * j_0 + r1.transpose() * j_1 + r2.transpose() * j_2 + rf.transpose() * j_s)
+            * phi_ddot;
+    let v_star = xg.transpose() * cg_ * m_0
+        + xa.transpose() * ca * m_1
+        + xb.transpose() * cb * m_2
+        + turning;
+    (m_star, v_star)
 }
 
-/// Kinetic energy `1/2 v^T M* v` (J).
-pub fn kinetic_energy(q: &Q6, v: &V4, p: &CarParams) -> f64 {
-    0.5 * v.dot(&(m_star(q, p) * v))
+fn unit_of<T: Real>(a: T) -> Vector2<T> {
+    let (s, c) = sin_cos(a);
+    Vector2::new(c, s)
+}
+
+fn normal_of<T: Real>(a: T) -> Vector2<T> {
+    let (s, c) = sin_cos(a);
+    Vector2::new(-s, c)
+}
+
+/// `v_dot = M*^-1 (tau - V*)` (Cholesky: `M*` is symmetric positive definite for `J_s > 0`),
+/// for any scalar.
+pub fn forward_dynamics<T: Real>(
+    q: &SVector<T, 6>,
+    v: &Vector4<T>,
+    tau: &Vector4<T>,
+    p: &CarParams,
+) -> Result<Vector4<T>, CarDynamicsError> {
+    let (ms, vs) = m_star_v_star(q, v, p);
+    let chol = ms.cholesky().ok_or(CarDynamicsError::Singular)?;
+    Ok(chol.solve(&(tau - vs)))
+}
+
+/// Kinetic energy `1/2 v^T M* v` (J), for any scalar.
+pub fn kinetic_energy<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> T {
+    let m_star = m_star_v_star(q, &Vector4::zeros(), p).0;
+    v.dot(&(m_star * v)) * c::<T>(0.5)
 }

@@ -6,7 +6,9 @@ use crate::car_control;
 use crate::car_dynamics::{self as car, CarParams, Q6};
 use crate::dynamics::DynamicsError;
 use crate::integrator::{self, OdeState};
+use crate::math::Real;
 use crate::V4;
+use nalgebra::{SVector, Vector4};
 use serde::{Deserialize, Serialize};
 
 /// The 10 car plant states: `q = [x_F, y_F, phi, gamma, theta_1, theta_2]` and
@@ -113,20 +115,16 @@ pub struct CarOutputs {
 
 impl CarOutputs {
     pub fn new(x: &CarState, p: &CarParams) -> Self {
-        let (q, v) = (&x.q, &x.v);
-        let q_dot = car::s_matrix(q, p) * v;
-        // E's rows of the look-ahead output do not depend on the look-ahead distance.
-        let e = car_control::output(q, p, 1.0);
-        let e_dot = car_control::j_matrix(q, p, 1.0) * v;
-        let res = car::constraint_residual(q, &q_dot, p);
+        let a = outputs(&x.q, &x.v, p);
+        let four = |i: usize| V4::new(a[i], a[i + 1], a[i + 2], a[i + 3]);
         CarOutputs {
-            x: V4::new(e[0], e[1], q[0], q[1]),
-            x_dot: V4::new(e_dot[0], e_dot[1], q_dot[0], q_dot[1]),
-            angles: V4::new(q[2], q[3], q[4], q[5]),
-            phi_dot: q_dot[2],
-            v: *v,
-            kinetic_energy: car::kinetic_energy(q, v, p),
-            constraint_residual: res[0].abs().max(res[1].abs()),
+            x: four(0),
+            x_dot: four(4),
+            angles: four(8),
+            phi_dot: a[12],
+            v: four(13),
+            kinetic_energy: a[17],
+            constraint_residual: a[18],
         }
     }
 
@@ -169,4 +167,61 @@ impl CarOutputs {
 pub fn paper_initial_offset() -> Q6 {
     let d = crate::closed_loop::paper_initial_offset();
     Q6::from_column_slice(&[d[0], d[1], d[2], 0.0, d[3], d[4]])
+}
+
+/// Every output in the car plant FMU's order (`x_E ... constraint_residual`) in state `(q, v)`,
+/// for any scalar (dual numbers give their derivatives).
+pub fn outputs<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> [T; 19] {
+    let q_dot = car::s_matrix(q, p) * v;
+    // E's rows of the look-ahead output do not depend on the look-ahead distance.
+    let e = car_control::output(q, p, 1.0);
+    let e_dot = car_control::j_matrix(q, p, 1.0) * v;
+    // Both constraint rows, A(q) q_dot: rounding only, since q_dot = S v.
+    let (s, co) = crate::math::sin_cos(q[2]);
+    let (sb, cb) = crate::math::sin_cos(q[2] + q[3]);
+    let rear = s * q_dot[0] - co * q_dot[1] + q_dot[2] * crate::math::c::<T>(p.l);
+    let front = sb * q_dot[0] - cb * q_dot[1];
+    let residual = if rear.abs().value() >= front.abs().value() {
+        rear.abs()
+    } else {
+        front.abs()
+    };
+    [
+        e[0],
+        e[1],
+        q[0],
+        q[1],
+        e_dot[0],
+        e_dot[1],
+        q_dot[0],
+        q_dot[1],
+        q[2],
+        q[3],
+        q[4],
+        q[5],
+        q_dot[2],
+        v[0],
+        v[1],
+        v[2],
+        v[3],
+        car::kinetic_energy(q, v, p),
+        residual,
+    ]
+}
+
+/// The car plant as one map of its 10 states `[q, v]` and 4 torques: the 10 state derivatives
+/// `[q_dot, v_dot]` (Model Exchange) and the 19 outputs. Generic, so that dual numbers give its
+/// exact directional derivatives.
+pub fn evaluate<T: Real>(
+    state: &[T; 10],
+    tau: &[T; 4],
+    p: &CarParams,
+) -> Result<([T; 10], [T; 19]), DynamicsError> {
+    let q = SVector::<T, 6>::from_column_slice(&state[..6]);
+    let v = Vector4::from_column_slice(&state[6..]);
+    let v_dot = car::forward_dynamics(&q, &v, &Vector4::from(*tau), p)
+        .map_err(|_| DynamicsError::NotPositiveDefinite)?;
+    let q_dot = car::s_matrix(&q, p) * v;
+    let der = std::array::from_fn(|i| if i < 6 { q_dot[i] } else { v_dot[i - 6] });
+    Ok((der, outputs(&q, &v, p)))
 }

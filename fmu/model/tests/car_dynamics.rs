@@ -385,3 +385,27 @@ fn car_parameter_table_round_trips_and_names_every_field_once() {
     bad.l = 1e3;
     assert!(bad.validate().unwrap_err().to_string().contains("l = 1000"));
 }
+
+#[test]
+fn the_bodies_reduced_form_equals_s_transpose_m_s_and_the_definition_of_v_star() {
+    // Kane's form (`m_star_v_star`, what the plant integrates, for any scalar) against the
+    // definitions through the 6x6 M and V (S^T M S, S^T (M S_dot v + V)).
+    let p = CarParams::default();
+    for (q, v) in samples() {
+        let (ms, vs) = car::m_star_v_star(&q, &v, &p);
+        let (ms_def, vs_def) = (car::m_star(&q, &p), car::v_star(&q, &v, &p));
+        assert!(
+            (ms - ms_def).amax() <= 1e-13 * ms_def.amax(),
+            "M*: {ms} vs {ms_def}"
+        );
+        assert!(
+            (vs - vs_def).amax() <= 1e-12 * vs_def.amax().max(1.0),
+            "V*: {vs} vs {vs_def}"
+        );
+        assert!((ms - ms.transpose()).amax() == 0.0 || (ms - ms.transpose()).amax() < 1e-15);
+        assert!(
+            ms.symmetric_eigenvalues().min() > 0.0,
+            "M* positive definite"
+        );
+    }
+}

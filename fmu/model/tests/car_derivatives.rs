@@ -1,0 +1,177 @@
+//! SPEC §8: the car-like plant map and look-ahead control law with dual numbers, against central
+//! finite differences of the same functions, and against the hand-derived pieces (`S`, `M*^-1`
+//! of the definition `S^T M S`, `J`) that are a second way to the same numbers.
+
+use mobman_model::car_control::{split_inputs, CarController};
+use mobman_model::car_dynamics::{self as car, CarParams, Q6};
+use mobman_model::car_plant::evaluate;
+use mobman_model::math::{directional, Dual};
+
+fn plant(x: &[f64; 14]) -> [f64; 29] {
+    let (d, o) = evaluate(
+        &x[..10].try_into().unwrap(),
+        &x[10..].try_into().unwrap(),
+        &CarParams::default(),
+    )
+    .unwrap();
+    std::array::from_fn(|i| if i < 10 { d[i] } else { o[i - 10] })
+}
+
+fn plant_dual(x: &[Dual; 14]) -> Result<[Dual; 29], ()> {
+    let (d, o) = evaluate(
+        &x[..10].try_into().unwrap(),
+        &x[10..].try_into().unwrap(),
+        &CarParams::default(),
+    )
+    .map_err(|_| ())?;
+    Ok(std::array::from_fn(
+        |i| if i < 10 { d[i] } else { o[i - 10] },
+    ))
+}
+
+/// A fixed pseudo-random sequence in [-1, 1].
+struct Seq(f64);
+impl Seq {
+    fn next(&mut self) -> f64 {
+        self.0 = (self.0 * 9301.0 + 0.49297).fract();
+        2.0 * self.0 - 1.0
+    }
+}
+
+fn point(s: &mut Seq) -> [f64; 14] {
+    std::array::from_fn(|i| match i {
+        0 | 1 => s.next(),
+        2..=4 => 3.0 * s.next(),
+        5 => 0.4 + 1.0 * s.next().abs(),
+        6..10 => 2.0 * s.next(),
+        _ => 5.0 * s.next(),
+    })
+}
+
+fn central<const N: usize, const M: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; M],
+    x: &[f64; N],
+    j: usize,
+    h: f64,
+) -> [f64; M] {
+    let (mut a, mut b) = (*x, *x);
+    a[j] += h;
+    b[j] -= h;
+    let (fa, fb) = (f(&a), f(&b));
+    std::array::from_fn(|i| (fa[i] - fb[i]) / (2.0 * h))
+}
+
+fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
+}
+
+fn best_fd<const N: usize, const M: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; M] + Copy,
+    x: &[f64; N],
+    j: usize,
+    exact: &[f64; M],
+) -> f64 {
+    [1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6]
+        .iter()
+        .map(|&h| rel(&central(f, x, j, h), exact))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn car_plant_jacobian_matches_central_differences() {
+    let mut s = Seq(0.377);
+    for _ in 0..30 {
+        let x = point(&mut s);
+        for j in 0..14 {
+            let mut v = [0.0; 14];
+            v[j] = 1.0;
+            let (value, exact) = directional(&x, &v, plant_dual).unwrap();
+            assert!(rel(&value, &plant(&x)) <= 1e-14, "value part");
+            let best = best_fd(plant, &x, j, &exact);
+            assert!(best <= 1e-7, "direction {j}: best FD agreement {best:e}");
+        }
+    }
+}
+
+#[test]
+fn car_plant_jacobian_blocks_are_s_and_the_inverse_of_s_transpose_m_s() {
+    let p = CarParams::default();
+    let mut s = Seq(0.123);
+    for _ in 0..30 {
+        let x = point(&mut s);
+        let q = Q6::from_column_slice(&x[..6]);
+        let jac = |j: usize| {
+            let mut v = [0.0; 14];
+            v[j] = 1.0;
+            directional(&x, &v, plant_dual).unwrap().1
+        };
+        let s_m = car::s_matrix(&q, &p);
+        let m_inv = car::m_star(&q, &p).try_inverse().unwrap();
+        for k in 0..4 {
+            let (col_v, col_tau) = (jac(6 + k), jac(10 + k));
+            for i in 0..6 {
+                assert!((col_v[i] - s_m[(i, k)]).abs() <= 1e-14, "dq_dot/dv = S");
+            }
+            for i in 0..4 {
+                assert!(
+                    (col_tau[6 + i] - m_inv[(i, k)]).abs() <= 1e-11 * m_inv.amax(),
+                    "dv_dot/dtau = M*^-1"
+                );
+                assert_eq!(col_tau[10 + i], 0.0, "no direct feedthrough");
+            }
+        }
+        // Nothing depends on where the platform is, nor (for the dynamics) on its heading.
+        for j in [0, 1] {
+            assert!(jac(j)[..10].iter().all(|d| *d == 0.0));
+        }
+        assert!(
+            jac(2)[6..10].iter().all(|d| d.abs() <= 1e-12),
+            "v_dot independent of phi"
+        );
+    }
+}
+
+fn law_inputs(s: &mut Seq) -> [f64; 32] {
+    std::array::from_fn(|i| {
+        if i == 11 {
+            -0.7 + 0.2 * s.next()
+        } else {
+            0.5 * s.next()
+        }
+    })
+}
+
+#[test]
+fn car_control_law_jacobian_matches_central_differences() {
+    let c = CarController::new(CarParams::default().paper_estimate());
+    let f = |u: &[f64; 32]| {
+        let (m, r) = split_inputs(u);
+        let o = c.control(&m, &r).unwrap();
+        [
+            o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j,
+        ]
+    };
+    let f_dual = |u: &[Dual; 32]| -> Result<[Dual; 9], ()> {
+        let (m, r) = split_inputs(u);
+        let o = c.control(&m, &r).map_err(|_| ())?;
+        Ok([
+            o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j,
+        ])
+    };
+    let mut s = Seq(0.911);
+    for _ in 0..20 {
+        let u = law_inputs(&mut s);
+        for j in 0..32 {
+            let mut v = [0.0; 32];
+            v[j] = 1.0;
+            let (value, exact) = directional(&u, &v, f_dual).unwrap();
+            assert!(rel(&value, &f(&u)) <= 1e-13, "value part");
+            let best = best_fd(f, &u, j, &exact);
+            assert!(best <= 1e-7, "input {j}: best FD agreement {best:e}");
+        }
+    }
+}
