@@ -212,8 +212,8 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies="28 29 34 36 37"/>
-      <Unknown index="27" dependencies="28 29 34 36 37"/>
+      <Unknown index="26" dependencies="28 34 36 37"/>
+      <Unknown index="27" dependencies="29 34 36 37"/>
       <Unknown index="28" dependencies="28"/>
       <Unknown index="29" dependencies="29"/>
       <Unknown index="30" dependencies="34 35 36 37 39 41 42"/>

@@ -192,7 +192,6 @@ def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):
         run("run", "--fmus", str(tmp_path), "--stop", "0.1"), "mobman_plant.fmu", "not a valid .fmu"
     )
     _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "use platform='car'")
-    _one_clear_line(run("poles", "--platform", "car", "--method", "jacobian"), "use --method measured")
 
 
 def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path):
@@ -309,9 +308,13 @@ def test_the_car_like_loop_from_the_command_line(tmp_path):
     doc = json.loads((tmp_path / "e.json").read_text())
     assert doc["error_at_end"] <= 1e-5 and 1e-3 <= doc["max_error_after_1_5_s"] <= 1e-2
     assert doc["parameters"]["controller"]["J_s"] == pytest.approx(0.05 * 1.05)
-    r = run("poles", "--platform", "car", "--out", str(tmp_path))
+    r = run("poles", "--platform", "car", "--out", str(tmp_path), "--json", str(tmp_path / "p.json"))
     assert r.returncode == 0, r.stderr
     assert "x_P" in r.stdout and "left half-plane: True" in r.stdout
+    # The exact linearization of the car loop: (s^2 + 12 s + 36)^4 s^2 at rest.
+    assert "in the plant's 10 states" in r.stdout and "^4 s^2" in r.stdout
+    gap = json.loads((tmp_path / "p.json").read_text())["jacobian"]["rest"]["polynomial_gap"]
+    assert gap <= 1e-8
     r = run("sensitivity", "--platform", "car", "--check", "--jobs", "2", "--out", str(tmp_path))
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     assert "baseline check: passed" in r.stdout

@@ -121,3 +121,68 @@ def test_under_the_1_ms_hold_the_pairs_are_python_controls_c2d_prediction(lin, m
     for pair, mean in axis_poles(phi_z, 0.1):
         assert abs(mean - want.mean()) <= 1e-3 * abs(want.mean())
         assert np.abs(np.sort(pair.real) - want).max() <= 0.03 * abs(want.mean())
+
+
+# ---- SPEC §8: the car-like loop, exactly linearized -------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def car_lin():
+    out = Linearizer(platform="car")
+    yield out
+    out.free()
+
+
+@pytest.fixture(scope="module")
+def car_motion():
+    from mobman import ClosedLoop
+
+    return ClosedLoop(platform="car").run(5.6)
+
+
+def test_at_rest_the_exact_car_loop_has_the_designed_polynomial_and_two_free_coordinates(car_lin):
+    # Four designed axes [E, P] and two coordinates nothing restores at rest (the heading, and
+    # the fork turning about P while F rolls): (s^2 + k_v s + k_p)^4 s^2.
+    assert len(car_lin.states) == 10 and car_lin.torques == ["tau_w", "tau_g", "tau_1", "tau_2"]
+    poles, poly = rest_poles(car_lin)
+    k_p, k_v = default_gains()
+    want = designed_rest_polynomial(k_p, k_v, free=2)
+    assert np.all(np.abs(poly - want) <= 1e-8 * np.maximum(1.0, np.abs(want))), poly - want
+    near = poles[np.abs(poles) > 1e-6]
+    assert len(near) == 8 and np.abs(near + np.sqrt(k_p)).max() <= 1e-5, poles
+    # The same s^2 with the arm elsewhere (SPEC §2's start posture, the fork at -180 deg).
+    x = car_lin.rest_state(
+        [0.38029295, -0.12889242, np.radians(120), -np.pi, np.radians(-30), np.radians(-20)]
+    )
+    _, poly = rest_poles(car_lin, x)
+    assert np.all(np.abs(poly - want) <= 1e-8 * np.maximum(1.0, np.abs(want)))
+
+
+def test_the_linearized_car_plant_keeps_both_rolling_constraints(car_lin):
+    # Of the 10 states 8 are controllable at rest: the two constraint rows A(q) are the
+    # uncontrollable directions (no side slip at the rear axle, nor at the front wheel).
+    x = car_lin.rest_state()
+    p = car_lin.plant(x, np.zeros(4))
+    ctrb = control.ctrb(p.A, p.B)
+    assert np.linalg.matrix_rank(ctrb, tol=1e-9 * np.abs(ctrb).max()) == 8
+    phi, beta = x[2], x[2] + x[3]
+    rows = np.zeros((2, 10))
+    rows[0, :3] = [np.sin(phi), -np.cos(phi), 0.5]
+    rows[1, :2] = [np.sin(beta), -np.cos(beta)]
+    assert np.abs(rows @ ctrb).max() <= 1e-12 * np.abs(ctrb).max()
+
+
+@pytest.mark.parametrize("t0", [1.0, 2.5, 4.0, 5.5])
+def test_along_the_car_motion_the_transition_matrix_is_the_designed_one(car_lin, car_motion, t0):
+    # Through the cusp too (3.7 s): in z = [e_E, e_P, e_dot], continuous control gives exactly
+    # exp(A_design 0.1), each axis' pair with its mean at -6.
+    import scipy.linalg
+
+    from mobman.linearize import axis_poles, transition
+
+    k_p, k_v = default_gains()
+    phi_z = transition(car_lin, _state(car_lin, car_motion, t0), t0, delta=0.1)
+    a = np.block([[np.zeros((4, 4)), np.eye(4)], [-k_p * np.eye(4), -k_v * np.eye(4)]])
+    assert np.abs(phi_z - scipy.linalg.expm(a * 0.1)).max() <= 1e-6
+    for _, mean in axis_poles(phi_z, 0.1):
+        assert abs(mean + np.sqrt(k_p)) <= 1e-6

@@ -103,8 +103,8 @@
     <Float64 name="der(theta_2_dot)" valueReference="53" description="Elbow acceleration" causality="local" variability="continuous" initial="calculated" derivative="41" unit="rad/s2"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="25" dependencies="27 28 33 35 36"/>
-    <Output valueReference="26" dependencies="27 28 33 35 36"/>
+    <Output valueReference="25" dependencies="27 33 35 36"/>
+    <Output valueReference="26" dependencies="28 33 35 36"/>
     <Output valueReference="27" dependencies="27"/>
     <Output valueReference="28" dependencies="28"/>
     <Output valueReference="29" dependencies="33 34 35 36 38 40 41"/>

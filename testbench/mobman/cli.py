@@ -280,37 +280,41 @@ def jacobian_report(args):
     from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
     from mobman.poles import default_gains
 
-    params = {}
-    if args.param_error:
-        from mobman.sensitivity import nominal_parameters
-
-        params = parameter_error_set(nominal_parameters(args.fmus))
+    params = _parameters(args).get("controller", {})
     from mobman.linearize import transition
     from mobman.poles import sampled_design
 
-    lin = Linearizer(args.fmus, controller_parameters=params)
-    motion = ClosedLoop(fmus=args.fmus, parameters={"controller": params}).run(5.6)
+    car = args.platform == "car"
+    lin = Linearizer(args.fmus, controller_parameters=params, platform=args.platform)
+    motion = ClosedLoop(fmus=args.fmus, parameters={"controller": params}, platform=args.platform).run(5.6)
     along = []
     try:
         poles, poly = rest_poles(lin)
         for t0 in (1.0, 2.5, 4.0, 5.5):
             k = round(t0 / (motion.time[1] - motion.time[0]))
             x0 = np.array([motion[f"plant.{n}"][k] for n in lin.states])
-            cont = transition(lin, x0, t0, delta=0.1, fmus=args.fmus)
-            held = transition(lin, x0, t0, delta=0.1, hold=1e-3, fmus=args.fmus)
+            cont = transition(lin, x0, t0, delta=0.1)
+            held = transition(lin, x0, t0, delta=0.1, hold=1e-3)
             along.append((t0, cont, held))
     finally:
         lin.free()
-    k_p, k_v = default_gains(args.fmus)
-    want = designed_rest_polynomial(k_p, k_v)
+    k_p, k_v = default_gains(lin.paths)
+    k_p, k_v = params.get("k_p", k_p), params.get("k_v", k_v)
+    free = 2 if car else 1
+    want = designed_rest_polynomial(k_p, k_v, free=free)
     gap = float(np.max(np.abs(poly - want) / np.maximum(1.0, np.abs(want))))
     errors = poles[np.abs(poles) > 1e-6]
+    zero = ", ".join(f"{p.real:.1e}" for p in poles[np.abs(poles) <= 1e-6])
+    if car:
+        unrestored = f"  2 poles at {zero}: the heading phi and the fork's turn about P, which nothing restores at rest"
+    else:
+        unrestored = f"  1 pole at {zero}: the heading phi, which nothing restores while F is held"
     lines = [
         "exact linearization (fmi2GetDirectionalDerivative) of the continuous closed loop, at rest",
-        "in the plan's end configuration, in the plant's 9 states:",
+        f"in the plan's end configuration, in the plant's {lin.n} states:",
         "  8 error poles: " + ", ".join(f"{p.real:.6f}{p.imag:+.1e}j" for p in errors),
-        f"  1 pole at {poles[np.abs(poles) <= 1e-6][0].real:.1e}: the heading phi, which nothing restores while F is held",
-        f"  characteristic polynomial vs (s^2 + {k_v:g} s + {k_p:g})^4 s: largest relative gap {gap:.1e}",
+        unrestored,
+        f"  characteristic polynomial vs (s^2 + {k_v:g} s + {k_p:g})^4 s^{free}: largest relative gap {gap:.1e}",
         "along the motion: the 8 error poles log(eig(Phi_z)) / 0.1 s of the transition matrix over",
         "0.1 s in z = [e, e_dot] (real parts; a double pole shows as a close pair):",
     ]
@@ -343,17 +347,6 @@ def cmd_poles(args):
 
     doc = {"param_error": bool(args.param_error), "platform": args.platform}
     stable = True
-    if args.platform == "car":
-        # The exact linearization needs the FMUs' directional derivatives and a Model Exchange
-        # plant; the car FMUs (SPEC §8) provide neither.
-        if args.method == "jacobian":
-            raise ValueError(
-                "--method jacobian needs directional derivatives, which the car FMUs do not provide: "
-                "use --method measured"
-            )
-        if args.method == "both":
-            print("exact linearization: not for the car FMUs (no directional derivatives); measured poles:")
-            args.method = "measured"
     if args.method in ("jacobian", "both"):
         text, doc["jacobian"] = jacobian_report(args)
         print(text)

@@ -12,6 +12,9 @@ differences:
 - the continuous closed loop: ``A_cl = A + B K_m C_m``, ``C_m`` the rows of ``C`` the controller
   reads (its measurement inputs are the plant's outputs of the same names).
 
+``Linearizer(platform="car")`` does the same for the car-like FMUs (SPEC §8: 10 states, the
+controller's 32 inputs, the error coordinates of ``[E, P]``).
+
 Example (the plant at rest in the paper's end configuration, an LQR on it)::
 
     from mobman.linearize import Linearizer
@@ -33,6 +36,10 @@ from mobman.fmu import find_fmus, read_description
 TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
 
 
+def _trajectory_parameters(platform):
+    return {"platform": 2} if platform == "car" else {}
+
+
 class Linearizer:
     """The plant (Model Exchange) and the controller (Co-Simulation), instantiated once.
 
@@ -42,10 +49,14 @@ class Linearizer:
         Where the FMUs are (see :func:`mobman.fmu.find_fmus`).
     controller_parameters : dict, optional
         Parameters of the controller (its estimates, gains) by name.
+    platform : {"diff", "car"}
+        The differential drive's FMUs or the car-like platform's.
     """
 
-    def __init__(self, fmus=None, controller_parameters=None):
-        paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+    def __init__(self, fmus=None, controller_parameters=None, platform="diff"):
+        paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
+        self.platform, self.paths = platform, paths
+        self.controller_parameters = dict(controller_parameters or {})
         self.plant_md = read_description(paths["plant"])
         self.ctl_md = read_description(paths["controller"])
         self.states = [d.variable.derivative.name for d in self.plant_md.derivatives]
@@ -56,6 +67,9 @@ class Linearizer:
         c_in = [v.name for v in self.ctl_md.modelVariables if v.causality == "input"]
         self.measurement = [n for n in c_in if n in self.p_out]
         self.reference = [n for n in c_in if n not in self.p_out]
+        # The torques: the plant's inputs, which the controller's outputs of those names drive.
+        self.torques = [v.name for v in self.plant_md.modelVariables if v.causality == "input"]
+        self.n = len(self.states)
         self._me = FMU2Model(
             guid=self.plant_md.guid,
             unzipDirectory=extract(str(paths["plant"])),
@@ -88,11 +102,11 @@ class Linearizer:
 
     def _at(self, x, tau):
         self._me.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
-        self._me.setReal([self.p_vr[n] for n in TORQUES], [float(t) for t in tau])
+        self._me.setReal([self.p_vr[n] for n in self.torques], [float(t) for t in tau])
 
     def outputs(self, x, names=None):
         """The plant's outputs ``names`` (all by default) in state ``x``."""
-        self._at(x, np.zeros(4))
+        self._at(x, np.zeros(len(self.torques)))
         names = self.p_out if names is None else names
         return dict(zip(names, self._me.getReal([self.p_vr[n] for n in names]), strict=True))
 
@@ -101,19 +115,19 @@ class Linearizer:
         self._at(x, tau)
         vr, ders = self.p_vr, self.derivatives
         a = self._jacobian(self._me, vr, ders, self.states)
-        b = self._jacobian(self._me, vr, ders, TORQUES)
+        b = self._jacobian(self._me, vr, ders, self.torques)
         c = self._jacobian(self._me, vr, self.p_out, self.states)
-        d = self._jacobian(self._me, vr, self.p_out, TORQUES)
-        return control.ss(a, b, c, d, states=self.states, inputs=list(TORQUES), outputs=self.p_out)
+        d = self._jacobian(self._me, vr, self.p_out, self.torques)
+        return control.ss(a, b, c, d, states=self.states, inputs=list(self.torques), outputs=self.p_out)
 
     def controller(self, measurement, reference):
         """The controller's gains at the given inputs (dicts by name): ``(tau, K_m, K_r)``."""
         vr = self.c_vr
         values = {**measurement, **reference}
         self._ctl.setReal([vr[n] for n in values], [float(v) for v in values.values()])
-        tau = np.array(self._ctl.getReal([vr[n] for n in TORQUES]))
-        k_m = self._jacobian(self._ctl, vr, TORQUES, self.measurement)
-        k_r = self._jacobian(self._ctl, vr, TORQUES, self.reference)
+        tau = np.array(self._ctl.getReal([vr[n] for n in self.torques]))
+        k_m = self._jacobian(self._ctl, vr, self.torques, self.measurement)
+        k_r = self._jacobian(self._ctl, vr, self.torques, self.reference)
         return tau, k_m, k_r
 
     def closed_loop(self, x, reference):
@@ -125,23 +139,32 @@ class Linearizer:
         p = self.plant(x, tau)
         rows = [self.p_out.index(n) for n in self.measurement]
         a_cl = p.A + p.B @ k_m @ p.C[rows, :]
-        return control.ss(a_cl, np.zeros((9, 1)), p.C, np.zeros((len(self.p_out), 1)), states=self.states)
+        return control.ss(a_cl, np.zeros((self.n, 1)), p.C, np.zeros((len(self.p_out), 1)), states=self.states)
 
     def rest_state(self, q=None):
         """A state at rest: ``q`` (default: the paper's end configuration, the trajectory's
         plan at its end) with zero rates."""
         if q is None:
             q = _planned_end(self)
-        return np.concatenate([np.asarray(q, dtype=float), np.zeros(4)])
+        return np.concatenate([np.asarray(q, dtype=float), np.zeros(self.n - len(q))])
 
     def rest_reference(self, x):
         """The reference that holds the plant at rest in state ``x``: ``x_d`` its operational
-        position, zero rates and accelerations."""
+        position (for the car also ``beta_d = phi + gamma``: P's), zero rates and accelerations."""
         out = self.outputs(x, ["x_E", "y_E", "x_F", "y_F"])
         ref = {f"{n}_d": v for n, v in out.items()}
+        if self.platform == "car":
+            angles = self.outputs(x, ["phi", "gamma"])
+            ref["beta_d"] = angles["phi"] + angles["gamma"]
         for n in self.reference:
             ref.setdefault(n, 0.0)
         return ref
+
+    def look_ahead(self):
+        """The car controller's ``d_look`` (m)."""
+        from mobman.poles import look_ahead
+
+        return look_ahead(self.paths, self.controller_parameters)
 
     def free(self):
         for fmu in (self._me, self._ctl):
@@ -150,16 +173,22 @@ class Linearizer:
 
 
 def _planned_end(lin):
+    """The plan's configuration at its end (for the car the steering state is ``beta_d - phi_d``,
+    SPEC §8, in (-180, 180] deg)."""
     from mobman.fmu import FmuInstance
 
-    paths = find_fmus(None)
-    traj = FmuInstance(paths["trajectory"], "plan")
+    traj = FmuInstance(lin.paths["trajectory"], "plan")
     try:
         traj.enter_initialization(0.0, None)
+        traj.set_parameters(_trajectory_parameters(lin.platform))
         traj.exit_initialization(0.0)
         for k in range(8):
             traj.step(float(k), 1.0)
-        return traj.get_reals(["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"], 8.0)
+        q = traj.get_reals(["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"], 8.0)
+        if lin.platform == "car":
+            beta, phi = traj.get_reals(["beta_d", "phi_d"], 8.0)
+            q.insert(3, float(np.angle(np.exp(1j * (beta - phi)))))
+        return q
     finally:
         traj.free()
 
@@ -173,13 +202,16 @@ def rest_poles(lin, x=None):
     return poles, np.real(np.poly(cl.A))
 
 
-def designed_rest_polynomial(k_p, k_v, n_axes=4):
-    """``(s^2 + k_v s + k_p)^4 s``: four designed error axes and the heading, which nothing
-    restores while F is held (its pole is 0)."""
+def designed_rest_polynomial(k_p, k_v, n_axes=4, free=1):
+    """``(s^2 + k_v s + k_p)^4 s^free``: four designed error axes and the ``free`` coordinates
+    nothing restores at rest (their poles are 0): the heading on the differential drive; the
+    heading and the fork's angle about P on the car."""
     poly = np.array([1.0])
     for _ in range(n_axes):
         poly = np.polymul(poly, [1.0, k_v, k_p])
-    return np.polymul(poly, [1.0, 0.0])
+    for _ in range(free):
+        poly = np.polymul(poly, [1.0, 0.0])
+    return poly
 
 
 #: The plant outputs that make the error coordinates z = [e, e_dot] (with the reference's).
@@ -190,11 +222,12 @@ OPERATIONAL_RATES = ("x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot")
 class _Reference:
     """The trajectory FMU as a clock of reference values, sampled at increasing times."""
 
-    def __init__(self, paths, names):
+    def __init__(self, paths, names, platform="diff"):
         from mobman.fmu import FmuInstance
 
         self.fmu = FmuInstance(paths["trajectory"], "reference")
         self.fmu.enter_initialization(0.0, None)
+        self.fmu.set_parameters(_trajectory_parameters(platform))
         self.fmu.exit_initialization(0.0)
         self.names, self.t = list(names), 0.0
 
@@ -214,15 +247,36 @@ def _stage(lin, x, ref):
     tau, k_m, _ = lin.controller(measured, ref)
     p = lin.plant(x, tau)
     lin._at(x, tau)
-    dx = (ctypes.c_double * 9)()
-    lin._me.getDerivatives(dx, 9)
-    return np.array(dx), p.A, p.B, p.C, tau, k_m
+    return _derivatives(lin), p.A, p.B, p.C, tau, k_m
 
 
-def _error_map(lin, c):
-    """``dz = Z dx``: the error coordinates' change for a change of state (e = x_d - x)."""
+def _derivatives(lin):
+    dx = (ctypes.c_double * lin.n)()
+    lin._me.getDerivatives(dx, lin.n)
+    return np.array(dx)
+
+
+def _error_map(lin, c, x=None):
+    """``dz = Z dx``: the error coordinates' change for a change of state (e = x_d - x). For the
+    car the axes are ``[E, P]``, P = F + d u(beta): its rows by the chain rule through the exact
+    rows of F, phi, gamma and their rates."""
     rows = [lin.p_out.index(n) for n in OPERATIONAL + OPERATIONAL_RATES]
-    return -c[rows, :]
+    z = -c[rows, :]
+    if lin.platform != "car":
+        return z
+    d = lin.look_ahead()
+    val = lin.outputs(x, ["phi", "gamma", "phi_dot", "gamma_dot"])
+    beta, beta_dot = val["phi"] + val["gamma"], val["phi_dot"] + val["gamma_dot"]
+    u, n = np.array([np.cos(beta), np.sin(beta)]), np.array([-np.sin(beta), np.cos(beta)])
+
+    def row(name):
+        return c[lin.p_out.index(name), :]
+
+    d_beta, d_rate = row("phi") + row("gamma"), row("phi_dot") + row("gamma_dot")
+    for k in range(2):
+        z[2 + k] -= d * n[k] * d_beta
+        z[6 + k] -= d * (n[k] * d_rate - beta_dot * u[k] * d_beta)
+    return z
 
 
 def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
@@ -236,15 +290,16 @@ def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
     hold ``x' = f(x, tau_k)``, ``Phi_p' = A Phi_p``, ``Gamma' = A Gamma + B``, and the step's map
     is ``Phi_p + Gamma K_m C_m``. Every matrix is from the FMUs' directional derivatives.
     """
-    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
-    clock = _Reference(paths, lin.reference)
+    paths = fmus if isinstance(fmus, dict) else lin.paths
+    clock = _Reference(paths, lin.reference, lin.platform)
     rows_m = [lin.p_out.index(n) for n in lin.measurement]
+    n_x = lin.n
     try:
         clock.at(t0)
         x = np.asarray(x0, dtype=float).copy()
         _, _, _, c0, _, _ = _stage(lin, x, clock.at(t0))
-        z0 = _error_map(lin, c0)
-        phi = np.eye(9)
+        z0 = _error_map(lin, c0, x)
+        phi = np.eye(n_x)
         if hold is None:
             h = 5e-3 if h is None else h
             n = round(delta / h)
@@ -270,13 +325,12 @@ def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
 
                 def rhs(xs, ps, gs, tau=tau):
                     lin._at(xs, tau)
-                    dx = (ctypes.c_double * 9)()
-                    lin._me.getDerivatives(dx, 9)
+                    dx = _derivatives(lin)
                     p = lin.plant(xs, tau)
-                    return np.array(dx), p.A @ ps, p.A @ gs + p.B
+                    return dx, p.A @ ps, p.A @ gs + p.B
 
                 hs = hold
-                pp, gg = np.eye(9), np.zeros((9, 4))
+                pp, gg = np.eye(n_x), np.zeros((n_x, len(lin.torques)))
                 k1 = rhs(x, pp, gg)
                 k2 = rhs(x + hs / 2 * k1[0], pp + hs / 2 * k1[1], gg + hs / 2 * k1[2])
                 k3 = rhs(x + hs / 2 * k2[0], pp + hs / 2 * k2[1], gg + hs / 2 * k2[2])
@@ -287,7 +341,7 @@ def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
                 phi = (pp + gg @ k_m @ c[rows_m, :]) @ phi
             clock.at(t0 + delta)
         _, _, _, c1, _, _ = _stage(lin, x, clock.at(t0 + delta))
-        z1 = _error_map(lin, c1)
+        z1 = _error_map(lin, c1, x)
     finally:
         clock.free()
     return z1 @ phi @ np.linalg.pinv(z0)

@@ -19,7 +19,8 @@ const TH: [u32; 2] = [Vr::theta_1 as u32, Vr::theta_2 as u32];
 const V: u32 = Vr::omega as u32;
 const TURN: &[u32] = &[GAMMA, V];
 const ROLLING: &[u32] = &[PHI, GAMMA, V];
-const E_POSITION: &[u32] = &[Vr::x_F as u32, Vr::y_F as u32, PHI, TH[0], TH[1]];
+const E_X: &[u32] = &[Vr::x_F as u32, PHI, TH[0], TH[1]];
+const E_Y: &[u32] = &[Vr::y_F as u32, PHI, TH[0], TH[1]];
 // E's velocity: F's rolling, the heading's turning, the joints (not gamma_dot).
 const E_RATE: &[u32] = &[PHI, GAMMA, TH[0], TH[1], V, V + 2, V + 3];
 const ENERGY: &[u32] = &[GAMMA, TH[0], TH[1], V, V + 1, V + 2, V + 3];
@@ -82,8 +83,8 @@ variables! {
         tau_g = input(0.0, "N.m", "Steering torque (platform on fork), held over the step"),
         tau_1 = input(0.0, "N.m", "Shoulder torque, held over the step"),
         tau_2 = input(0.0, "N.m", "Elbow torque, held over the step"),
-        x_E = output("m", "End effector x", Deps::On(E_POSITION), Deps::On(E_START)),
-        y_E = output("m", "End effector y", Deps::On(E_POSITION), Deps::On(E_START)),
+        x_E = output("m", "End effector x", Deps::On(E_X), Deps::On(E_START)),
+        y_E = output("m", "End effector y", Deps::On(E_Y), Deps::On(E_START)),
         x_F = output("m", "Arm base F (front wheel) x (a continuous state)", own(Vr::x_F), Deps::On(&[Vr::x_F_start as u32])),
         y_F = output("m", "Arm base F (front wheel) y (a continuous state)", own(Vr::y_F), Deps::On(&[Vr::y_F_start as u32])),
         x_E_dot = output("m/s", "End effector x velocity", Deps::On(E_RATE), Deps::None),
