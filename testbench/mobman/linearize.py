@@ -139,7 +139,9 @@ class Linearizer:
         p = self.plant(x, tau)
         rows = [self.p_out.index(n) for n in self.measurement]
         a_cl = p.A + p.B @ k_m @ p.C[rows, :]
-        return control.ss(a_cl, np.zeros((self.n, 1)), p.C, np.zeros((len(self.p_out), 1)), states=self.states)
+        return control.ss(
+            a_cl, np.zeros((self.n, 1)), p.C, np.zeros((len(self.p_out), 1)), states=self.states
+        )
 
     def rest_state(self, q=None):
         """A state at rest: ``q`` (default: the paper's end configuration, the trajectory's
