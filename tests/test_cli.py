@@ -320,3 +320,24 @@ def test_the_car_like_loop_from_the_command_line(tmp_path):
     assert "baseline check: passed" in r.stdout
     r = run("ssp", "--platform", "car", "--out", str(tmp_path / "car.ssp"))
     assert r.returncode == 0 and "schema check: passed" in r.stdout, r.stdout + r.stderr
+
+
+def test_the_car_demo_and_animation(tmp_path):
+    # SPEC §8: `mobman demo --platform car` prints the car's table for both cases; `mobman
+    # animate --platform car` draws the simulated car (fork included) moving, then at rest.
+    from PIL import Image
+
+    r = run("demo", "--platform", "car", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert "|e_F(end)|" in lines[0] and lines[1].startswith("exact") and lines[2].startswith("param_error")
+    r = run("animate", "--platform", "car", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    im = Image.open(tmp_path / "car_robot_exact.gif")
+    assert im.n_frames == 81
+    frames = []
+    for i in (0, 30, 70, 80):
+        im.seek(i)
+        rgb = np.asarray(im.convert("RGB"), dtype=int)
+        frames.append(rgb[rgb.shape[0] // 10 :])
+    assert np.abs(frames[0] - frames[1]).sum() > 10 * np.abs(frames[2] - frames[3]).sum()

@@ -550,16 +550,22 @@ def cmd_bench(args):
         masters.append(master_overhead(result.timing["steps"]))
     steps = result.timing["steps"]
     best, master = min(loops), min(masters)
-    inside = fmu_share(args.repeat) if loop.step == 1e-3 else None
+    # The two shares are measured on the differential drive's loop (its call counts; `fmu-loop`
+    # runs its FMUs); for the car they are not this loop's.
+    diff = args.platform == "diff"
+    inside = fmu_share(args.repeat) if loop.step == 1e-3 and diff else None
     which = "car-like closed loop" if args.platform == "car" else "paper scenario"
     print(f"{which}, 8 s at {loop.step:g} s ({steps} steps), best of {args.repeat}:")
     print(f"  end to end (unzip, instantiate, initialize, run, free): {min(totals) * 1e3:8.1f} ms")
     print(
         f"  stepping loop, Python master:                           {best * 1e3:8.1f} ms ({best / steps * 1e6:.2f} us per step)"
     )
-    print(f"    the master alone (Python, ctypes; FMUs replaced):     {master * 1e3:8.1f} ms")
+    if diff:
+        print(f"    the master alone (Python, ctypes; FMUs replaced):     {master * 1e3:8.1f} ms")
     if inside is not None:
         print(f"    the FMUs alone (the same calls from a Rust master):   {inside:8.1f} ms")
+    elif not diff:
+        print("    the master's and the FMUs' shares: measured on the differential drive (--platform diff)")
     else:
         print("    the FMUs alone: not measured (build target/release/fmu-loop: cargo build --release)")
     from mobman.executor import library_path
@@ -649,6 +655,28 @@ def cmd_report(args):
     return 0 if all(c.passed for c in checks) else 1
 
 
+def _car_exact_poles(args, exact):
+    """The car loop's exact linearization: the rest polynomial's gap to the design and, at points
+    of the exact run, each axis' pair mean (continuous control)."""
+    from mobman.linearize import Linearizer, axis_poles, designed_rest_polynomial, rest_poles, transition
+    from mobman.poles import default_gains
+
+    lin = Linearizer(args.fmus, platform="car")
+    try:
+        _, poly = rest_poles(lin)
+        k_p, k_v = default_gains(lin.paths)
+        want = designed_rest_polynomial(k_p, k_v, free=2)
+        gap = float(np.max(np.abs(poly - want) / np.maximum(1.0, np.abs(want))))
+        along = []
+        for t0 in (1.0, 2.5, 4.0, 5.5):
+            k = round(t0 / (exact.time[1] - exact.time[0]))
+            x0 = np.array([exact[f"plant.{n}"][k] for n in lin.states])
+            along.append((t0, [mean for _, mean in axis_poles(transition(lin, x0, t0, delta=0.1), 0.1)]))
+    finally:
+        lin.free()
+    return gap, along
+
+
 def _car_report(args, out):
     """The car-like loop's part of the report (SPEC §8): its demo, figures, poles and checks."""
     from mobman import poles, report
@@ -679,6 +707,7 @@ def _car_report(args, out):
         checks = [
             *report.error_checks(results[False], results[True], error_fig, prefix="car-like: "),
             *report.pole_checks(reports[False], reports[True], pole_figs, prefix="car-like: "),
+            *report.exact_pole_checks(*_car_exact_poles(args, results[False]), prefix="car-like: "),
             *report.car_checks(results[False], results[True], [errors, steering]),
         ]
         table = "\n".join([CAR_SUMMARY_HEADER, *rows])

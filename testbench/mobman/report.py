@@ -121,6 +121,25 @@ def car_checks(exact, with_errors, figures):
     ]
 
 
+def exact_pole_checks(rest_gap, along, prefix=""):
+    """The exact linearization (directional derivatives): at rest the characteristic polynomial
+    is the design's to 1e-8; along the motion each axis' pair has its mean at -6 to 1e-6."""
+    worst = max(abs(mean + 6.0) for _, means in along for mean in means)
+    times = ", ".join(f"{t:g}" for t, _ in along)
+    return [
+        Check(
+            prefix + "exact linearization at rest: the designed characteristic polynomial",
+            rest_gap <= 1e-8,
+            f"largest relative gap of a coefficient {rest_gap:.1e}",
+        ),
+        Check(
+            prefix + "exact linearization along the motion: every axis' pole pair at -6",
+            worst <= 1e-6,
+            f"largest gap of a pair's mean {worst:.1e} 1/s at t = {times} s",
+        ),
+    ]
+
+
 def _image(path):
     data = base64.b64encode(Path(path).read_bytes()).decode()
     kind = "gif" if str(path).endswith(".gif") else "png"
