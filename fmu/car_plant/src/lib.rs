@@ -4,6 +4,7 @@
 //! shared layer.
 
 use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
+use mobman_fmu_common::plant_map::PlantMap;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_dynamics::{CarParams, Q6};
 use mobman_model::car_plant::{self, CarOutputs, CarState};
@@ -116,6 +117,15 @@ variables! {
         der_theta_2_dot = derivative("der(theta_2_dot)", V + 3, "rad/s2", "Elbow acceleration", Deps::On(ACCELERATION)),
     }
 }
+
+/// The plant map's layout: the 10 states (in the order of the `der(...)` rows), the torques;
+/// the derivatives, the 19 outputs.
+static MAP: PlantMap = PlantMap {
+    states: &STATES,
+    inputs: Vr::tau_w as u32..Vr::tau_2 as u32 + 1,
+    derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
+    outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+};
 
 /// The continuous states, in the order of the `der(...)` rows.
 const STATES: [u32; 10] = [
@@ -284,44 +294,23 @@ impl Model for CarPlant {
         dv_unknown: &mut [f64],
     ) -> mobman_fmi::Result {
         let tau = v.reals::<4>(Vr::tau_w);
-        let s = self.state_array();
-        let x: [f64; 14] = std::array::from_fn(|i| if i < 10 { s[i] } else { tau[i - 10] });
-        let mut seed = [0.0; 14];
-        for (&vr, &d) in knowns.iter().zip(dv_known) {
-            let i = known_index(vr).ok_or_else(|| {
-                Error::new(
-                    Kind::UnknownVariable,
-                    format!("vr {vr} is not a state or input"),
-                )
-            })?;
-            seed[i] += d;
-        }
         let params = &self.params;
-        let (_, jv) = mobman_model::math::directional(&x, &seed, |d| {
-            let (der, out) = car_plant::evaluate(
-                &std::array::from_fn(|i| d[i]),
-                &std::array::from_fn(|i| d[10 + i]),
-                params,
-            )?;
-            Ok::<[_; 29], DynamicsError>(std::array::from_fn(|i| {
-                if i < 10 {
-                    der[i]
-                } else {
-                    out[i - 10]
-                }
-            }))
-        })
-        .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
-        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
-            let i = unknown_index(vr).ok_or_else(|| {
-                Error::new(
-                    Kind::UnknownVariable,
-                    format!("vr {vr} is not an output or derivative"),
-                )
-            })?;
-            *o = jv[i];
-        }
-        Ok(())
+        MAP.directional_derivative(
+            &self.state_array(),
+            &tau,
+            unknowns,
+            knowns,
+            dv_known,
+            dv_unknown,
+            |x, u| {
+                let (der, out) = car_plant::evaluate(
+                    x.try_into().expect("the states"),
+                    u.try_into().expect("4 torques"),
+                    params,
+                )?;
+                Ok::<_, DynamicsError>(der.into_iter().chain(out).collect())
+            },
+        )
     }
 }
 
@@ -329,25 +318,6 @@ impl CarPlant {
     fn state_array(&self) -> [f64; 10] {
         let (q, v) = (&self.state.q, &self.state.v);
         std::array::from_fn(|i| if i < 6 { q[i] } else { v[i - 6] })
-    }
-}
-
-/// Where a value reference sits in the plant map's arguments `[states (10), torques (4)]`.
-fn known_index(vr: u32) -> Option<usize> {
-    let tau = Vr::tau_w as u32..=Vr::tau_2 as u32;
-    STATES.iter().position(|&s| s == vr).or_else(|| {
-        tau.contains(&vr)
-            .then(|| 10 + (vr - Vr::tau_w as u32) as usize)
-    })
-}
-
-/// Where a value reference sits in the plant map's results `[derivatives (10), outputs (19)]`.
-fn unknown_index(vr: u32) -> Option<usize> {
-    let (der, out) = (Vr::der_x_F as u32, Vr::x_E as u32);
-    match vr {
-        _ if (der..der + 10).contains(&vr) => Some((vr - der) as usize),
-        _ if (out..out + 19).contains(&vr) => Some(10 + (vr - out) as usize),
-        _ => None,
     }
 }
 

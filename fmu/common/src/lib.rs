@@ -2,6 +2,8 @@
 //! platform's 14 (SPEC §8), as the first rows of their variable tables, read back as one
 //! `Params` or `CarParams`.
 
+pub mod plant_map;
+
 use mobman_fmi::{Error, Values, Variable};
 use mobman_model::car_dynamics::CarParams;
 use mobman_model::Params;

@@ -3,6 +3,7 @@
 //! `mobman_model`, the FMI semantics `mobman_fmi2`.
 
 use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
+use mobman_fmu_common::plant_map::PlantMap;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::dynamics::DynamicsError;
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
@@ -99,6 +100,15 @@ variables! {
         der_theta_2_dot = derivative("der(theta_2_dot)", V + 3, "rad/s2", "Elbow acceleration", Deps::On(ACCELERATION)),
     }
 }
+
+/// The plant map's layout: the 9 states (SPEC §3.2, in the order of the `der(...)` rows), the
+/// torques; the derivatives, the 18 outputs.
+static MAP: PlantMap = PlantMap {
+    states: &STATES,
+    inputs: Vr::tau_l as u32..Vr::tau_2 as u32 + 1,
+    derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
+    outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+};
 
 /// The continuous states, in the order of the `der(...)` rows (SPEC §3.2).
 const STATES: [u32; 9] = [
@@ -247,44 +257,23 @@ impl Model for Plant {
         dv_unknown: &mut [f64],
     ) -> mobman_fmi::Result {
         let tau = v.reals::<4>(Vr::tau_l);
-        let s = self.state_array();
-        let x: [f64; 13] = std::array::from_fn(|i| if i < 9 { s[i] } else { tau[i - 9] });
-        let mut seed = [0.0; 13];
-        for (&vr, &d) in knowns.iter().zip(dv_known) {
-            let i = known_index(vr).ok_or_else(|| {
-                Error::new(
-                    Kind::UnknownVariable,
-                    format!("vr {vr} is not a state or input"),
-                )
-            })?;
-            seed[i] += d;
-        }
         let params = &self.params;
-        let (_, jv) = mobman_model::math::directional(&x, &seed, |d| {
-            let (der, out) = mobman_model::plant::evaluate(
-                &std::array::from_fn(|i| d[i]),
-                &std::array::from_fn(|i| d[9 + i]),
-                params,
-            )?;
-            Ok::<[_; 27], mobman_model::dynamics::DynamicsError>(std::array::from_fn(|i| {
-                if i < 9 {
-                    der[i]
-                } else {
-                    out[i - 9]
-                }
-            }))
-        })
-        .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
-        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
-            let i = unknown_index(vr).ok_or_else(|| {
-                Error::new(
-                    Kind::UnknownVariable,
-                    format!("vr {vr} is not an output or derivative"),
-                )
-            })?;
-            *o = jv[i];
-        }
-        Ok(())
+        MAP.directional_derivative(
+            &self.state_array(),
+            &tau,
+            unknowns,
+            knowns,
+            dv_known,
+            dv_unknown,
+            |x, u| {
+                let (der, out) = mobman_model::plant::evaluate(
+                    x.try_into().expect("the states"),
+                    u.try_into().expect("4 torques"),
+                    params,
+                )?;
+                Ok::<_, DynamicsError>(der.into_iter().chain(out).collect())
+            },
+        )
     }
 }
 
@@ -292,25 +281,6 @@ impl Plant {
     fn state_array(&self) -> [f64; 9] {
         let (q, v) = (&self.state.q, &self.state.v_dot);
         std::array::from_fn(|i| if i < 5 { q[i] } else { v[i - 5] })
-    }
-}
-
-/// Where a value reference sits in the plant map's arguments `[states (9), torques (4)]`.
-fn known_index(vr: u32) -> Option<usize> {
-    let tau = Vr::tau_l as u32..=Vr::tau_2 as u32;
-    STATES.iter().position(|&s| s == vr).or_else(|| {
-        tau.contains(&vr)
-            .then(|| 9 + (vr - Vr::tau_l as u32) as usize)
-    })
-}
-
-/// Where a value reference sits in the plant map's results `[derivatives (9), outputs (18)]`.
-fn unknown_index(vr: u32) -> Option<usize> {
-    let (der, out) = (Vr::der_x_F as u32, Vr::x_E as u32);
-    match vr {
-        _ if (der..der + 9).contains(&vr) => Some((vr - der) as usize),
-        _ if (out..out + 18).contains(&vr) => Some(9 + (vr - out) as usize),
-        _ => None,
     }
 }
 

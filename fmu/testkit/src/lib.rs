@@ -384,8 +384,36 @@ fn newest(dir: &Path) -> std::time::SystemTime {
     t
 }
 
-/// Refuses a library older than the sources it is built from (the shared crates and its own;
-/// another FMU's changes do not make it stale, and cargo does not rebuild it for them).
+/// The crates (folders under `fmu/`) a library is built from: its own and the path
+/// dependencies its `Cargo.toml` lists under `[dependencies]` (the packager only builds its
+/// `package-<id>` binary, not the library).
+fn library_sources(own: &str) -> Vec<String> {
+    let manifest = std::fs::read_to_string(repo_root().join("fmu").join(own).join("Cargo.toml"))
+        .unwrap_or_default();
+    let mut out = vec![own.to_string()];
+    let mut in_deps = false;
+    for line in manifest.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_deps = line == "[dependencies]";
+        } else if let (true, Some((_, rest))) = (in_deps, line.split_once("path = \"../")) {
+            let dep = rest.split('"').next().unwrap_or_default();
+            if dep != "packager" {
+                out.push(dep.to_string());
+            }
+        }
+    }
+    for dep in &out {
+        assert!(
+            repo_root().join("fmu").join(dep).join("src").is_dir(),
+            "fmu/{own}/Cargo.toml: no crate fmu/{dep}"
+        );
+    }
+    out
+}
+
+/// Refuses a library older than the sources it is built from (its own crate and the crates it
+/// depends on; another FMU's changes, or a shared crate it does not use, do not make it stale,
+/// and cargo does not rebuild it for them).
 fn check_fresh(lib: &Path, id: &str) {
     let built = std::fs::metadata(lib)
         .and_then(|m| m.modified())
@@ -396,7 +424,7 @@ fn check_fresh(lib: &Path, id: &str) {
             )
         });
     let own = id.trim_start_matches("mobman_");
-    let src = ["model", "fmi", "fmi2", "fmi3", "common", own]
+    let src = library_sources(own)
         .iter()
         .map(|c| newest(&repo_root().join("fmu").join(c).join("src")))
         .max()
@@ -601,5 +629,17 @@ impl Instance<'_> {
             (api.free_fmu_state)(self.c, &mut s);
             st
         }
+    }
+}
+
+#[cfg(test)]
+mod freshness {
+    #[test]
+    fn a_library_is_checked_against_the_crates_it_is_built_from() {
+        let car = super::library_sources("car_plant");
+        assert_eq!(car, ["car_plant", "model", "fmi", "fmi2", "fmi3", "common"]);
+        // The trajectory does not use the parameter rows: a change there does not stale it.
+        let traj = super::library_sources("trajectory");
+        assert_eq!(traj, ["trajectory", "model", "fmi", "fmi2", "fmi3"]);
     }
 }
