@@ -109,10 +109,10 @@ def report_messages(result, verbose=False, stream=None):
 
 
 def run_scenario(args, param_error):
-    """One run of the paper's scenario; writes the CSV and its figures. Returns (row, files)."""
-    if args.platform == "car":
-        return run_car_scenario(args, param_error)
-    paths = find_fmus(args.fmus)
+    """One run of the scenario on ``args.platform``; writes the CSV and its figures (the car's
+    files named ``car_*``). Returns ``(row, files, result)``."""
+    car = args.platform == "car"
+    paths = find_fmus(args.fmus, platform=args.platform)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     args.param_error = param_error
@@ -123,116 +123,83 @@ def run_scenario(args, param_error):
     if not getattr(args, "quiet", False):
         report_messages(result, getattr(args, "verbose", False))
     name = "param_error" if param_error else "exact"
-    csv_path = out / f"{name}.csv"
+    csv_path = out / f"{'car_' if car else ''}{name}.csv"
     result.to_csv(csv_path)
-    made = [csv_path]
+    exact = None
     if param_error:
         # The exact run beside it, so the figures show what the errors change.
         args.param_error = False
         exact = _loop(args).run(args.stop)
         args.param_error = True
-        made.append(figures.fig9_errors(result, out / "fig9_errors_param_error.png", exact=exact))
-        made.append(
+    draw = _car_figures if car else _paper_figures
+    made = [csv_path, *draw(result, exact, paths, loop, out)]
+    line = (
+        summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
+    )
+    return line, made, result
+
+
+def _paper_figures(result, exact, paths, loop, out):
+    """Figs. 4-8 of the exact run, or Figs. 9-11 with the 3-5 % errors (``exact`` beside)."""
+    if exact is not None:
+        return [
+            figures.fig9_errors(result, out / "fig9_errors_param_error.png", exact=exact),
             figures.fig_torques(
                 result,
                 False,
                 "Fig. 10: wheel torques with 3-5 % parameter errors (dashed: exact)",
                 out / "fig10_wheel_torques_param_error.png",
                 exact=exact,
-            )
-        )
-        made.append(
+            ),
             figures.fig_torques(
                 result,
                 True,
                 "Fig. 11: manipulator torques with 3-5 % parameter errors (dashed: exact)",
                 out / "fig11_joint_torques_param_error.png",
                 exact=exact,
-            )
-        )
-    else:
-        geometry = _geometry(paths)
-        p1, p2 = figures.plan(1, paths), figures.plan(2, paths)
-        made.append(figures.fig4_paths(p1, out / "fig4_paths.png"))
-        made.append(
-            figures.fig_snapshots(
-                p1, 1, geometry, out / "fig5_snapshots_differential_drive.png", simulated=result
-            )
-        )
-        made.append(figures.fig_snapshots(p2, 2, geometry, out / "fig6_snapshots_car_like.png"))
-        made.append(
-            figures.fig_torques(
-                result, False, "Fig. 7: driving wheel torques", out / "fig7_wheel_torques.png"
-            )
-        )
-        made.append(
-            figures.fig_torques(result, True, "Fig. 8: manipulator torques", out / "fig8_joint_torques.png")
-        )
-    line = (
-        summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
-    )
-    return line, made, result
+            ),
+        ]
+    geometry = _geometry(paths)
+    p1, p2 = figures.plan(1, paths), figures.plan(2, paths)
+    return [
+        figures.fig4_paths(p1, out / "fig4_paths.png"),
+        figures.fig_snapshots(
+            p1, 1, geometry, out / "fig5_snapshots_differential_drive.png", simulated=result
+        ),
+        figures.fig_snapshots(p2, 2, geometry, out / "fig6_snapshots_car_like.png"),
+        figures.fig_torques(result, False, "Fig. 7: driving wheel torques", out / "fig7_wheel_torques.png"),
+        figures.fig_torques(result, True, "Fig. 8: manipulator torques", out / "fig8_joint_torques.png"),
+    ]
 
 
-def run_car_scenario(args, param_error):
-    """The car-like closed loop on the paper's car-like plan (SPEC §8); files named ``car_*``."""
+def _car_figures(result, exact, paths, loop, out):
+    """The car-like loop's figures (SPEC §8): paths of E, P, F, snapshots with the fork, the
+    errors, the steering through the cusp and the torques; with the 3-5 % errors the errors and
+    torques with ``exact`` beside."""
     from mobman.poles import look_ahead
 
-    paths = find_fmus(args.fmus, platform="car")
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    args.param_error = param_error
-    loop = _loop(args)
-    start = time.perf_counter()
-    result = loop.run(args.stop)
-    wall = time.perf_counter() - start
-    if not getattr(args, "quiet", False):
-        report_messages(result, getattr(args, "verbose", False))
-    name = "param_error" if param_error else "exact"
-    csv_path = out / f"car_{name}.csv"
-    result.to_csv(csv_path)
-    made = [csv_path]
-    if param_error:
-        args.param_error = False
-        exact = _loop(args).run(args.stop)
-        args.param_error = True
-        made.append(figures.fig_car_errors(result, out / "car_errors_param_error.png", exact=exact))
-        for joints, what in ((False, "drive and steering"), (True, "manipulator")):
-            made.append(
-                figures.fig_torques(
-                    result,
-                    joints,
-                    f"car-like: {what} torques with 3-5 % parameter errors (dashed: exact)",
-                    out / f"car_{'joint' if joints else 'platform'}_torques_param_error.png",
-                    exact=exact,
-                )
-            )
-    else:
+    case = "_param_error" if exact is not None else ""
+    made = [figures.fig_car_errors(result, out / f"car_errors{case}.png", exact=exact)]
+    if exact is None:
+        d_look = look_ahead(paths, loop.parameters["controller"])
+        plan = figures.plan(2, paths)
+        made += [
+            figures.fig_car_paths(result, d_look, out / "car_paths.png"),
+            figures.fig_snapshots(plan, 2, _geometry(paths), out / "car_snapshots.png", simulated=result),
+            figures.fig_car_steering(result, out / "car_steering.png"),
+        ]
+    with_errors = " with 3-5 % parameter errors (dashed: exact)" if exact is not None else ""
+    for joints, what in ((False, "drive and steering"), (True, "manipulator")):
         made.append(
-            figures.fig_car_paths(
-                result, look_ahead(paths, loop.parameters["controller"]), out / "car_paths.png"
+            figures.fig_torques(
+                result,
+                joints,
+                f"car-like: {what} torques{with_errors}",
+                out / f"car_{'joint' if joints else 'platform'}_torques{case}.png",
+                exact=exact,
             )
         )
-        made.append(
-            figures.fig_snapshots(
-                figures.plan(2, paths), 2, _geometry(paths), out / "car_snapshots.png", simulated=result
-            )
-        )
-        made.append(figures.fig_car_errors(result, out / "car_errors.png"))
-        made.append(figures.fig_car_steering(result, out / "car_steering.png"))
-        for joints, what in ((False, "drive and steering"), (True, "manipulator")):
-            made.append(
-                figures.fig_torques(
-                    result,
-                    joints,
-                    f"car-like: {what} torques",
-                    out / f"car_{'joint' if joints else 'platform'}_torques.png",
-                )
-            )
-    line = (
-        summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
-    )
-    return line, made, result
+    return made
 
 
 def cmd_run(args):
@@ -686,7 +653,7 @@ def _car_report(args, out):
     try:
         rows, made, results, reports, pole_figs = [], [], {}, {}, []
         for case in (False, True):
-            line, files, results[case] = run_car_scenario(args, case)
+            line, files, results[case] = run_scenario(args, case)
             rows.append(line)
             made += files
         for case in (False, True):
