@@ -3,8 +3,9 @@
 //! glue: the physics is `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the
 //! shared layer.
 
-use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, Error, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::plant_map::PlantMap;
+use mobman_fmu_common::step;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_dynamics::{CarParams, Q6};
 use mobman_model::car_plant::{self, CarOutputs, CarState};
@@ -204,12 +205,7 @@ impl Model for CarPlant {
         _log: &mut mobman_fmi::Logger,
     ) -> mobman_fmi::Result {
         let p = car_params(v)?;
-        let max_step = v.real(Vr::max_step);
-        if max_step.is_nan() || max_step < MIN_MAX_STEP {
-            return Err(Error::refused(format!(
-                "parameter max_step = {max_step} s is below its minimum {MIN_MAX_STEP} s"
-            )));
-        }
+        let max_step = step::max_step(v, Vr::max_step)?;
         let q: [f64; 6] = v.reals(Vr::x_F_start);
         if let Some(i) = q.iter().position(|x| !x.is_finite()) {
             return Err(Error::refused(format!(
@@ -244,18 +240,7 @@ impl Model for CarPlant {
     ) -> mobman_fmi::Result {
         let tau = V4::from(v.reals::<4>(Vr::tau_w));
         let next = car_plant::advance_held(&self.state, h, self.max_step, &tau, &self.params)
-            .map_err(|e| match e {
-                // Refused before any work: the instance stays as it was.
-                DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep(_) => {
-                    Error::new(Kind::TooMuchWork, e.to_string())
-                }
-                _ => Error::failed(format!(
-                    "the car plant integration failed over h = {h} under tau = {:?} N m: {e} \
-                     (the rates diverged: torques far beyond the physical, e.g. a controller \
-                     driving the arm through its singularity)",
-                    tau.as_slice()
-                )),
-            })?;
+            .map_err(|e| step::step_error(e, "car plant", h, tau.as_slice()))?;
         self.state = next;
         self.write_outputs(v)
     }

@@ -3,6 +3,7 @@
 //! `Params` or `CarParams`.
 
 pub mod plant_map;
+pub mod step;
 
 use mobman_fmi::{Error, Values, Variable};
 use mobman_model::car_dynamics::CarParams;

@@ -205,17 +205,22 @@ fn with_gamma(x: &Q) -> Q6 {
 
 /// 2x6 constraint matrix: no side slip at the rear axle (Eq. 7) and at the front wheel,
 /// `A = [[sin phi, -cos phi, l, 0, 0, 0], [sin beta, -cos beta, 0, 0, 0, 0]]`.
-pub fn a_matrix(q: &Q6, p: &CarParams) -> Matrix2x6<f64> {
-    let (s, c) = sin_cos(q[2]);
+pub fn a_matrix<T: Real>(q: &SVector<T, 6>, p: &CarParams) -> Matrix2x6<T> {
+    let (s, co) = sin_cos(q[2]);
     let (sb, cb) = sin_cos(q[2] + q[3]);
+    let z = T::zero();
     Matrix2x6::from_rows(&[
-        nalgebra::RowVector6::new(s, -c, p.l, 0.0, 0.0, 0.0),
-        nalgebra::RowVector6::new(sb, -cb, 0.0, 0.0, 0.0, 0.0),
+        nalgebra::RowVector6::new(s, -co, c::<T>(p.l), z, z, z),
+        nalgebra::RowVector6::new(sb, -cb, z, z, z, z),
     ])
 }
 
 /// Both rows of `A(q) q_dot` (m/s): the side slip of the rear axle and of the front wheel.
-pub fn constraint_residual(q: &Q6, q_dot: &Q6, p: &CarParams) -> Vector2<f64> {
+pub fn constraint_residual<T: Real>(
+    q: &SVector<T, 6>,
+    q_dot: &SVector<T, 6>,
+    p: &CarParams,
+) -> Vector2<T> {
     a_matrix(q, p) * q_dot
 }
 

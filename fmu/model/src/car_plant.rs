@@ -145,20 +145,6 @@ impl CarOutputs {
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
-
-    /// What the car-like controller reads of them.
-    pub fn measurement(&self) -> car_control::CarMeasurement {
-        let a = &self.angles;
-        car_control::CarMeasurement {
-            e: [self.x[0], self.x[1]],
-            e_dot: [self.x_dot[0], self.x_dot[1]],
-            f: [self.x[2], self.x[3]],
-            f_dot: [self.x_dot[2], self.x_dot[3]],
-            q: Q6::from_column_slice(&[self.x[2], self.x[3], a[0], a[1], a[2], a[3]]),
-            v: self.v,
-            phi_dot: self.phi_dot,
-        }
-    }
 }
 
 /// SPEC §8's start offset of the car plant from the plan, in the order of `q`: SPEC §2's
@@ -177,10 +163,8 @@ pub fn outputs<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> [T;
     let e = car_control::output(q, p, 1.0);
     let e_dot = car_control::j_matrix(q, p, 1.0) * v;
     // Both constraint rows, A(q) q_dot: rounding only, since q_dot = S v.
-    let (s, co) = crate::math::sin_cos(q[2]);
-    let (sb, cb) = crate::math::sin_cos(q[2] + q[3]);
-    let rear = s * q_dot[0] - co * q_dot[1] + q_dot[2] * crate::math::c::<T>(p.l);
-    let front = sb * q_dot[0] - cb * q_dot[1];
+    let rows = car::constraint_residual(q, &q_dot, p);
+    let (rear, front) = (rows[0], rows[1]);
     let residual = if rear.abs().value() >= front.abs().value() {
         rear.abs()
     } else {

@@ -2,6 +2,9 @@
 //! finite differences of the same functions, and against the hand-derived pieces (`S`, `M*^-1`
 //! of the definition `S^T M S`, `J`) that are a second way to the same numbers.
 
+mod common;
+
+use common::{central, rel};
 use mobman_model::car_control::{split_inputs, CarController};
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};
 use mobman_model::car_plant::evaluate;
@@ -46,27 +49,6 @@ fn point(s: &mut Seq) -> [f64; 14] {
         6..10 => 2.0 * s.next(),
         _ => 5.0 * s.next(),
     })
-}
-
-fn central<const N: usize, const M: usize>(
-    f: impl Fn(&[f64; N]) -> [f64; M],
-    x: &[f64; N],
-    j: usize,
-    h: f64,
-) -> [f64; M] {
-    let (mut a, mut b) = (*x, *x);
-    a[j] += h;
-    b[j] -= h;
-    let (fa, fb) = (f(&a), f(&b));
-    std::array::from_fn(|i| (fa[i] - fb[i]) / (2.0 * h))
-}
-
-fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
-    a.iter()
-        .zip(b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-        / scale
 }
 
 fn best_fd<const N: usize, const M: usize>(

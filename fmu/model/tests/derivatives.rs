@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{params, Rng};
+use common::{central, params, rel, Rng};
 use mobman_model::math::directional;
 use mobman_model::plant::evaluate;
 use mobman_model::{diff_drive, dynamics, Controller, V4};
@@ -37,28 +37,6 @@ fn random_point(rng: &mut Rng) -> [f64; 13] {
         5..9 => v[i - 5],
         _ => tau[i - 9],
     })
-}
-
-/// Central difference of `f` at `x` along unit direction `j` with step `h`.
-fn central<const N: usize, const M: usize>(
-    f: impl Fn(&[f64; N]) -> [f64; M],
-    x: &[f64; N],
-    j: usize,
-    h: f64,
-) -> [f64; M] {
-    let (mut a, mut b) = (*x, *x);
-    a[j] += h;
-    b[j] -= h;
-    let (fa, fb) = (f(&a), f(&b));
-    std::array::from_fn(|i| (fa[i] - fb[i]) / (2.0 * h))
-}
-
-fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
-    a.iter()
-        .zip(b)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-        / scale
 }
 
 #[test]

@@ -2,8 +2,9 @@
 //! manipulator (Eq. 21) as an FMI 2.0 co-simulation FMU. Thin glue: the physics is
 //! `mobman_model`, the FMI semantics `mobman_fmi2`.
 
-use mobman_fmi::{variables, Deps, Error, Kind, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, Error, Model, ModelInfo, Values, Variable};
 use mobman_fmu_common::plant_map::PlantMap;
+use mobman_fmu_common::step;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::dynamics::DynamicsError;
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
@@ -178,12 +179,7 @@ impl Model for Plant {
         _log: &mut mobman_fmi::Logger,
     ) -> mobman_fmi::Result {
         let p = params(v)?;
-        let max_step = v.real(Vr::max_step);
-        if max_step.is_nan() || max_step < MIN_MAX_STEP {
-            return Err(Error::refused(format!(
-                "parameter max_step = {max_step} s is below its minimum {MIN_MAX_STEP} s"
-            )));
-        }
+        let max_step = step::max_step(v, Vr::max_step)?;
         let q: [f64; 5] = v.reals(Vr::x_F_start);
         *self = Plant {
             params: p,
@@ -212,13 +208,7 @@ impl Model for Plant {
     ) -> mobman_fmi::Result {
         let tau = V4::from(v.reals::<4>(Vr::tau_l));
         let next = integrator::advance_held(&self.state, h, self.max_step, &tau, &self.params)
-            .map_err(|e| match e {
-                // Refused before any work: the instance stays as it was.
-                DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep(_) => {
-                    Error::new(Kind::TooMuchWork, e.to_string())
-                }
-                _ => Error::failed(format!("the plant integration failed over h = {h}: {e}")),
-            })?;
+            .map_err(|e| step::step_error(e, "plant", h, tau.as_slice()))?;
         self.state = next;
         self.write_outputs(v)
     }

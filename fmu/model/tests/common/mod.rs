@@ -68,3 +68,25 @@ pub fn rel_err<const R: usize, const C: usize>(
 ) -> f64 {
     (a - reference).amax() / reference.amax().max(1e-300)
 }
+
+/// Central difference of `f` at `x` along unit direction `j` with step `h`.
+pub fn central<const N: usize, const M: usize>(
+    f: impl Fn(&[f64; N]) -> [f64; M],
+    x: &[f64; N],
+    j: usize,
+    h: f64,
+) -> [f64; M] {
+    let (mut a, mut b) = (*x, *x);
+    a[j] += h;
+    b[j] -= h;
+    let (fa, fb) = (f(&a), f(&b));
+    std::array::from_fn(|i| (fa[i] - fb[i]) / (2.0 * h))
+}
+
+pub fn rel(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(1e-3f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        / scale
+}
