@@ -1,6 +1,7 @@
 """The packaged FMUs in the eyes of importers: fmpy's validation, fmpy's simulation and CLI,
 and a second importer built on the FMI Library (libcosim, through libcosimpy)."""
 
+import os
 import re
 import subprocess
 import sys
@@ -69,7 +70,9 @@ def test_default_experiment_matches_the_shipped_reference(fmu_path):
 
 def test_shipped_reference_is_the_independent_computation(fmu_path):
     # The file in the .fmu is what mobman.reference computes now (regenerate with
-    # `make references`): no hand edits, no stale reference.
+    # `make references`): no hand edits, no stale reference. Bit for bit, because the
+    # computation uses only IEEE arithmetic and correctly rounded functions, whatever the CPU
+    # (issue 20; the next test shows it).
     from mobman.reference import reference
 
     t_ref, ref = _shipped_reference(fmu_path)
@@ -77,6 +80,33 @@ def test_shipped_reference_is_the_independent_computation(fmu_path):
     assert np.array_equal(t, t_ref) and list(columns) == list(ref)
     for name in ref:
         assert np.array_equal(columns[name], ref[name]), name
+
+
+def test_the_reference_does_not_depend_on_the_cpus_vector_units(tmp_path):
+    # Issue 20: NumPy picks its sin, cos and power kernels by the CPU's features (AVX-512 or
+    # not), and the two paths differ in the last bit; the reference computed with every
+    # dispatched feature switched off must be the one computed with them, bit for bit.
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    found = [f for f in __cpu_dispatch__ if __cpu_features__.get(f)]
+    if not found:
+        pytest.skip("NumPy dispatches no CPU feature on this machine: one path only")
+    out = {}
+    for label, env in (("all", {}), ("baseline", {"NPY_DISABLE_CPU_FEATURES": " ".join(found)})):
+        run = subprocess.run(
+            [sys.executable, "-m", "mobman.reference", "--out", str(tmp_path / label)],
+            cwd=DIST.parent,
+            env={**os.environ, **env},
+            capture_output=True,
+            text=True,
+            timeout=300,
+            check=False,
+        )
+        assert run.returncode == 0, run.stderr
+        out[label] = sorted((tmp_path / label).rglob("*_ref.csv"))
+    assert len(out["all"]) == 5
+    for a, b in zip(out["all"], out["baseline"], strict=True):
+        assert a.read_bytes() == b.read_bytes(), a.name
 
 
 def test_fmpy_command_line(fmu_path, tmp_path):

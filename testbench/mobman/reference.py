@@ -14,6 +14,13 @@ FMU alone with its defaults, from closed forms written here from SPEC §1-§2 an
   platform (at rest where it starts; zero errors and torques, ``det_J = d_look r l_1 l_2
   sin(theta_2)``).
 
+The numbers must not depend on the machine that computes them (a test recomputes them and
+compares bit for bit): NumPy's array ``sin``, ``cos`` and ``**`` and LAPACK's solvers take code
+paths chosen by the CPU (AVX-512 or not) that differ in the last bit. So every elementary function
+here is evaluated correctly rounded (:func:`sin`, :func:`cos`, :func:`tan`: mpmath at 113 bits,
+rounded once to the nearest double), powers are products, the F parabola is solved in closed
+form, and the rest is IEEE arithmetic, which is exact on every CPU.
+
 ``python -m mobman.reference --out DIR`` writes ``DIR/<id>/<id>_ref.csv``; the packager ships
 each as ``documentation/<id>_ref.csv``, and a test compares fmpy's run of every ``.fmu`` with it.
 """
@@ -23,11 +30,32 @@ import csv
 import math
 from pathlib import Path
 
+import mpmath
 import numpy as np
 from fmpy import read_model_description
 
 #: Output times of the reference results (s): every 10 ms of the 8 s default experiment.
 OUTPUT_INTERVAL = 0.01
+
+
+#: Working precision of the elementary functions (bits): far beyond a double's 53, so rounding
+#: the result once gives the correctly rounded value.
+PRECISION = 113
+
+
+def _correctly_rounded(name):
+    def function(x):
+        f = getattr(mpmath, name)
+        with mpmath.workprec(PRECISION):
+            values = [float(f(mpmath.mpf(float(v)))) for v in np.ravel(x)]
+        return values[0] if np.ndim(x) == 0 else np.array(values).reshape(np.shape(x))
+
+    function.__name__ = name
+    function.__doc__ = f"``{name}`` of a float or an array, correctly rounded to a double."
+    return function
+
+
+sin, cos, tan = (_correctly_rounded(n) for n in ("sin", "cos", "tan"))
 
 
 def _starts(md):
@@ -46,9 +74,17 @@ def times(md):
 
 def arm_tip(theta_1, theta_2, l_1, l_2):
     return (
-        l_1 * math.cos(theta_1) + l_2 * math.cos(theta_1 + theta_2),
-        l_1 * math.sin(theta_1) + l_2 * math.sin(theta_1 + theta_2),
+        l_1 * cos(theta_1) + l_2 * cos(theta_1 + theta_2),
+        l_1 * sin(theta_1) + l_2 * sin(theta_1 + theta_2),
     )
+
+
+def parabola(x_0, y_0, x_1, y_1, slope_0):
+    """``(c0, c1, c2)`` of ``y = c0 + c1 x + c2 x^2`` through ``(x_0, y_0)`` and ``(x_1, y_1)``
+    with slope ``slope_0`` at ``x_0``, in closed form (``y = y_0 + m u + c2 u^2``, ``u = x - x_0``)."""
+    dx = x_1 - x_0
+    c2 = (y_1 - y_0 - slope_0 * dx) / (dx * dx)
+    return y_0 - slope_0 * x_0 + c2 * x_0 * x_0, slope_0 - 2 * c2 * x_0, c2
 
 
 def trajectory(md):
@@ -58,18 +94,18 @@ def trajectory(md):
     big_t = p["motion_time"]
     tau = np.clip(t / big_t, 0.0, 1.0)
     moving = t < big_t - 1e-9
-    s = 3 * tau**2 - 2 * tau**3
-    s_d = np.where(moving, (6 * tau - 6 * tau**2) / big_t, 0.0)
-    s_dd = np.where(moving, (6 - 12 * tau) / big_t**2, 0.0)
+    tau2 = tau * tau
+    s = 3 * tau2 - 2 * tau2 * tau
+    s_d = np.where(moving, (6 * tau - 6 * tau2) / big_t, 0.0)
+    s_dd = np.where(moving, (6 - 12 * tau) / (big_t * big_t), 0.0)
     phi0, th1, th2 = p["phi_start"], p["theta_1_start"], p["theta_2_start"]
     ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
-    c, sn = math.cos(phi0), math.sin(phi0)
+    c, sn = cos(phi0), sin(phi0)
     x_f0 = p["x_E_start"] - (c * ax - sn * ay)
     y_f0 = p["y_E_start"] - (sn * ax + c * ay)
     # y_F = c0 + c1 x + c2 x^2 through both ends, tangent at F0 along the start heading.
     x_ff, y_ff = p["x_F_end"], p["y_F_end"]
-    a = np.array([[1.0, x_f0, x_f0**2], [1.0, x_ff, x_ff**2], [0.0, 1.0, 2 * x_f0]])
-    c0, c1, c2 = np.linalg.solve(a, [y_f0, y_ff, math.tan(phi0)])
+    c0, c1, c2 = parabola(x_f0, y_f0, x_ff, y_ff, tan(phi0))
     dx_f = x_ff - x_f0
     x_f = x_f0 + dx_f * s
     x_f_d, x_f_dd = dx_f * s_d, dx_f * s_dd
@@ -77,21 +113,22 @@ def trajectory(md):
     dx_e, dy_e = p["x_E_end"] - p["x_E_start"], p["y_E_end"] - p["y_E_start"]
     w, amp = 2 * math.pi * p["crack_waves"], p["crack_amplitude"]
     # x_E moves with s, and u = s on the chord: y_E = y_E0 + dy s + A sin(w s).
-    dy_ds = dy_e + amp * w * np.cos(w * s)
-    d2y_ds2 = -amp * w**2 * np.sin(w * s)
+    sin_ws, cos_ws = sin(w * s), cos(w * s)
+    dy_ds = dy_e + amp * w * cos_ws
+    d2y_ds2 = -amp * (w * w) * sin_ws
     return {
         "x_E_d": p["x_E_start"] + dx_e * s,
-        "y_E_d": p["y_E_start"] + dy_e * s + amp * np.sin(w * s),
+        "y_E_d": p["y_E_start"] + dy_e * s + amp * sin_ws,
         "x_F_d": x_f,
-        "y_F_d": c0 + c1 * x_f + c2 * x_f**2,
+        "y_F_d": c0 + c1 * x_f + c2 * (x_f * x_f),
         "x_E_dot_d": dx_e * s_d,
         "y_E_dot_d": dy_ds * s_d,
         "x_F_dot_d": x_f_d,
         "y_F_dot_d": slope * x_f_d,
         "x_E_ddot_d": dx_e * s_dd,
-        "y_E_ddot_d": dy_ds * s_dd + d2y_ds2 * s_d**2,
+        "y_E_ddot_d": dy_ds * s_dd + d2y_ds2 * (s_d * s_d),
         "x_F_ddot_d": x_f_dd,
-        "y_F_ddot_d": slope * x_f_dd + 2 * c2 * x_f_d**2,
+        "y_F_ddot_d": slope * x_f_dd + 2 * c2 * (x_f_d * x_f_d),
         # SPEC §8: the car-like direction of travel; the default platform is the differential drive.
         "beta_d": np.zeros_like(t),
         "beta_dot_d": np.zeros_like(t),
@@ -108,7 +145,7 @@ def plant(md):
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
     th1, th2 = p["theta_1_start"], p["theta_2_start"]
     ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
-    c, s = math.cos(phi), math.sin(phi)
+    c, s = cos(phi), sin(phi)
     constant = {
         "x_E": x_f + c * ax - s * ay,
         "y_E": y_f + s * ax + c * ay,
@@ -140,7 +177,7 @@ def controller(md):
     """Columns of the controller FMU's default run (constant default inputs)."""
     p = _starts(md)
     t = times(md)
-    det = p["l_G"] * p["l_1"] * p["l_2"] * p["r"] ** 2 * math.sin(p["theta_2"]) / p["b"]
+    det = p["l_G"] * p["l_1"] * p["l_2"] * (p["r"] * p["r"]) * sin(p["theta_2"]) / p["b"]
     zero = ["tau_l", "tau_r", "tau_1", "tau_2", "e_x_E", "e_y_E", "e_x_F", "e_y_F"]
     out = {n: np.zeros_like(t) for n in zero}
     out["det_J_a"] = np.full_like(t, det)
@@ -154,7 +191,7 @@ def car_plant(md):
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
     th1, th2 = p["theta_1_start"], p["theta_2_start"]
     ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
-    c, s = math.cos(phi), math.sin(phi)
+    c, s = cos(phi), sin(phi)
     constant = {
         "x_E": x_f + c * ax - s * ay,
         "y_E": y_f + s * ax + c * ay,
@@ -178,7 +215,7 @@ def car_controller(md):
     ``det_J = d_look r l_1 l_2 sin(theta_2)`` (SPEC §8)."""
     p = _starts(md)
     t = times(md)
-    det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * math.sin(p["theta_2"])
+    det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * sin(p["theta_2"])
     zero = ["tau_w", "tau_g", "tau_1", "tau_2", "e_x_E", "e_y_E", "e_x_P", "e_y_P"]
     out = {n: np.zeros_like(t) for n in [*zero, "e_x_F", "e_y_F"]}
     out["det_J"] = np.full_like(t, det)
