@@ -61,6 +61,31 @@ def test_package_is_valid_ssp_1_0(ssp, tmp_path):
     assert validate(broken)
 
 
+def _ssd_names(ssp):
+    from lxml import etree
+
+    with zipfile.ZipFile(ssp) as z:
+        return {n: etree.fromstring(z.read(n)).get("name") for n in z.namelist() if n.endswith(".ssd")}
+
+
+@pytest.mark.parametrize("path", sorted([*DIST.glob("*.ssp"), *DIST.glob("fmi3/*.ssp")]), ids=str)
+def test_every_system_structure_of_a_package_has_its_own_name(path):
+    # Issue 20: OMSimulator reads every .ssd of an archive as a variant of one model and keys the
+    # variants by the SystemStructureDescription's name; two alike and it refuses the package.
+    names = _ssd_names(path)
+    assert set(names) == set(SSDS.values())
+    assert len(set(names.values())) == len(names), names
+    base = "mobman_car_closed_loop" if "car" in path.name else "mobman_closed_loop"
+    assert names["SystemStructure.ssd"] == base
+    assert names["param_error.ssd"] == f"{base}_param_error"
+
+
+def test_the_packages_to_check_are_all_there():
+    # The check above runs over what `make ssp` wrote: all four packages, so none slips past it.
+    found = {p.relative_to(DIST).as_posix() for p in [*DIST.glob("*.ssp"), *DIST.glob("fmi3/*.ssp")]}
+    assert found == {f"{d}{n}.ssp" for d in ("", "fmi3/") for n in ("mobman_closed_loop", "mobman_car_closed_loop")}
+
+
 @pytest.mark.parametrize("case", SETS)
 def test_structure_wires_outputs_to_inputs_by_name(ssp, case):
     desc = read_ssd(ssp, SSDS[case])

@@ -113,12 +113,20 @@ def _parameter_lines(md, values, indent):
     return lines
 
 
+def system_name(car, set_name):
+    """The ``name`` of a case's ``SystemStructureDescription``: the package's name for the
+    default system, with the case appended for a variant. Engines that read every SSD of a
+    package as a variant (OMSimulator) key the variants by this name, so no two may share it."""
+    base = "mobman_car_closed_loop" if car else "mobman_closed_loop"
+    return base if SSDS[set_name] == "SystemStructure.ssd" else f"{base}_{set_name}"
+
+
 def ssd_text(mds, values, set_name, stop_time=8.0):
     """The system description of one case: ``values`` is ``{role: {name: value}}`` of the set
     ``set_name``, bound inline, one binding per component."""
     names = _names(mds)
     car = mds["plant"].coSimulation.modelIdentifier == "mobman_car_plant"
-    system = "mobman_car_closed_loop" if car else "mobman_closed_loop"
+    system = system_name(car, set_name)
     title = "paper case (SPEC 2, exact parameters)" if set_name == "paper" else f"variant {set_name}"
     if car:
         title = "car-like platform (SPEC 8), " + ("exact parameters" if set_name == "paper" else title)
