@@ -21,7 +21,7 @@ STATE = (
 )
 
 
-#: The car plant's torques and its state as outputs (SPEC §8): q, then v.
+#: The car plant's torques and its state as outputs (spec §8): q, then v.
 CAR_TORQUES = ("tau_w", "tau_g", "tau_1", "tau_2")
 CAR_STATE = (
     "x_F",

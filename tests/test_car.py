@@ -1,4 +1,4 @@
-"""SPEC §8: the car-like closed loop from the built car FMUs, driven through fmpy by the master.
+"""spec §8: the car-like closed loop from the built car FMUs, driven through fmpy by the master.
 
 The designed output is ``[E, P]``, P the look-ahead point on the fork; F's error is internal
 dynamics, reported. Every figure here comes from the FMUs' outputs; the design from
@@ -23,7 +23,7 @@ def car_nominal(paths):
 
 
 def car_estimates(paths):
-    """SPEC §8's 3-5 % estimates: SPEC §2's set without b, J_s +5 %, l -4 %."""
+    """spec §8's 3-5 % estimates: spec §2's set without b, J_s +5 %, l -4 %."""
     errors = paper_relative_errors(paths, "car")
     return {n: v * (1 + errors[n]) for n, v in car_nominal(paths).items()}
 
@@ -97,7 +97,7 @@ def test_the_controller_reports_p_from_measured_quantities(exact_loop, exact):
 def test_base_error_decays_as_internal_dynamics(exact):
     t, e_f = exact.time, np.abs(exact.base_errors())
     # It starts at the offset (2 cm on each axis) and is not designed, yet settles as the
-    # platform travels (SPEC §8: below 2e-5 m from 2 s on).
+    # platform travels (spec §8: below 2e-5 m from 2 s on).
     assert np.allclose(e_f[0], 0.02, atol=1e-12)
     assert e_f[t >= 2.0].max() <= 2e-5
     assert e_f[-1].max() <= 1e-6
@@ -225,7 +225,7 @@ def test_step_independence_of_the_car_plant():
 
 @pytest.mark.parametrize("degrees", [-90, -30, 60, 90])
 def test_a_fork_not_along_the_first_motion_still_converges(degrees, exact):
-    # SPEC §8: F's error is internal dynamics; turned up to 90 degrees off the first motion the
+    # spec §8: F's error is internal dynamics; turned up to 90 degrees off the first motion the
     # fork swings round, E and P follow the design and F's error peaks at a few centimetres,
     # then settles as the platform travels.
     start = -np.pi + np.radians(degrees)

@@ -1,4 +1,4 @@
-"""SPEC §8: the car plant as Model Exchange, and the exact directional derivatives of the car
+"""spec §8: the car plant as Model Exchange, and the exact directional derivatives of the car
 plant and the car controller, checked from outside through fmpy."""
 
 import ctypes

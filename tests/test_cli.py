@@ -191,7 +191,48 @@ def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):
     _one_clear_line(
         run("run", "--fmus", str(tmp_path), "--stop", "0.1"), "mobman_plant.fmu", "not a valid .fmu"
     )
-    _one_clear_line(run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "use platform='car'")
+    _one_clear_line(
+        run("run", "--set", "trajectory.platform=2", "--stop", "0.1"), "run it with --platform car"
+    )
+    _one_clear_line(
+        run("run", "--platform", "car", "--set", "trajectory.platform=1"), "leave out --platform car"
+    )
+
+
+def test_usage_errors_are_one_line(tmp_path):
+    # Issue 20: argparse's 3-9 lines of usage before the error became one line with the hint.
+    for args in (("run", "--nonsense"), ("--platform", "bogus", "run"), ("frobnicate",), ()):
+        r = run(*args, cwd=tmp_path)
+        assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+        assert "--help" in r.stderr and "usage:" not in r.stderr, r.stderr
+
+
+def test_a_variable_of_the_other_platform_is_named_with_its_option(tmp_path):
+    r = run("run", "--set", "plant.gamma_start=1", cwd=tmp_path)
+    _one_clear_line(r, "mobman_plant has no variable gamma_start", "mobman_car_plant has it (--platform car)")
+    _one_clear_line(run("run", "--set", "plant.nonsense=1", cwd=tmp_path), "has no variable nonsense")
+
+
+@pytest.mark.parametrize("method", ["oat", "monte-carlo"])
+def test_check_is_refused_with_one_rule_for_the_studies_without_a_baseline(method, tmp_path):
+    r = run("sensitivity", "--method", method, "--check", cwd=tmp_path)
+    _one_clear_line(r, "--method regression, sobol, morris", f"--method {method} has no baseline")
+
+
+def test_output_folders_are_made_and_checked_before_the_work(tmp_path):
+    r = run(
+        "sensitivity", "--method", "monte-carlo", "--samples", "1", "--output", "a/b/x.jsonl", cwd=tmp_path
+    )
+    assert r.returncode == 0, r.stderr
+    assert len((tmp_path / "a/b/x.jsonl").read_text().splitlines()) == 1
+    assert (tmp_path / "out/sensitivity/sensitivity.json").exists()  # the command's own default folder
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    r = run("poles", "--json", str(blocker / "x.json"), cwd=tmp_path)
+    _one_clear_line(r, "--json", f"cannot make the folder {blocker}")
+    assert r.stdout == ""  # refused before any work
+    r = run("run", "--stop", "0.1", cwd=tmp_path)
+    assert r.returncode == 0 and (tmp_path / "out/run/exact.csv").exists(), r.stderr
 
 
 def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path):
@@ -280,7 +321,7 @@ def test_animate_writes_the_simulated_robot_moving_then_at_rest(tmp_path):
 
 
 def test_the_car_like_loop_from_the_command_line(tmp_path):
-    # SPEC §8: `mobman run --platform car` runs the car FMUs on the car-like plan; its table
+    # spec §8: `mobman run --platform car` runs the car FMUs on the car-like plan; its table
     # and JSON report the designed errors of [E, P] and F's error apart.
     r = run("run", "--platform", "car", "--out", str(tmp_path), "--json", str(tmp_path / "car.json"))
     assert r.returncode == 0, r.stderr
@@ -323,7 +364,7 @@ def test_the_car_like_loop_from_the_command_line(tmp_path):
 
 
 def test_the_car_demo_and_animation(tmp_path):
-    # SPEC §8: `mobman demo --platform car` prints the car's table for both cases; `mobman
+    # spec §8: `mobman demo --platform car` prints the car's table for both cases; `mobman
     # animate --platform car` draws the simulated car (fork included) moving, then at rest.
     from PIL import Image
 

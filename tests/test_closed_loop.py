@@ -1,4 +1,4 @@
-"""SPEC §5's figures from the built FMUs driven through fmpy by the test-bench master."""
+"""spec §5's figures from the built FMUs driven through fmpy by the test-bench master."""
 
 import numpy as np
 import pytest
@@ -37,7 +37,7 @@ def deviation_from_design(result):
 
 
 def test_error_follows_python_controls_design_response(exact):
-    # 1e-4 m (SPEC §5): the sample and hold of 1 ms perturbs the designed response.
+    # 1e-4 m (spec §5): the sample and hold of 1 ms perturbs the designed response.
     gap = deviation_from_design(exact)
     assert gap <= 1e-4, gap
     assert np.abs(exact.errors()[-1]).max() <= 1e-8
@@ -67,7 +67,7 @@ def test_parameter_errors_still_converge(exact, with_errors):
 
 
 def test_constraint_holds_throughout(exact, with_errors):
-    # SPEC §5's figure as the plant reports it (A(q) q_dot with q_dot = S v_dot: rounding only);
+    # spec §5's figure as the plant reports it (A(q) q_dot with q_dot = S v_dot: rounding only);
     # the test below checks the same physics from the outputs alone.
     for r in (exact, with_errors):
         assert np.abs(r["plant.constraint_residual"]).max() <= 1e-12
@@ -100,7 +100,7 @@ def test_the_axle_midpoint_never_slips_sideways_by_finite_differences(exact, wit
 
 
 def test_fmu_warnings_reach_the_result_with_their_time():
-    # Issue 14, SPEC §4: the plant starts with the elbow almost stretched, so the controller
+    # Issue 14, spec §4: the plant starts with the elbow almost stretched, so the controller
     # damps its inverse of J_a and warns once, with fmi2Warning; the run goes on, and the
     # result keeps the warning with the time it came at.
     result = ClosedLoop(parameters={"plant": {"theta_2_start": 0.01}}).run(0.05)
@@ -121,7 +121,7 @@ def test_fmu_warnings_reach_the_result_with_their_time():
 
 
 def test_heading_is_internal_dynamics_and_angles_are_not_wrapped(exact):
-    # SPEC §2: phi departs from the plan by up to about 115 degrees, then settles a few degrees off.
+    # spec §2: phi departs from the plan by up to about 115 degrees, then settles a few degrees off.
     dphi = np.degrees(exact["plant.phi"] - exact["trajectory.phi_d"])
     assert 90.0 <= np.abs(dphi).max() <= 140.0
     assert np.abs(dphi[-1]) <= 15.0
@@ -212,6 +212,6 @@ def test_any_parameter_of_any_fmu_by_name():
 
 def test_the_car_like_plan_is_refused_in_the_differential_drive_loop():
     # Issue 8: the differential drive's plant and controller on a car-like plan would give the
-    # differential drive's answer silently; the message names the loop that plans it (SPEC §8).
+    # differential drive's answer silently; the message names the loop that plans it (spec §8).
     with pytest.raises(ValueError, match="use platform='car'"):
         ClosedLoop(parameters={"trajectory": {"platform": 2}})

@@ -55,7 +55,7 @@ def _shipped_reference(fmu_path):
 def test_default_experiment_matches_the_shipped_reference(fmu_path):
     # Issue 14: each FMU's default experiment, run by fmpy, against the reference result it
     # ships (documentation/<id>_ref.csv), which mobman.reference computes independently of the
-    # Rust code (closed forms of SPEC §2, forward kinematics, Eq. 12).
+    # Rust code (closed forms of spec §2, forward kinematics, Eq. 12).
     from mobman.reference import OUTPUT_INTERVAL
 
     t_ref, ref = _shipped_reference(fmu_path)
@@ -201,7 +201,7 @@ def test_drawing_and_icon(fmu_path, tmp_path):
     fresh = (tmp_path / "frames.svg").read_text()
     assert svg == fresh, "the .fmu carries the drawing of its platform, as `make drawings` makes it"
     labels = ["φ", "θ₁", "θ₂", "l_G", "l₁", "l₂", "F", "E", "G", "x", "y"]
-    # SPEC §8: the car's steering angle, wheelbase and look-ahead point.
+    # spec §8: the car's steering angle, wheelbase and look-ahead point.
     labels += ["\N{GREEK SMALL LETTER GAMMA}", "P", "car-like"] if car else ["b"]
     for label in labels:
         assert label in svg, label

@@ -19,7 +19,7 @@ def lin():
 
 
 def _start_configuration(lin):
-    # SPEC §2's start posture (F0 and the angles), another rest configuration.
+    # spec §2's start posture (F0 and the angles), another rest configuration.
     return lin.rest_state(
         [0.380292949836, -0.128892417275, np.radians(120), np.radians(-30), np.radians(-20)]
     )
@@ -123,7 +123,7 @@ def test_under_the_1_ms_hold_the_pairs_are_python_controls_c2d_prediction(lin, m
         assert np.abs(np.sort(pair.real) - want).max() <= 0.03 * abs(want.mean())
 
 
-# ---- SPEC §8: the car-like loop, exactly linearized -------------------------------------------
+# ---- spec §8: the car-like loop, exactly linearized -------------------------------------------
 
 
 @pytest.fixture(scope="module")
@@ -150,7 +150,7 @@ def test_at_rest_the_exact_car_loop_has_the_designed_polynomial_and_two_free_coo
     assert np.all(np.abs(poly - want) <= 1e-8 * np.maximum(1.0, np.abs(want))), poly - want
     near = poles[np.abs(poles) > 1e-6]
     assert len(near) == 8 and np.abs(near + np.sqrt(k_p)).max() <= 1e-5, poles
-    # The same s^2 with the arm elsewhere (SPEC §2's start posture, the fork at -180 deg).
+    # The same s^2 with the arm elsewhere (spec §2's start posture, the fork at -180 deg).
     x = car_lin.rest_state(
         [0.38029295, -0.12889242, np.radians(120), -np.pi, np.radians(-30), np.radians(-20)]
     )

@@ -36,7 +36,7 @@ def test_the_model_description_declares_both_interfaces_and_the_states():
     md = read_model_description(str(PLANT))
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.providesDirectionalDerivative and md.coSimulation.providesDirectionalDerivative
-    # The state vector is the order of the derivatives (SPEC §3.2).
+    # The state vector is the order of the derivatives (spec §3.2).
     states = [d.variable.derivative.name for d in md.derivatives]
     assert states == list(STATES)
     assert [d.variable.name for d in md.derivatives] == [f"der({s})" for s in STATES]
@@ -236,7 +236,7 @@ def test_controller_directional_derivatives_against_central_differences():
 
 
 def test_declared_dependencies_are_the_sparsity_of_the_exact_jacobian():
-    # ModelStructure's dependencies (SPEC §3.3) are exact: at random states and torques every
+    # ModelStructure's dependencies (spec §3.3) are exact: at random states and torques every
     # entry outside them is exactly zero, and every declared one is nonzero somewhere.
     me = _Me()
     md = me.md

@@ -15,7 +15,7 @@ def test_design_is_a_critically_damped_double_pole_at_minus_6():
     _, d = design(36.0, 12.0)
     assert np.allclose(d["poles"], [-6.0, -6.0], atol=1e-6)
     assert np.allclose(d["damping"], 1.0, atol=1e-6)
-    # "about 1 s settling" (SPEC §2): the 2 % settling time of (1 + 6 t) exp(-6 t).
+    # "about 1 s settling" (spec §2): the 2 % settling time of (1 + 6 t) exp(-6 t).
     assert d["settling_time"] == pytest.approx(0.973, abs=0.01)
 
 

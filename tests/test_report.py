@@ -1,4 +1,4 @@
-"""Issue 8: `mobman report` writes one page with every figure, the tables and the SPEC §5 checks,
+"""Issue 8: `mobman report` writes one page with every figure, the tables and the spec §5 checks,
 and the page's images load in a real browser (headless Chromium, Debian's `chromium`)."""
 
 import re
@@ -46,8 +46,8 @@ def test_report_marks_every_check_and_its_images_load(tmp_path):
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     page = tmp_path / "report.html"
     text = page.read_text()
-    # SPEC §5's 7 checks and SPEC §8's 10 of the car-like loop.
-    assert "SPEC §5 and §8 checks: 17 of 17 passed." in text
+    # spec §5's 7 checks and spec §8's 10 of the car-like loop.
+    assert "(docs/specification.md, §5 and §8): 17 of 17 passed." in text
     assert text.count('<td class="passed">passed</td>') == 17 and "FAILED" not in text
     assert text.count("car-like: ") >= 10 and "car-like: exact linearization at rest" in text
     tables = ("max|e| t&gt;=1.5s", "design (python-control)", "Monte Carlo (8 samples, seed 1)", "|e_F(end)|")

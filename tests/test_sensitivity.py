@@ -47,7 +47,7 @@ def test_the_paper_set_and_the_monte_carlo_converge(figures):
     assert figures["monte_carlo"]["distribution"]["error_at_end"]["max"] <= 1e-5
 
 
-# ---- SPEC §8: the car-like loop's regression study ------------------------------------------------
+# ---- spec §8: the car-like loop's regression study ------------------------------------------------
 
 
 @pytest.fixture(scope="module")

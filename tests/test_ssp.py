@@ -83,7 +83,9 @@ def test_every_system_structure_of_a_package_has_its_own_name(path):
 def test_the_packages_to_check_are_all_there():
     # The check above runs over what `make ssp` wrote: all four packages, so none slips past it.
     found = {p.relative_to(DIST).as_posix() for p in [*DIST.glob("*.ssp"), *DIST.glob("fmi3/*.ssp")]}
-    assert found == {f"{d}{n}.ssp" for d in ("", "fmi3/") for n in ("mobman_closed_loop", "mobman_car_closed_loop")}
+    assert found == {
+        f"{d}{n}.ssp" for d in ("", "fmi3/") for n in ("mobman_closed_loop", "mobman_car_closed_loop")
+    }
 
 
 @pytest.mark.parametrize("case", SETS)
@@ -105,7 +107,7 @@ def test_structure_wires_outputs_to_inputs_by_name(ssp, case):
 
 
 def spec_values():
-    """What each case must bind, computed here: SPEC §2's plant start (q_d(0) from the
+    """What each case must bind, computed here: spec §2's plant start (q_d(0) from the
     trajectory FMU plus the offset), the truth for the controller, or its 3-5 % estimates."""
     from mobman.fmu import FmuInstance
 
@@ -207,7 +209,7 @@ def test_libcosim_and_ecos_agree(runs, case):
     assert gap(lc, ec, E + TAU, shift=1) <= 1e-9
 
 
-# ---- SPEC §8: the car-like loop's package -------------------------------------------------------
+# ---- spec §8: the car-like loop's package -------------------------------------------------------
 
 CAR_SSP = DIST / "mobman_car_closed_loop.ssp"
 CAR_E = [f"controller.e_{a}" for a in ("x_E", "y_E", "x_P", "y_P")]
@@ -234,7 +236,7 @@ def test_car_package_binds_the_car_plan_start_and_estimates(car_ssp, case):
     desc = read_ssd(car_ssp, SSDS[case])
     got = {comp: {n: v for n, (_, v) in values.items()} for comp, values in desc["values"].items()}
     # The trajectory plans the car; the plant starts as the bench starts it (the fork along the
-    # first motion); the controller gets the truth or SPEC §8's 3-5 % set.
+    # first motion); the controller gets the truth or spec §8's 3-5 % set.
     loop = ClosedLoop(platform="car")
     assert got["trajectory"] == {"platform": 2}
     assert got["plant"]["gamma_start"] == -np.pi

@@ -1,15 +1,17 @@
-"""``mobman``: the command line of the test-bench.
+"""The command line of the mobman test-bench: the FMUs' closed loop, its figures and studies.
 
-mobman run [--platform diff|car] [--param-error] [--out DIR] [--step H] [--stop T]
-mobman poles [--platform diff|car] [--param-error] [--out DIR]
-mobman sensitivity [--samples N] [--seed S] [--jobs J] [--out DIR] [--check | --update-baseline]
-mobman bench [--repeat N]
+Every command reads the .fmu files of dist/ (or --fmus DIR), runs the paper's scenario or a
+study of it through fmpy, and writes what it made under out/<command>/ (or --out DIR).
+`mobman <command> --help` lists a command's options; a bad argument gets one line and exit
+status 2.
 """
 
 import argparse
 import json
+import os
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +30,7 @@ def _geometry(paths):
 
 
 def _parameters(args):
-    """``{fmu: {name: value}}``: SPEC §2's estimates with ``--param-error``, then every ``--set``."""
+    """``{fmu: {name: value}}``: spec §2's estimates with ``--param-error``, then every ``--set``."""
     parameters = {}
     if getattr(args, "param_error", False):
         from mobman.sensitivity import nominal_parameters
@@ -62,7 +64,7 @@ def summary(result):
         "warnings": len(result.warnings()),
     }
     if result.platform == "car":
-        # SPEC §8: the errors above are E's and P's; F's is reported (internal dynamics).
+        # spec §8: the errors above are E's and P's; F's is reported (internal dynamics).
         e_f = np.abs(result.base_errors())
         later = result.time >= 2.0
         doc["platform"] = "car"
@@ -88,7 +90,7 @@ def summary_line(name, result):
 SUMMARY_HEADER = (
     f"{'case':<12}{'max|e| t>=1.5s':>15}{'|e(end)|':>14}{'|tau_lr|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
 )
-#: The car's table (SPEC §8): e is E's and P's, the platform torques are tau_w and tau_g, and
+#: The car's table (spec §8): e is E's and P's, the platform torques are tau_w and tau_g, and
 #: F's error at the end is reported.
 CAR_SUMMARY_HEADER = (
     f"{'case':<12}{'max|e_EP| 1.5s':>15}{'|e_EP(end)|':>14}{'|tau_wg|':>10}{'|tau_12|':>10}{'|A q_dot|':>12}"
@@ -101,7 +103,7 @@ def summary_header(platform):
 
 
 def report_messages(result, verbose=False, stream=None):
-    """Prints the FMUs' warnings of a run (SPEC §4), or every message with ``verbose``."""
+    """Prints the FMUs' warnings of a run (spec §4), or every message with ``verbose``."""
     stream = sys.stderr if stream is None else stream
     for t, fmu, m in result.messages:
         if verbose or m.status >= 1:
@@ -173,7 +175,7 @@ def _paper_figures(result, exact, paths, loop, out):
 
 
 def _car_figures(result, exact, paths, loop, out):
-    """The car-like loop's figures (SPEC §8): paths of E, P, F, snapshots with the fork, the
+    """The car-like loop's figures (spec §8): paths of E, P, F, snapshots with the fork, the
     errors, the steering through the cusp and the torques; with the 3-5 % errors the errors and
     torques with ``exact`` beside."""
     from mobman.poles import look_ahead
@@ -223,7 +225,7 @@ def cmd_run(args):
 
 
 def cmd_demo(args):
-    """The paper's scenario with exact parameters and with SPEC §2's errors: one table."""
+    """The paper's scenario with exact parameters and with spec §2's errors: one table."""
     rows, made = [], []
     for param_error in (False, True):
         line, files, _ = run_scenario(args, param_error)
@@ -243,7 +245,7 @@ def _complex(values):
 
 
 def jacobian_report(args):
-    """The exact linearization (SPEC §3.3), at rest and along the motion: ``(text, data)``."""
+    """The exact linearization (spec §3.3), at rest and along the motion: ``(text, data)``."""
     from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
     from mobman.poles import default_gains
 
@@ -341,13 +343,20 @@ def cmd_poles(args):
     return 0 if stable else 1
 
 
+#: The studies a baseline stores, so the ones --check and --update-baseline work with.
+BASELINE_METHODS = ("regression", "sobol", "morris")
+
+
 def cmd_sensitivity(args):
     from mobman import sensitivity
 
+    if args.method not in BASELINE_METHODS and (args.check or args.update_baseline):
+        raise ValueError(
+            f"--check and --update-baseline work with --method {', '.join(BASELINE_METHODS)} (what a "
+            f"baseline stores); --method {args.method} has no baseline"
+        )
     if args.method in ("sobol", "morris"):
         return _global_sensitivity(args)
-    if args.method != "regression" and (args.check or args.update_baseline):
-        raise ValueError("--check and --update-baseline belong to --method regression (the baseline's study)")
     if args.samples is None and not args.check:
         args.samples = 20
     if args.update_baseline and not args.baseline:
@@ -564,7 +573,7 @@ def cmd_bench(args):
 
 def cmd_report(args):
     """The demo, the animation, the poles and the sensitivity study on one HTML page with the
-    SPEC §5 checks marked passed or failed."""
+    spec §5 checks marked passed or failed."""
     from mobman import poles, report, sensitivity
 
     paths = find_fmus(args.fmus)
@@ -645,7 +654,7 @@ def _car_exact_poles(args, exact):
 
 
 def _car_report(args, out):
-    """The car-like loop's part of the report (SPEC §8): its demo, figures, poles and checks."""
+    """The car-like loop's part of the report (spec §8): its demo, figures, poles and checks."""
     from mobman import poles, report
 
     platform, param_error = args.platform, getattr(args, "param_error", False)
@@ -681,7 +690,7 @@ def _car_report(args, out):
         print(table)
         sections = [
             (
-                "The car-like platform (SPEC §8): look-ahead control of [E, P]",
+                "The car-like platform (spec §8): look-ahead control of [E, P]",
                 table,
                 [m for m in made if str(m).endswith(".png")],
             ),
@@ -805,11 +814,18 @@ def _setting(text):
     return role, name, number
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line: what is wrong, and where help is."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message} (see `{self.prog} --help`)\n")
+
+
 def _common(defaults):
     """The options every command takes, before or after its name. With ``defaults`` False
     (the subcommands' copy) an option not given leaves the main parser's value alone."""
     keep = {} if defaults else {"default": argparse.SUPPRESS}
-    c = argparse.ArgumentParser(add_help=False)
+    c = _Parser(add_help=False)
     c.add_argument(
         "--fmus",
         help="directory of the .fmu files (default: $MOBMAN_FMUS, else the repository's dist/)",
@@ -825,7 +841,7 @@ def _common(defaults):
     c.add_argument(
         "--platform",
         choices=("diff", "car"),
-        help="diff: the paper's differential drive; car: the car-like platform of SPEC §8 (its "
+        help="diff: the paper's differential drive; car: the car-like platform of spec §8 (its "
         "plant and controller FMUs on the car-like plan) (default: diff)",
         **({"default": "diff"} | keep),
     )
@@ -867,27 +883,27 @@ def parser():
         release = version("mobman-testbench")
     except PackageNotFoundError:
         release = "unknown"
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="mobman",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
         parents=[_common(True)],
     )
     p.add_argument("--version", action="version", version=f"mobman {release}")
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
     common = _common(False)
 
     def command(name, **kw):
         return sub.add_parser(name, parents=[common], **kw)
 
     r = command("run", help="the paper's scenario: results and figures")
-    r.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")
-    r.add_argument("--out", default="out", help="output directory (default: out)")
+    r.add_argument("--param-error", action="store_true", help="the controller uses spec §2's 3-5 %% errors")
+    r.add_argument("--out", help="output directory (default: out/run; made if missing)")
     r.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     r.add_argument("--json", metavar="FILE", help="also write the summary as JSON to FILE")
     r.set_defaults(func=cmd_run)
     q = command("poles", help="closed-loop error poles against python-control")
-    q.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")
+    q.add_argument("--param-error", action="store_true", help="the controller uses spec §2's 3-5 %% errors")
     q.add_argument(
         "--method",
         choices=("both", "measured", "jacobian"),
@@ -896,7 +912,7 @@ def parser():
         "linearization from the FMUs' directional derivatives, at rest and along the motion; "
         "both (default)",
     )
-    q.add_argument("--out", default="out", help="output directory (default: out)")
+    q.add_argument("--out", help="output directory (default: out/poles; made if missing)")
     q.add_argument("--json", metavar="FILE", help="also write the poles as JSON to FILE")
     q.set_defaults(func=cmd_poles)
     s = command("sensitivity", help="parameter-error studies and the baseline check")
@@ -932,7 +948,7 @@ def parser():
         metavar="FILE.jsonl",
         help="append every finished run to FILE as JSON lines; a rerun with the same FILE runs only what is missing",
     )
-    s.add_argument("--out", default="out", help="output directory (default: out)")
+    s.add_argument("--out", help="output directory (default: out/sensitivity; made if missing)")
     s.add_argument("--json", metavar="FILE", help="also write the figures as JSON to FILE")
     g = s.add_mutually_exclusive_group()
     g.add_argument("--check", action="store_true", help="compare with the stored baseline")
@@ -944,29 +960,29 @@ def parser():
     )
     s.set_defaults(func=cmd_sensitivity)
     m = command("demo", help="the paper's scenario, exact and with parameter errors: table and figures")
-    m.add_argument("--out", default="out", help="output directory (default: out)")
+    m.add_argument("--out", help="output directory (default: out/demo; made if missing)")
     m.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     m.set_defaults(func=cmd_demo)
     p_ = command(
-        "report", help="one HTML page: every figure, the tables, the SPEC §5 checks passed or failed"
+        "report", help="one HTML page: every figure, the tables, the spec §5 checks passed or failed"
     )
-    p_.add_argument("--out", default="out", help="output directory (default: out)")
+    p_.add_argument("--out", help="output directory (default: out/report; made if missing)")
     p_.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     p_.add_argument(
         "--jobs", type=_positive(int), default=2, help="workers of the sensitivity study (default: 2)"
     )
     p_.set_defaults(func=cmd_report)
     a = command("animate", help="the simulated robot of the paper's scenario as a GIF")
-    a.add_argument("--param-error", action="store_true", help="the controller uses SPEC §2's 3-5 %% errors")
+    a.add_argument("--param-error", action="store_true", help="the controller uses spec §2's 3-5 %% errors")
     a.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
     a.add_argument(
         "--fps", type=_positive(int), default=10, help="frames per second, one frame per 0.1 s (default: 10)"
     )
-    a.add_argument("--out", default="out", help="output directory (default: out)")
+    a.add_argument("--out", help="output directory (default: out/animate; made if missing)")
     a.set_defaults(func=cmd_animate)
     n = command("plan", help="the planner alone (trajectory FMU), either platform: CSV and figures")
     n.add_argument("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
-    n.add_argument("--out", default="out", help="output directory (default: out)")
+    n.add_argument("--out", help="output directory (default: out/plan; made if missing)")
     n.add_argument("--json", metavar="FILE", help="also write the summary as JSON to FILE")
     n.set_defaults(func=cmd_plan)
     x = command("ssp", help="the closed loop as an SSP 1.0 package (the paper case and its variant)")
@@ -998,19 +1014,93 @@ def _resolve_fmus(args):
             raise ValueError(f"--fmi {args.fmi}, but {plant} is the FMI {found}.0 edition{hint}")
 
 
+#: What ``--set trajectory.platform=N`` plans, and the option that runs that plan.
+_PLATFORM_OPTION = {
+    1: ("diff", "the differential drive", "leave out --platform car"),
+    2: ("car", "the car-like platform", "run it with --platform car"),
+}
+
+
+def _check_settings(args):
+    """``--set`` names a variable of the FMU that runs: a plan of the other platform, or a
+    variable only the other platform's FMU has, is refused naming the option that runs it."""
+    from mobman.fmu import MODEL_IDENTIFIERS
+
+    if not args.settings:
+        return
+    other = "car" if args.platform == "diff" else "diff"
+    for role, name, value in args.settings:
+        if role == "trajectory" and name == "platform" and value in _PLATFORM_OPTION:
+            platform, what, fix = _PLATFORM_OPTION[int(value)]
+            if platform != args.platform:
+                raise ValueError(f"--set trajectory.platform={value:g} plans {what}: {fix}")
+            continue
+        names = _variable_names(args, args.platform, role)
+        if names is None or name in names:
+            continue
+        hint = ""
+        if name in (_variable_names(args, other, role) or ()):
+            hint = f"; {MODEL_IDENTIFIERS[other][role]} has it (--platform {other})"
+        raise ValueError(
+            f"--set {role}.{name}: {MODEL_IDENTIFIERS[args.platform][role]} has no variable {name}{hint}"
+        )
+
+
+def _variable_names(args, platform, role):
+    """The variable names of ``role``'s FMU on ``platform``, or None when it is not there (the
+    run then says what is missing)."""
+    try:
+        return {
+            v.name for v in read_description(find_fmus(args.fmus, args.fmi, platform)[role]).modelVariables
+        }
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        return None
+
+
+#: Options that name a file the command writes.
+_OUTPUT_FILES = ("json", "output")
+
+
+def _prepare_outputs(args):
+    """Every folder the command will write into exists and is writable before any work starts
+    (``--out``, the folders of ``--json`` and ``--output``, and ``--baseline`` when it is
+    written): a path that cannot be written costs one line at once, not a finished study."""
+    if args.command != "ssp" and getattr(args, "out", "") is None:
+        args.out = str(Path("out") / args.command)
+    folders = []
+    if args.command == "ssp":
+        folders.append(("--out", Path(args.out).parent if args.out else None))
+    elif hasattr(args, "out"):
+        folders.append(("--out", Path(args.out)))
+    for option in _OUTPUT_FILES:
+        if getattr(args, option, None):
+            folders.append((f"--{option}", Path(getattr(args, option)).parent))
+    if getattr(args, "update_baseline", False) and args.baseline:
+        folders.append(("--baseline", Path(args.baseline).parent))
+    for option, folder in folders:
+        if folder is None:
+            continue
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ValueError(f"{option}: cannot make the folder {folder} ({exc.strerror})") from None
+        if not os.access(folder, os.W_OK):
+            raise ValueError(f"{option}: the folder {folder} is not writable")
+
+
 def _check(args):
     """Checks of the arguments that need several of them: one clear line, no traceback."""
     _resolve_fmus(args)
+    _check_settings(args)
+    _prepare_outputs(args)
     stop = getattr(args, "stop", None)
     if stop is not None:
         steps = stop / args.step
         if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
-            raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, SPEC §2)")
+            raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, spec §2)")
 
 
 def main(argv=None):
-    import zipfile
-
     args = parser().parse_args(argv)
     try:
         _check(args)

@@ -17,11 +17,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-# SPEC §1's default geometry (m) and a pose that shows every angle.
+# spec §1's default geometry (m) and a pose that shows every angle.
 L_G, L_1, L_2, B, R = 0.25, 0.30, 0.35, 0.30, 0.10
 PHI, THETA_1, THETA_2 = math.radians(25), math.radians(40), math.radians(-55)
 PLATE = (0.5, 0.3)
-# SPEC §8's car: wheelbase l (F to the rear axle), look-ahead d_look, and a steering angle.
+# spec §8's car: wheelbase l (F to the rear axle), look-ahead d_look, and a steering angle.
 L_CAR, D_LOOK, GAMMA = 0.50, 0.12, math.radians(-35)
 # The car's arm is drawn turned further, so that its angles and the fork's stand apart.
 THETA_1_CAR, THETA_2_CAR = math.radians(75), math.radians(-80)

@@ -25,7 +25,7 @@ SIGNALS = (
         for n in ("x_E", "y_E", "x_F", "y_F", "phi", "theta_1", "theta_2", "theta_l_dot", "theta_r_dot")
     ]
 )
-#: The same for the car-like loop (SPEC §8): the designed errors of E and P, F's, the torques,
+#: The same for the car-like loop (spec §8): the designed errors of E and P, F's, the torques,
 #: the plant's positions, angles and rates.
 CAR_SIGNALS = (
     [("controller", f"e_{a}") for a in ("x_E", "y_E", "x_P", "y_P", "x_F", "y_F")]

@@ -1,4 +1,4 @@
-"""The paper's figures (SPEC §5) from co-simulation results, as PNG files."""
+"""The paper's figures (spec §5) from co-simulation results, as PNG files."""
 
 import math
 
@@ -11,7 +11,7 @@ from fmpy import simulate_fmu
 
 from mobman.fmu import find_fmus
 
-# Drawing sizes (m): the platform as SPEC §1's 0.5 m x 0.3 m plate (J_0), wheels of radius r.
+# Drawing sizes (m): the platform as spec §1's 0.5 m x 0.3 m plate (J_0), wheels of radius r.
 PLATE = (0.5, 0.3)
 WHEEL = 0.10
 
@@ -158,7 +158,7 @@ def fig_snapshots(p, platform, geometry, path, every=1.0, simulated=None, motion
 def fig_torques(result, joints, title, path, exact=None):
     """Figs. 7-8, 10-11: wheel or joint torques; with ``exact`` (the exact-parameter run) also
     its torques, dashed, so that the change the parameter errors make can be seen. On the car
-    (SPEC §8) the platform's torques are the drive ``tau_w`` and the steering ``tau_g``."""
+    (spec §8) the platform's torques are the drive ``tau_w`` and the steering ``tau_g``."""
     car = getattr(result, "platform", "diff") == "car"
     if joints:
         names, labels = ("tau_1", "tau_2"), ("shoulder tau_1", "elbow tau_2")
@@ -293,7 +293,7 @@ def fig_constraint(exact, with_errors, path):
     return _save(fig, path)
 
 
-# ---- the car-like closed loop (SPEC §8) -------------------------------------------------------
+# ---- the car-like closed loop (spec §8) -------------------------------------------------------
 
 
 def _look_ahead_points(x, y, beta, d):
@@ -353,7 +353,7 @@ def fig_car_errors(result, path, exact=None):
 
 
 def fig_car_steering(result, path):
-    """The steering angle through the cusp and ``det J`` (SPEC §8: gamma passes -90 deg while
+    """The steering angle through the cusp and ``det J`` (spec §8: gamma passes -90 deg while
     det J, which does not depend on it, stays away from 0)."""
     fig, (ax, det) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
     ax.plot(result.time, np.degrees(result["plant.gamma"]), label="gamma (plant)")

@@ -108,7 +108,7 @@ def fmu_dir(fmus=None, fmi_version=2):
 
 
 #: The model identifier of each role of the closed loop, per platform: the paper's differential
-#: drive (``"diff"``) and the car-like platform of SPEC §8 (``"car"``); one trajectory plans both.
+#: drive (``"diff"``) and the car-like platform of spec §8 (``"car"``); one trajectory plans both.
 MODEL_IDENTIFIERS = {
     "diff": {"plant": "mobman_plant", "controller": "mobman_controller", "trajectory": "mobman_trajectory"},
     "car": {

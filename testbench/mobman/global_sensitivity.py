@@ -1,4 +1,4 @@
-"""Global sensitivity of the closed loop to the controller's 13 parameter estimates (SPEC §6):
+"""Global sensitivity of the closed loop to the controller's 13 parameter estimates (spec §6):
 which estimate drives the spread, over the whole ±5 % box rather than one parameter at a time.
 
 - Sobol first-order and total indices with their confidence intervals (SALib: Saltelli's

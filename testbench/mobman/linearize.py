@@ -1,18 +1,18 @@
 """Exact linearizations of the FMUs and of the closed loop, as python-control ``StateSpace``.
 
 Every matrix comes from the FMUs' ``fmi2GetDirectionalDerivative`` (exact: forward-mode
-automatic differentiation inside the FMUs, SPEC §3.3), one column per known, never from finite
+automatic differentiation inside the FMUs, spec §3.3), one column per known, never from finite
 differences:
 
 - the plant (Model Exchange): ``x_dot = f(x, tau)``, ``y = g(x)`` with the 9 states
-  ``x = [q, v_dot]`` (SPEC §3.2) and the 4 torques: ``A = df/dx``, ``B = df/dtau``,
+  ``x = [q, v_dot]`` (spec §3.2) and the 4 torques: ``A = df/dx``, ``B = df/dtau``,
   ``C = dg/dx``, ``D = 0``;
 - the controller (a static map of its 27 inputs): the gains ``K_m = dtau/d(measurement)``
   (4 x 15) and ``K_r = dtau/d(reference)`` (4 x 12);
 - the continuous closed loop: ``A_cl = A + B K_m C_m``, ``C_m`` the rows of ``C`` the controller
   reads (its measurement inputs are the plant's outputs of the same names).
 
-``Linearizer(platform="car")`` does the same for the car-like FMUs (SPEC §8: 10 states, the
+``Linearizer(platform="car")`` does the same for the car-like FMUs (spec §8: 10 states, the
 controller's 32 inputs, the error coordinates of ``[E, P]``).
 
 Example (the plant at rest in the paper's end configuration, an LQR on it)::
@@ -176,7 +176,7 @@ class Linearizer:
 
 def _planned_end(lin):
     """The plan's configuration at its end (for the car the steering state is ``beta_d - phi_d``,
-    SPEC §8, in (-180, 180] deg)."""
+    spec §8, in (-180, 180] deg)."""
     from mobman.fmu import FmuInstance
 
     traj = FmuInstance(lin.paths["trajectory"], "plan")

@@ -3,7 +3,7 @@
 At every communication point ``t_k = k h`` (computed, not accumulated) the master reads the plant
 and the trajectory at ``t_k``, gives both to the controller, reads its torques (direct
 feedthrough: same point, no step of delay) and gives them to the plant, which holds them over
-``[t_k, t_k+1)``; then every FMU steps. Signals are wired by their shared names (SPEC §3).
+``[t_k, t_k+1)``; then every FMU steps. Signals are wired by their shared names (spec §3).
 
 Every value of a communication point lives in one row of the result array: the FMUs write their
 outputs straight into it and read their inputs from it, so the loop copies nothing.
@@ -20,7 +20,7 @@ from mobman.scenario import PLATFORMS, configuration_names, initial_offset, plan
 ROLES = ("trajectory", "controller", "plant")
 
 #: The controller's designed errors ``e = x_d - x`` on the four axes of its output, and the
-#: torques it gives the plant, per platform (SPEC §3, §8). The car's output is ``[E, P]``, P the
+#: torques it gives the plant, per platform (spec §3, §8). The car's output is ``[E, P]``, P the
 #: look-ahead point; its ``e_x_F e_y_F`` are monitors (:meth:`Result.base_errors`).
 ERRORS = {"diff": ("e_x_E", "e_y_E", "e_x_F", "e_y_F"), "car": ("e_x_E", "e_y_E", "e_x_P", "e_y_P")}
 TORQUES = {"diff": ("tau_l", "tau_r", "tau_1", "tau_2"), "car": ("tau_w", "tau_g", "tau_1", "tau_2")}
@@ -29,7 +29,7 @@ PLATFORM_CODES = {"diff": 1, "car": 2}
 
 
 def wiring(names):
-    """The loop's connections by shared names (SPEC §3).
+    """The loop's connections by shared names (spec §3).
 
     Parameters
     ----------
@@ -87,7 +87,7 @@ class Result:
     timing : dict
         ``loop``: wall-clock seconds of the stepping loop; ``steps``: communication steps.
     messages : list of (float, str, mobman.fmu.Message)
-        Every message an FMU logged during the run (SPEC §4): the communication point it came
+        Every message an FMU logged during the run (spec §4): the communication point it came
         at, the FMU and the message.
     """
 
@@ -118,7 +118,7 @@ class Result:
 
     def errors(self):
         """The designed errors ``e = x_d - x`` on the four axes (m), as the controller reports
-        them: ``[E, F]`` for the differential drive, ``[E, P]`` for the car (SPEC §8)."""
+        them: ``[E, F]`` for the differential drive, ``[E, P]`` for the car (spec §8)."""
         return self.stack("controller", ERRORS[self.platform])
 
     def base_errors(self):
@@ -141,8 +141,8 @@ class Result:
 
 
 class ClosedLoop:
-    """The paper's closed loop (SPEC §2) co-simulated from the three FMUs, on the differential
-    drive or on the car-like platform (SPEC §8).
+    """The paper's closed loop (spec §2) co-simulated from the three FMUs, on the differential
+    drive or on the car-like platform (spec §8).
 
     Parameters
     ----------
@@ -156,8 +156,8 @@ class ClosedLoop:
         ``{role: {name: value}}``: any parameter of any FMU, by name.
     plant_offset : sequence of floats, optional
         The plant starts at rest at the planned ``q_d(0)`` plus this, in the order of ``q``
-        (SPEC §2's error by default; 6 values for the car, whose planned steering state is
-        ``beta_d(0) - phi_d(0)``, SPEC §8). Ignored for the start parameters given explicitly in
+        (spec §2's error by default; 6 values for the car, whose planned steering state is
+        ``beta_d(0) - phi_d(0)``, spec §8). Ignored for the start parameters given explicitly in
         ``parameters["plant"]``.
     jacobi : bool
         Give the plant, over ``[t_k, t_k+1)``, the torques of ``t_k-1`` (of ``t_0`` for the first
@@ -173,7 +173,7 @@ class ClosedLoop:
         and no ``perturb`` is given.
     platform : {"diff", "car"}
         The paper's differential drive, or the car-like platform (the car FMUs, the
-        trajectory's ``platform = 2`` plan and the look-ahead controller of SPEC §8).
+        trajectory's ``platform = 2`` plan and the look-ahead controller of spec §8).
     """
 
     def __init__(
@@ -259,7 +259,7 @@ class ClosedLoop:
     def planned_start(self, traj):
         """``q_d(0)`` from an initialized trajectory instance, in the order of ``q``. For the car
         the steering state is ``gamma = beta_d(0) - phi_d(0)``, the fork along the first motion
-        (SPEC §8): the trajectory's ``gamma_d`` lies in (-90 deg, 90 deg] and jumps at the cusp,
+        (spec §8): the trajectory's ``gamma_d`` lies in (-90 deg, 90 deg] and jumps at the cusp,
         it is not a steering state."""
         planned = {n: f"{n}_d" for n in self.configuration}
         if self.platform == "car":

@@ -13,7 +13,7 @@ measured poles come from the FMUs in two ways:
 * **Identification.** A second-order autoregression fitted to the recorded ``e(t)`` of each axis
   (decimated) gives its discrete poles, mapped to continuous time the same way.
 
-On the car-like platform (SPEC §8) the axes are ``[E, P]``, P the look-ahead point
+On the car-like platform (spec §8) the axes are ``[E, P]``, P the look-ahead point
 ``F + d_look u(beta)``: offsetting the reference of F offsets P's by the same amount, and
 ``e_dot`` of P is formed from the measured and planned F rates and ``beta_dot``.
 """
@@ -27,7 +27,7 @@ import numpy as np
 from mobman.fmu import find_fmus, read_description
 
 AXES = ("x_E", "y_E", "x_F", "y_F")
-#: The designed axes, per platform (SPEC §3, §8).
+#: The designed axes, per platform (spec §3, §8).
 PLATFORM_AXES = {"diff": AXES, "car": ("x_E", "y_E", "x_P", "y_P")}
 REFERENCE = tuple(f"{a}_d" for a in AXES)
 REFERENCE_RATE = tuple(f"{a[0]}_{a[2]}_dot_d" for a in AXES)

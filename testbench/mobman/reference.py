@@ -1,16 +1,16 @@
 """Reference results of each FMU's default experiment, computed independently of the Rust code.
 
 Like the Modelica Reference FMUs' ``<id>_ref.csv``: what ``fmpy simulate`` must give for each
-FMU alone with its defaults, from closed forms written here from SPEC §1-§2 and the paper:
+FMU alone with its defaults, from closed forms written here from spec §1-§2 and the paper:
 
-- ``mobman_trajectory``: the reference of SPEC §2 (the rest-to-rest time law, the crack on the
+- ``mobman_trajectory``: the reference of spec §2 (the rest-to-rest time law, the crack on the
   chord, the F parabola with its tangent condition) and its first two time derivatives, by
   the chain rule, and the start of F implied by the start posture;
 - ``mobman_plant``: with no torque the plant stays at rest where it starts: its outputs are the
   forward kinematics (Eqs. 2-6) of the start configuration, all rates and the energy zero;
 - ``mobman_controller``: with its default inputs (all zero but ``theta_2``) the error and the
-  torques are zero and ``det_J_a = l_G l_1 l_2 r^2 sin(theta_2) / b`` (Eq. 12, SPEC §1);
-- ``mobman_car_plant``, ``mobman_car_controller`` (SPEC §8): the same two facts for the car-like
+  torques are zero and ``det_J_a = l_G l_1 l_2 r^2 sin(theta_2) / b`` (Eq. 12, spec §1);
+- ``mobman_car_plant``, ``mobman_car_controller`` (spec §8): the same two facts for the car-like
   platform (at rest where it starts; zero errors and torques, ``det_J = d_look r l_1 l_2
   sin(theta_2)``).
 
@@ -129,7 +129,7 @@ def trajectory(md):
         "y_E_ddot_d": dy_ds * s_dd + d2y_ds2 * (s_d * s_d),
         "x_F_ddot_d": x_f_dd,
         "y_F_ddot_d": slope * x_f_dd + 2 * c2 * (x_f_d * x_f_d),
-        # SPEC §8: the car-like direction of travel; the default platform is the differential drive.
+        # spec §8: the car-like direction of travel; the default platform is the differential drive.
         "beta_d": np.zeros_like(t),
         "beta_dot_d": np.zeros_like(t),
         "beta_ddot_d": np.zeros_like(t),
@@ -185,7 +185,7 @@ def controller(md):
 
 
 def car_plant(md):
-    """Columns of the car plant FMU's default run (no torque: at rest at its start, SPEC §8)."""
+    """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8)."""
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -212,7 +212,7 @@ def car_plant(md):
 def car_controller(md):
     """Columns of the car controller FMU's default run: with its default inputs (all zero but
     ``theta_2``) P and its reference coincide, the errors and torques are zero, and
-    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (SPEC §8)."""
+    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (spec §8)."""
     p = _starts(md)
     t = times(md)
     det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * sin(p["theta_2"])

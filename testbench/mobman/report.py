@@ -1,7 +1,7 @@
 """``mobman report``: one self-contained HTML page of the paper's scenario: every figure, the
-tables of ``demo``, ``poles`` and ``sensitivity``, and the checks of SPEC §5, each marked passed
+tables of ``demo``, ``poles`` and ``sensitivity``, and the checks of spec §5, each marked passed
 or failed beside the figure that shows it; then the car-like platform's loop with the checks of
-SPEC §8.
+spec §8.
 
 Images are embedded (data URIs), so the page can be mailed or archived alone; a script on the
 page counts the images that loaded (a test opens it in headless Chromium and reads the count).
@@ -17,7 +17,7 @@ from mobman.poles import design_response, pair_gap, stable
 
 
 class Check:
-    """One SPEC §5 check: what it asks, whether it holds, the measured figure, the image."""
+    """One spec §5 check: what it asks, whether it holds, the measured figure, the image."""
 
     def __init__(self, name, passed, detail, figure=None):
         self.name, self.passed, self.detail, self.figure = name, bool(passed), detail, figure
@@ -85,7 +85,7 @@ def invariant_checks(exact, with_errors, figure):
 
 
 def car_checks(exact, with_errors, figures):
-    """SPEC §8's figures of the car-like loop besides its error and pole checks: F's error
+    """spec §8's figures of the car-like loop besides its error and pole checks: F's error
     below 2e-5 m from 2 s on (exact), the steering angle passing -90 deg near the cusp with
     ``det J`` away from 0, and both constraint rows within 1e-12 m/s in both runs."""
     t = exact.time
@@ -176,7 +176,7 @@ def write(path, checks, sections):
         '<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>mobman report</title>',
         f"<style>{_STYLE}</style><script>{_SCRIPT}</script></head><body>",
         "<h1>mobman: the paper's scenario through the FMUs</h1>",
-        f"<p>SPEC §5 and §8 checks: {passed} of {len(checks)} passed.</p>",
+        f"<p>Checks of the specification (docs/specification.md, §5 and §8): {passed} of {len(checks)} passed.</p>",
         f"<table><tr><th></th><th>check</th><th>measured</th></tr>{rows}</table>",
     ]
     for c in checks:

@@ -1,11 +1,11 @@
-"""SPEC §2 facts the master needs that are in no FMU's interface.
+"""spec §2 facts the master needs that are in no FMU's interface.
 
 They come from ``mobman_scenario.json``, which the Rust build writes beside the FMUs
 (``make fmus``) from the model crate, so nothing here is retyped: the 13 parameter names, the
 3-5 % error set of the controller's estimates, the order of ``q`` and the plant's start offset
 from the plan. Everything else (defaults, units, value references, gains) is read from the
 FMUs' model descriptions. Each function takes ``platform``: ``"diff"`` (the paper's differential
-drive, SPEC §2) or ``"car"`` (the car-like platform, SPEC §8: the file's ``car`` section).
+drive, spec §2) or ``"car"`` (the car-like platform, spec §8: the file's ``car`` section).
 """
 
 import functools
@@ -54,20 +54,20 @@ def _section(fmus, platform):
 
 
 def parameter_names(fmus=None, platform="diff"):
-    """The model parameters, as the plant and controller FMUs name them (SPEC §1: 13; the car
-    FMUs', SPEC §8: 14)."""
+    """The model parameters, as the plant and controller FMUs name them (spec §1: 13; the car
+    FMUs', spec §8: 14)."""
     return tuple(_section(fmus, platform)["parameters"])
 
 
 def paper_relative_errors(fmus=None, platform="diff"):
-    """The 3-5 % errors of the controller's estimates, by parameter (SPEC §2; SPEC §8's set
+    """The 3-5 % errors of the controller's estimates, by parameter (spec §2; spec §8's set
     for the car: without ``b``, with ``J_s +5 %`` and ``l -4 %``)."""
     return dict(_section(fmus, platform)["parameter_error"])
 
 
 def initial_offset(fmus=None, platform="diff"):
     """The plant's initial error on q_d(0): (0.02 m, -0.02 m, 0, +2 deg, -2 deg) on
-    ``x_F, y_F, phi, theta_1, theta_2`` (SPEC §2), 0 on the car's ``gamma`` (SPEC §8)."""
+    ``x_F, y_F, phi, theta_1, theta_2`` (spec §2), 0 on the car's ``gamma`` (spec §8)."""
     return tuple(_section(fmus, platform)["initial_offset"])
 
 
@@ -78,7 +78,7 @@ def configuration_names(fmus=None, platform="diff"):
 
 
 def plant_start_names(fmus=None, platform="diff"):
-    """The plant's start parameters, in the order of ``q`` (SPEC §3: ``<coordinate>_start``)."""
+    """The plant's start parameters, in the order of ``q`` (spec §3: ``<coordinate>_start``)."""
     return tuple(f"{n}_start" for n in configuration_names(fmus, platform))
 
 
@@ -90,7 +90,7 @@ def parameter_error_set(nominal, relative_errors=None):
     nominal : dict
         Parameter values by name (the plant's truth).
     relative_errors : dict, optional
-        Relative error by name; SPEC §2's set when omitted.
+        Relative error by name; spec §2's set when omitted.
 
     Returns
     -------

@@ -1,9 +1,9 @@
-"""Sensitivity of the closed loop to the controller's parameter errors (SPEC §2, §5, §6).
+"""Sensitivity of the closed loop to the controller's parameter errors (spec §2, §5, §6).
 
 The regression study (``mobman sensitivity``), each run an independent task (see
 :mod:`mobman.studies` for how tasks run: reused instances, in-process or on dask):
 
-(a) SPEC §2's 3-5 % error set;
+(a) spec §2's 3-5 % error set;
 (b) one parameter at a time at -5 %, -3 %, +3 %, +5 %, for each of the 13 parameters;
 (c) a seeded Monte Carlo: every parameter off by a random 3-5 % of random sign.
 
@@ -88,7 +88,7 @@ def study(
     """The regression study (a), (b), (c). Returns a dict shaped like ``baseline.json``'s
     ``figures``. ``jobs``, ``scheduler`` and ``output`` as for :func:`mobman.studies.run_tasks`
     (``output`` keeps every run; a rerun with it runs only what is missing); ``platform="car"``:
-    the car-like loop, its 14 parameters and SPEC §8's 3-5 % set."""
+    the car-like loop, its 14 parameters and spec §8's 3-5 % set."""
     exact_figs, torques = exact_run(fmus, step, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     nominal = nominal_parameters(fmus, platform)

@@ -1,19 +1,19 @@
-"""The closed loop as an SSP 1.0 package, ``mobman_closed_loop.ssp`` (SPEC §3).
+"""The closed loop as an SSP 1.0 package, ``mobman_closed_loop.ssp`` (spec §3).
 
 Generated from the FMUs' model descriptions (which are generated from their variable tables):
 components ``trajectory``, ``controller`` and ``plant`` with the ``.fmu`` files in
 ``resources/``, a connector for every input, output and bound parameter, every connection of the
 loop by shared names and a ``DefaultExperiment``, in two system descriptions, one per case:
 
-* ``SystemStructure.ssd``, the SSP's default system: the ``paper`` case, SPEC §2 with exact
-  parameters; the plant starts at rest at ``q_d(0)`` plus SPEC §2's offset (``q_d(0)`` read from
+* ``SystemStructure.ssd``, the SSP's default system: the ``paper`` case, spec §2 with exact
+  parameters; the plant starts at rest at ``q_d(0)`` plus spec §2's offset (``q_d(0)`` read from
   the trajectory FMU);
 * ``param_error.ssd``, a variant (the standard's way to ship variants of one system): the same
-  start, and the controller's estimates off by SPEC §2's 3-5 %.
+  start, and the controller's estimates off by spec §2's 3-5 %.
 
-``mobman_car_closed_loop.ssp`` is the same for the car-like platform (SPEC §8): the car plant and
+``mobman_car_closed_loop.ssp`` is the same for the car-like platform (spec §8): the car plant and
 controller, the trajectory bound to ``platform = 2``, the fork starting along the first motion
-(``gamma = beta_d(0) - phi_d(0)``) and SPEC §8's 3-5 % set in the variant.
+(``gamma = beta_d(0) - phi_d(0)``) and spec §8's 3-5 % set in the variant.
 
 An SSP engine applies *all* of a component's parameter bindings, in order, later values winning
 (SSP 1.0), so each SSD binds its own case only: one ``ParameterBinding`` per component, its
@@ -62,7 +62,7 @@ def _plan_binding(platform):
 
 
 def plant_start(paths, platform="diff"):
-    """The plant start of SPEC §2 (§8 for the car): ``q_d(0)`` from the trajectory FMU, as the
+    """The plant start of spec §2 (§8 for the car): ``q_d(0)`` from the trajectory FMU, as the
     master forms it, plus the offset."""
     loop = ClosedLoop(fmus=paths, platform=platform)
     traj = FmuInstance(paths["trajectory"], "trajectory")
@@ -127,9 +127,9 @@ def ssd_text(mds, values, set_name, stop_time=8.0):
     names = _names(mds)
     car = mds["plant"].coSimulation.modelIdentifier == "mobman_car_plant"
     system = system_name(car, set_name)
-    title = "paper case (SPEC 2, exact parameters)" if set_name == "paper" else f"variant {set_name}"
+    title = "paper case (spec §2, exact parameters)" if set_name == "paper" else f"variant {set_name}"
     if car:
-        title = "car-like platform (SPEC 8), " + ("exact parameters" if set_name == "paper" else title)
+        title = "car-like platform (spec §8), " + ("exact parameters" if set_name == "paper" else title)
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<ssd:SystemStructureDescription "
@@ -217,7 +217,7 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     unpacked : path-like, optional
         Also lay the package out unzipped in this directory (libcosim reads that form).
     platform : {"diff", "car"}
-        The differential drive's closed loop or the car-like one (SPEC §8).
+        The differential drive's closed loop or the car-like one (spec §8).
 
     Returns
     -------

@@ -1,5 +1,5 @@
 """Running many closed-loop runs: reused instances, in this process or on dask workers, with every
-finished run appended to the study's output as it arrives (SPEC §6).
+finished run appended to the study's output as it arrives (spec §6).
 
 A *task* is ``(label, relative errors by parameter name)``: one run of the paper's scenario with
 the controller's estimates off by those errors. Every way of running tasks gives the same
@@ -48,7 +48,7 @@ class Runner:
     fmi_version : {2, 3}
         The edition, when ``fmus`` is a directory or left out.
     platform : {"diff", "car"}
-        The differential drive or the car-like closed loop (SPEC §8).
+        The differential drive or the car-like closed loop (spec §8).
     """
 
     def __init__(self, fmus=None, step=1e-3, fmi_version=2, platform="diff"):

@@ -1,5 +1,5 @@
 //! `mobman_car_controller`: the look-ahead model-based controller of the car-like platform
-//! (SPEC §8: the paper's Eqs. 22-24 on the output `[E, P]`) as a co-simulation FMU (FMI 2.0 and
+//! (spec §8: the paper's Eqs. 22-24 on the output `[E, P]`) as a co-simulation FMU (FMI 2.0 and
 //! 3.0), with its own parameter estimates. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 

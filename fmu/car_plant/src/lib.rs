@@ -1,5 +1,5 @@
 //! `mobman_car_plant`: the reduced nonholonomic dynamics of the car-like (tricycle) mobile
-//! manipulator (SPEC §8) as a co-simulation and model-exchange FMU (FMI 2.0 and 3.0). Thin
+//! manipulator (spec §8) as a co-simulation and model-exchange FMU (FMI 2.0 and 3.0). Thin
 //! glue: the physics is `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the
 //! shared layer.
 
@@ -71,7 +71,7 @@ const _: () = assert!(
 
 variables! {
     pub enum Vr = N_CAR_PARAMS, pub const ROWS {
-        // SPEC §8's plant start: at rest at the car-like plan's q_d(0) plus SPEC §2's offset
+        // spec §8's plant start: at rest at the car-like plan's q_d(0) plus spec §2's offset
         // (0.02 m, -0.02 m, 0, +2°, -2° on x_F, y_F, phi, theta_1, theta_2), the fork along the
         // first motion: gamma = beta_d(0) - phi_d(0) = -180°. A test checks them against the plan.
         x_F_start = parameter(0.40029294983601593, "m", "Start of x_F (at rest)"),

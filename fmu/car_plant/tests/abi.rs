@@ -80,7 +80,7 @@ fn the_start_is_the_car_plan_plus_the_offset_with_the_fork_along_the_first_motio
     let plan = Plan::new(&Scenario::paper(Platform::CarLike), &Params::default()).unwrap();
     let s = plan.sample(0.0);
     let (beta_0, _, _) = plan.beta(0.0);
-    // SPEC §2's offset on (x_F, y_F, phi, theta_1, theta_2); SPEC §8's gamma = beta_d - phi_d.
+    // spec §2's offset on (x_F, y_F, phi, theta_1, theta_2); spec §8's gamma = beta_d - phi_d.
     let deg = std::f64::consts::PI / 180.0;
     let want = [
         s.x[2] + 0.02,
@@ -97,7 +97,7 @@ fn the_start_is_the_car_plan_plus_the_offset_with_the_fork_along_the_first_motio
     assert_eq!(
         got[3],
         -std::f64::consts::PI,
-        "gamma_start = -180 deg (SPEC §8)"
+        "gamma_start = -180 deg (spec §8)"
     );
 }
 

@@ -1,5 +1,5 @@
-//! Glue shared by the plant and controller FMUs: the 13 model parameters (SPEC §1), or the car
-//! platform's 14 (SPEC §8), as the first rows of their variable tables, read back as one
+//! Glue shared by the plant and controller FMUs: the 13 model parameters (spec §1), or the car
+//! platform's 14 (spec §8), as the first rows of their variable tables, read back as one
 //! `Params` or `CarParams`.
 
 pub mod plant_map;
@@ -59,7 +59,7 @@ const fn parameter_rows_of<const H: usize>(
     rows
 }
 
-/// The parameter rows, value references `0..13`, with SPEC names, units, defaults and the
+/// The parameter rows, value references `0..13`, with the spec's names, units, defaults and the
 /// physical ranges the model enforces.
 pub const fn parameter_rows() -> [Variable; 13] {
     parameter_rows_of(
@@ -71,7 +71,7 @@ pub const fn parameter_rows() -> [Variable; 13] {
     )
 }
 
-/// The car-like FMUs' parameter rows (SPEC §8), value references `0..14`.
+/// The car-like FMUs' parameter rows (spec §8), value references `0..14`.
 pub const fn car_parameter_rows() -> [Variable; 14] {
     parameter_rows_of(
         &CarParams::NAMES,

@@ -81,7 +81,7 @@ fn near_the_singularity_the_torques_stay_finite_and_one_warning_is_logged() {
         let (status, tau) = i.try_reals(&["tau_l", "tau_r", "tau_1", "tau_2", "det_J_a"]);
         assert_eq!(status, if k == 0 { fmi2Warning } else { fmi2OK });
         assert!(tau.iter().all(|x| x.is_finite()), "{tau:?}");
-        let det = 0.25 * 0.30 * 0.35 * 0.10 * 0.10 * th2.sin() / 0.30; // Eq. (12), SPEC §1 geometry
+        let det = 0.25 * 0.30 * 0.35 * 0.10 * 0.10 * th2.sin() / 0.30; // Eq. (12), spec §1 geometry
         assert!((tau[4] - det).abs() < 1e-18, "{} vs {det}", tau[4]);
         assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), fmi2OK);
     }

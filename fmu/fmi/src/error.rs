@@ -22,7 +22,7 @@ pub enum Kind {
     BadTime,
     /// A step or setting that would need more work than one call may do.
     TooMuchWork,
-    /// Bytes that are not a serialized state of this FMU (SPEC §4).
+    /// Bytes that are not a serialized state of this FMU (spec §4).
     BadFmuState,
     /// A capability this FMU does not provide.
     Unsupported,

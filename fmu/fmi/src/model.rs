@@ -89,7 +89,7 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h`.
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Logger) -> Result;
 
-    // ---- Model Exchange, a capability a model opts into (SPEC §3.2) -------------------
+    // ---- Model Exchange, a capability a model opts into (spec §3.2) -------------------
 
     /// Number of continuous states; 0: no Model Exchange. The state vector's order is that of
     /// the table's `der(...)` rows.
@@ -113,7 +113,7 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
         x.fill(1.0);
     }
 
-    // ---- Directional derivatives (SPEC §3.3) ------------------------------------------
+    // ---- Directional derivatives (spec §3.3) ------------------------------------------
 
     /// Whether [`Model::directional_derivative`] is provided (`providesDirectionalDerivative`).
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;

@@ -1,4 +1,4 @@
-//! The byte format of a serialized FMU state (SPEC §4), checked before anything is believed:
+//! The byte format of a serialized FMU state (spec §4), checked before anything is believed:
 //!
 //! | bytes | content |
 //! |---|---|

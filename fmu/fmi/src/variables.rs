@@ -53,7 +53,7 @@ pub struct Variable {
     pub unit: &'static str,
     /// Inclusive range `[min, max]` declared in the XML (infinite: none). An Integer's range is
     /// enforced when it is set; a Real parameter's by the model when initialization ends
-    /// (SPEC §4), so a test checks that the two agree.
+    /// (spec §4), so a test checks that the two agree.
     pub min: f64,
     pub max: f64,
     pub description: &'static str,

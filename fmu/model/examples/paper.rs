@@ -1,4 +1,4 @@
-//! The paper's closed-loop scenario (SPEC §2) run inside Rust, with exact parameters and with
+//! The paper's closed-loop scenario (spec §2) run inside Rust, with exact parameters and with
 //! the 3-5 % parameter-error set; prints a summary table.
 //!
 //! `cargo run --release -p mobman-model --example paper [-- --csv DIR]` writes `DIR/exact.csv`

@@ -1,4 +1,4 @@
-//! The car-like platform's operational output and model-based controller (SPEC §8): the
+//! The car-like platform's operational output and model-based controller (spec §8): the
 //! paper's Eqs. 22-24 unchanged, on the output `x = [x_E, y_E, x_P, y_P]`, where
 //! `P = F + d_look u(beta)` is a point on the steering fork ahead of the front wheel.
 //!
@@ -192,7 +192,7 @@ pub fn control<T: Real>(
     })
 }
 
-/// SPEC §8's look-ahead distance (m).
+/// spec §8's look-ahead distance (m).
 pub const D_LOOK_DEFAULT: f64 = 0.1;
 
 /// Why a car-like controller setting was refused.
@@ -219,7 +219,7 @@ pub struct CarController {
 }
 
 impl CarController {
-    /// SPEC §3's gains (a double pole at -6 on every axis) and SPEC §8's `d_look`.
+    /// spec §3's gains (a double pole at -6 on every axis) and spec §8's `d_look`.
     pub fn new(params: CarParams) -> Self {
         CarController {
             params,

@@ -1,4 +1,4 @@
-//! Reduced nonholonomic dynamics of the car-like (tricycle) mobile manipulator (SPEC §8), the
+//! Reduced nonholonomic dynamics of the car-like (tricycle) mobile manipulator (spec §8), the
 //! paper's section 4 carried over to the platform it plans for but gives no dynamics.
 //!
 //! The front wheel at F (the arm base and the steering axis) is driven and steered; the rear
@@ -22,10 +22,10 @@ use nalgebra::{
 /// `q = [x_F, y_F, phi, gamma, theta_1, theta_2]`.
 pub type Q6 = SVector<f64, 6>;
 
-/// SPEC names of the car-like coordinates, in the order of [`Q6`].
+/// spec names of the car-like coordinates, in the order of [`Q6`].
 pub const Q6_NAMES: [&str; 6] = ["x_F", "y_F", "phi", "gamma", "theta_1", "theta_2"];
 
-/// The car-like platform's parameters: SPEC §1's masses, inertias, `r` and arm (`b` unused,
+/// The car-like platform's parameters: spec §1's masses, inertias, `r` and arm (`b` unused,
 /// `l_G` from F to the platform's centre of mass), the fork's inertia `J_s` and the wheelbase
 /// `l` (F to the rear axle).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +40,7 @@ pub struct CarParams {
 }
 
 impl Default for CarParams {
-    /// SPEC §8 values.
+    /// spec §8 values.
     fn default() -> Self {
         CarParams {
             base: Params::default(),
@@ -90,10 +90,10 @@ const fn car_order<T: Copy>(base: [T; 13], j_s: T, l: T) -> [T; 14] {
 }
 
 impl CarParams {
-    /// SPEC §8 names of the car plant's parameters, in its FMU's order.
+    /// spec §8 names of the car plant's parameters, in its FMU's order.
     pub const NAMES: [&'static str; 14] = car_order(Params::NAMES, "J_s", "l");
 
-    /// SPEC §8 values, in the order of [`CarParams::NAMES`].
+    /// spec §8 values, in the order of [`CarParams::NAMES`].
     pub const DEFAULTS: [f64; 14] = car_order(Params::DEFAULTS, 0.05, 0.50);
 
     /// SI units, in the order of [`CarParams::NAMES`].
@@ -118,7 +118,7 @@ impl CarParams {
         crate::params::LENGTH_RANGE,
     );
 
-    /// SPEC §8's 3-5 % estimate: SPEC §2's errors without `b`, plus `J_s +5 %`, `l -4 %`.
+    /// spec §8's 3-5 % estimate: spec §2's errors without `b`, plus `J_s +5 %`, `l -4 %`.
     pub const PAPER_RELATIVE_ERRORS: [f64; 14] =
         car_order(crate::params::PAPER_RELATIVE_ERRORS, 0.05, -0.04);
 
@@ -155,7 +155,7 @@ impl CarParams {
         Self::from_array(a)
     }
 
-    /// The controller's estimates of SPEC §8's 3-5 % case.
+    /// The controller's estimates of spec §8's 3-5 % case.
     pub fn paper_estimate(&self) -> Self {
         self.scaled(&Self::PAPER_RELATIVE_ERRORS)
     }

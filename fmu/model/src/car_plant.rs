@@ -1,5 +1,5 @@
 //! The car-like plant's state, its integration over a communication step and what it shows
-//! (SPEC §8, `mobman_car_plant` outputs). The integration is the differential drive's
+//! (spec §8, `mobman_car_plant` outputs). The integration is the differential drive's
 //! ([`integrator`]: Butcher's order-6 Runge-Kutta on equal substeps), on the car's 10 states.
 
 use crate::car_control;
@@ -147,7 +147,7 @@ impl CarOutputs {
     }
 }
 
-/// SPEC §8's start offset of the car plant from the plan, in the order of `q`: SPEC §2's
+/// spec §8's start offset of the car plant from the plan, in the order of `q`: spec §2's
 /// `(0.02 m, -0.02 m, 0, +2°, -2°)` on `x_F, y_F, phi, theta_1, theta_2`, none on `gamma` (the
 /// fork starts along the first motion).
 pub fn paper_initial_offset() -> Q6 {

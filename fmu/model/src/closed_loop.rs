@@ -2,7 +2,7 @@
 //!
 //! This is the reference the FMUs and the test-bench are checked against, and what the
 //! benchmarks time. Communication points are `t_k = k h`; the controller reads the plant at
-//! `t_k` and its torques are held over `[t_k, t_k+1)` (SPEC §2), or, with `continuous`, the
+//! `t_k` and its torques are held over `[t_k, t_k+1)` (spec §2), or, with `continuous`, the
 //! control law is evaluated inside the integrator's right-hand side.
 
 use crate::dynamics::DynamicsError;
@@ -10,7 +10,7 @@ use crate::integrator::{self, DEFAULT_MAX_STEP};
 use crate::planner::Side;
 use crate::{Controller, Params, Plan, PlantOutputs, PlantState, Reference, Q, V4};
 
-/// SPEC §2 initial error of the plant on `q_d(0)`: `(0.02 m, -0.02 m, 0, +2°, -2°)`.
+/// spec §2 initial error of the plant on `q_d(0)`: `(0.02 m, -0.02 m, 0, +2°, -2°)`.
 pub fn paper_initial_offset() -> Q {
     let deg = std::f64::consts::PI / 180.0;
     Q::new(0.02, -0.02, 0.0, 2.0 * deg, -2.0 * deg)
@@ -51,7 +51,7 @@ fn reference_at(plan: &Plan, t: f64, side: Side) -> Reference {
 }
 
 impl ClosedLoop {
-    /// The SPEC §2 run on `plan` with exact parameters, 1 ms sample and hold.
+    /// The spec §2 run on `plan` with exact parameters, 1 ms sample and hold.
     pub fn paper(plan: Plan, plant: Params) -> Self {
         ClosedLoop {
             plan,
@@ -109,7 +109,7 @@ impl ClosedLoop {
         Ok(x)
     }
 
-    /// The SPEC §2 start: at rest at `q_d(0)` plus [`paper_initial_offset`].
+    /// The spec §2 start: at rest at `q_d(0)` plus [`paper_initial_offset`].
     pub fn paper_start(&self) -> PlantState {
         PlantState::at_rest(self.plan.configuration(0.0) + paper_initial_offset())
     }

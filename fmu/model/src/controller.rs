@@ -10,7 +10,7 @@ use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
 use nalgebra::{Matrix4, SVector, Vector4};
 use serde::{Deserialize, Serialize};
 
-/// What the controller measures of the plant (SPEC §3: the controller's measurement inputs).
+/// What the controller measures of the plant (spec §3: the controller's measurement inputs).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Measurement<T: Real = f64> {
     /// Operational coordinates `[x_E, y_E, x_F, y_F]` (m).
@@ -48,7 +48,7 @@ pub struct ControlOutput<T: Real = f64> {
     pub damped: bool,
 }
 
-/// The controller's 27 inputs in SPEC §3's order (`x_E ... y_F_dot`, `phi theta_1 theta_2`,
+/// The controller's 27 inputs in spec §3's order (`x_E ... y_F_dot`, `phi theta_1 theta_2`,
 /// `theta_l_dot ... theta_2_dot`, then the reference `x_E_d ... y_F_ddot_d`) as the law's
 /// measurement and reference, for any scalar.
 pub fn split_inputs<T: Real>(u: &[T; 27]) -> (Measurement<T>, Reference<T>) {
@@ -100,7 +100,7 @@ pub struct Controller {
 }
 
 impl Default for Controller {
-    /// SPEC §3 gains with exact parameters: a double pole at -6 on every axis.
+    /// spec §3 gains with exact parameters: a double pole at -6 on every axis.
     fn default() -> Self {
         Controller {
             params: Params::default(),
@@ -123,7 +123,7 @@ pub const DAMPING_THRESHOLD: f64 = 0.05;
 pub const DAMPING_MAX: f64 = 0.005;
 
 impl Controller {
-    /// A controller with estimates `params` and SPEC default gains and damping.
+    /// A controller with estimates `params` and spec default gains and damping.
     pub fn new(params: Params) -> Self {
         Controller {
             params,
@@ -176,7 +176,7 @@ impl Controller {
     /// Eqs. (23)-(24) (Eq. 26 when `params` are estimates). Finite for finite inputs, also at
     /// the arm singularity, where `J_a^-1` becomes the damped `J_a^T (J_a J_a^T + mu^2 I)^-1`.
     /// Generic over the scalar: with dual numbers it gives the exact directional derivatives
-    /// of the torques, errors and `det J_a` along the inputs' directions (SPEC §3.3).
+    /// of the torques, errors and `det J_a` along the inputs' directions (spec §3.3).
     pub fn control<T: Real>(&self, m: &Measurement<T>, r: &Reference<T>) -> ControlOutput<T> {
         let p = &self.params;
         let (x_star, e) = self.x_ddot_star(m, r);
@@ -231,7 +231,7 @@ fn damped_solve<T: Real>(j: &Matrix4<T>, y: &Vector4<T>, mu2: T) -> Vector4<T> {
     }
 }
 
-/// The disturbance `d` of Eq. (27), in SPEC's corrected form of Eq. (28):
+/// The disturbance `d` of Eq. (27), in the spec's corrected form of Eq. (28):
 /// `d = [I - (J1^T M_bar)^-1 J1_hat^T M_bar_hat] x_ddot* - (J1^T M_bar)^-1 (J1_hat^T V_bar_hat -
 /// J1^T V_bar)`, so that the closed loop obeys `e_ddot + K_v e_dot + K_p e = d`.
 ///

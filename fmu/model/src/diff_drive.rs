@@ -142,7 +142,7 @@ pub struct BodyPoints {
     pub wheels: [Vector2<f64>; 2],
 }
 
-/// Positions of G, F, both centres of mass, elbow, E and the wheels (SPEC §1 geometry).
+/// Positions of G, F, both centres of mass, elbow, E and the wheels (spec §1 geometry).
 pub fn body_points(q: &Q, p: &Params) -> BodyPoints {
     let f = Vector2::new(q[0], q[1]);
     let (s, c) = sin_cos(q[2]);

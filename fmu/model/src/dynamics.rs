@@ -56,7 +56,7 @@ pub fn s_dot(q: &Q, phi_dot: f64, p: &Params) -> Matrix5x4<f64> {
     m
 }
 
-/// Input matrix `E(q)` of Eq. (17) (SPEC §1): wheel torques act as traction forces `tau/r` at
+/// Input matrix `E(q)` of Eq. (17) (spec §1): wheel torques act as traction forces `tau/r` at
 /// the contacts; `S^T E = I`.
 pub fn e_matrix(q: &Q, p: &Params) -> Matrix5x4<f64> {
     let (s, c) = sin_cos(q[2]);

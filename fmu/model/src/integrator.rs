@@ -12,7 +12,7 @@
 //!   off by 1.9e-9 and would need two substeps (8 evaluations) to reach 1e-10;
 //! - [`DEFAULT_MAX_STEP`] = 0.005 s keeps a 0.1 s step within 7e-14 of a 1e-5 s reference; 0.01 s
 //!   (4e-12 per step) already lets 2 s of 0.1 s steps drift 2.4e-9 from 1e-4 s stepping, over
-//!   SPEC §5's 1e-9, so 0.005 s is the largest substep that keeps every figure.
+//!   spec §5's 1e-9, so 0.005 s is the largest substep that keeps every figure.
 //!
 //! The constraint `A(q) q_dot = 0` holds by construction: `q_dot = S(q) v_dot` for any state.
 
@@ -61,7 +61,7 @@ pub fn rhs(x: &PlantState, tau: &V4, p: &Params) -> Result<PlantState, DynamicsE
 
 /// `(q_dot, v_ddot)`: `q_dot = S(q) v_dot` and `v_ddot = M*^-1 (tau - V*)` (Eqs. 19, 21), for
 /// any scalar: with dual numbers, the exact directional derivative of the right-hand side
-/// (the plant's Model Exchange derivatives and their Jacobian, SPEC §3.2-3.3).
+/// (the plant's Model Exchange derivatives and their Jacobian, spec §3.2-3.3).
 pub fn derivatives<T: Real>(
     q: &SVector<T, 5>,
     v_dot: &Vector4<T>,

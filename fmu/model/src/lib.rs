@@ -18,9 +18,9 @@
 //! | Eq. (17): constraint force | [`dynamics::constraint_force`] |
 //! | Eq. (18)-(19): `S(q)` | [`dynamics::s_matrix`], [`dynamics::s_dot`] |
 //! | Eq. (20)-(21): `M*`, `V*`, `E* = I` | [`dynamics::m_star`], [`dynamics::v_star`], [`dynamics::forward_dynamics`] |
-//! | SPEC §8: car-like `A`, `S`, `E`, `M`, `V`, `M*`, `V*` | [`car_dynamics`] |
-//! | SPEC §8: look-ahead output `[E, P]`, its `J`, the controller | [`car_control`] |
-//! | SPEC §8: the car plant's state, its step and outputs | [`car_plant`] |
+//! | spec §8: car-like `A`, `S`, `E`, `M`, `V`, `M*`, `V*` | [`car_dynamics`] |
+//! | spec §8: look-ahead output `[E, P]`, its `J`, the controller | [`car_control`] |
+//! | spec §8: the car plant's state, its step and outputs | [`car_plant`] |
 //! | Eq. (22): `M_bar`, `V_bar` | [`operational::m_bar`], [`operational::v_bar`] |
 //! | Eq. (23)-(24), (26) | [`controller::Controller::control`] |
 //! | Eq. (25), (27)-(28) | [`controller::error_disturbance`] |
@@ -47,7 +47,7 @@ pub use params::{ParamError, Params};
 pub use planner::{Plan, PlanError, PlanSample, Platform, Scenario, Side};
 pub use plant::PlantOutputs;
 
-/// SPEC names of the generalized coordinates, in the order of [`Q`].
+/// spec names of the generalized coordinates, in the order of [`Q`].
 pub const Q_NAMES: [&str; 5] = ["x_F", "y_F", "phi", "theta_1", "theta_2"];
 
 /// Generalized coordinates `q = [x_F, y_F, phi, theta_1, theta_2]` (Eq. 14).

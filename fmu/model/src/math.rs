@@ -3,7 +3,7 @@
 //! The model is written once over [`Real`]: with `f64` it gives the values; with a dual number
 //! ([`Dual`], forward-mode automatic differentiation) the same code gives them together with
 //! their exact directional derivatives, which the FMUs expose as
-//! `fmi2GetDirectionalDerivative` (SPEC §3.3, issue 13).
+//! `fmi2GetDirectionalDerivative` (spec §3.3, issue 13).
 //!
 //! The transcendental functions come from the pure-Rust `libm` crate (a port of musl's libm)
 //! instead of the platform's C library: glibc and the Windows runtime differ by an ulp on some

@@ -13,7 +13,7 @@ pub fn m_bar(q: &Q, p: &Params) -> Option<M4> {
     Some(ji.transpose() * dynamics::m_star(q, p) * ji)
 }
 
-/// `V_bar = J1^-T V* - M_bar J1_dot v_dot` (SPEC §1); `None` at a singularity of `J1`.
+/// `V_bar = J1^-T V* - M_bar J1_dot v_dot` (spec §1); `None` at a singularity of `J1`.
 pub fn v_bar(q: &Q, v_dot: &V4, p: &Params) -> Option<V4> {
     let ji = j1_inverse(q, p)?;
     let mb = ji.transpose() * dynamics::m_star(q, p) * ji;

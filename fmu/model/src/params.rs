@@ -1,10 +1,10 @@
-//! Physical parameters of the differential-drive mobile manipulator (SPEC §1, Table I).
+//! Physical parameters of the differential-drive mobile manipulator (spec §1, Table I).
 
 use serde::{Deserialize, Serialize};
 
 /// Masses, inertias and lengths of the mobile manipulator.
 ///
-/// Field names follow the paper; serialized names are exactly SPEC's (`J_0`, `l_G`, ...).
+/// Field names follow the paper; serialized names are exactly the spec's (`J_0`, `l_G`, ...).
 /// The plant holds the true values, the controller its estimates: two values of this type.
 #[allow(non_snake_case)]
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -39,7 +39,7 @@ pub struct Params {
     pub l_c2: f64,
 }
 
-/// Why a parameter set was refused; each variant names the field at fault (SPEC names).
+/// Why a parameter set was refused; each variant names the field at fault (spec names).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ParamError {
@@ -59,19 +59,19 @@ pub enum ParamError {
 }
 
 impl Default for Params {
-    /// SPEC §1 values.
+    /// spec §1 values.
     fn default() -> Self {
         Self::from_array(Self::DEFAULTS)
     }
 }
 
 impl Params {
-    /// SPEC names of the fields, in declaration order (the order of [`Params::to_array`]).
+    /// spec names of the fields, in declaration order (the order of [`Params::to_array`]).
     pub const NAMES: [&'static str; 13] = [
         "m_0", "m_1", "m_2", "J_0", "J_1", "J_2", "r", "b", "l_G", "l_1", "l_2", "l_c1", "l_c2",
     ];
 
-    /// SPEC §1 values, in the order of [`Params::NAMES`].
+    /// spec §1 values, in the order of [`Params::NAMES`].
     pub const DEFAULTS: [f64; 13] = [
         50.0, 4.0, 3.5, 1.417, 0.030, 0.036, 0.10, 0.30, 0.25, 0.30, 0.35, 0.15, 0.175,
     ];
@@ -145,13 +145,13 @@ impl Params {
         }
     }
 
-    /// The value of the field with SPEC name `name`.
+    /// The value of the field with spec name `name`.
     pub fn get(&self, name: &str) -> Option<f64> {
         let i = Self::NAMES.iter().position(|n| *n == name)?;
         Some(self.to_array()[i])
     }
 
-    /// Sets the field with SPEC name `name`; `false` if there is none.
+    /// Sets the field with spec name `name`; `false` if there is none.
     pub fn set(&mut self, name: &str, value: f64) -> bool {
         let Some(i) = Self::NAMES.iter().position(|n| *n == name) else {
             return false;
@@ -171,7 +171,7 @@ impl Params {
         Self::from_array(a)
     }
 
-    /// The controller's estimates of SPEC §2's 3-5 % parameter-error case (Figs. 9-11).
+    /// The controller's estimates of spec §2's 3-5 % parameter-error case (Figs. 9-11).
     pub fn paper_estimate(&self) -> Self {
         self.scaled(&PAPER_RELATIVE_ERRORS)
     }
@@ -218,7 +218,7 @@ pub const MAX_LENGTH: f64 = 100.0;
 /// Range of every length and radius (m).
 pub const LENGTH_RANGE: (f64, f64) = (MIN_LENGTH, MAX_LENGTH);
 
-/// SPEC §2: `m_0 +5%, m_1 -3%, m_2 +4%, J_0 -5%, J_1 +3%, J_2 -4%, r +3%, b -3%, l_G +4%,
+/// spec §2: `m_0 +5%, m_1 -3%, m_2 +4%, J_0 -5%, J_1 +3%, J_2 -4%, r +3%, b -3%, l_G +4%,
 /// l_1 -3%, l_2 +3%, l_c1 -3%, l_c2 +3%`.
 pub const PAPER_RELATIVE_ERRORS: [f64; 13] = [
     0.05, -0.03, 0.04, -0.05, 0.03, -0.04, 0.03, -0.03, 0.04, -0.03, 0.03, -0.03, 0.03,

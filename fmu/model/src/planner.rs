@@ -1,6 +1,6 @@
 //! End-effector / platform path planning (section 3) for both platforms.
 //!
-//! The scenario (SPEC §2) fixes the paths of E and F and one time law `s(t)` for both. The
+//! The scenario (spec §2) fixes the paths of E and F and one time law `s(t)` for both. The
 //! heading `phi` then follows from the nonholonomic constraint alone (Eq. 1 / Eq. 7):
 //! `phi_dot = (-sin(phi) x_F_dot + cos(phi) y_F_dot) / L`, with `L = l_G` or `l` (the third row
 //! of Eq. 2 / Eq. 8 written through the wheel rates says the same). Divided by `s_dot` this is an
@@ -48,7 +48,7 @@ impl Platform {
     }
 }
 
-/// A planning task: start posture, end points, motion time and the crack (SPEC §2).
+/// A planning task: start posture, end points, motion time and the crack (spec §2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
@@ -79,7 +79,7 @@ pub struct Scenario {
 }
 
 impl Default for Scenario {
-    /// SPEC §2, differential drive.
+    /// spec §2, differential drive.
     fn default() -> Self {
         let deg = std::f64::consts::PI / 180.0;
         Scenario {
@@ -102,7 +102,7 @@ impl Default for Scenario {
 }
 
 impl Scenario {
-    /// The SPEC §2 scenario on the given platform.
+    /// The spec §2 scenario on the given platform.
     pub fn paper(platform: Platform) -> Self {
         Scenario {
             platform,
@@ -200,7 +200,7 @@ pub enum PlanError {
 /// Default margin on `|sin theta_2|` below which a plan is refused: the damped controller is
 /// not the paper's law there, and `J_a^-1` grows as `1 / sin(theta_2)`.
 pub const SINGULARITY_MARGIN: f64 = 0.1;
-/// A time within this of the end of the motion counts as the end (SPEC §3).
+/// A time within this of the end of the motion counts as the end (spec §3).
 pub const END_TOLERANCE: f64 = 1e-9;
 /// Grid of the heading integration in the path parameter `s` (intervals on `[0, 1]`).
 const NODES: usize = 2000;
@@ -329,12 +329,12 @@ impl Plan {
         &self.scenario
     }
 
-    /// Start of F that the posture implies (SPEC §2).
+    /// Start of F that the posture implies (spec §2).
     pub fn f_start(&self) -> Vector2<f64> {
         self.f0
     }
 
-    /// `[c0, c1, c2]` of `y_F = c0 + c1 x_F + c2 x_F^2` (SPEC §2).
+    /// `[c0, c1, c2]` of `y_F = c0 + c1 x_F + c2 x_F^2` (spec §2).
     pub fn f_path_coefficients(&self) -> [f64; 3] {
         let (x0, y0) = (self.f0.x, self.f0.y);
         [
@@ -344,7 +344,7 @@ impl Plan {
         ]
     }
 
-    /// The direction of travel `beta_d` of the planned F path (the car-like reference of SPEC
+    /// The direction of travel `beta_d` of the planned F path (the car-like reference of spec
     /// §8) with its first two time derivatives: `atan2(dy_F/ds, dx_F/ds)` at `s(t)`, the way the
     /// path is traversed (so at rest it is the limit of the adjacent motion). In closed form from
     /// `y_F = y_F0 + slope u + curv u^2`, `u = x_F - x_F0`: with `k = dy_F/dx_F`,

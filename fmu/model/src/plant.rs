@@ -1,4 +1,4 @@
-//! What the plant shows of its state (SPEC §3, `mobman_plant` outputs).
+//! What the plant shows of its state (spec §3, `mobman_plant` outputs).
 
 use crate::controller::Measurement;
 use crate::dynamics::DynamicsError;
@@ -94,7 +94,7 @@ impl<T: Real> PlantOutputs<T> {
 
 /// The plant as one map of its 9 states `[q, v_dot]` and 4 torques: the 9 state derivatives
 /// `[q_dot, v_ddot]` (Model Exchange) and the 18 outputs (in the FMU table's order). Generic, so
-/// that dual numbers give its exact directional derivatives (SPEC §3.3).
+/// that dual numbers give its exact directional derivatives (spec §3.3).
 pub fn evaluate<T: Real>(
     state: &[T; 9],
     tau: &[T; 4],

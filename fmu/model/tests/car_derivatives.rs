@@ -1,4 +1,4 @@
-//! SPEC §8: the car-like plant map and look-ahead control law with dual numbers, against central
+//! spec §8: the car-like plant map and look-ahead control law with dual numbers, against central
 //! finite differences of the same functions, and against the hand-derived pieces (`S`, `M*^-1`
 //! of the definition `S^T M S`, `J`) that are a second way to the same numbers.
 

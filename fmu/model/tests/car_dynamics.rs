@@ -1,4 +1,4 @@
-//! The car-like platform's reduced dynamics (SPEC §8, issue 12) against independent
+//! The car-like platform's reduced dynamics (spec §8, issue 12) against independent
 //! derivations: the constraints and `S`, `S^T E = I`, the kinetic energy from the bodies'
 //! velocities written here from scratch, the reduced form against a Lagrange-multiplier
 //! solution of the 6-dof system whose `V` comes from finite differences of the Lagrangian, and
@@ -45,7 +45,7 @@ fn the_constraints_annihilate_s_and_s_transpose_e_is_the_identity() {
     }
 }
 
-/// Positions of the centres of mass and absolute angles, written from the geometry of SPEC §8
+/// Positions of the centres of mass and absolute angles, written from the geometry of spec §8
 /// (not from the crate): platform G, upper arm, forearm; fork angle.
 fn bodies(q: &Q6, p: &CarParams) -> ([[f64; 2]; 3], [f64; 4]) {
     let b = &p.base;
@@ -237,7 +237,7 @@ fn the_look_ahead_jacobian_is_the_derivative_of_the_output_and_its_determinant_i
             (jd - an).amax() <= 1e-6 * jd.amax().max(1.0),
             "J_dot v: {jd} vs {an}"
         );
-        // SPEC §8: det J = d r l_1 l_2 sin(theta_2), at rest and at the cusp alike.
+        // spec §8: det J = d r l_1 l_2 sin(theta_2), at rest and at the cusp alike.
         let want = d * p.base.r * p.base.l_1 * p.base.l_2 * q[5].sin();
         assert!(
             (j.determinant() - want).abs() <= 1e-14,
@@ -291,7 +291,7 @@ fn measure(q: &Q6, v: &V4, p: &CarParams, d: f64) -> cc::CarMeasurement {
 
 #[test]
 fn with_exact_parameters_the_errors_of_e_and_p_are_the_designed_ones() {
-    // SPEC §8: Eqs. 22-24 on the output [E, P] make e_ddot + k_v e_dot + k_p e = 0 on every
+    // spec §8: Eqs. 22-24 on the output [E, P] make e_ddot + k_v e_dot + k_p e = 0 on every
     // axis, whatever the start; F's error is not designed. Continuous-time control (evaluated
     // at every Runge-Kutta stage), so only the integrator's error separates the two.
     let p = CarParams::default();
@@ -374,7 +374,7 @@ fn car_parameter_table_round_trips_and_names_every_field_once() {
         assert_eq!(p.to_array()[i], want, "{name}");
         assert_eq!(CarParams::DEFAULTS[i], want, "{name}");
     }
-    // SPEC §8: the differential drive's errors without b, J_s +5 %, l -4 %.
+    // spec §8: the differential drive's errors without b, J_s +5 %, l -4 %.
     let e = p.paper_estimate();
     assert_eq!(e.J_s, 0.05 * 1.05);
     assert_eq!(e.l, 0.50 * 0.96);

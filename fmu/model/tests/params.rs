@@ -1,4 +1,4 @@
-//! Parameters: SPEC defaults, JSON round trip, and refusal of every non-physical field.
+//! Parameters: spec defaults, JSON round trip, and refusal of every non-physical field.
 
 use mobman_model::{ParamError, Params};
 
@@ -10,7 +10,7 @@ fn defaults_are_spec_section_1() {
     ];
     assert_eq!(p.to_array(), want);
     assert!(p.validate().is_ok());
-    // Table I inertias (rounded to 1e-3) are those of uniform bodies (SPEC §1): rods of the
+    // Table I inertias (rounded to 1e-3) are those of uniform bodies (spec §1): rods of the
     // link lengths, and a 0.5 m x 0.3 m plate for the platform.
     assert!((p.m_1 * p.l_1 * p.l_1 / 12.0 - p.J_1).abs() <= 5e-4);
     assert!((p.m_2 * p.l_2 * p.l_2 / 12.0 - p.J_2).abs() <= 5e-4);

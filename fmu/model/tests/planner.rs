@@ -1,4 +1,4 @@
-//! The planner of section 3 on both platforms, against SPEC §2's numbers and the kinematics.
+//! The planner of section 3 on both platforms, against spec §2's numbers and the kinematics.
 
 mod common;
 
@@ -10,7 +10,7 @@ use mobman_model::{diff_drive, dynamics, Plan, PlanError, Platform, Scenario, Q}
 use std::convert::Infallible;
 
 fn paper(platform: Platform) -> Plan {
-    Plan::new(&Scenario::paper(platform), &params()).expect("the SPEC plan is feasible")
+    Plan::new(&Scenario::paper(platform), &params()).expect("the spec plan is feasible")
 }
 
 #[test]
@@ -117,7 +117,7 @@ fn a_larger_crack_is_refused_with_the_time() {
         }
         other => panic!("expected a singularity refusal, got {other:?}"),
     }
-    // Checking the reach only: SPEC §2 says the arm leaves it at t = 0.33 s.
+    // Checking the reach only: spec §2 says the arm leaves it at t = 0.33 s.
     match Plan::with_margin(&sc, &params(), 0.0) {
         Err(
             e @ PlanError::OutOfReach {
@@ -324,7 +324,7 @@ fn a_stretched_start_is_refused_as_singular() {
     }
 }
 
-/// Issue 12 (SPEC §8): the direction of travel of the planned F path and its derivatives, in
+/// Issue 12 (spec §8): the direction of travel of the planned F path and its derivatives, in
 /// closed form, against the plan's own velocities, finite differences, and the car-like plan's
 /// steering angle (solved from J2 by the planner, independently of this closed form).
 #[test]

@@ -57,7 +57,7 @@ const E_START: &[u32] = &[
 
 variables! {
     pub enum Vr = N_PARAMS, pub const ROWS {
-        // SPEC §2's plant start: at rest at q_d(0) + (0.02 m, -0.02 m, 0, +2°, -2°), with q_d(0)
+        // spec §2's plant start: at rest at q_d(0) + (0.02 m, -0.02 m, 0, +2°, -2°), with q_d(0)
         // the trajectory's plan (its inverse kinematics); a test checks them bit for bit.
         x_F_start = parameter(0.40029294983601593, "m", "Start of x_F (at rest)"),
         y_F_start = parameter(-0.14889241727506783, "m", "Start of y_F (at rest)"),
@@ -89,7 +89,7 @@ variables! {
         // A(q) S(q) v_dot vanishes identically (q_dot = S v_dot): it depends on nothing, what it
         // shows is rounding.
         constraint_residual = output("m/s", "Nonholonomic constraint residual A(q) q_dot", Deps::None, Deps::None),
-        // Model Exchange (SPEC §3.2): the derivatives of the 9 states, in the state vector's order.
+        // Model Exchange (spec §3.2): the derivatives of the 9 states, in the state vector's order.
         der_x_F = derivative("der(x_F)", Vr::x_F as u32, "m/s", "Time derivative of x_F", Deps::On(HEADING_AND_WHEELS)),
         der_y_F = derivative("der(y_F)", Vr::y_F as u32, "m/s", "Time derivative of y_F", Deps::On(HEADING_AND_WHEELS)),
         der_phi = derivative("der(phi)", PHI, "rad/s", "Time derivative of phi", Deps::On(WHEELS)),
@@ -102,7 +102,7 @@ variables! {
     }
 }
 
-/// The plant map's layout: the 9 states (SPEC §3.2, in the order of the `der(...)` rows), the
+/// The plant map's layout: the 9 states (spec §3.2, in the order of the `der(...)` rows), the
 /// torques; the derivatives, the 18 outputs.
 static MAP: PlantMap = PlantMap {
     states: &STATES,
@@ -111,7 +111,7 @@ static MAP: PlantMap = PlantMap {
     outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
 };
 
-/// The continuous states, in the order of the `der(...)` rows (SPEC §3.2).
+/// The continuous states, in the order of the `der(...)` rows (spec §3.2).
 const STATES: [u32; 9] = [
     Vr::x_F as u32,
     Vr::y_F as u32,

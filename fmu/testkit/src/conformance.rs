@@ -1,5 +1,5 @@
 //! Checks every FMU must pass, driven through the C ABI: the FMI 2.0 state machine, bad input
-//! (SPEC §4), independent instances, FMU state and reset.
+//! (spec §4), independent instances, FMU state and reset.
 
 use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
@@ -498,7 +498,7 @@ fn explained(i: &Instance, status: fmi2Status, what: &str) {
     assert!(msgs.iter().all(|m| m.format == "%s"), "{msgs:?}");
 }
 
-/// Issue 14, SPEC §4: every parameter at every extreme value, then steps of every extreme
+/// Issue 14, spec §4: every parameter at every extreme value, then steps of every extreme
 /// size with every input at an extreme, each call under [`crate::watchdog::LIMIT`]: every call
 /// returns, every non-OK status is explained, and an accepted step leaves finite outputs.
 pub fn every_call_returns_in_bounded_time(spec: &Spec) {
@@ -570,7 +570,7 @@ pub fn every_call_returns_in_bounded_time(spec: &Spec) {
     }
 }
 
-/// SPEC §4: instances called from several threads at once (one thread per instance) give
+/// spec §4: instances called from several threads at once (one thread per instance) give
 /// exactly their serial results; a thousand live instances are independent. Prints the memory
 /// per instance.
 pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
@@ -621,7 +621,7 @@ pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
     }
 }
 
-/// SPEC §3: a parameter's declared `min` and `max` are what the FMU enforces: just outside
+/// spec §3: a parameter's declared `min` and `max` are what the FMU enforces: just outside
 /// either, initialization ends with `fmi2Error` and a message naming the parameter; every
 /// physical parameter (masses, inertias, lengths, `max_step`) declares a minimum.
 pub fn declared_ranges_are_enforced(spec: &Spec) {
@@ -688,7 +688,7 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
     bytes
 }
 
-/// Issue 14, SPEC §4: `fmi2DeSerializeFMUstate` takes exactly the bytes this FMU wrote. Random
+/// Issue 14, spec §4: `fmi2DeSerializeFMUstate` takes exactly the bytes this FMU wrote. Random
 /// bytes, right-size random bytes, every single flipped bit, every truncation, trailing bytes,
 /// another FMU's state, an older format version and another interface's GUID are all refused
 /// with `fmi2Error` and a message, and leave the instance as it was.
@@ -779,7 +779,7 @@ fn assert_refused(i: &Instance, status: fmi2Status, what: &str, needle: &str, be
     assert_eq!(i.serialized(), before, "{what} changed the instance");
 }
 
-/// SPEC §4: every kind of bad input gets `fmi2Error` (or NULL) and a message, never a crash,
+/// spec §4: every kind of bad input gets `fmi2Error` (or NULL) and a message, never a crash,
 /// and leaves the instance as it was.
 pub fn bad_input(spec: &Spec) {
     let fmu = Fmu::load(spec.id);

@@ -294,7 +294,7 @@ pub fn state_machine(spec: &Spec) {
     assert!(cells >= 80, "{cells} cells checked");
 }
 
-/// Instantiation's arguments and the bad inputs of SPEC §4 in their FMI 3.0 form.
+/// Instantiation's arguments and the bad inputs of spec §4 in their FMI 3.0 form.
 pub fn instantiation_and_bad_input(spec: &Spec) {
     let fmu = Fmu3::load(spec.id);
     let version = unsafe { std::ffi::CStr::from_ptr((fmu.api.get_version)()) };

@@ -1,4 +1,4 @@
-//! The paper's closed loop (SPEC §2) through the three FMUs' C ABI, with a master written in
+//! The paper's closed loop (spec §2) through the three FMUs' C ABI, with a master written in
 //! Rust: the same calls per communication point as the test-bench's Python master (read plant
 //! and trajectory, give both to the controller, read its torques, give them to the plant, step
 //! all three), without Python. Used to check the FMUs against the in-Rust loop and, by
@@ -38,7 +38,7 @@ fn vrs<S: AsRef<str>>(fmu: &Fmu, names: &[S]) -> Vec<u32> {
 }
 
 impl Loop {
-    /// Runs `steps` steps of `h` from the FMUs' defaults (SPEC §2); `on_point` sees every
+    /// Runs `steps` steps of `h` from the FMUs' defaults (spec §2); `on_point` sees every
     /// communication point, both ends included. Panics on any non-OK status.
     pub fn run(&self, h: f64, steps: usize, mut on_point: impl FnMut(Point)) {
         let (t, c, p) = (
@@ -49,7 +49,7 @@ impl Loop {
         for i in [&t, &c, &p] {
             i.initialize(&[]);
         }
-        // Wiring by shared names (SPEC §3).
+        // Wiring by shared names (spec §3).
         let c_in = self.controller.names("input");
         let wired = |fmu: &Fmu| -> Vec<String> {
             let out = fmu.names("output");

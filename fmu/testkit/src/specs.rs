@@ -115,7 +115,7 @@ fn no_inputs(_: usize, _: usize) -> Vec<(&'static str, f64)> {
 pub const TRAJECTORY: Spec = Spec {
     id: "mobman_trajectory",
     inputs: no_inputs,
-    // SPEC §4: the refusal names the time.
+    // spec §4: the refusal names the time.
     bad_parameter: ("crack_amplitude", 0.08, "at t = 0.3"),
     // Its steps cannot fail: it never reaches the Error state.
     failing_inputs: &[],
@@ -135,7 +135,7 @@ pub fn car_plant_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
 pub const CAR_PLANT: Spec = Spec {
     id: "mobman_car_plant",
     inputs: car_plant_inputs,
-    // SPEC §8: with J_s = 0 the reduced inertia is singular.
+    // spec §8: with J_s = 0 the reduced inertia is singular.
     bad_parameter: ("J_s", 0.0, "J_s"),
     failing_inputs: &[
         ("tau_w", 1e300),
@@ -212,7 +212,7 @@ pub fn car_controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)>
 pub const CAR_CONTROLLER: Spec = Spec {
     id: "mobman_car_controller",
     inputs: car_controller_inputs,
-    // SPEC §8: P must be ahead of the wheel.
+    // spec §8: P must be ahead of the wheel.
     bad_parameter: ("d_look", 0.0, "d_look"),
     // Memoryless, its steps cannot fail.
     failing_inputs: &[],

@@ -1,6 +1,6 @@
 //! Issue 14: the three FMUs, co-simulated through the C ABI by a master written here, give the
-//! in-Rust closed loop of the model crate (SPEC §2), and the plant's default start is the
-//! trajectory's plan at t = 0 plus SPEC §2's offset.
+//! in-Rust closed loop of the model crate (spec §2), and the plant's default start is the
+//! trajectory's plan at t = 0 plus spec §2's offset.
 
 use mobman_model::closed_loop::{paper_initial_offset, ClosedLoop};
 use mobman_model::{Params, Plan, Platform, Scenario};

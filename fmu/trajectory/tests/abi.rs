@@ -44,7 +44,7 @@ fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
         let h = 0.01;
         for k in 0..700 {
             let s = plan.sample((k + 1) as f64 * h);
-            // SPEC §8: the direction of travel on the car-like plan, 0 on the differential drive.
+            // spec §8: the direction of travel on the car-like plan, 0 on the differential drive.
             let beta = match platform {
                 Platform::CarLike => plan.beta((k + 1) as f64 * h),
                 Platform::DifferentialDrive => (0.0, 0.0, 0.0),

@@ -1,6 +1,6 @@
-//! Writes `mobman_scenario.json`: the facts of SPEC §2 that are not in any FMU's interface
+//! Writes `mobman_scenario.json`: the facts of spec §2 that are not in any FMU's interface
 //! (the 3-5 % error set of the controller's estimates, the plant's start offset from the
-//! plan, the order of `q`; SPEC §8's for the car-like platform under `car`), taken from the model crate, so that the test-bench never retypes
+//! plan, the order of `q`; spec §8's for the car-like platform under `car`), taken from the model crate, so that the test-bench never retypes
 //! them. `make fmus` writes it beside the FMUs: `mobman-scenario --out dist`.
 
 use mobman_model::car_dynamics::{CarParams, Q6_NAMES};
@@ -11,7 +11,7 @@ use mobman_model::{Params, Q_NAMES};
 use std::path::PathBuf;
 
 #[derive(clap::Parser)]
-#[command(about = "Writes OUT/mobman_scenario.json (SPEC §2's error set and start offset)")]
+#[command(about = "Writes OUT/mobman_scenario.json (spec §2's error set and start offset)")]
 struct Cli {
     /// Directory the file is written to.
     #[arg(long, default_value = "dist")]
@@ -32,12 +32,12 @@ fn main() {
         .collect();
     let doc = serde_json::json!({
         "format": 1,
-        "about": "SPEC §2 facts from the mobman model crate; written by mobman-scenario",
+        "about": "spec §2 facts from the mobman model crate; written by mobman-scenario",
         "parameters": Params::NAMES,
         "parameter_error": errors,
         "configuration": Q_NAMES,
         "initial_offset": paper_initial_offset().as_slice(),
-        // SPEC §8: the car-like platform's plant and controller.
+        // spec §8: the car-like platform's plant and controller.
         "car": {
             "parameters": CarParams::NAMES,
             "parameter_error": car_errors,

@@ -1,0 +1,81 @@
+"""Issue 20: the repository stands on its own. Every link of its Markdown pages (the README, the
+specification in docs/, the crates' and the test-bench's pages) resolves inside the checkout, to
+a file that exists and, for ``#anchor``, to a heading of that file; no page sends its reader to
+a path outside the repository."""
+
+import re
+import unicodedata
+
+import pytest
+
+from conftest import ROOT
+
+PAGES = sorted(
+    p
+    for p in ROOT.rglob("*.md")
+    if not any(
+        part.startswith(".") or part in ("target", "dist", "out") for part in p.relative_to(ROOT).parts
+    )
+)
+LINK = re.compile(r"(?<!!)\[(?:[^\]\[]|\[[^\]]*\])*\]\(([^)\s]+)\)")
+
+
+def slug(heading):
+    """GitHub's anchor of a heading: the rendered text, lower case, punctuation dropped, spaces
+    to hyphens."""
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", heading)  # a link renders as its text
+    text = text.replace("`", "").strip().lower()
+    kept = "".join(c for c in text if c in " -_" or unicodedata.category(c)[0] in "LMN")
+    return kept.replace(" ", "-")
+
+
+def anchors(page):
+    text = re.sub(r"```.*?```", "", page.read_text(), flags=re.S)
+    return {slug(m) for m in re.findall(r"^#{1,6}\s+(.*?)\s*#*$", text, re.M)}
+
+
+def links(page):
+    text = re.sub(r"```.*?```", "", page.read_text(), flags=re.S)
+    return LINK.findall(text)
+
+
+def test_the_pages_to_check_include_the_readme_and_the_specification():
+    names = {p.relative_to(ROOT).as_posix() for p in PAGES}
+    assert {"README.md", "docs/specification.md"} <= names
+    assert links(ROOT / "README.md"), "the README links to nothing: the check would check nothing"
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_every_link_resolves_inside_the_repository(page):
+    bad = []
+    for target in links(page):
+        path, _, anchor = target.partition("#")
+        if re.match(r"[a-z][a-z0-9+.-]*:", path):
+            bad.append(f"{target}: leaves the repository")
+            continue
+        dest = (page.parent / path).resolve() if path else page
+        if not dest.is_relative_to(ROOT):
+            bad.append(f"{target}: outside the repository")
+        elif not dest.exists():
+            bad.append(f"{target}: no such file")
+        elif anchor and dest.suffix == ".md" and anchor not in anchors(dest):
+            bad.append(f"{target}: no heading #{anchor} in {dest.relative_to(ROOT)}")
+    assert not bad, "\n".join(bad)
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_no_page_names_a_path_outside_the_checkout(page):
+    # Paths in code spans count too: `../shared/...` is a link a reader follows by hand.
+    outside = re.findall(r"\.\./[\w./-]+", page.read_text())
+    outside = [p for p in outside if not (page.parent / p).resolve().is_relative_to(ROOT)]
+    assert not outside, outside
+
+
+def test_the_slug_follows_githubs_rule():
+    # Checked by hand against GitHub's rendering of these headings.
+    assert slug("1. System and parameters") == "1-system-and-parameters"
+    assert slug("3.2 The plants as Model Exchange FMUs") == "32-the-plants-as-model-exchange-fmus"
+    assert slug("`mobman_plant`: the reduced dynamics") == "mobman_plant-the-reduced-dynamics"
+    assert (
+        slug("The car-like platform ([spec §8](docs/specification.md#8))") == "the-car-like-platform-spec-8"
+    )
