@@ -8,15 +8,26 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: all demo build fmus ssp model-descriptions drawings test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools wheel venv clean
+.PHONY: all demo demo-fmus build fmus ssp model-descriptions drawings test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools wheel venv clean
 
 all: demo
 
-## Build everything and run the paper's scenario through the FMUs (exact and 3-5 % errors):
-## the summary table, the figures, the animation and out/report.html (every figure, the tables,
-## the SPEC §5 checks passed or failed).
-demo: fmus venv
-	$(VENV)/bin/mobman report --out out
+## Build what the demo runs and run the paper's scenario through the FMUs (exact and 3-5 %
+## errors): the summary table, the figures, the animation and out/report/report.html (every
+## figure, the tables, the spec §5 and §8 checks passed or failed).
+demo: demo-fmus venv
+	$(VENV)/bin/mobman report
+
+## The demo's part of `make fmus`: the shipping libraries for linux64 only, their packagers and
+## the compiled executor, all in the one `dist` profile (the win64 cross-build, the test tools
+## and the SSPs are left to `make fmus`, `make ssp` and `make test`).
+DIST_BIN := target/dist
+demo-fmus:
+	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager -p mobman-executor
+	@for id in $(FMU_IDS); do $(DIST_BIN)/package-$$id fmu --lib-dir $(DIST_BIN) --out dist || exit 1; \
+	  $(DIST_BIN)/package-$$id fmu --fmi 3 --lib-dir $(DIST_BIN) --out dist/fmi3 || exit 1; done
+	@$(DIST_BIN)/mobman-scenario --out dist
+	@$(DIST_BIN)/mobman-scenario --out dist/fmi3
 
 ## Every crate, release mode (the FMUs' cdylibs, the packagers, the test tools).
 build:
@@ -25,7 +36,7 @@ build:
 ## dist/<modelIdentifier>.fmu (FMI 2.0) and dist/fmi3/<modelIdentifier>.fmu (FMI 3.0, the
 ## same library) for the three FMUs with linux64 and win64 binaries (the
 ## shipping profile `dist`: optimized, no debug info, stripped; win64 cross-compiled with
-## MinGW-w64), and mobman_scenario.json beside each set (SPEC §2's error set and start offset,
+## MinGW-w64), and mobman_scenario.json beside each set (spec §2's error set and start offset,
 ## from the model crate, for the test-bench).
 WIN := x86_64-pc-windows-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
@@ -58,7 +69,7 @@ wine-tools: windows-toolchain
 
 ## dist/mobman_closed_loop.ssp and dist/fmi3/mobman_closed_loop.ssp: the closed loop as an SSP
 ## 1.0 package of each edition's FMUs (schema-checked); mobman_car_closed_loop.ssp beside each,
-## the car-like platform's loop (SPEC §8).
+## the car-like platform's loop (spec §8).
 ssp: fmus venv
 	$(VENV)/bin/mobman ssp --out dist/mobman_closed_loop.ssp
 	$(VENV)/bin/mobman ssp --fmi 3 --out dist/fmi3/mobman_closed_loop.ssp

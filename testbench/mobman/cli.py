@@ -571,6 +571,32 @@ def cmd_bench(args):
     return 0
 
 
+class _Stages:
+    """What a long command is doing: a tqdm bar of its stages on a terminal, else one line per
+    stage on stderr, so that a minute of work is never silent."""
+
+    def __init__(self, command, total):
+        from tqdm import tqdm
+
+        self.command, self.total, self.done = command, total, 0
+        self.tty = sys.stderr.isatty()
+        self.bar = tqdm(total=total, unit="stage", file=sys.stderr, disable=not self.tty, leave=False)
+
+    def __call__(self, what):
+        """Starts the next stage, ``what``."""
+        if self.done:
+            self.bar.update(1)
+        self.done += 1
+        if self.tty:
+            self.bar.set_description(what)
+        else:
+            print(f"mobman {self.command} [{self.done}/{self.total}]: {what}", file=sys.stderr, flush=True)
+
+    def close(self):
+        self.bar.update(1)
+        self.bar.close()
+
+
 def cmd_report(args):
     """The demo, the animation, the poles and the sensitivity study on one HTML page with the
     spec §5 checks marked passed or failed."""
@@ -579,19 +605,23 @@ def cmd_report(args):
     paths = find_fmus(args.fmus)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    stage = _Stages("report", 12)
     rows, made, results = [], [], {}
     for param_error in (False, True):
+        stage(f"the paper's scenario, {'3-5 % parameter errors' if param_error else 'exact parameters'}")
         line, files, results[param_error] = run_scenario(args, param_error)
         rows.append(line)
         made += files
     exact, with_errors = results[False], results[True]
     table = "\n".join([SUMMARY_HEADER, *rows])
-    print(table)
+    print(table, flush=True)
+    stage("the animation and the error and constraint figures")
     gif = figures.animate(exact, figures.plan(1, paths), _geometry(paths), out / "robot_exact.gif")
     error_fig = figures.fig_error_vs_design(exact, out / "error_vs_design.png")
     residual_fig = figures.fig_constraint(exact, with_errors, out / "constraint_residual.png")
     reports, pole_figs = {}, []
     for param_error in (False, True):
+        stage(f"the measured poles, {'3-5 % parameter errors' if param_error else 'exact parameters'}")
         args.param_error = param_error
         reports[param_error] = poles.pole_report(_loop(args), result=results[param_error])
         case = "with 3-5 % parameter errors" if param_error else "exact parameters"
@@ -599,9 +629,11 @@ def cmd_report(args):
         pole_figs.append(
             figures.pole_zero(reports[param_error], out / f"{name}.png", f"Closed-loop error poles, {case}")
         )
+    stage(f"the sensitivity study ({args.jobs} worker(s))")
     figs = sensitivity.study(samples=8, seed=1, jobs=args.jobs, step=args.step, fmus=args.fmus, progress=None)
     bad = sensitivity.compare(figs, sensitivity.load_baseline())
-    car_checks, car_sections = _car_report(args, out)
+    car_checks, car_sections = _car_report(args, out, stage)
+    stage.close()
     checks = [
         *report.error_checks(exact, with_errors, error_fig),
         *report.pole_checks(reports[False], reports[True], pole_figs),
@@ -653,7 +685,7 @@ def _car_exact_poles(args, exact):
     return gap, along
 
 
-def _car_report(args, out):
+def _car_report(args, out, stage):
     """The car-like loop's part of the report (spec §8): its demo, figures, poles and checks."""
     from mobman import poles, report
 
@@ -662,10 +694,12 @@ def _car_report(args, out):
     try:
         rows, made, results, reports, pole_figs = [], [], {}, {}, []
         for case in (False, True):
+            stage(f"the car-like loop, {'3-5 % parameter errors' if case else 'exact parameters'}")
             line, files, results[case] = run_scenario(args, case)
             rows.append(line)
             made += files
         for case in (False, True):
+            stage(f"the car-like loop's measured poles, {'3-5 % parameter errors' if case else 'exact parameters'}")
             args.param_error = case
             reports[case] = poles.pole_report(_loop(args), result=results[case])
             name, what = (
@@ -674,12 +708,14 @@ def _car_report(args, out):
             pole_figs.append(
                 figures.pole_zero(reports[case], out / f"{name}.png", f"Car-like loop: error poles, {what}")
             )
+        stage("the car-like loop's figures and animation")
         error_fig = figures.fig_error_vs_design(results[False], out / "car_error_vs_design.png")
         paths = find_fmus(args.fmus, platform="car")
         gif = figures.animate(
             results[False], figures.plan(2, paths), _geometry(paths), out / "car_robot_exact.gif"
         )
         errors, steering = (out / "car_errors.png", out / "car_steering.png")
+        stage("the car-like loop's exact linearization")
         checks = [
             *report.error_checks(results[False], results[True], error_fig, prefix="car-like: "),
             *report.pole_checks(reports[False], reports[True], pole_figs, prefix="car-like: "),

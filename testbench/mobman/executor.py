@@ -9,7 +9,8 @@ interpreter's time between the calls.
 
 The library is ``libmobman_executor.so`` (``mobman_executor.dll`` on Windows): from
 ``$MOBMAN_EXECUTOR``, beside this package (a wheel carries it), or the checkout's
-``target/release`` (``make build``). Without it the Python loop runs.
+``target/release`` (``make build``) or ``target/dist`` (``make demo``). Without it the Python
+loop runs.
 """
 
 import ctypes
@@ -47,7 +48,8 @@ def library_path():
     env = os.environ.get("MOBMAN_EXECUTOR")
     candidates = [Path(env)] if env else []
     here = Path(__file__).resolve().parent
-    candidates += [here / "lib" / _NAME, here.parents[1] / "target" / "release" / _NAME]
+    target = here.parents[1] / "target"
+    candidates += [here / "lib" / _NAME, target / "release" / _NAME, target / "dist" / _NAME]
     return next((p for p in candidates if p.is_file()), None)
 
 

@@ -10,6 +10,7 @@ outputs straight into it and read their inputs from it, so the loop copies nothi
 """
 
 import csv
+from pathlib import Path
 import time as _time
 
 import numpy as np
@@ -132,7 +133,8 @@ class Result:
         return self.stack("controller", TORQUES[self.platform])
 
     def to_csv(self, path):
-        """Writes every signal, one column each, full precision."""
+        """Writes every signal, one column each, full precision (the folder made if missing)."""
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
         with open(path, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(self.names)
