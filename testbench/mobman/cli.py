@@ -699,7 +699,9 @@ def _car_report(args, out, stage):
             rows.append(line)
             made += files
         for case in (False, True):
-            stage(f"the car-like loop's measured poles, {'3-5 % parameter errors' if case else 'exact parameters'}")
+            stage(
+                f"the car-like loop's measured poles, {'3-5 % parameter errors' if case else 'exact parameters'}"
+            )
             args.param_error = case
             reports[case] = poles.pole_report(_loop(args), result=results[case])
             name, what = (

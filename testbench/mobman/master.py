@@ -10,8 +10,8 @@ outputs straight into it and read their inputs from it, so the loop copies nothi
 """
 
 import csv
-from pathlib import Path
 import time as _time
+from pathlib import Path
 
 import numpy as np
 
