@@ -72,6 +72,25 @@ def test_local_cluster_listens_on_loopback_only():
         cluster.close()
 
 
+def test_a_second_local_cluster_takes_no_fixed_port_and_warns_nothing():
+    # Issue 20: with dask's default the scheduler's HTTP server takes port 8787, and a second
+    # cluster (another study, another user) printed "Port 8787 is already in use".
+    import socket
+    import warnings
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 8787))
+        taken.listen()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            cluster = studies.local_cluster(1)
+        try:
+            ports = {a.port for a in _listening([psutil.Process()])}
+            assert 8787 in ports  # ours, the blocker
+        finally:
+            cluster.close()
+
+
 def _records(setup, **how):
     nominal, options, tasks = setup
     return studies.run_tasks(tasks, nominal, options, **how)

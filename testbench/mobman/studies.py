@@ -205,7 +205,12 @@ def _bar(total, progress):
 
 def local_cluster(jobs):
     """A ``LocalCluster`` of ``jobs`` single-threaded worker processes, every socket on
-    loopback and no dashboard."""
+    loopback and no dashboard.
+
+    dask's scheduler serves its health and metrics routes over HTTP whatever it is told (the
+    server starts in ``Scheduler.__init__``); with no address it takes port 8787 and warns
+    "Port 8787 is already in use" when another cluster has it. Port 0 on loopback gives it a
+    free port, silently, reachable from this machine only."""
     from distributed import LocalCluster
 
     return LocalCluster(
@@ -213,7 +218,8 @@ def local_cluster(jobs):
         threads_per_worker=1,
         processes=True,
         host="127.0.0.1",
-        dashboard_address=None,
+        dashboard_address="127.0.0.1:0",
+        scheduler_kwargs={"dashboard": False},
         worker_dashboard_address=None,
         silence_logs=logging.ERROR,
     )
