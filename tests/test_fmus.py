@@ -205,3 +205,14 @@ def test_drawing_and_icon(fmu_path, tmp_path):
     labels += ["\N{GREEK SMALL LETTER GAMMA}", "P", "car-like"] if car else ["b"]
     for label in labels:
         assert label in svg, label
+
+
+def test_the_readme_quotes_the_shipped_sizes():
+    # Issue 20: the sizes the README gives are what `make fmus` ships (and `mobman bench` prints).
+    from conftest import ROOT
+    from mobman.artifacts import format_sizes, sizes
+
+    text = " ".join((ROOT / "README.md").read_text().split())
+    measured = format_sizes(sizes(DIST))
+    assert measured.count("MB") == 3
+    assert measured in text, f"the README should say: {measured}"

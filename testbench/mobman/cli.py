@@ -554,7 +554,6 @@ def cmd_bench(args):
         )
     else:
         print("  stepping loop, compiled executor: not measured (build it: make build)")
-    print(f"  for scale: a hand-written NumPy loop takes about 1700 ms ({1.7 / best:.0f}x the stepping loop)")
     from mobman.studies import Runner
 
     runner = Runner(fmus=args.fmus, step=args.step, platform=args.platform)
@@ -568,6 +567,9 @@ def cmd_bench(args):
         f"  a study's run after the first (reset, parameters, initialize; median): {reused * 1e3:6.2f} ms "
         f"outside the loop, against {min(totals) * 1e3 - best * 1e3:6.1f} ms for a fresh run's"
     )
+    from mobman.artifacts import format_sizes, sizes
+
+    print(f"  shipped sizes (FMI {args.fmi}.0 editions): {format_sizes(sizes(args.fmus))}")
     return 0
 
 

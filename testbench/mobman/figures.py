@@ -111,38 +111,47 @@ def _draw_pose(ax, pose, platform, geometry, alpha, color="C3", body="0.35", lw=
     return f
 
 
-def fig_snapshots(p, platform, geometry, path, every=1.0, simulated=None, motion_time=6.0):
-    """Figs. 5-6: snapshots drawn to scale every ``every`` s over the motion (to
-    ``motion_time``, after which the robot rests at the goal), each labelled with its time, over
-    both paths: the plan, and with ``simulated`` (a closed-loop result) the simulated robot in
-    front of it."""
+def snapshot_indices(p, count):
+    """Indices of ``count`` samples of the plan ``p`` evenly spaced along the path of F, from
+    start to goal: the rest-to-rest time law crowds poses equally spaced in time at both ends,
+    so these are spaced by distance travelled."""
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(p["x_F_d"]), np.diff(p["y_F_d"])))])
+    return [int(np.searchsorted(arc, a)) for a in np.linspace(0.0, arc[-1], count)]
+
+
+def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
+    """Figs. 5-6: ``count`` snapshots drawn to scale, evenly spaced along the path of F (so they
+    do not pile up where the motion starts and stops), each labelled with its time, over both
+    paths: the plan, and with ``simulated`` (a closed-loop result) the simulated robot in front
+    of the planned poses. The planned paths are drawn last, thin, so that the simulated ones
+    under them never hide them."""
     fig, ax = plt.subplots(figsize=(7.5, 7.5))
-    ax.plot(p["x_E_d"], p["y_E_d"], color="C0", lw=1, label="end-effector path (plan)")
-    ax.plot(p["x_F_d"], p["y_F_d"], "--", color="C1", lw=1, label="path of F (plan)")
-    times = np.arange(0.0, motion_time + 1e-9, every)
-    dt = p["time"][1] - p["time"][0]
-    for t in times:
-        i = min(round(t / dt), len(p) - 1)
+    for i in snapshot_indices(p, count):
+        t = p["time"][i]
         if simulated is None:
             f = _draw_pose(ax, planned_pose(p, i), platform, geometry, alpha=0.85)
         else:
             _draw_pose(ax, planned_pose(p, i), platform, geometry, alpha=0.35, color="0.6", body="0.75")
             k = min(round(t / (simulated.time[1] - simulated.time[0])), len(simulated.time) - 1)
             f = _draw_pose(ax, simulated_pose(simulated, k), platform, geometry, alpha=0.95)
-        ax.annotate(f"{t:g} s", f, xytext=(-14, -14), textcoords="offset points", fontsize=8, color="0.2")
+        ax.annotate(f"{t:.2f} s", f, xytext=(-16, -14), textcoords="offset points", fontsize=8, color="0.2")
     if simulated is not None:
         ax.plot(
             simulated["plant.x_E"],
             simulated["plant.y_E"],
             color="C3",
-            lw=0.8,
+            lw=2.4,
+            alpha=0.45,
             label="end effector (simulated)",
         )
-        ax.plot([], [], color="C3", label=f"simulated robot, every {every:g} s")
+    ax.plot(p["x_E_d"], p["y_E_d"], color="C0", lw=0.9, zorder=5, label="end-effector path (plan)")
+    ax.plot(p["x_F_d"], p["y_F_d"], "--", color="C1", lw=0.9, zorder=5, label="path of F (plan)")
+    if simulated is not None:
+        ax.plot([], [], color="C3", label=f"simulated robot, {count} poses along the path")
         ax.plot([], [], color="0.6", label="planned pose")
         what = "simulated (closed loop, exact parameters) over the plan"
     else:
-        ax.plot([], [], color="C3", label=f"planned arm, every {every:g} s")
+        ax.plot([], [], color="C3", label=f"planned arm, {count} poses along the path")
         ax.plot([], [], color="0.35", label="platform")
         what = "the plan"
     name = "differential drive" if platform == 1 else "car-like platform"
@@ -219,10 +228,16 @@ def pole_zero(report, path, title="Closed-loop error poles"):
     d = report["design"]["poles"]
     ax.plot(d.real, d.imag, "x", ms=12, color="k", label="design (python-control)")
     ax.axvline(0.0, color="0.5", lw=0.8)
+    # One scale on both axes: unequal ones make a tiny imaginary part look like an oscillation.
+    ax.set_aspect("equal", adjustable="datalim")
     ax.set(xlabel="Re (1/s)", ylabel="Im (1/s)", title=title)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     return _save(fig, path)
+
+
+#: The animations' size: ``ANIMATION_PIXELS`` square at ``ANIMATION_DPI``.
+ANIMATION_PIXELS, ANIMATION_DPI = 840, 120
 
 
 def animate(result, plan_p, geometry, path, fps=10, every=0.1):
@@ -231,7 +246,7 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
     platform = 2 if getattr(result, "platform", "diff") == "car" else 1
     from matplotlib.animation import FuncAnimation, PillowWriter
 
-    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    fig, ax = plt.subplots(figsize=(ANIMATION_PIXELS / ANIMATION_DPI,) * 2)
     h = result.time[1] - result.time[0]
     stride = max(1, round(every / h))
     frames = list(range(0, len(result.time), stride))
@@ -252,7 +267,7 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
         ax.set_title(f"simulated robot, t = {result.time[k]:.1f} s", fontsize=10)
 
     anim = FuncAnimation(fig, draw, frames=frames)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=80)
+    anim.save(path, writer=PillowWriter(fps=fps), dpi=ANIMATION_DPI)
     plt.close(fig)
     return path
 
@@ -281,12 +296,34 @@ def fig_error_vs_design(result, path):
     return _save(fig, path)
 
 
+#: The window of the constraint figure's maxima (s): the residual is rounding noise, a sample
+#: at a time would fill the plot as a solid band.
+CONSTRAINT_WINDOW = 0.04
+
+
+def window_maxima(t, values, window):
+    """``(start times, maxima)`` of ``values`` over consecutive windows of ``window`` s."""
+    n = max(1, round(window / (t[1] - t[0])))
+    count = -(-len(values) // n)
+    padded = np.full(count * n, -np.inf)
+    padded[: len(values)] = values
+    return t[::n], padded.reshape(count, n).max(axis=1)
+
+
 def fig_constraint(exact, with_errors, path):
     """The nonholonomic constraint's residual |A(q) q_dot| in both runs, against 1e-12 m/s."""
     fig, ax = plt.subplots(figsize=(7, 3.5))
-    for r, label in ((exact, "exact parameters"), (with_errors, "3-5 % errors")):
-        ax.semilogy(r.time, np.abs(r["plant.constraint_residual"]) + 1e-20, lw=0.8, label=label)
-    ax.axhline(1e-12, color="C3", ls="--", lw=0.8, label="1e-12 m/s")
+    for r, label, style in ((exact, "exact parameters", "-"), (with_errors, "3-5 % errors", "--")):
+        t, peak = window_maxima(r.time, np.abs(r["plant.constraint_residual"]), CONSTRAINT_WINDOW)
+        ax.semilogy(t, np.maximum(peak, 1e-20), style, lw=1.2, drawstyle="steps-post", label=label)
+    ax.axhline(1e-12, color="C3", ls=":", lw=1.0, label="1e-12 m/s")
+    ax.text(
+        0.01,
+        0.03,
+        f"largest |A q_dot| in each {1e3 * CONSTRAINT_WINDOW:g} ms",
+        transform=ax.transAxes,
+        fontsize=8,
+    )
     ax.set(xlabel="time (s)", ylabel="|A(q) q_dot| (m/s)", title="the nonholonomic constraint holds")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)

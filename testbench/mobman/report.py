@@ -61,6 +61,7 @@ def pole_checks(exact_report, error_report, figures, prefix=""):
     )
     gap = max(pair_gap(pair, target) for pair in pairs)
     worst = max(max(lin["poles"].real) for lin in error_report["linearized"])
+    worst_identified = float(np.max(np.real(error_report["identified"])))
     return [
         Check(
             prefix
@@ -72,7 +73,7 @@ def pole_checks(exact_report, error_report, figures, prefix=""):
         Check(
             prefix + "poles with the 3-5 % set in the left half-plane",
             stable(error_report),
-            f"largest real part {worst:+.3f} 1/s",
+            f"largest real part {worst:+.3f} 1/s linearized, {worst_identified:+.3f} 1/s identified from e(t)",
             figures[1],
         ),
     ]
