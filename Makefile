@@ -84,17 +84,25 @@ model-descriptions: build
 	$(CARGO) test --release -q -p mobman-guard-probe -- --ignored write_model_description
 
 ## dist/mobman_testbench-*.whl: the test-bench with the FMUs of both editions, the SSPs and
-## mobman_scenario.json as package data, so that `pip install` of it works anywhere (built from a copy of testbench/).
+## mobman_scenario.json as package data, so that `pip install` of it works anywhere the FMUs
+## run; built from a copy of testbench/. One wheel per platform, tagged for it: Linux x86-64
+## (manylinux, the glibc the shipped libraries need) with the compiled executor, and Windows
+## x86-64 without it (the Python loop runs there: the executor is not tested on Windows).
+GLIBC_NEEDED = $(shell objdump -T target/dist/libmobman_*.so | grep -o 'GLIBC_2\.[0-9]*' | sort -uV | tail -1 | sed 's/GLIBC_2\./2_/')
+WHEEL_SRC := target/wheel/testbench
 wheel: ssp venv
+	$(CARGO) build --profile dist -p mobman-executor
 	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
-	rm -rf target/wheel/testbench/*.egg-info target/wheel/testbench/build
-	mkdir -p target/wheel/testbench/mobman/fmus/fmi3
-	cp dist/*.fmu dist/mobman_scenario.json dist/*.ssp target/wheel/testbench/mobman/fmus/
-	cp dist/fmi3/*.fmu dist/fmi3/mobman_scenario.json dist/fmi3/*.ssp \
-	  target/wheel/testbench/mobman/fmus/fmi3/
-	mkdir -p target/wheel/testbench/mobman/lib
-	cp $(RELEASE)/libmobman_executor.so target/wheel/testbench/mobman/lib/
-	$(VPY) -m pip wheel -q --no-deps -w dist target/wheel/testbench
+	rm -rf $(WHEEL_SRC)/*.egg-info $(WHEEL_SRC)/build dist/mobman_testbench-*.whl
+	mkdir -p $(WHEEL_SRC)/mobman/fmus/fmi3
+	cp dist/*.fmu dist/mobman_scenario.json dist/*.ssp $(WHEEL_SRC)/mobman/fmus/
+	cp dist/fmi3/*.fmu dist/fmi3/mobman_scenario.json dist/fmi3/*.ssp $(WHEEL_SRC)/mobman/fmus/fmi3/
+	touch $(WHEEL_SRC)/mobman/fmus/__init__.py $(WHEEL_SRC)/mobman/fmus/fmi3/__init__.py
+	$(VPY) -m pip wheel -q --no-deps -w dist -C--build-option=--plat-name=win_amd64 $(WHEEL_SRC)
+	rm -rf $(WHEEL_SRC)/build && mkdir -p $(WHEEL_SRC)/mobman/lib && touch $(WHEEL_SRC)/mobman/lib/__init__.py
+	cp target/dist/libmobman_executor.so $(WHEEL_SRC)/mobman/lib/
+	$(VPY) -m pip wheel -q --no-deps -w dist \
+	  -C--build-option=--plat-name=manylinux_$(GLIBC_NEEDED)_x86_64 $(WHEEL_SRC)
 
 ## Regenerate the drawing of the frames and angles and the icon every .fmu carries
 ## (fmu/common/assets/frames.svg, model.png; then commit them).

@@ -14,14 +14,37 @@ from conftest import DIST, ROOT
 pytestmark = pytest.mark.slow
 
 
-def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
-    wheels = sorted(DIST.glob("mobman_testbench-*.whl"))
+def _wheels():
+    wheels = {w.name.rsplit("-", 1)[-1].removesuffix(".whl"): w for w in DIST.glob("mobman_testbench-*.whl")}
     if not wheels:
         pytest.fail(f"no wheel in {DIST}: run `make wheel`")
+    return wheels
+
+
+def test_one_wheel_per_platform_tagged_for_it():
+    # Issue 20: a wheel carrying a Linux x86-64 library is not py3-none-any.
+    import re
+    import zipfile
+
+    wheels = _wheels()
+    linux = [t for t in wheels if re.fullmatch(r"manylinux_2_\d+_x86_64", t)]
+    assert len(linux) == 1 and set(wheels) == {linux[0], "win_amd64"}, sorted(wheels)
+    for tag, wheel in wheels.items():
+        with zipfile.ZipFile(wheel) as z:
+            names = set(z.namelist())
+            meta = next(n for n in names if n.endswith(".dist-info/WHEEL"))
+            assert f"Tag: py3-none-{tag}" in z.read(meta).decode()
+        assert {"mobman/fmus/mobman_plant.fmu", "mobman/fmus/fmi3/mobman_car_plant.fmu"} <= names
+        assert ("mobman/lib/libmobman_executor.so" in names) == (tag != "win_amd64"), tag
+        assert not any(n.endswith(".dll") for n in names), tag  # the executor is not shipped untested
+
+
+def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
+    wheel = next(w for tag, w in _wheels().items() if tag.startswith("manylinux"))
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     pip = subprocess.run(
-        [str(venv / "bin" / "python"), "-m", "pip", "install", "-q", str(wheels[-1])],
+        [str(venv / "bin" / "python"), "-m", "pip", "install", "-q", str(wheel)],
         capture_output=True,
         text=True,
         check=False,
