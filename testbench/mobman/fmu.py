@@ -16,6 +16,7 @@ import tempfile
 from pathlib import Path
 
 from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
 from fmpy.logging import addLoggerProxy
@@ -150,7 +151,100 @@ class FmuError(RuntimeError):
     def __init__(self, fmu, call, time, status, messages):
         self.fmu, self.call, self.time, self.status, self.messages = fmu, call, time, status, messages
         logged = "; ".join(str(m) for m in messages) if messages else "(nothing logged)"
-        super().__init__(f"{fmu}: {call} at t = {time:g} s returned {_STATUS[status]}: {logged}")
+        label = _STATUS[status] if 0 <= status < len(_STATUS) else f"status {status}"
+        super().__init__(f"{fmu}: {call} at t = {time:g} s returned {label}: {logged}")
+
+
+def result(status, fmu, call, time, messages):
+    """The one place an FMI status becomes a result: OK and Warning are returned (a warning's
+    message stays with the instance), anything worse raises :class:`FmuError` with ``messages()``,
+    the messages the FMU logged."""
+    if 0 <= status <= 1:
+        return status
+    raise FmuError(fmu, call, time, status, messages())
+
+
+class _Fmi2:
+    """What the FMI 2.0 edition's calls look like through fmpy."""
+
+    version = 2
+    slave = FMU2Slave
+    token = "guid"
+    symbols = SYMBOLS[2]
+    set_integer = ("setInteger", "fmi2SetInteger")
+    set_real = ("setReal", "fmi2SetReal")
+    get_real = "getReal"
+    state_calls = ("fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate")
+
+    @staticmethod
+    def instantiate(fmu, sink):
+        # fmpy's native logger proxy formats the "%s" messages; its one Python logger is routed
+        # by each instance's componentEnvironment.
+        key = next(_KEYS)
+        _ROUTES[key] = sink
+        callbacks = fmi2CallbackFunctions()
+        callbacks.logger = _LOGGER
+        callbacks.componentEnvironment = key
+        addLoggerProxy(ctypes.byref(callbacks))
+        fmu.instantiate(callbacks=callbacks)
+        return key, callbacks
+
+    @staticmethod
+    def initialization(fmu, start_time, stop_time):
+        """The calls that enter Initialization Mode: ``[(name, function, args)]``."""
+        return [
+            ("fmi2SetupExperiment", fmu.setupExperiment, (None, start_time, stop_time)),
+            ("fmi2EnterInitializationMode", fmu.enterInitializationMode, ()),
+        ]
+
+    @staticmethod
+    def reals_extra(n):
+        return ()
+
+    @staticmethod
+    def step_extra(keep):
+        return ()
+
+
+class _Fmi3:
+    """What the FMI 3.0 edition's calls look like through fmpy."""
+
+    version = 3
+    slave = FMU3Slave
+    token = "instantiationToken"
+    symbols = SYMBOLS[3]
+    set_integer = ("setInt32", "fmi3SetInt32")
+    set_real = ("setFloat64", "fmi3SetFloat64")
+    get_real = "getFloat64"
+    state_calls = ("fmi3GetFMUState", "fmi3SetFMUState", "fmi3FreeFMUState")
+
+    @staticmethod
+    def instantiate(fmu, sink):
+        def log_message(_env, status, category, message):
+            sink.append(Message(status, category.decode(errors="replace"), message.decode(errors="replace")))
+
+        fmu.instantiate(logMessage=log_message)
+        return None, log_message
+
+    @staticmethod
+    def initialization(fmu, start_time, stop_time):
+        return [("fmi3EnterInitializationMode", fmu.enterInitializationMode, (None, start_time, stop_time))]
+
+    @staticmethod
+    def reals_extra(n):
+        # fmi3GetFloat64/SetFloat64's nValues.
+        return (n,)
+
+    @staticmethod
+    def step_extra(keep):
+        # fmi3DoStep's out-arguments, bound once: three flags and lastSuccessfulTime.
+        flags, last = (ctypes.c_bool * 3)(), ctypes.c_double()
+        keep += [flags, last]
+        base = ctypes.addressof(flags)
+        return (base, base + 1, base + 2, ctypes.addressof(last))
+
+
+EDITIONS = {2: _Fmi2, 3: _Fmi3}
 
 
 class FmuInstance:
@@ -169,43 +263,21 @@ class FmuInstance:
         self.name = name
         self.path = Path(path)
         self.model_description = md = read_description(self.path)
-        self.fmi_version = 3 if md.fmiVersion.startswith("3") else 2
-        self.symbols = SYMBOLS[self.fmi_version]
+        self.edition = EDITIONS[3 if md.fmiVersion.startswith("3") else 2]
+        self.fmi_version = self.edition.version
+        self.symbols = self.edition.symbols
         self.variables = {v.name: v for v in md.modelVariables}
         self.messages = []
         self._keep = []
         self._stepper = None
-        self._key = None
         self._unzipdir = extract(str(self.path), unzipdir=tempfile.mkdtemp(prefix=f"mobman_{name}_"))
-        if self.fmi_version == 3:
-            self._fmu = FMU3Slave(
-                guid=md.instantiationToken,
-                unzipDirectory=self._unzipdir,
-                modelIdentifier=md.coSimulation.modelIdentifier,
-                instanceName=name,
-            )
-            sink = self.messages
-
-            def log_message(_env, status, category, message):
-                sink.append(
-                    Message(status, category.decode(errors="replace"), message.decode(errors="replace"))
-                )
-
-            self._fmu.instantiate(logMessage=log_message)
-        else:
-            self._fmu = FMU2Slave(
-                guid=md.guid,
-                unzipDirectory=self._unzipdir,
-                modelIdentifier=md.coSimulation.modelIdentifier,
-                instanceName=name,
-            )
-            self._key = next(_KEYS)
-            _ROUTES[self._key] = self.messages
-            self._callbacks = fmi2CallbackFunctions()
-            self._callbacks.logger = _LOGGER
-            self._callbacks.componentEnvironment = self._key
-            addLoggerProxy(ctypes.byref(self._callbacks))
-            self._fmu.instantiate(callbacks=self._callbacks)
+        self._fmu = self.edition.slave(
+            guid=getattr(md, self.edition.token),
+            unzipDirectory=self._unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self._key, self._callbacks = self.edition.instantiate(self._fmu, self.messages)
         self._live = True
         self.component = self._fmu.component
         self._lib = self._fmu.dll
@@ -217,16 +289,16 @@ class FmuInstance:
         return out
 
     def check(self, status, call, time):
-        """Raises :class:`FmuError` unless ``status`` is OK (warnings pass, and are kept)."""
-        if status > 1:
-            raise FmuError(self.name, call, time, status, self.take_messages())
+        """``status`` of ``call`` at ``time`` as a result (see :func:`result`)."""
+        return result(status, self.name, call, time, self.take_messages)
 
     def _call(self, call, time, fn, *args):
+        """``fn(*args)``, one of fmpy's wrappers, which raises on a status worse than Warning."""
         try:
             return fn(*args)
-        except Exception as exc:  # fmpy raises on a non-OK status
-            status = getattr(exc, "status", 3)
-            raise FmuError(self.name, call, time, status, self.take_messages()) from exc
+        except FMICallException as exc:
+            self.check(exc.status, call, time)
+            raise  # a status check() lets pass is not one fmpy raises on
 
     def vrs(self, names):
         """Value references of ``names`` (``KeyError`` naming the variable if unknown)."""
@@ -245,35 +317,21 @@ class FmuInstance:
             var = self.variables.get(name)
             if var is None:
                 raise KeyError(f"{self.name} has no variable {name}")
-            vr = [var.valueReference]
-            if var.type in ("Integer", "Int32"):
-                setter = self._fmu.setInt32 if self.fmi_version == 3 else self._fmu.setInteger
-                call = "fmi3SetInt32" if self.fmi_version == 3 else "fmi2SetInteger"
-                self._call(f"{call}({name})", time, setter, vr, [int(value)])
-            else:
-                setter = self._fmu.setFloat64 if self.fmi_version == 3 else self._fmu.setReal
-                self._call(f"{self.symbols['set']}({name})", time, setter, vr, [float(value)])
+            integer = var.type in ("Integer", "Int32")
+            method, call = self.edition.set_integer if integer else self.edition.set_real
+            number = int(value) if integer else float(value)
+            self._call(f"{call}({name})", time, getattr(self._fmu, method), [var.valueReference], [number])
 
     def enter_initialization(self, start_time, stop_time):
-        if self.fmi_version == 3:
-            self._call(
-                "fmi3EnterInitializationMode",
-                start_time,
-                self._fmu.enterInitializationMode,
-                None,
-                start_time,
-                stop_time,
-            )
-            return
-        self._call("fmi2SetupExperiment", start_time, self._fmu.setupExperiment, None, start_time, stop_time)
-        self._call("fmi2EnterInitializationMode", start_time, self._fmu.enterInitializationMode)
+        for call, fn, args in self.edition.initialization(self._fmu, start_time, stop_time):
+            self._call(call, start_time, fn, *args)
 
     def exit_initialization(self, time):
         self._call(f"fmi{self.fmi_version}ExitInitializationMode", time, self._fmu.exitInitializationMode)
 
     def get_reals(self, names, time=0.0):
         """Reals by name (a set-up call; the loop uses the bound functions)."""
-        getter = self._fmu.getFloat64 if self.fmi_version == 3 else self._fmu.getReal
+        getter = getattr(self._fmu, self.edition.get_real)
         return list(self._call(self.symbols["get"], time, getter, self.vrs(names)))
 
     def bind_reals(self, direction, names):
@@ -285,21 +343,14 @@ class FmuInstance:
         self._keep.append(vr)
         symbol = self.symbols[direction]
         fn = _REALS[self.fmi_version](ctypes.cast(getattr(self._lib, symbol), ctypes.c_void_p).value)
-        extra = (len(names),) if self.fmi_version == 3 else ()
-        return fn, self.component, ctypes.addressof(vr), len(names), extra
+        return fn, self.component, ctypes.addressof(vr), len(names), self.edition.reals_extra(len(names))
 
     def bind_step(self):
         """``(function, component, extra)`` of the step: ``function(component, t, h, 1, *extra)``
         (FMI 3.0's out-arguments, bound once, are in ``extra``)."""
         symbol = self.symbols["step"]
         fn = _DO_STEP[self.fmi_version](ctypes.cast(getattr(self._lib, symbol), ctypes.c_void_p).value)
-        if self.fmi_version == 2:
-            return fn, self.component, ()
-        flags = (ctypes.c_bool * 3)()
-        last = ctypes.c_double()
-        self._keep += [flags, last]
-        base = ctypes.addressof(flags)
-        return fn, self.component, (base, base + 1, base + 2, ctypes.addressof(last))
+        return fn, self.component, self.edition.step_extra(self._keep)
 
     def step(self, t, h):
         """One communication step from ``t`` over ``h`` (outside the loop), checked."""
@@ -308,14 +359,15 @@ class FmuInstance:
         fn, c, extra = self._stepper
         self.check(fn(c, t, h, 1, *extra), self.symbols["step"], t)
 
-    def get_state(self):
-        return self._fmu.getFMUState()
+    def get_state(self, time=0.0):
+        """A copy of the instance's FMU state (``fmi2GetFMUstate`` / ``fmi3GetFMUState``)."""
+        return self._call(self.edition.state_calls[0], time, self._fmu.getFMUState)
 
-    def set_state(self, state):
-        self._fmu.setFMUState(state)
+    def set_state(self, state, time=0.0):
+        self._call(self.edition.state_calls[1], time, self._fmu.setFMUState, state)
 
-    def free_state(self, state):
-        self._fmu.freeFMUState(state)
+    def free_state(self, state, time=0.0):
+        self._call(self.edition.state_calls[2], time, self._fmu.freeFMUState, state)
 
     def reset(self):
         """``fmi2Reset`` / ``fmi3Reset``: back to the state after instantiation, every start value
