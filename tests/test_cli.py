@@ -176,7 +176,7 @@ def test_bad_numbers_are_refused_up_front():
     _one_clear_line(run("bench", "--repeat", "0"), "--repeat", "must be > 0")
     _one_clear_line(run("run", "--set", "plant"), "fmu.name=value")
     _one_clear_line(run("run", "--set", "robot.m_0=3"), "robot")
-    _one_clear_line(run("sensitivity", "--check", "--samples", "3"), "baseline's study")
+    _one_clear_line(run("sensitivity", "--check", "--samples", "3"), "baseline's regression study")
 
 
 def test_a_corrupt_fmu_and_the_car_like_closed_loop_get_one_line(tmp_path):

@@ -387,3 +387,56 @@ class FmuInstance:
 
     def __del__(self):
         self.free()
+
+
+def edition_dir(fmus, fmi_version):
+    """The directory of the FMUs of edition ``fmi_version`` (:func:`fmu_dir`); a directory that
+    holds the other edition is a ``ValueError`` saying where the right one is."""
+    path = fmu_dir(fmus, fmi_version)
+    plant = path / "mobman_plant.fmu"
+    if plant.exists():
+        found = 3 if read_description(plant).fmiVersion.startswith("3") else 2
+        if found != int(fmi_version):
+            hint = f"; the FMI 3.0 editions are in {path / 'fmi3'}" if int(fmi_version) == 3 else ""
+            raise ValueError(f"--fmi {fmi_version}, but {plant} is the FMI {found}.0 edition{hint}")
+    return path
+
+
+#: What ``trajectory.platform = N`` plans, and the option that runs that plan.
+PLATFORM_OPTION = {
+    1: ("diff", "the differential drive", "leave out --platform car"),
+    2: ("car", "the car-like platform", "run it with --platform car"),
+}
+
+
+def variable_names(fmus, fmi_version, platform, role):
+    """The variable names of ``role``'s FMU on ``platform``, or None when it cannot be read (a
+    run then says what is wrong)."""
+    import zipfile
+
+    try:
+        return {v.name for v in read_description(find_fmus(fmus, fmi_version, platform)[role]).modelVariables}
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile):
+        return None
+
+
+def check_settings(settings, fmus, fmi_version, platform):
+    """Each ``(role, name, value)`` of ``settings`` names a variable of the FMU that runs on
+    ``platform``: a plan of the other platform, or a variable only the other platform's FMU
+    has, is a ``ValueError`` naming the option that runs it."""
+    other = "car" if platform == "diff" else "diff"
+    for role, name, value in settings:
+        if role == "trajectory" and name == "platform" and value in PLATFORM_OPTION:
+            runs, what, fix = PLATFORM_OPTION[int(value)]
+            if runs != platform:
+                raise ValueError(f"--set trajectory.platform={value:g} plans {what}: {fix}")
+            continue
+        names = variable_names(fmus, fmi_version, platform, role)
+        if names is None or name in names:
+            continue
+        hint = ""
+        if name in (variable_names(fmus, fmi_version, other, role) or ()):
+            hint = f"; {MODEL_IDENTIFIERS[other][role]} has it (--platform {other})"
+        raise ValueError(
+            f"--set {role}.{name}: {MODEL_IDENTIFIERS[platform][role]} has no variable {name}{hint}"
+        )

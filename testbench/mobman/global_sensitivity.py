@@ -57,6 +57,10 @@ def analyze(method, x, y, seed, names):
     return {name: {k: float(s[k][i]) for k in keys} for i, name in enumerate(names)}
 
 
+#: The global methods.
+METHODS = ("sobol", "morris")
+
+
 def study(
     method="sobol",
     samples=16,

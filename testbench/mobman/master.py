@@ -332,12 +332,15 @@ class ClosedLoop:
                 for f in fmus.values():
                     f.free()
 
-    def _loop(self, fmus, stop_time, t0, perturb, log):
+    def schedule(self, fmus):
+        """The loop's calls at each communication point, bound to ``fmus``: ``(columns, who,
+        calls, order, stepping)``. ``columns`` are the result's ``(fmu, name)``; ``who`` the six
+        get/set calls ``(instance, direction, role of the columns, names)`` in order and
+        ``calls`` each bound: ``(function, component, vr address, n, byte offset in the row,
+        extra)``; ``order`` the instances in stepping order and ``stepping`` their bound
+        ``(function, component, extra)`` steps. The Python loop, the compiled executor and the
+        bench's timing of the master all run this one schedule."""
         columns, wires = self.layout(fmus)
-        n = round((stop_time - t0) / self.step)
-        h = self.step
-        rows = np.zeros((n + 1, len(columns)))
-        rows[:, 0] = t0 + np.arange(n + 1) * h
         col = {c: i for i, c in enumerate(columns)}
         traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
 
@@ -356,11 +359,17 @@ class ClosedLoop:
             (ctl, "get", "controller", c_out),
             (plant, "set", "controller", wires["torque"]),
         ]
-        calls = [bound(*w) for w in who]
         order = (traj, ctl, plant)
+        return columns, who, [bound(*w) for w in who], order, [f.bind_step() for f in order]
+
+    def _loop(self, fmus, stop_time, t0, perturb, log):
+        columns, who, calls, order, stepping = self.schedule(fmus)
+        n = round((stop_time - t0) / self.step)
+        h = self.step
+        rows = np.zeros((n + 1, len(columns)))
+        rows[:, 0] = t0 + np.arange(n + 1) * h
         (g1, c1, v1, n1, o1, x1), (g2, c2, v2, n2, o2, x2), (g3, c3, v3, n3, o3, x3) = calls[:3]
         (g4, c4, v4, n4, o4, x4), (g5, c5, v5, n5, o5, x5), (g6, c6, v6, n6, o6, x6) = calls[3:]
-        stepping = [f.bind_step() for f in order]
         (d1, e1, s1), (d2, e2, s2), (d3, e3, s3) = stepping
         base, stride = rows.ctypes.data, rows.strides[0]
         lag = stride if self.jacobi else 0

@@ -296,3 +296,16 @@ def stable(report):
     return all(float(np.max(np.real(p))) < 0 for p in poles) and not math.isnan(
         float(np.real(poles[0]).max())
     )
+
+
+def report_json(report):
+    """:func:`pole_report`'s measured poles as JSON-ready data (``[re, im]`` pairs)."""
+
+    def pairs(values):
+        return [[float(np.real(p)), float(np.imag(p))] for p in np.ravel(values)]
+
+    return {
+        "linearized": [{"t": lin["t"], "poles": pairs(lin["poles"])} for lin in report["linearized"]],
+        "identified": pairs(report["identified"]),
+        "stable": bool(stable(report)),
+    }

@@ -192,3 +192,135 @@ def write(path, checks, sections):
     body.append('<p id="images-loaded">images loaded: (script did not run)</p></body></html>')
     Path(path).write_text("\n".join(body) + "\n")
     return Path(path)
+
+
+def _no_stage(_what):
+    """A stage callback that shows nothing."""
+
+
+def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
+    """Runs everything the page shows and writes ``out/report.html``.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+        The FMUs, step and settings (both platforms are run).
+    out : path-like
+        The folder of the page and its figures.
+    stop : float
+        Stop time of the scenario runs (s).
+    jobs : int
+        Workers of the sensitivity study.
+    stage : callable
+        ``stage(what)`` is called as each stage starts (progress).
+
+    Returns
+    -------
+    tuple
+        ``(page, checks, tables)``: the page's path, its :class:`Check` list, and the summary
+        tables of both platforms (text).
+    """
+    from mobman import figures, poles, sensitivity
+    from mobman.runs import animation, run_case, summary_header
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    setup = setup.on("diff")
+    rows, made, results = [], [], {}
+    for param_error in (False, True):
+        stage(f"the paper's scenario, {_case(param_error)}")
+        line, files, results[param_error] = run_case(setup, param_error, stop, out)
+        rows.append(line)
+        made += files
+    exact, with_errors = results[False], results[True]
+    table = "\n".join([summary_header("diff"), *rows])
+    stage("the animation and the error and constraint figures")
+    gif = animation(setup, exact, out)
+    error_fig = figures.fig_error_vs_design(exact, out / "error_vs_design.png")
+    residual_fig = figures.fig_constraint(exact, with_errors, out / "constraint_residual.png")
+    reports, pole_figs = {}, []
+    for param_error in (False, True):
+        stage(f"the measured poles, {_case(param_error)}")
+        reports[param_error] = poles.pole_report(setup.loop(param_error), result=results[param_error])
+        name = "poles_param_error" if param_error else "poles"
+        title = (
+            f"Closed-loop error poles, {'with 3-5 % parameter errors' if param_error else 'exact parameters'}"
+        )
+        pole_figs.append(figures.pole_zero(reports[param_error], out / f"{name}.png", title))
+    stage(f"the sensitivity study ({jobs} worker(s))")
+    study = sensitivity.study(samples=8, seed=1, jobs=jobs, step=setup.step, fmus=setup.fmus, progress=None)
+    bad = sensitivity.compare(study, sensitivity.load_baseline())
+    car_checks, car_sections, car_table = _car_part(setup.on("car"), out, stop, stage)
+    checks = [
+        *error_checks(exact, with_errors, error_fig),
+        *pole_checks(reports[False], reports[True], pole_figs),
+        *invariant_checks(exact, with_errors, residual_fig),
+        Check(
+            "sensitivity figures within the regression baseline's bands",
+            not bad,
+            f"{len(bad)} figure(s) out of band" if bad else "all within 1e-3 relative, 1e-9 m",
+        ),
+        *car_checks,
+    ]
+    page = write(
+        out / "report.html",
+        checks,
+        [
+            ("The paper's scenario (demo)", table, [m for m in made if str(m).endswith(".png")]),
+            ("The closed loop following the crack", "", [gif]),
+            ("Poles, exact parameters", poles.format_report(reports[False]), []),
+            ("Poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
+            ("Sensitivity (8 Monte Carlo samples, seed 1)", sensitivity.format_study(study), []),
+            *car_sections,
+        ],
+    )
+    return page, checks, (table, car_table)
+
+
+def _case(param_error):
+    return "3-5 % parameter errors" if param_error else "exact parameters"
+
+
+def _car_part(setup, out, stop, stage):
+    """The car-like loop's part of the page (spec §8): its checks, sections and table."""
+    from mobman import figures, poles
+    from mobman.linearize import axis_poles, exact_report
+    from mobman.runs import animation, run_case, summary_header
+
+    rows, made, results, reports, pole_figs = [], [], {}, {}, []
+    for case in (False, True):
+        stage(f"the car-like loop, {_case(case)}")
+        line, files, results[case] = run_case(setup, case, stop, out)
+        rows.append(line)
+        made += files
+    for case in (False, True):
+        stage(f"the car-like loop's measured poles, {_case(case)}")
+        reports[case] = poles.pole_report(setup.loop(case), result=results[case])
+        name, what = ("car_poles_param_error", "3-5 % parameter errors") if case else ("car_poles", "exact")
+        pole_figs.append(
+            figures.pole_zero(reports[case], out / f"{name}.png", f"Car-like loop: error poles, {what}")
+        )
+    stage("the car-like loop's figures and animation")
+    error_fig = figures.fig_error_vs_design(results[False], out / "car_error_vs_design.png")
+    gif = animation(setup, results[False], out)
+    stage("the car-like loop's exact linearization")
+    linear = exact_report(setup.fmus, "car")
+    along = [(t0, [mean for _, mean in axis_poles(cont, linear["delta"])]) for t0, cont, _ in linear["along"]]
+    checks = [
+        *error_checks(results[False], results[True], error_fig, prefix="car-like: "),
+        *pole_checks(reports[False], reports[True], pole_figs, prefix="car-like: "),
+        *exact_pole_checks(linear["gap"], along, prefix="car-like: "),
+        *car_checks(results[False], results[True], [out / "car_errors.png", out / "car_steering.png"]),
+    ]
+    table = "\n".join([summary_header("car"), *rows])
+    sections = [
+        (
+            "The car-like platform (spec §8): look-ahead control of [E, P]",
+            table,
+            [m for m in made if str(m).endswith(".png")],
+        ),
+        ("The car-like loop following the crack", "", [gif]),
+        ("Car-like poles, exact parameters", poles.format_report(reports[False]), []),
+        ("Car-like poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
+    ]
+    return checks, sections, table

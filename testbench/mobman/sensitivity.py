@@ -232,3 +232,58 @@ def format_study(figures):
         for k, d in mc["distribution"].items():
             lines.append(f"  {k:<24}{d['min']:>12.4e}{d['median']:>12.4e}{d['max']:>12.4e}")
     return "\n".join(lines)
+
+
+#: The studies a baseline stores: the ones that can be checked against it or stored in it.
+BASELINE_METHODS = ("regression", "sobol", "morris")
+#: Each method's default sample count (Monte Carlo samples; SALib's N).
+DEFAULT_SAMPLES = {"regression": 20, "oat": 20, "monte-carlo": 20, "sobol": 16, "morris": 10}
+
+
+def baseline_study(method, check=False, update=False, baseline=None, samples=None, seed=1, platform="diff"):
+    """What a study against (or into) a baseline runs: ``(baseline path, samples, stored)``,
+    ``stored`` the baseline's figures of that study when ``check`` (else None).
+
+    Raises
+    ------
+    ValueError
+        ``check`` or ``update`` with a study no baseline stores, ``update`` without a path
+        (the packaged baseline changes only on purpose), or ``check`` with other samples or
+        seed than the baseline's study.
+    """
+    if method not in BASELINE_METHODS and (check or update):
+        raise ValueError(
+            f"--check and --update-baseline work with --method {', '.join(BASELINE_METHODS)} (what a "
+            f"baseline stores); --method {method} has no baseline"
+        )
+    if update and not baseline:
+        raise ValueError(
+            f"--update-baseline writes where you say: add --baseline FILE (in the checkout the one the package ships is {BASELINE})"
+        )
+    path = Path(baseline) if baseline else BASELINE
+    if not check:
+        return path, samples or DEFAULT_SAMPLES[method], None
+    doc = load_baseline(path, platform)
+    stored = doc["figures"]["monte_carlo"] if method == "regression" else doc.get("global", {}).get(method)
+    if stored is None:
+        raise ValueError(f"{path} holds no {method} indices (store them with --update-baseline)")
+    if samples not in (None, stored["samples"]) or seed != stored["seed"]:
+        raise ValueError(
+            f"--check compares with the baseline's {method} study ({stored['samples']} samples, seed "
+            f"{stored['seed']}): leave --samples and --seed out, or use those"
+        )
+    return path, stored["samples"], (doc if method == "regression" else stored)
+
+
+def check_lines(method, bad):
+    """The lines a baseline check prints: each figure out of its band, then the verdict."""
+    if method == "regression":
+        lines = [f"outside its band: {path}: {value} (baseline {ref})" for path, value, ref in bad]
+        what = "figure(s)"
+    else:
+        lines = [
+            f"outside its band: {output}/{name}/{key}: {value:.4g} (baseline {ref:.4g})"
+            for output, name, key, value, ref in bad
+        ]
+        what = "index(es)"
+    return [*lines, "baseline check: " + ("passed" if not bad else f"{len(bad)} {what} out of band")]

@@ -90,14 +90,21 @@ class Runner:
             self.instances = None
 
 
+def settled_key(settled_after=1.5):
+    """The name of the largest error from ``settled_after`` on: ``max_error_after_1_5_s``."""
+    return f"max_error_after_{settled_after:g}_s".replace(".", "_")
+
+
 def summarize(result, reference_torques=None, settled_after=1.5):
-    """The figures of one run (m, m, N m): the largest error from ``settled_after`` on, the
-    error at the end, and the largest change of any torque against ``reference_torques``."""
+    """The figures of one run (m, m, N m): the largest error from ``settled_after`` s on (named
+    by :func:`settled_key`; None for a run that ends before), the error at the end, and the
+    largest change of any torque against ``reference_torques``."""
     import numpy as np
 
     e = np.abs(result.errors())
     after = result.time >= settled_after
-    out = {"max_error_after_1_5_s": float(e[after].max()), "error_at_end": float(e[-1].max())}
+    settled = float(e[after].max()) if after.any() else None
+    out = {settled_key(settled_after): settled, "error_at_end": float(e[-1].max())}
     if reference_torques is not None:
         out["max_torque_change"] = float(np.abs(result.torques() - reference_torques).max())
     return out

@@ -1,0 +1,76 @@
+"""The planner alone (``mobman plan``): the trajectory FMU's plan for either platform, as a CSV,
+its paths and snapshots, and a summary of what a user checks first (the ends, the smallest
+``|det J|``, the largest wheel rate and steering angle)."""
+
+from pathlib import Path
+
+import numpy as np
+
+from mobman import figures
+from mobman.runs import geometry
+
+#: The trajectory's ``platform`` parameter of each platform.
+CODES = {"diff": 1, "car": 2}
+
+
+def plan_report(setup, stop, out):
+    """The plan of ``setup.platform`` sampled every ``setup.step`` s to ``stop``.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+        Its settings may only name the trajectory (the planner runs alone).
+    stop : float
+        Stop time (s).
+    out : path-like
+        The folder of the files.
+
+    Returns
+    -------
+    tuple
+        ``(summary, files)``: the summary dict, the files written.
+
+    Raises
+    ------
+    ValueError
+        If a setting names another FMU than the trajectory.
+    """
+    platform = CODES[setup.platform]
+    settings = setup.parameters()
+    unknown = set(settings) - {"trajectory"}
+    if unknown:
+        raise ValueError(
+            f"mobman plan runs the trajectory FMU alone: --set {sorted(unknown)[0]}.* has no FMU here"
+        )
+    paths = setup.paths()
+    p = figures.plan(
+        platform, paths, interval=setup.step, stop_time=stop, parameters=settings.get("trajectory")
+    )
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    name = "differential_drive" if platform == 1 else "car_like"
+    csv_path = out / f"plan_{name}.csv"
+    np.savetxt(
+        csv_path,
+        np.column_stack([p[n] for n in p.dtype.names]),
+        delimiter=",",
+        header=",".join(p.dtype.names),
+        comments="",
+        fmt="%.17g",
+    )
+    made = [
+        csv_path,
+        figures.fig4_paths(p, out / f"plan_{name}_paths.png"),
+        figures.fig_snapshots(p, platform, geometry(paths), out / f"plan_{name}_snapshots.png"),
+    ]
+    rates = ("theta_l_dot_d", "theta_r_dot_d") if platform == 1 else ("omega_d",)
+    doc = {
+        "platform": setup.platform,
+        "end_effector_end": [float(p["x_E_d"][-1]), float(p["y_E_d"][-1])],
+        "arm_base_end": [float(p["x_F_d"][-1]), float(p["y_F_d"][-1])],
+        "min_abs_det_J": float(np.abs(p["det_J_d"]).min()),
+        "max_wheel_rate": float(max(np.abs(p[r]).max() for r in rates)),
+    }
+    if platform == 2:
+        doc["max_abs_steering_angle_deg"] = float(np.degrees(np.abs(p["gamma_d"]).max()))
+    return doc, made
