@@ -3,14 +3,14 @@
 //! 3.0), with its own parameter estimates. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 
-use mobman_fmi::Result;
-use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
+use mobman_fmu_common::controller::{ControlLaw, ControllerFmu, Layout};
+use mobman_fmu_common::plant::slice_array;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{split_inputs, CarController, D_LOOK_DEFAULT};
 use mobman_model::controller::{DAMPING_THRESHOLD, GAIN_RANGE};
-use mobman_model::math::directional;
+use mobman_model::math::Real;
 use mobman_model::params::LENGTH_RANGE;
-use serde::{Deserialize, Serialize};
 
 /// Number of inputs: the car plant's 17 measured outputs, 12 reference rows, 3 of `beta_d`.
 const N_INPUTS: usize = 32;
@@ -132,64 +132,23 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The controller with its estimates, and whether the singularity warning was given.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct CarControllerFmu {
-    /// `[estimates (14), k_p, k_v, d_look]`, set when initialization ends.
-    settings: Option<[f64; 17]>,
-    warned: bool,
-}
+/// The car-like platform's look-ahead controller (`mobman_model::car_control`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CarLaw;
 
-impl CarControllerFmu {
-    fn controller(&self) -> Result<CarController> {
-        let s = self
-            .settings
-            .ok_or_else(|| Error::failed("the car controller is not initialized"))?;
-        Ok(CarController {
-            params: mobman_model::car_dynamics::CarParams::from_array(std::array::from_fn(|i| {
-                s[i]
-            })),
-            k_p: s[14],
-            k_v: s[15],
-            d_look: s[16],
-        })
-    }
+static LAYOUT: Layout = Layout {
+    inputs: Vr::x_E as u32..Vr::x_E as u32 + N_INPUTS as u32,
+    outputs: Vr::tau_w as u32..Vr::det_J as u32 + 1,
+    torques: 4,
+};
 
-    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
-        let c = self.controller()?;
-        let (m, r) = split_inputs(&v.reals::<N_INPUTS>(Vr::x_E));
-        let sin_theta_2 = mobman_model::math::sin(m.q[5]);
-        if sin_theta_2.abs() < DAMPING_THRESHOLD && !self.warned {
-            self.warned = true;
-            log.warning(&format!(
-                "t = {t}: |sin theta_2| = {:.3e} is below {DAMPING_THRESHOLD} (theta_2 = {} rad): \
-                 the arm is near its singularity, where det J = d_look r l_1 l_2 sin(theta_2) \
-                 vanishes and the torques grow without bound (warned once)",
-                sin_theta_2.abs(),
-                m.q[5],
-            ));
-        }
-        let out = c.control(&m, &r).map_err(|e| {
-            Error::refused(format!(
-                "t = {t}: no torques: {e} (theta_2 = {} rad)",
-                m.q[5]
-            ))
-        })?;
-        if !out.tau.iter().all(|x| x.is_finite()) {
-            return Err(Error::refused(format!(
-                "the torques are not finite at t = {t}: {:?}",
-                out.tau.as_slice()
-            )));
-        }
-        v.set_reals(Vr::tau_w, out.tau.as_slice());
-        v.set_reals(Vr::e_x_E, out.e.as_slice());
-        v.set_reals(Vr::e_x_F, &out.e_f);
-        v.set_real(Vr::det_J, out.det_j);
-        Ok(())
-    }
-}
+/// The elbow angle's place among the inputs.
+const THETA_2: usize = (Vr::theta_2 as u32 - Vr::x_E as u32) as usize;
 
-impl Model for CarControllerFmu {
+impl ControlLaw for CarLaw {
+    type Law = CarController;
+    const WHAT: &'static str = "car controller";
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -198,7 +157,11 @@ impl Model for CarControllerFmu {
         &TABLE
     }
 
-    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+    fn layout() -> &'static Layout {
+        &LAYOUT
+    }
+
+    fn law(v: &Values) -> Result<CarController> {
         let p = car_params(v).map_err(|e| e.context("estimate"))?;
         let c = CarController {
             k_p: v.real(Vr::k_p),
@@ -207,61 +170,38 @@ impl Model for CarControllerFmu {
             ..CarController::new(p)
         };
         c.validate().map_err(|e| Error::refused(e.to_string()))?;
-        let mut settings = [0.0; 17];
-        settings[..14].copy_from_slice(&p.to_array());
-        settings[14..].copy_from_slice(&[c.k_p, c.k_v, c.d_look]);
-        *self = CarControllerFmu {
-            settings: Some(settings),
-            warned: false,
-        };
-        self.compute(v, t, log)
+        Ok(c)
     }
 
-    fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
-        self.compute(v, t, log)
-    }
-
-    fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
-        // Memoryless: the outputs already answer the inputs held since t.
-        Ok(())
-    }
-
-    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
-
-    /// Exact, by one evaluation of the control law with dual numbers (a static map of the
-    /// inputs: torques, errors and `det_J`).
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Result {
-        let c = self.controller()?;
-        let first = Vr::x_E as u32;
-        let mut seed = [0.0; N_INPUTS];
-        for (&vr, &d) in knowns.iter().zip(dv_known) {
-            // The layer admits inputs only, rows x_E ... beta_ddot_d.
-            seed[(vr - first) as usize] += d;
-        }
-        let (_, jv) = directional(&v.reals::<N_INPUTS>(Vr::x_E), &seed, |u| {
-            let (m, r) = split_inputs(u);
-            let o = c
-                .control(&m, &r)
-                .map_err(|e| Error::refused(format!("no derivatives: {e}")))?;
-            Ok::<_, Error>([
-                o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.e_f[0],
-                o.e_f[1], o.det_j,
-            ])
+    fn outputs<T: Real>(c: &CarController, u: &[T], out: &mut [T]) -> Result<bool> {
+        let (m, r) = split_inputs(slice_array(u));
+        let near = mobman_model::math::sin(m.q[5].value()).abs() < DAMPING_THRESHOLD;
+        let o = c.control(&m, &r).map_err(|e| {
+            Error::refused(format!(
+                "no torques: {e} (theta_2 = {} rad)",
+                m.q[5].value()
+            ))
         })?;
-        let out = Vr::tau_w as u32;
-        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
-            *o = jv[(vr - out) as usize];
-        }
-        Ok(())
+        out[..4].copy_from_slice(o.tau.as_slice());
+        out[4..8].copy_from_slice(o.e.as_slice());
+        out[8..10].copy_from_slice(&o.e_f);
+        out[10] = o.det_j;
+        Ok(near)
+    }
+
+    fn warning(_c: &CarController, u: &[f64], _out: &[f64], t: f64) -> String {
+        format!(
+            "t = {t}: |sin theta_2| = {:.3e} is below {DAMPING_THRESHOLD} (theta_2 = {} rad): \
+             the arm is near its singularity, where det J = d_look r l_1 l_2 sin(theta_2) \
+             vanishes and the torques grow without bound (warned once)",
+            mobman_model::math::sin(u[THETA_2]).abs(),
+            u[THETA_2],
+        )
     }
 }
+
+/// The car controller FMU.
+pub type CarControllerFmu = ControllerFmu<CarLaw>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

@@ -3,16 +3,15 @@
 //! glue: the physics is `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the
 //! shared layer.
 
-use mobman_fmi::{variables, Deps, Error, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, ModelInfo, Values, Variable};
+use mobman_fmu_common::plant::{slice_array, Layout, PlantFmu, PlantModel, StepResult};
 use mobman_fmu_common::plant_map::PlantMap;
-use mobman_fmu_common::step;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_dynamics::{CarParams, Q6};
 use mobman_model::car_plant::{self, CarOutputs, CarState};
-use mobman_model::dynamics::DynamicsError;
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
+use mobman_model::math::Real;
 use mobman_model::V4;
-use serde::{Deserialize, Serialize};
 
 // Exact dependencies on the states (Model Exchange) and inputs, by value reference.
 const PHI: u32 = Vr::phi as u32;
@@ -119,28 +118,30 @@ variables! {
     }
 }
 
-/// The plant map's layout: the 10 states (in the order of the `der(...)` rows), the torques;
+/// The car plant's layout: the 10 states (in the order of the `der(...)` rows), the torques;
 /// the derivatives, the 19 outputs.
-static MAP: PlantMap = PlantMap {
-    states: &STATES,
-    inputs: Vr::tau_w as u32..Vr::tau_2 as u32 + 1,
-    derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
-    outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+static LAYOUT: Layout = Layout {
+    start: Vr::x_F_start as u32,
+    n_q: 6,
+    max_step: Vr::max_step as u32,
+    map: PlantMap {
+        states: &[
+            Vr::x_F as u32,
+            Vr::y_F as u32,
+            PHI,
+            GAMMA,
+            TH[0],
+            TH[1],
+            V,
+            V + 1,
+            V + 2,
+            V + 3,
+        ],
+        inputs: Vr::tau_w as u32..Vr::tau_2 as u32 + 1,
+        derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
+        outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+    },
 };
-
-/// The continuous states, in the order of the `der(...)` rows.
-const STATES: [u32; 10] = [
-    Vr::x_F as u32,
-    Vr::y_F as u32,
-    PHI,
-    GAMMA,
-    TH[0],
-    TH[1],
-    V,
-    V + 1,
-    V + 2,
-    V + 3,
-];
 
 static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
@@ -151,45 +152,16 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The car plant: true parameters, the 10 states and the substep.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct CarPlant {
-    #[serde(with = "params_as_array")]
-    params: CarParams,
-    state: CarState,
-    max_step: f64,
-}
+/// The car-like platform's plant model (`mobman_model::car_dynamics`, `car_plant`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CarLike;
 
-/// `CarParams` in the FMU's order (the model crate keeps serde out of its parameter types).
-mod params_as_array {
-    use mobman_model::car_dynamics::CarParams;
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+impl PlantModel for CarLike {
+    type Params = CarParams;
+    type State = CarState;
+    const WHAT: &'static str = "car plant";
+    const N_STATES: usize = 10;
 
-    pub fn serialize<S: Serializer>(p: &CarParams, s: S) -> Result<S::Ok, S::Error> {
-        p.to_array().serialize(s)
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<CarParams, D::Error> {
-        Ok(CarParams::from_array(<[f64; 14]>::deserialize(d)?))
-    }
-}
-
-impl CarPlant {
-    /// Writes the outputs of the current state; outputs that overflow are a failed step, never
-    /// a NaN handed to the importer.
-    fn write_outputs(&self, v: &mut Values) -> mobman_fmi::Result {
-        let o = CarOutputs::new(&self.state, &self.params);
-        if !o.is_finite() {
-            return Err(Error::failed(
-                "the car plant's outputs overflow (the torques drove the rates beyond f64's range)",
-            ));
-        }
-        v.set_reals(Vr::x_E, &o.to_array());
-        Ok(())
-    }
-}
-
-impl Model for CarPlant {
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -198,113 +170,60 @@ impl Model for CarPlant {
         &TABLE
     }
 
-    fn initialize(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        let p = car_params(v)?;
-        let max_step = step::max_step(v, Vr::max_step)?;
-        let q: [f64; 6] = v.reals(Vr::x_F_start);
-        if let Some(i) = q.iter().position(|x| !x.is_finite()) {
-            return Err(Error::refused(format!(
-                "start value {} = {} is not finite",
-                ROWS[i].name, q[i]
-            )));
-        }
-        *self = CarPlant {
-            params: p,
-            state: CarState::at_rest(Q6::from(q)),
-            max_step,
-        };
-        self.write_outputs(v)
+    fn layout() -> &'static Layout {
+        &LAYOUT
     }
 
-    fn update_outputs(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        // No output depends on the torques.
-        self.write_outputs(v)
+    fn params(v: &Values) -> mobman_fmi::Result<CarParams> {
+        car_params(v)
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        h: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        let tau = V4::from(v.reals::<4>(Vr::tau_w));
-        let next = car_plant::advance_held(&self.state, h, self.max_step, &tau, &self.params)
-            .map_err(|e| step::step_error(e, "car plant", h, tau.as_slice()))?;
-        self.state = next;
-        self.write_outputs(v)
+    fn at_rest(q: &[f64]) -> CarState {
+        CarState::at_rest(Q6::from_column_slice(q))
     }
 
-    const N_STATES: usize = 10;
-
-    fn states(&self, x: &mut [f64]) {
-        x.copy_from_slice(&self.state_array());
+    fn to_states(s: &CarState, x: &mut [f64]) {
+        x[..6].copy_from_slice(s.q.as_slice());
+        x[6..].copy_from_slice(s.v.as_slice());
     }
 
-    fn set_states(&mut self, x: &[f64]) -> mobman_fmi::Result {
-        self.state = CarState {
+    fn from_states(x: &[f64]) -> CarState {
+        CarState {
             q: Q6::from_column_slice(&x[..6]),
             v: V4::from_column_slice(&x[6..]),
-        };
-        Ok(())
+        }
     }
 
-    fn derivatives(&self, v: &Values, dx: &mut [f64]) -> mobman_fmi::Result {
-        let tau = v.reals::<4>(Vr::tau_w);
-        let (der, _) = car_plant::evaluate(&self.state_array(), &tau, &self.params)
-            .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
-        dx.copy_from_slice(&der);
-        Ok(())
+    fn advance(
+        s: &CarState,
+        h: f64,
+        max_step: f64,
+        tau: &[f64],
+        p: &CarParams,
+    ) -> StepResult<CarState> {
+        car_plant::advance_held(s, h, max_step, &V4::from_column_slice(tau), p)
     }
 
-    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+    fn outputs(s: &CarState, p: &CarParams, out: &mut [f64]) {
+        out.copy_from_slice(&CarOutputs::new(s, p).to_array());
+    }
 
-    /// Exact, by one evaluation of the car plant map with dual numbers (forward mode).
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> mobman_fmi::Result {
-        let tau = v.reals::<4>(Vr::tau_w);
-        let params = &self.params;
-        MAP.directional_derivative(
-            &self.state_array(),
-            &tau,
-            unknowns,
-            knowns,
-            dv_known,
-            dv_unknown,
-            |x, u| {
-                let (der, out) = car_plant::evaluate(
-                    x.try_into().expect("the states"),
-                    u.try_into().expect("4 torques"),
-                    params,
-                )?;
-                Ok::<_, DynamicsError>(der.into_iter().chain(out).collect())
-            },
-        )
+    fn evaluate<T: Real>(
+        x: &[T],
+        tau: &[T],
+        p: &CarParams,
+        der: &mut [T],
+        out: &mut [T],
+    ) -> StepResult<()> {
+        let (d, o) = car_plant::evaluate(slice_array(x), slice_array(tau), p)?;
+        der.copy_from_slice(&d);
+        out.copy_from_slice(&o);
+        Ok(())
     }
 }
 
-impl CarPlant {
-    fn state_array(&self) -> [f64; 10] {
-        let (q, v) = (&self.state.q, &self.state.v);
-        std::array::from_fn(|i| if i < 6 { q[i] } else { v[i - 6] })
-    }
-}
+/// The car plant FMU.
+pub type CarPlant = PlantFmu<CarLike>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

@@ -2,6 +2,8 @@
 //! platform's 14 (spec §8), as the first rows of their variable tables, read back as one
 //! `Params` or `CarParams`.
 
+pub mod controller;
+pub mod plant;
 pub mod plant_map;
 pub mod step;
 

@@ -1,15 +1,15 @@
-//! `mobman_controller`: the model-based controller of Eqs. (23)-(24) as an FMI 2.0
-//! co-simulation FMU, with its own parameter estimates. Direct feedthrough: the torques answer
+//! `mobman_controller`: the model-based controller of Eqs. (23)-(24) as a Co-Simulation FMU
+//! (FMI 2.0 and 3.0), with its own parameter estimates: its variable table and its law for the
+//! controller role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer
 //! the inputs set at the same communication point.
 
-use mobman_fmi::Result;
-use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
+use mobman_fmu_common::controller::{ControlLaw, Layout};
+use mobman_fmu_common::plant::slice_array;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
-use mobman_model::controller::split_inputs;
-use mobman_model::controller::GAIN_RANGE;
-use mobman_model::math::directional;
+use mobman_model::controller::{split_inputs, GAIN_RANGE};
+use mobman_model::math::Real;
 use mobman_model::Controller;
-use serde::{Deserialize, Serialize};
 
 /// Every input: the torques depend on all of them.
 const ALL_INPUTS: &[u32] = &{
@@ -96,45 +96,20 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The controller with its estimates, and whether the singularity warning was given.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct ControllerFmu {
-    controller: Option<Controller>,
-    warned: bool,
-}
+/// The differential drive's model-based controller (`mobman_model::controller`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DiffDriveLaw;
 
-impl ControllerFmu {
-    fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
-        let c = self
-            .controller
-            .ok_or_else(|| Error::failed("the controller is not initialized"))?;
-        let (m, r) = split_inputs(&v.reals::<27>(Vr::x_E));
-        let out = c.control(&m, &r);
-        if out.damped && !self.warned {
-            self.warned = true;
-            log.warning(&format!(
-                "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {} rad, det_J_a = {:.3e} m^4): \
-                 the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
-                mobman_model::math::sin(m.theta_2).abs(),
-                c.damping_threshold,
-                m.theta_2,
-                out.det_j_a
-            ));
-        }
-        if !out.tau.iter().all(|x| x.is_finite()) {
-            return Err(Error::refused(format!(
-                "the torques are not finite at t = {t}: {:?}",
-                out.tau.as_slice()
-            )));
-        }
-        v.set_reals(Vr::tau_l, out.tau.as_slice());
-        v.set_reals(Vr::e_x_E, out.e.as_slice());
-        v.set_real(Vr::det_J_a, out.det_j_a);
-        Ok(())
-    }
-}
+static LAYOUT: Layout = Layout {
+    inputs: Vr::x_E as u32..Vr::y_F_ddot_d as u32 + 1,
+    outputs: Vr::tau_l as u32..Vr::det_J_a as u32 + 1,
+    torques: 4,
+};
 
-impl Model for ControllerFmu {
+impl ControlLaw for DiffDriveLaw {
+    type Law = Controller;
+    const WHAT: &'static str = "controller";
+
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -143,7 +118,11 @@ impl Model for ControllerFmu {
         &TABLE
     }
 
-    fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+    fn layout() -> &'static Layout {
+        &LAYOUT
+    }
+
+    fn law(v: &Values) -> Result<Controller> {
         let p = params(v).map_err(|e| e.context("estimate"))?;
         let c = Controller {
             k_p: v.real(Vr::k_p),
@@ -151,57 +130,32 @@ impl Model for ControllerFmu {
             ..Controller::new(p)
         };
         c.validate().map_err(|e| Error::refused(e.to_string()))?;
-        *self = ControllerFmu {
-            controller: Some(c),
-            warned: false,
-        };
-        self.compute(v, t, log)
+        Ok(c)
     }
 
-    fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
-        self.compute(v, t, log)
+    fn outputs<T: Real>(c: &Controller, u: &[T], out: &mut [T]) -> Result<bool> {
+        let (m, r) = split_inputs(slice_array(u));
+        let o = c.control(&m, &r);
+        out[..4].copy_from_slice(o.tau.as_slice());
+        out[4..8].copy_from_slice(o.e.as_slice());
+        out[8] = o.det_j_a;
+        Ok(o.damped)
     }
 
-    fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
-        // Memoryless: the outputs already answer the inputs held since t.
-        Ok(())
-    }
-
-    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
-
-    /// Exact, by one evaluation of the control law with dual numbers (a static map of the
-    /// inputs: torques, errors and `det_J_a`).
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Result {
-        let c = self
-            .controller
-            .ok_or_else(|| Error::failed("the controller is not initialized"))?;
-        let first = Vr::x_E as u32;
-        let mut seed = [0.0; 27];
-        for (&vr, &d) in knowns.iter().zip(dv_known) {
-            // The layer admits inputs only, rows x_E ... y_F_ddot_d.
-            seed[(vr - first) as usize] += d;
-        }
-        let (_, jv) = directional(&v.reals::<27>(Vr::x_E), &seed, |u| {
-            let (m, r) = split_inputs(u);
-            let o = c.control(&m, &r);
-            Ok::<_, Error>([
-                o.tau[0], o.tau[1], o.tau[2], o.tau[3], o.e[0], o.e[1], o.e[2], o.e[3], o.det_j_a,
-            ])
-        })?;
-        let out = Vr::tau_l as u32;
-        for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
-            *o = jv[(vr - out) as usize];
-        }
-        Ok(())
+    fn warning(c: &Controller, u: &[f64], out: &[f64], t: f64) -> String {
+        let theta_2 = u[(Vr::theta_2 as u32 - Vr::x_E as u32) as usize];
+        format!(
+            "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {theta_2} rad, det_J_a = {:.3e} m^4): \
+             the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
+            mobman_model::math::sin(theta_2).abs(),
+            c.damping_threshold,
+            out[8]
+        )
     }
 }
+
+/// The controller FMU.
+pub type ControllerFmu = mobman_fmu_common::controller::ControllerFmu<DiffDriveLaw>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

@@ -209,8 +209,9 @@ pub enum CarControllerError {
     },
 }
 
-/// The car-like controller: its estimates, gains and look-ahead distance.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The car-like controller: its estimates, gains and look-ahead distance (serialized as the
+/// 14 estimates in the FMU's order, then `k_p`, `k_v`, `d_look`).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CarController {
     pub params: CarParams,
     pub k_p: f64,

@@ -18,6 +18,7 @@ use crate::{Params, Q, V4};
 use nalgebra::{
     Matrix2x4, Matrix2x6, Matrix4, Matrix6, Matrix6x4, RowVector4, SVector, Vector2, Vector4,
 };
+use serde::{Deserialize, Serialize};
 
 /// `q = [x_F, y_F, phi, gamma, theta_1, theta_2]`.
 pub type Q6 = SVector<f64, 6>;
@@ -28,7 +29,11 @@ pub const Q6_NAMES: [&str; 6] = ["x_F", "y_F", "phi", "gamma", "theta_1", "theta
 /// The car-like platform's parameters: spec §1's masses, inertias, `r` and arm (`b` unused,
 /// `l_G` from F to the platform's centre of mass), the fork's inertia `J_s` and the wheelbase
 /// `l` (F to the rear axle).
-#[derive(Debug, Clone, Copy, PartialEq)]
+///
+/// Serialized as the 14 values in the FMU's order ([`CarParams::to_array`]), like the FMU
+/// tables list them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(into = "[f64; 14]", from = "[f64; 14]")]
 #[allow(non_snake_case)]
 pub struct CarParams {
     pub base: Params,
@@ -37,6 +42,18 @@ pub struct CarParams {
     pub J_s: f64,
     /// From F back to the rear axle (m).
     pub l: f64,
+}
+
+impl From<CarParams> for [f64; 14] {
+    fn from(p: CarParams) -> Self {
+        p.to_array()
+    }
+}
+
+impl From<[f64; 14]> for CarParams {
+    fn from(a: [f64; 14]) -> Self {
+        CarParams::from_array(a)
+    }
 }
 
 impl Default for CarParams {

@@ -1,15 +1,14 @@
 //! `mobman_plant`: the reduced nonholonomic dynamics of the differential-drive mobile
-//! manipulator (Eq. 21) as an FMI 2.0 co-simulation FMU. Thin glue: the physics is
-//! `mobman_model`, the FMI semantics `mobman_fmi2`.
+//! manipulator (Eq. 21) as a Co-Simulation and Model Exchange FMU (FMI 2.0 and 3.0): its
+//! variable table and its model for the plant role of `mobman_fmu_common::plant`.
 
-use mobman_fmi::{variables, Deps, Error, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, ModelInfo, Values, Variable};
+use mobman_fmu_common::plant::{slice_array, Layout, PlantFmu, PlantModel, StepResult};
 use mobman_fmu_common::plant_map::PlantMap;
-use mobman_fmu_common::step;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
-use mobman_model::dynamics::DynamicsError;
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
-use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
-use serde::{Deserialize, Serialize};
+use mobman_model::math::Real;
+use mobman_model::{plant, Params, PlantOutputs, PlantState, Q, V4};
 
 // Exact dependencies on the states (Model Exchange) and inputs, by value reference.
 const V: u32 = Vr::theta_l_dot as u32;
@@ -102,27 +101,29 @@ variables! {
     }
 }
 
-/// The plant map's layout: the 9 states (spec §3.2, in the order of the `der(...)` rows), the
-/// torques; the derivatives, the 18 outputs.
-static MAP: PlantMap = PlantMap {
-    states: &STATES,
-    inputs: Vr::tau_l as u32..Vr::tau_2 as u32 + 1,
-    derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
-    outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+/// The plant's layout: the 9 states (spec §3.2, in the order of the `der(...)` rows), the
+/// torques, the derivatives, the 18 outputs.
+static LAYOUT: Layout = Layout {
+    start: Vr::x_F_start as u32,
+    n_q: 5,
+    max_step: Vr::max_step as u32,
+    map: PlantMap {
+        states: &[
+            Vr::x_F as u32,
+            Vr::y_F as u32,
+            PHI,
+            TH[0],
+            TH[1],
+            V,
+            V + 1,
+            V + 2,
+            V + 3,
+        ],
+        inputs: Vr::tau_l as u32..Vr::tau_2 as u32 + 1,
+        derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
+        outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
+    },
 };
-
-/// The continuous states, in the order of the `der(...)` rows (spec §3.2).
-const STATES: [u32; 9] = [
-    Vr::x_F as u32,
-    Vr::y_F as u32,
-    PHI,
-    TH[0],
-    TH[1],
-    V,
-    V + 1,
-    V + 2,
-    V + 3,
-];
 
 static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
@@ -134,36 +135,16 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The plant: true parameters, the 9 states and the substep.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct Plant {
-    params: Params,
-    state: PlantState,
-    max_step: f64,
-}
+/// The differential-drive platform's plant model (`mobman_model::dynamics`, `integrator`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DiffDrive;
 
-impl Plant {
-    /// Writes the outputs of the current state; a state whose outputs overflow `f64` (torques
-    /// far beyond the physical, integrated without error control) is a failed step, never a NaN
-    /// handed to the importer (found by the fuzzer: 1e9 N m over 1 ms).
-    fn write_outputs(&self, v: &mut Values) -> mobman_fmi::Result {
-        let o = PlantOutputs::new(&self.state, &self.params);
-        if !o.is_finite() {
-            return Err(Error::failed(
-                "the plant's outputs overflow (the torques drove the rates beyond f64's range)",
-            ));
-        }
-        v.set_reals(Vr::x_E, o.x.as_slice());
-        v.set_reals(Vr::x_E_dot, o.x_dot.as_slice());
-        v.set_reals(Vr::phi, &[o.phi, o.theta_1, o.theta_2, o.phi_dot]);
-        v.set_reals(Vr::theta_l_dot, o.v_dot.as_slice());
-        v.set_real(Vr::kinetic_energy, o.kinetic_energy);
-        v.set_real(Vr::constraint_residual, o.constraint_residual);
-        Ok(())
-    }
-}
+impl PlantModel for DiffDrive {
+    type Params = Params;
+    type State = PlantState;
+    const WHAT: &'static str = "plant";
+    const N_STATES: usize = 9;
 
-impl Model for Plant {
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -172,107 +153,60 @@ impl Model for Plant {
         &TABLE
     }
 
-    fn initialize(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        let p = params(v)?;
-        let max_step = step::max_step(v, Vr::max_step)?;
-        let q: [f64; 5] = v.reals(Vr::x_F_start);
-        *self = Plant {
-            params: p,
-            state: PlantState::at_rest(Q::from(q)),
-            max_step,
-        };
-        self.write_outputs(v)
+    fn layout() -> &'static Layout {
+        &LAYOUT
     }
 
-    fn update_outputs(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        // No output depends on the torques; the states may have been set (Model Exchange).
-        self.write_outputs(v)
+    fn params(v: &Values) -> mobman_fmi::Result<Params> {
+        params(v)
     }
 
-    fn do_step(
-        &mut self,
-        v: &mut Values,
-        _t: f64,
-        h: f64,
-        _log: &mut mobman_fmi::Logger,
-    ) -> mobman_fmi::Result {
-        let tau = V4::from(v.reals::<4>(Vr::tau_l));
-        let next = integrator::advance_held(&self.state, h, self.max_step, &tau, &self.params)
-            .map_err(|e| step::step_error(e, "plant", h, tau.as_slice()))?;
-        self.state = next;
-        self.write_outputs(v)
+    fn at_rest(q: &[f64]) -> PlantState {
+        PlantState::at_rest(Q::from_column_slice(q))
     }
 
-    const N_STATES: usize = 9;
-
-    fn states(&self, x: &mut [f64]) {
-        x.copy_from_slice(&self.state_array());
+    fn to_states(s: &PlantState, x: &mut [f64]) {
+        x[..5].copy_from_slice(s.q.as_slice());
+        x[5..].copy_from_slice(s.v_dot.as_slice());
     }
 
-    fn set_states(&mut self, x: &[f64]) -> mobman_fmi::Result {
-        self.state = PlantState {
+    fn from_states(x: &[f64]) -> PlantState {
+        PlantState {
             q: Q::from_column_slice(&x[..5]),
             v_dot: V4::from_column_slice(&x[5..]),
-        };
-        Ok(())
+        }
     }
 
-    fn derivatives(&self, v: &Values, dx: &mut [f64]) -> mobman_fmi::Result {
-        let tau = v.reals::<4>(Vr::tau_l);
-        let (der, _) = mobman_model::plant::evaluate(&self.state_array(), &tau, &self.params)
-            .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))?;
-        dx.copy_from_slice(&der);
-        Ok(())
+    fn advance(
+        s: &PlantState,
+        h: f64,
+        max_step: f64,
+        tau: &[f64],
+        p: &Params,
+    ) -> StepResult<PlantState> {
+        integrator::advance_held(s, h, max_step, &V4::from_column_slice(tau), p)
     }
 
-    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+    fn outputs(s: &PlantState, p: &Params, out: &mut [f64]) {
+        out.copy_from_slice(&PlantOutputs::new(s, p).to_array());
+    }
 
-    /// Exact, by one evaluation of the plant map with dual numbers (forward mode).
-    fn directional_derivative(
-        &self,
-        v: &Values,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> mobman_fmi::Result {
-        let tau = v.reals::<4>(Vr::tau_l);
-        let params = &self.params;
-        MAP.directional_derivative(
-            &self.state_array(),
-            &tau,
-            unknowns,
-            knowns,
-            dv_known,
-            dv_unknown,
-            |x, u| {
-                let (der, out) = mobman_model::plant::evaluate(
-                    x.try_into().expect("the states"),
-                    u.try_into().expect("4 torques"),
-                    params,
-                )?;
-                Ok::<_, DynamicsError>(der.into_iter().chain(out).collect())
-            },
-        )
+    fn evaluate<T: Real>(
+        x: &[T],
+        tau: &[T],
+        p: &Params,
+        der: &mut [T],
+        out: &mut [T],
+    ) -> StepResult<()> {
+        let (d, o) = plant::evaluate(slice_array(x), slice_array(tau), p)?;
+        der.copy_from_slice(&d);
+        out.copy_from_slice(&o);
+        Ok(())
     }
 }
 
-impl Plant {
-    fn state_array(&self) -> [f64; 9] {
-        let (q, v) = (&self.state.q, &self.state.v_dot);
-        std::array::from_fn(|i| if i < 5 { q[i] } else { v[i - 5] })
-    }
-}
+/// The plant FMU.
+pub type Plant = PlantFmu<DiffDrive>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");
