@@ -17,6 +17,7 @@ figures bit for bit, because a run depends only on its task: the instances are r
   only the tasks not already there.
 """
 
+import atexit
 import hashlib
 import json
 import logging
@@ -155,6 +156,9 @@ def _runner_for(blob, step):
         where = Path(tempfile.mkdtemp(prefix="mobman_worker_"))
         for name, data in blob["files"].items():
             (where / name).write_bytes(data)
+        if not _RUNNERS:
+            # A worker's runners unpack FMUs into temporary folders: remove them when it ends.
+            atexit.register(cleanup_runners)
         runner = _RUNNERS[key] = Runner(fmus=where, step=step, platform=blob["platform"])
     return runner
 
@@ -316,7 +320,8 @@ def figures(records):
 
 
 def cleanup_runners():
-    """Frees this process's runners and their unpacked files (tests; a worker's end)."""
+    """Frees this process's runners and their unpacked files (registered to run when the
+    process ends)."""
     for runner in _RUNNERS.values():
         where = Path(runner.loop.paths["plant"]).parent
         runner.close()

@@ -1,6 +1,7 @@
 //! `mobman_car_controller`: the look-ahead model-based controller of the car-like platform
-//! (spec §8: the paper's Eqs. 22-24 on the output `[E, P]`) as a co-simulation FMU (FMI 2.0 and
-//! 3.0), with its own parameter estimates. Direct feedthrough: the torques answer the inputs set
+//! (spec §8: the paper's Eqs. 22-24 on the output `[E, P]`) as a Co-Simulation FMU (FMI 2.0 and
+//! 3.0), with its own parameter estimates: its variable table and its law for the controller
+//! role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};

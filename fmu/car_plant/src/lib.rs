@@ -1,7 +1,7 @@
 //! `mobman_car_plant`: the reduced nonholonomic dynamics of the car-like (tricycle) mobile
-//! manipulator (spec §8) as a co-simulation and model-exchange FMU (FMI 2.0 and 3.0). Thin
-//! glue: the physics is `mobman_model::car_dynamics` and `car_plant`, the FMI semantics the
-//! shared layer.
+//! manipulator (spec §8) as a Co-Simulation and Model Exchange FMU (FMI 2.0 and 3.0): its
+//! variable table and its model (`mobman_model::car_dynamics`, `car_plant`) for the plant role
+//! of `mobman_fmu_common::plant`.
 
 use mobman_fmi::{variables, Deps, ModelInfo, Values, Variable};
 use mobman_fmu_common::plant::{slice_array, Layout, PlantFmu, PlantModel, StepResult};

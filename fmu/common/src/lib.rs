@@ -1,6 +1,7 @@
-//! Glue shared by the plant and controller FMUs: the 13 model parameters (spec §1), or the car
-//! platform's 14 (spec §8), as the first rows of their variable tables, read back as one
-//! `Params` or `CarParams`.
+//! What the plant and controller FMUs share: the role adapters ([`plant::PlantFmu`],
+//! [`controller::ControllerFmu`]), which implement the core's `Model` once for every platform,
+//! and the 13 model parameters (spec §1), or the car platform's 14 (spec §8), as the first rows
+//! of their variable tables, read back as one `Params` or `CarParams`.
 
 pub mod controller;
 pub mod plant;

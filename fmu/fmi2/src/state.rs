@@ -6,7 +6,7 @@ use mobman_fmi::state::{mask, Call as CoreCall, FsmState, Interface, ANY_BUT_FAT
 
 macro_rules! calls {
     ($($c:ident),* $(,)?) => {
-        /// Every instance-level call of the co-simulation API.
+        /// Every instance-level call of the FMI 2.0 API (Co-Simulation and Model Exchange).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Call { $($c),* }
 

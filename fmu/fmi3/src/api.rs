@@ -181,7 +181,8 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
     _early_return_allowed: fmi3Boolean,
-    required_intermediate: *const fmi3ValueReference,
+    // Only the count matters: any required variable is refused.
+    _required_intermediate: *const fmi3ValueReference,
     n_required_intermediate: usize,
     env: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
@@ -202,7 +203,6 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                  provides no intermediate updates (providesIntermediateUpdate=\"false\")"
             ));
         }
-        let _ = required_intermediate;
         Ok(())
     };
     unsafe {
