@@ -11,9 +11,12 @@ use crate::Status;
 use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Which front-end a pointer belongs to: part of every tag.
+/// What the core needs of a front-end: which edition a pointer belongs to (part of every tag)
+/// and the identity of a model in that edition (the GUID, the instantiation token), which a
+/// serialized FMU state carries.
 pub trait Edition: Call {
     const EDITION: u8;
+    fn token<M: Model>() -> String;
 }
 
 /// The text of a caught panic.

@@ -4,7 +4,7 @@
 //! quantities. Each function refuses before it changes anything.
 
 use crate::error::{Error, Kind, Result};
-use crate::guard::Edition;
+use crate::guard::{self, Edition};
 use crate::instance::{tag, Core, Instance, StateBox};
 use crate::logger::Logger;
 use crate::model::{Model, Values};
@@ -656,4 +656,90 @@ pub fn no_event_indicators(n: usize) -> Result {
         Kind::BadValue,
         format!("ni = {n}, but this FMU has no event indicators"),
     ))
+}
+
+// ---- the FMU-state group, as both standards define it ---------------------------------------
+// Each front-end's exported function checks its instance through the guard and calls one of
+// these with its edition (`C`, whose `token` names the model in a serialized state).
+
+/// `fmi2GetFMUstate` / `fmi3GetFMUState`: a copy of the instance's core into `*s` (a new state,
+/// or the one `*s` holds, overwritten).
+///
+/// # Safety
+/// `s` is the importer's pointer: checked for NULL, and `*s` for a state of this FMU.
+pub unsafe fn get_fmu_state<M: Model, C: Edition>(
+    inst: &mut Instance<M>,
+    call: C,
+    s: *mut *mut c_void,
+) -> Result {
+    inst.log.call(call.name());
+    unsafe { store_state::<M, C>(s, inst.core.clone()) }
+}
+
+/// `fmi2SetFMUstate` / `fmi3SetFMUState`: the instance continues from `s`.
+///
+/// # Safety
+/// As for [`get_fmu_state`].
+pub unsafe fn set_fmu_state<M: Model, C: Edition>(
+    inst: &mut Instance<M>,
+    call: C,
+    s: *mut c_void,
+) -> Result {
+    inst.log.call(call.name());
+    unsafe { restore_state::<M, C>(inst, s) }
+}
+
+/// `fmi2FreeFMUstate` / `fmi3FreeFMUState`.
+///
+/// # Safety
+/// As for [`get_fmu_state`].
+pub unsafe fn free_fmu_state<M: Model, C: Edition>(
+    inst: &mut Instance<M>,
+    call: C,
+    s: *mut *mut c_void,
+) -> Result {
+    inst.log.call(call.name());
+    unsafe { free_state::<M, C>(s) }
+}
+
+/// `fmi2SerializedFMUstateSize` / `fmi3SerializedFMUStateSize`, into `*size`.
+///
+/// # Safety
+/// As for [`get_fmu_state`]; `size` is checked for NULL.
+pub unsafe fn serialized_fmu_state_size<M: Model, C: Edition>(
+    s: *mut c_void,
+    size: *mut usize,
+) -> Result {
+    let b = unsafe { state_box::<M, C>(s)? };
+    let n = serialize::to_bytes(&b.core, &C::token::<M>())?.len();
+    unsafe { guard::put(size, "size", n) }
+}
+
+/// `fmi2SerializeFMUstate` / `fmi3SerializeFMUState`: the checked bytes of `s` into `bytes`.
+///
+/// # Safety
+/// As for [`get_fmu_state`]; `bytes` is checked for NULL and must hold `size` bytes.
+pub unsafe fn serialize_fmu_state<M: Model, C: Edition>(
+    s: *mut c_void,
+    bytes: *mut u8,
+    size: usize,
+) -> Result {
+    let b = unsafe { state_box::<M, C>(s)? };
+    let out = unsafe { guard::slice_mut(bytes, size, "serializedState")? };
+    serialize_into(&b.core, &C::token::<M>(), out)
+}
+
+/// `fmi2DeSerializeFMUstate` / `fmi3DeserializeFMUState`: a state from `size` bytes, refused
+/// unless they are exactly what this FMU (model and edition) wrote.
+///
+/// # Safety
+/// `bytes` is checked for NULL and must hold `size` bytes; `s` as for [`get_fmu_state`].
+pub unsafe fn deserialize_fmu_state<M: Model, C: Edition>(
+    bytes: *const u8,
+    size: usize,
+    s: *mut *mut c_void,
+) -> Result {
+    let data = unsafe { guard::slice(bytes, size, "serializedState")? };
+    let core = serialize::from_bytes::<M>(data, &C::token::<M>())?;
+    unsafe { store_state::<M, C>(s, core) }
 }

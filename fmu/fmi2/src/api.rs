@@ -504,26 +504,26 @@ pub unsafe fn get_real_output_derivatives<M: Model>(
     })
 }
 
-// ---- FMU state ---------------------------------------------------------------------------
+// ---- FMU state (the core's group) -------------------------------------------------------
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    entry::<M>(c, Call::GetFMUstate, |inst| {
-        inst.log.call("fmi2GetFMUstate");
-        unsafe { ops::store_state::<M, Call>(s, inst.core.clone()) }
+    let call = Call::GetFMUstate;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::get_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    entry::<M>(c, Call::SetFMUstate, |inst| {
-        inst.log.call("fmi2SetFMUstate");
-        unsafe { ops::restore_state::<M, Call>(inst, s) }
+    let call = Call::SetFMUstate;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::set_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    entry::<M>(c, Call::FreeFMUstate, |inst| {
-        inst.log.call("fmi2FreeFMUstate");
-        unsafe { ops::free_state::<M, Call>(s) }
+    let call = Call::FreeFMUstate;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::free_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
@@ -532,10 +532,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     s: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    entry::<M>(c, Call::SerializedFMUstateSize, |_| {
-        let b = unsafe { ops::state_box::<M, Call>(s)? };
-        let n = mobman_fmi::serialize::to_bytes(&b.core, &crate::xml::guid::<M>())?.len();
-        unsafe { put(size, "size", n) }
+    entry::<M>(c, Call::SerializedFMUstateSize, |_| unsafe {
+        ops::serialized_fmu_state_size::<M, Call>(s, size)
     })
 }
 
@@ -545,10 +543,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    entry::<M>(c, Call::SerializeFMUstate, |_| {
-        let b = unsafe { ops::state_box::<M, Call>(s)? };
-        let out = unsafe { slice_mut(bytes as *mut u8, size, "serializedState")? };
-        ops::serialize_into(&b.core, &crate::xml::guid::<M>(), out)
+    entry::<M>(c, Call::SerializeFMUstate, |_| unsafe {
+        ops::serialize_fmu_state::<M, Call>(s, bytes as *mut u8, size)
     })
 }
 
@@ -558,9 +554,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     s: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    entry::<M>(c, Call::DeSerializeFMUstate, |_| {
-        let data = unsafe { slice(bytes as *const u8, size, "serializedState")? };
-        let core = mobman_fmi::serialize::from_bytes::<M>(data, &crate::xml::guid::<M>())?;
-        unsafe { ops::store_state::<M, Call>(s, core) }
+    entry::<M>(c, Call::DeSerializeFMUstate, |_| unsafe {
+        ops::deserialize_fmu_state::<M, Call>(bytes as *const u8, size, s)
     })
 }

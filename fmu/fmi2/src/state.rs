@@ -198,4 +198,8 @@ impl CoreCall for Call {
 
 impl mobman_fmi::guard::Edition for Call {
     const EDITION: u8 = 2;
+
+    fn token<M: mobman_fmi::Model>() -> String {
+        crate::xml::guid::<M>()
+    }
 }

@@ -463,26 +463,26 @@ pub unsafe fn get_variable_dependencies<M: Model>(
     })
 }
 
-// ---- FMU state ---------------------------------------------------------------------------
+// ---- FMU state (the core's group) -------------------------------------------------------
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-    entry::<M>(c, Call::GetFMUState, |inst| {
-        inst.log.call("fmi3GetFMUState");
-        unsafe { ops::store_state::<M, Call>(s, inst.core.clone()) }
+    let call = Call::GetFMUState;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::get_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi3Instance, s: fmi3FMUState) -> fmi3Status {
-    entry::<M>(c, Call::SetFMUState, |inst| {
-        inst.log.call("fmi3SetFMUState");
-        unsafe { ops::restore_state::<M, Call>(inst, s) }
+    let call = Call::SetFMUState;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::set_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
-    entry::<M>(c, Call::FreeFMUState, |inst| {
-        inst.log.call("fmi3FreeFMUState");
-        unsafe { ops::free_state::<M, Call>(s) }
+    let call = Call::FreeFMUState;
+    entry::<M>(c, call, |inst| unsafe {
+        ops::free_fmu_state::<M, Call>(inst, call, s)
     })
 }
 
@@ -491,11 +491,8 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     s: fmi3FMUState,
     size: *mut usize,
 ) -> fmi3Status {
-    entry::<M>(c, Call::SerializedFMUStateSize, |_| {
-        let b = unsafe { ops::state_box::<M, Call>(s)? };
-        let token = crate::xml::instantiation_token::<M>();
-        let n = mobman_fmi::serialize::to_bytes(&b.core, &token)?.len();
-        unsafe { put(size, "size", n) }
+    entry::<M>(c, Call::SerializedFMUStateSize, |_| unsafe {
+        ops::serialized_fmu_state_size::<M, Call>(s, size)
     })
 }
 
@@ -505,10 +502,8 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi3Byte,
     size: usize,
 ) -> fmi3Status {
-    entry::<M>(c, Call::SerializeFMUState, |_| {
-        let b = unsafe { ops::state_box::<M, Call>(s)? };
-        let out = unsafe { slice_mut(bytes, size, "serializedState")? };
-        ops::serialize_into(&b.core, &crate::xml::instantiation_token::<M>(), out)
+    entry::<M>(c, Call::SerializeFMUState, |_| unsafe {
+        ops::serialize_fmu_state::<M, Call>(s, bytes, size)
     })
 }
 
@@ -518,11 +513,8 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     s: *mut fmi3FMUState,
 ) -> fmi3Status {
-    entry::<M>(c, Call::DeserializeFMUState, |_| {
-        let data = unsafe { slice(bytes, size, "serializedState")? };
-        let token = crate::xml::instantiation_token::<M>();
-        let core = mobman_fmi::serialize::from_bytes::<M>(data, &token)?;
-        unsafe { ops::store_state::<M, Call>(s, core) }
+    entry::<M>(c, Call::DeserializeFMUState, |_| unsafe {
+        ops::deserialize_fmu_state::<M, Call>(bytes, size, s)
     })
 }
 

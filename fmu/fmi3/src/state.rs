@@ -247,4 +247,8 @@ impl CoreCall for Call {
 
 impl mobman_fmi::guard::Edition for Call {
     const EDITION: u8 = 3;
+
+    fn token<M: mobman_fmi::Model>() -> String {
+        crate::xml::instantiation_token::<M>()
+    }
 }
