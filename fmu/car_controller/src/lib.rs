@@ -5,37 +5,18 @@
 //! at the same communication point.
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{ControlLaw, ControllerFmu, Layout};
-use mobman_fmu_common::plant::slice_array;
+use mobman_fmu_common::controller::{rows, ControllerFmu, ControllerTable, Layout};
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
-use mobman_model::car_control::{split_inputs, CarController, D_LOOK_DEFAULT};
-use mobman_model::controller::{DAMPING_THRESHOLD, GAIN_RANGE};
-use mobman_model::math::Real;
+use mobman_model::car_control::{CarController, D_LOOK_DEFAULT};
+use mobman_model::controller::GAIN_RANGE;
 use mobman_model::params::LENGTH_RANGE;
 
 /// Number of inputs: the car plant's 17 measured outputs, 12 reference rows, 3 of `beta_d`.
 const N_INPUTS: usize = 32;
 
-/// Every input: the torques depend on all of them.
-const ALL_INPUTS: &[u32] = &{
-    let mut a = [0u32; N_INPUTS];
-    let mut i = 0;
-    while i < N_INPUTS {
-        a[i] = Vr::x_E as u32 + i as u32;
-        i += 1;
-    }
-    a
-};
-/// Every parameter and input: what the initial torques depend on.
-const ALL_KNOWNS: &[u32] = &{
-    let mut a = [0u32; N_INPUTS + 17];
-    let mut i = 0;
-    while i < a.len() {
-        a[i] = i as u32;
-        i += 1;
-    }
-    a
-};
+/// Every input: the torques depend on all of them; initially on every parameter too.
+const ALL_INPUTS: &[u32] = &rows::<N_INPUTS>(Vr::x_E as u32);
+const ALL_KNOWNS: &[u32] = &rows::<{ N_INPUTS + 17 }>(0);
 const _: () = assert!(
     Vr::x_E as u32 == 17 && Vr::beta_ddot_d as u32 == 17 + N_INPUTS as u32 - 1,
     "parameters are rows 0..17, inputs 17..49"
@@ -53,24 +34,23 @@ const fn pair(a: Vr, b: Vr) -> Deps {
     })
 }
 /// P's error depends on F and beta, measured and desired.
-const P_DEPS: &[u32] = &[
+const F: [u32; 4] = [
     Vr::x_F as u32,
     Vr::y_F as u32,
-    Vr::phi as u32,
-    Vr::gamma as u32,
     Vr::x_F_d as u32,
     Vr::y_F_d as u32,
-    Vr::beta_d as u32,
 ];
+const BETA: [u32; 3] = [Vr::phi as u32, Vr::gamma as u32, Vr::beta_d as u32];
+const P_DEPS: &[u32] = &[F[0], F[1], BETA[0], BETA[1], F[2], F[3], BETA[2]];
 const P_INITIAL: &[u32] = &[
     Vr::d_look as u32,
-    Vr::x_F as u32,
-    Vr::y_F as u32,
-    Vr::phi as u32,
-    Vr::gamma as u32,
-    Vr::x_F_d as u32,
-    Vr::y_F_d as u32,
-    Vr::beta_d as u32,
+    F[0],
+    F[1],
+    BETA[0],
+    BETA[1],
+    F[2],
+    F[3],
+    BETA[2],
 ];
 
 variables! {
@@ -124,43 +104,30 @@ variables! {
     }
 }
 
-static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
+const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_car_controller",
     model_name: "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
     description: "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The car-like platform's look-ahead controller (`mobman_model::car_control`).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct CarLaw;
-
-static LAYOUT: Layout = Layout {
+const LAYOUT: Layout = Layout {
     inputs: Vr::x_E as u32..Vr::x_E as u32 + N_INPUTS as u32,
     outputs: Vr::tau_w as u32..Vr::det_J as u32 + 1,
     torques: 4,
 };
 
-/// The elbow angle's place among the inputs.
-const THETA_2: usize = (Vr::theta_2 as u32 - Vr::x_E as u32) as usize;
+/// The table over the car-like platform's look-ahead law (`mobman_model::car_control`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Table;
 
-impl ControlLaw for CarLaw {
+impl ControllerTable for Table {
     type Law = CarController;
-    const WHAT: &'static str = "car controller";
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &TABLE
-    }
-
-    fn layout() -> &'static Layout {
-        &LAYOUT
-    }
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = &TABLE;
+    const LAYOUT: &'static Layout = &LAYOUT;
 
     fn law(v: &Values) -> Result<CarController> {
         let p = car_params(v).map_err(|e| e.context("estimate"))?;
@@ -173,36 +140,10 @@ impl ControlLaw for CarLaw {
         c.validate().map_err(|e| Error::refused(e.to_string()))?;
         Ok(c)
     }
-
-    fn outputs<T: Real>(c: &CarController, u: &[T], out: &mut [T]) -> Result<bool> {
-        let (m, r) = split_inputs(slice_array(u));
-        let near = mobman_model::math::sin(m.q[5].value()).abs() < DAMPING_THRESHOLD;
-        let o = c.control(&m, &r).map_err(|e| {
-            Error::refused(format!(
-                "no torques: {e} (theta_2 = {} rad)",
-                m.q[5].value()
-            ))
-        })?;
-        out[..4].copy_from_slice(o.tau.as_slice());
-        out[4..8].copy_from_slice(o.e.as_slice());
-        out[8..10].copy_from_slice(&o.e_f);
-        out[10] = o.det_j;
-        Ok(near)
-    }
-
-    fn warning(_c: &CarController, u: &[f64], _out: &[f64], t: f64) -> String {
-        format!(
-            "t = {t}: |sin theta_2| = {:.3e} is below {DAMPING_THRESHOLD} (theta_2 = {} rad): \
-             the arm is near its singularity, where det J = d_look r l_1 l_2 sin(theta_2) \
-             vanishes and the torques grow without bound (warned once)",
-            mobman_model::math::sin(u[THETA_2]).abs(),
-            u[THETA_2],
-        )
-    }
 }
 
 /// The car controller FMU.
-pub type CarControllerFmu = ControllerFmu<CarLaw>;
+pub type CarControllerFmu = ControllerFmu<Table>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

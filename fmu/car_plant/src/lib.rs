@@ -3,15 +3,11 @@
 //! variable table and its model (`mobman_model::car_dynamics`, `car_plant`) for the plant role
 //! of `mobman_fmu_common::plant`.
 
-use mobman_fmi::{variables, Deps, ModelInfo, Values, Variable};
-use mobman_fmu_common::plant::{slice_array, Layout, PlantFmu, PlantModel, StepResult};
+use mobman_fmi::{variables, Deps, ModelInfo, Variable};
+use mobman_fmu_common::plant::{on_state, Layout, PlantFmu, PlantTable};
 use mobman_fmu_common::plant_map::PlantMap;
-use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
-use mobman_model::car_dynamics::{CarParams, Q6};
-use mobman_model::car_plant::{self, CarOutputs, CarState};
+use mobman_fmu_common::{car_table, N_CAR_PARAMS};
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
-use mobman_model::math::Real;
-use mobman_model::V4;
 
 // Exact dependencies on the states (Model Exchange) and inputs, by value reference.
 const PHI: u32 = Vr::phi as u32;
@@ -25,6 +21,7 @@ const E_Y: &[u32] = &[Vr::y_F as u32, PHI, TH[0], TH[1]];
 // E's velocity: F's rolling, the heading's turning, the joints (not gamma_dot).
 const E_RATE: &[u32] = &[PHI, GAMMA, TH[0], TH[1], V, V + 2, V + 3];
 const ENERGY: &[u32] = &[GAMMA, TH[0], TH[1], V, V + 1, V + 2, V + 3];
+const TAU: u32 = Vr::tau_w as u32;
 const ACCELERATION: &[u32] = &[
     GAMMA,
     TH[0],
@@ -33,24 +30,26 @@ const ACCELERATION: &[u32] = &[
     V + 1,
     V + 2,
     V + 3,
-    Vr::tau_w as u32,
-    Vr::tau_g as u32,
-    Vr::tau_1 as u32,
-    Vr::tau_2 as u32,
+    TAU,
+    TAU + 1,
+    TAU + 2,
+    TAU + 3,
+];
+/// The continuous states, in the order of the `der(...)` rows: `q`, then `v`.
+const STATES: &[u32] = &[
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    PHI,
+    GAMMA,
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
 ];
 const fn own(vr: Vr) -> Deps {
-    Deps::On(match vr {
-        Vr::x_F => &[Vr::x_F as u32],
-        Vr::y_F => &[Vr::y_F as u32],
-        Vr::phi => &[PHI],
-        Vr::gamma => &[GAMMA],
-        Vr::theta_1 => &[TH[0]],
-        Vr::theta_2 => &[TH[1]],
-        Vr::omega => &[V],
-        Vr::gamma_dot => &[V + 1],
-        Vr::theta_1_dot => &[V + 2],
-        _ => &[V + 3],
-    })
+    on_state(STATES, vr as u32)
 }
 
 /// What E's initial position depends on: the arm's lengths and the start pose.
@@ -120,110 +119,39 @@ variables! {
 
 /// The car plant's layout: the 10 states (in the order of the `der(...)` rows), the torques;
 /// the derivatives, the 19 outputs.
-static LAYOUT: Layout = Layout {
+const LAYOUT: Layout = Layout {
     start: Vr::x_F_start as u32,
-    n_q: 6,
     max_step: Vr::max_step as u32,
     map: PlantMap {
-        states: &[
-            Vr::x_F as u32,
-            Vr::y_F as u32,
-            PHI,
-            GAMMA,
-            TH[0],
-            TH[1],
-            V,
-            V + 1,
-            V + 2,
-            V + 3,
-        ],
+        states: STATES,
         inputs: Vr::tau_w as u32..Vr::tau_2 as u32 + 1,
         derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
         outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
     },
 };
 
-static TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
+const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_car_plant",
     model_name: "mobman car plant: car-like (tricycle) mobile manipulator",
     description: "Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos & Poulakakis, who plan it but give no dynamics)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The car-like platform's plant model (`mobman_model::car_dynamics`, `car_plant`).
+/// The table over the platform's physics.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct CarLike;
+pub struct Table;
 
-impl PlantModel for CarLike {
-    type Params = CarParams;
-    type State = CarState;
-    const WHAT: &'static str = "car plant";
-    const N_STATES: usize = 10;
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &TABLE
-    }
-
-    fn layout() -> &'static Layout {
-        &LAYOUT
-    }
-
-    fn params(v: &Values) -> mobman_fmi::Result<CarParams> {
-        car_params(v)
-    }
-
-    fn at_rest(q: &[f64]) -> CarState {
-        CarState::at_rest(Q6::from_column_slice(q))
-    }
-
-    fn to_states(s: &CarState, x: &mut [f64]) {
-        x[..6].copy_from_slice(s.q.as_slice());
-        x[6..].copy_from_slice(s.v.as_slice());
-    }
-
-    fn from_states(x: &[f64]) -> CarState {
-        CarState {
-            q: Q6::from_column_slice(&x[..6]),
-            v: V4::from_column_slice(&x[6..]),
-        }
-    }
-
-    fn advance(
-        s: &CarState,
-        h: f64,
-        max_step: f64,
-        tau: &[f64],
-        p: &CarParams,
-    ) -> StepResult<CarState> {
-        car_plant::advance_held(s, h, max_step, &V4::from_column_slice(tau), p)
-    }
-
-    fn outputs(s: &CarState, p: &CarParams, out: &mut [f64]) {
-        out.copy_from_slice(&CarOutputs::new(s, p).to_array());
-    }
-
-    fn evaluate<T: Real>(
-        x: &[T],
-        tau: &[T],
-        p: &CarParams,
-        der: &mut [T],
-        out: &mut [T],
-    ) -> StepResult<()> {
-        let (d, o) = car_plant::evaluate(slice_array(x), slice_array(tau), p)?;
-        der.copy_from_slice(&d);
-        out.copy_from_slice(&o);
-        Ok(())
-    }
+impl PlantTable for Table {
+    type Dynamics = mobman_model::car_plant::CarLike;
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = &TABLE;
+    const LAYOUT: &'static Layout = &LAYOUT;
 }
 
-/// The car plant FMU.
-pub type CarPlant = PlantFmu<CarLike>;
+/// The FMU.
+pub type CarPlant = PlantFmu<Table>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

@@ -1,15 +1,27 @@
 //! The controller role: what a controller is for FMI, written once for every platform. A
-//! platform gives its control law ([`ControlLaw`]: the law from the table's estimates and gains,
-//! its outputs for any scalar, its warning near a singularity) and its table;
-//! [`ControllerFmu`] is then a Co-Simulation FMU with direct feedthrough and exact directional
-//! derivatives.
+//! platform gives its control law (`mobman_model::controller::ControlMap`: its outputs for any
+//! scalar, its warning near a singularity) and its table ([`ControllerTable`], with how the law
+//! is made from the table's estimates and gains); [`ControllerFmu`] is then a Co-Simulation FMU
+//! with direct feedthrough and exact directional derivatives.
 
 use mobman_fmi::{Error, Kind, Logger, Model, ModelInfo, Result, Values, Variable};
-use mobman_model::math::{Dual, Real};
-use serde::de::DeserializeOwned;
+use mobman_model::controller::ControlMap;
+use mobman_model::math::Dual;
 use serde::{Deserialize, Serialize};
 use std::fmt::Debug;
 use std::ops::Range;
+
+/// `[first, first + 1, ..., first + N - 1]`: the value references of `N` consecutive rows
+/// (a controller's torques depend on every input, initially on every parameter and input).
+pub const fn rows<const N: usize>(first: u32) -> [u32; N] {
+    let mut a = [0u32; N];
+    let mut i = 0;
+    while i < N {
+        a[i] = first + i as u32;
+        i += 1;
+    }
+    a
+}
 
 /// The most inputs a controller may have (stack buffers of the adapter).
 pub const MAX_INPUTS: usize = 64;
@@ -26,35 +38,26 @@ pub struct Layout {
     pub torques: usize,
 }
 
-/// A platform's control law as the controller role needs it.
-pub trait ControlLaw: Debug + Clone + Default + 'static {
-    /// The law with its estimates and gains (the FMU's state).
-    type Law: Debug + Clone + Copy + Serialize + DeserializeOwned;
-    /// What messages call it (`"controller"`, `"car controller"`).
-    const WHAT: &'static str;
-
-    fn info() -> &'static ModelInfo;
-    fn variables() -> &'static [Variable];
-    fn layout() -> &'static Layout;
-
+/// A controller FMU's own part: its table, where the role's variables sit in it, and how its
+/// law is made from the table's estimates and gains (`mobman_model::controller::ControlMap`).
+pub trait ControllerTable: Debug + Clone + Default + 'static {
+    type Law: ControlMap;
+    const INFO: &'static ModelInfo;
+    const VARIABLES: &'static [Variable];
+    const LAYOUT: &'static Layout;
     /// The law of the table's estimates and gains, validated.
     fn law(v: &Values) -> Result<Self::Law>;
-    /// The outputs at the inputs `u`, in the table's order, into `out`, for any scalar (dual
-    /// numbers give the exact derivatives); `true` when the arm is near its singularity.
-    fn outputs<T: Real>(law: &Self::Law, u: &[T], out: &mut [T]) -> Result<bool>;
-    /// What the warning near the singularity says, at `t`, inputs `u` and outputs `out`.
-    fn warning(law: &Self::Law, u: &[f64], out: &[f64], t: f64) -> String;
 }
 
 /// A controller FMU of law `C`: the law once initialized, and whether it has warned.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct ControllerFmu<C: ControlLaw> {
+pub struct ControllerFmu<C: ControllerTable> {
     law: Option<C::Law>,
     warned: bool,
 }
 
-impl<C: ControlLaw> Default for ControllerFmu<C> {
+impl<C: ControllerTable> Default for ControllerFmu<C> {
     fn default() -> Self {
         ControllerFmu {
             law: None,
@@ -63,14 +66,14 @@ impl<C: ControlLaw> Default for ControllerFmu<C> {
     }
 }
 
-impl<C: ControlLaw> ControllerFmu<C> {
+impl<C: ControllerTable> ControllerFmu<C> {
     fn law(&self) -> Result<C::Law> {
         self.law
-            .ok_or_else(|| Error::failed(format!("the {} is not initialized", C::WHAT)))
+            .ok_or_else(|| Error::failed(format!("the {} is not initialized", C::Law::WHAT)))
     }
 
     fn inputs(v: &Values) -> ([f64; MAX_INPUTS], usize) {
-        let inputs = &C::layout().inputs;
+        let inputs = &C::LAYOUT.inputs;
         let mut u = [0.0; MAX_INPUTS];
         for (i, vr) in inputs.clone().enumerate() {
             u[i] = v.real(vr);
@@ -81,16 +84,17 @@ impl<C: ControlLaw> ControllerFmu<C> {
     fn compute(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
         let law = self.law()?;
         let (u, n) = Self::inputs(v);
-        let outputs = &C::layout().outputs;
+        let outputs = &C::LAYOUT.outputs;
         let mut out = [0.0; MAX_OUTPUTS];
         let out = &mut out[..outputs.len()];
-        let near_singular =
-            C::outputs(&law, &u[..n], out).map_err(|e| e.context(format!("t = {t}")))?;
+        let near_singular = law
+            .outputs(&u[..n], out)
+            .map_err(|e| Error::refused(format!("t = {t}: {e}")))?;
         if near_singular && !self.warned {
             self.warned = true;
-            log.warning(&C::warning(&law, &u[..n], out, t));
+            log.warning(&law.warning(&u[..n], out, t));
         }
-        let tau = &out[..C::layout().torques];
+        let tau = &out[..C::LAYOUT.torques];
         if !tau.iter().all(|x| x.is_finite()) {
             return Err(Error::refused(format!(
                 "the torques are not finite at t = {t}: {tau:?}"
@@ -101,13 +105,13 @@ impl<C: ControlLaw> ControllerFmu<C> {
     }
 }
 
-impl<C: ControlLaw> Model for ControllerFmu<C> {
+impl<C: ControllerTable> Model for ControllerFmu<C> {
     fn info() -> &'static ModelInfo {
-        C::info()
+        C::INFO
     }
 
     fn variables() -> &'static [Variable] {
-        C::variables()
+        C::VARIABLES
     }
 
     fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
@@ -140,7 +144,7 @@ impl<C: ControlLaw> Model for ControllerFmu<C> {
         dv_unknown: &mut [f64],
     ) -> Result {
         let law = self.law()?;
-        let layout = C::layout();
+        let layout = C::LAYOUT;
         let (u, n) = Self::inputs(v);
         let mut seeded: Vec<Dual> = u[..n].iter().map(|&x| Dual::new(x, 0.0)).collect();
         for (&vr, &d) in knowns.iter().zip(dv_known) {
@@ -148,7 +152,8 @@ impl<C: ControlLaw> Model for ControllerFmu<C> {
             seeded[i].eps += d;
         }
         let mut out = vec![Dual::from(0.0); layout.outputs.len()];
-        C::outputs(&law, &seeded, &mut out).map_err(|e| e.context("no derivatives"))?;
+        law.outputs(&seeded, &mut out)
+            .map_err(|e| Error::refused(format!("no derivatives: {e}")))?;
         for (o, &vr) in dv_unknown.iter_mut().zip(unknowns) {
             *o = out[index(&layout.outputs, vr, "an output")?].eps;
         }

@@ -118,6 +118,23 @@ pub const fn car_table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
 pub const N_CAR_PARAMS: u32 = 14;
 
 /// The car-like parameters as currently set, validated (refused naming the parameter at fault).
+/// A parameter set read from the first rows of a table and validated.
+pub trait TableParams: Sized {
+    fn read(v: &Values) -> Result<Self, Error>;
+}
+
+impl TableParams for Params {
+    fn read(v: &Values) -> Result<Self, Error> {
+        params(v)
+    }
+}
+
+impl TableParams for CarParams {
+    fn read(v: &Values) -> Result<Self, Error> {
+        car_params(v)
+    }
+}
+
 pub fn car_params(v: &Values) -> Result<CarParams, Error> {
     let p = CarParams::from_array(v.reals::<14>(0u32));
     p.validate()

@@ -1,24 +1,30 @@
 //! The plant role: what a plant is for FMI, written once for every platform. A platform gives
-//! its model ([`PlantModel`]: parameters, state, the held-torque step, the outputs, the map of
-//! states and torques for any scalar) and its table; [`PlantFmu`] is then a Co-Simulation and
-//! Model Exchange FMU with exact directional derivatives.
+//! its physics (`mobman_model::plant::PlantDynamics`: parameters, state, the held-torque step,
+//! the outputs, the map of states and torques for any scalar) and its table ([`PlantTable`]);
+//! [`PlantFmu`] is then a Co-Simulation and Model Exchange FMU with exact directional
+//! derivatives.
 
 use crate::plant_map::PlantMap;
 use crate::step;
+use crate::TableParams;
 use mobman_fmi::{Error, Logger, Model, ModelInfo, Result, Values, Variable};
 use mobman_model::dynamics::DynamicsError;
-use mobman_model::math::{Dual, Real};
-use serde::de::DeserializeOwned;
+use mobman_model::math::Dual;
+use mobman_model::plant::PlantDynamics;
 use serde::{Deserialize, Serialize};
 use std::fmt::Debug;
 
-/// What a plant model's step and map return.
-pub type StepResult<T> = std::result::Result<T, DynamicsError>;
-
-/// A slice as the array the model's fixed-size functions take (the adapter passes exactly
-/// `N_STATES` states and 4 torques).
-pub fn slice_array<T, const N: usize>(x: &[T]) -> &[T; N] {
-    x.try_into().expect("the plant map's argument length")
+/// The dependency of a state's own output on the state (the row whose value reference is `vr`
+/// in the layout's `states`; a value reference that is not a state is a compile-time error).
+pub const fn on_state(states: &'static [u32], vr: u32) -> mobman_fmi::Deps {
+    let mut i = 0;
+    while i < states.len() {
+        if states[i] == vr {
+            return mobman_fmi::Deps::On(std::slice::from_ref(&states[i]));
+        }
+        i += 1;
+    }
+    panic!("the row is not a state of the layout")
 }
 
 /// The most states a plant may have (stack buffers of the adapter).
@@ -35,71 +41,36 @@ pub const MAX_INPUTS: usize = 8;
 pub struct Layout {
     /// The first of the start parameters, one per configuration coordinate, in the state's order.
     pub start: u32,
-    /// The number of configuration coordinates (the rest of the states are rates, at rest 0).
-    pub n_q: usize,
     /// `max_step`, the largest internal substep.
     pub max_step: u32,
     /// The states, the torques, the `der(...)` rows and the outputs.
     pub map: PlantMap,
 }
 
-/// A platform's plant as the plant role needs it.
-pub trait PlantModel: Debug + Clone + Default + 'static {
-    /// The true parameters.
-    type Params: Debug + Clone + Copy + Default + Serialize + DeserializeOwned;
-    /// The continuous state.
-    type State: Debug + Clone + Copy + Default + Serialize + DeserializeOwned;
-    /// What messages call it (`"plant"`, `"car plant"`).
-    const WHAT: &'static str;
-    /// The number of continuous states.
-    const N_STATES: usize;
-
-    fn info() -> &'static ModelInfo;
-    fn variables() -> &'static [Variable];
-    fn layout() -> &'static Layout;
-
-    /// The parameters of the table, validated.
-    fn params(v: &Values) -> Result<Self::Params>;
-    /// The state at rest in configuration `q`.
-    fn at_rest(q: &[f64]) -> Self::State;
-    /// The state as the Model Exchange state vector, and back.
-    fn to_states(s: &Self::State, x: &mut [f64]);
-    fn from_states(x: &[f64]) -> Self::State;
-    /// One communication step of `h` under the inputs `tau` held, in substeps of at most
-    /// `max_step`.
-    fn advance(
-        s: &Self::State,
-        h: f64,
-        max_step: f64,
-        tau: &[f64],
-        p: &Self::Params,
-    ) -> StepResult<Self::State>;
-    /// Every output, in the table's order, into `out`.
-    fn outputs(s: &Self::State, p: &Self::Params, out: &mut [f64]);
-    /// The map of the states `x` and torques `tau` to the state derivatives `der` and the
-    /// outputs `out`, for any scalar (dual numbers give its exact derivatives).
-    fn evaluate<T: Real>(
-        x: &[T],
-        tau: &[T],
-        p: &Self::Params,
-        der: &mut [T],
-        out: &mut [T],
-    ) -> StepResult<()>;
+/// A plant FMU's own part: its table and where the role's variables sit in it, over the
+/// platform's physics (`mobman_model::plant::PlantDynamics`).
+pub trait PlantTable: Debug + Clone + Default + 'static {
+    type Dynamics: PlantDynamics<Params: TableParams>;
+    const INFO: &'static ModelInfo;
+    const VARIABLES: &'static [Variable];
+    const LAYOUT: &'static Layout;
 }
 
-/// A plant FMU of platform `P`: its true parameters, its state and its substep.
+type Dynamics<P> = <P as PlantTable>::Dynamics;
+
+/// A plant FMU of table `P`: its true parameters, its state and its substep.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct PlantFmu<P: PlantModel> {
-    params: P::Params,
-    state: P::State,
+pub struct PlantFmu<P: PlantTable> {
+    params: <Dynamics<P> as PlantDynamics>::Params,
+    state: <Dynamics<P> as PlantDynamics>::State,
     max_step: f64,
 }
 
-impl<P: PlantModel> PlantFmu<P> {
+impl<P: PlantTable> PlantFmu<P> {
     /// The inputs (torques), held over the step.
     fn torques(v: &Values) -> ([f64; MAX_INPUTS], usize) {
-        let inputs = &P::layout().map.inputs;
+        let inputs = &P::LAYOUT.map.inputs;
         let mut tau = [0.0; MAX_INPUTS];
         for (i, vr) in inputs.clone().enumerate() {
             tau[i] = v.real(vr);
@@ -111,14 +82,14 @@ impl<P: PlantModel> PlantFmu<P> {
     /// physical, integrated without error control) are a failed step, never a NaN handed to
     /// the importer.
     fn write_outputs(&self, v: &mut Values) -> Result {
-        let outputs = &P::layout().map.outputs;
+        let outputs = &P::LAYOUT.map.outputs;
         let mut out = [0.0; MAX_OUTPUTS];
         let out = &mut out[..outputs.len()];
-        P::outputs(&self.state, &self.params, out);
+        Dynamics::<P>::outputs(&self.state, &self.params, out);
         if !out.iter().all(|x| x.is_finite()) {
             return Err(Error::failed(format!(
                 "the {}'s outputs overflow (the torques drove the rates beyond f64's range)",
-                P::WHAT
+                Dynamics::<P>::WHAT
             )));
         }
         v.set_reals(outputs.start, out);
@@ -127,30 +98,30 @@ impl<P: PlantModel> PlantFmu<P> {
 
     fn state_vector(&self) -> ([f64; MAX_STATES], usize) {
         let mut x = [0.0; MAX_STATES];
-        P::to_states(&self.state, &mut x[..P::N_STATES]);
-        (x, P::N_STATES)
+        Dynamics::<P>::to_states(&self.state, &mut x[..Dynamics::<P>::N_STATES]);
+        (x, Dynamics::<P>::N_STATES)
     }
 }
 
-impl<P: PlantModel> Model for PlantFmu<P> {
+impl<P: PlantTable> Model for PlantFmu<P> {
     fn info() -> &'static ModelInfo {
-        P::info()
+        P::INFO
     }
 
     fn variables() -> &'static [Variable] {
-        P::variables()
+        P::VARIABLES
     }
 
     fn initialize(&mut self, v: &mut Values, _t: f64, _log: &mut Logger) -> Result {
-        let layout = P::layout();
-        let params = P::params(v)?;
+        let layout = P::LAYOUT;
+        let params = TableParams::read(v)?;
         let max_step = step::max_step(v, layout.max_step)?;
-        let q: Vec<f64> = (0..layout.n_q)
+        let q: Vec<f64> = (0..Dynamics::<P>::N_Q)
             .map(|i| v.real(layout.start + i as u32))
             .collect();
         *self = PlantFmu {
             params,
-            state: P::at_rest(&q),
+            state: Dynamics::<P>::at_rest(&q),
             max_step,
         };
         self.write_outputs(v)
@@ -163,28 +134,29 @@ impl<P: PlantModel> Model for PlantFmu<P> {
 
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64, _log: &mut Logger) -> Result {
         let (tau, m) = Self::torques(v);
-        self.state = P::advance(&self.state, h, self.max_step, &tau[..m], &self.params)
-            .map_err(|e| step::step_error(e, P::WHAT, h, &tau[..m]))?;
+        self.state =
+            Dynamics::<P>::advance_held(&self.state, h, self.max_step, &tau[..m], &self.params)
+                .map_err(|e| step::step_error(e, Dynamics::<P>::WHAT, h, &tau[..m]))?;
         self.write_outputs(v)
     }
 
-    const N_STATES: usize = P::N_STATES;
+    const N_STATES: usize = Dynamics::<P>::N_STATES;
 
     fn states(&self, x: &mut [f64]) {
-        P::to_states(&self.state, x);
+        Dynamics::<P>::to_states(&self.state, x);
     }
 
     fn set_states(&mut self, x: &[f64]) -> Result {
-        self.state = P::from_states(x);
+        self.state = Dynamics::<P>::from_states(x);
         Ok(())
     }
 
     fn derivatives(&self, v: &Values, dx: &mut [f64]) -> Result {
         let (x, n) = self.state_vector();
         let mut out = [0.0; MAX_OUTPUTS];
-        let out = &mut out[..P::layout().map.outputs.len()];
+        let out = &mut out[..P::LAYOUT.map.outputs.len()];
         let (tau, m) = Self::torques(v);
-        P::evaluate(&x[..n], &tau[..m], &self.params, dx, out)
+        Dynamics::<P>::evaluate(&x[..n], &tau[..m], &self.params, dx, out)
             .map_err(|e| Error::refused(format!("the derivatives cannot be computed: {e}")))
     }
 
@@ -201,7 +173,7 @@ impl<P: PlantModel> Model for PlantFmu<P> {
     ) -> Result {
         let (x, n) = self.state_vector();
         let (tau, m) = Self::torques(v);
-        let map = &P::layout().map;
+        let map = &P::LAYOUT.map;
         map.directional_derivative(
             &x[..n],
             &tau[..m],
@@ -212,7 +184,7 @@ impl<P: PlantModel> Model for PlantFmu<P> {
             |x, u| {
                 let mut jv = vec![Dual::from(0.0); n + map.outputs.len()];
                 let (der, out) = jv.split_at_mut(n);
-                P::evaluate(x, u, &self.params, der, out)?;
+                Dynamics::<P>::evaluate(x, u, &self.params, der, out)?;
                 Ok::<_, DynamicsError>(jv)
             },
         )

@@ -1,13 +1,21 @@
 //! A new platform costs a table and a model (issue 21): a third, tiny platform, a cart on a
 //! line pushed by a force, becomes a plant FMU (Co-Simulation and Model Exchange, exact
-//! directional derivatives) and a controller FMU from the role adapters, with nothing else
-//! written; both give the XML of both editions and behave as their physics says.
+//! directional derivatives) and a controller FMU from the role adapters: its physics
+//! (`PlantDynamics`, `ControlMap`) and its tables, nothing else; both give the XML of both
+//! editions and behave as their physics says.
 
 use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{self, ControlLaw, ControllerFmu};
-use mobman_fmu_common::plant::{Layout, PlantFmu, PlantModel, StepResult};
+use mobman_fmu_common::controller::{self, ControllerFmu, ControllerTable};
+use mobman_fmu_common::plant::{Layout, PlantFmu, PlantTable};
 use mobman_fmu_common::plant_map::PlantMap;
+use mobman_fmu_common::TableParams;
+use mobman_model::controller::ControlMap;
+use mobman_model::dynamics::DynamicsError;
 use mobman_model::math::Real;
+use mobman_model::plant::PlantDynamics;
+use serde::{Deserialize, Serialize};
+
+type StepResult<T> = std::result::Result<T, DynamicsError>;
 
 // ---- the cart's plant: m x'' = F ----------------------------------------------------------
 
@@ -24,16 +32,15 @@ variables! {
     }
 }
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "cart_plant",
     model_name: "a cart on a line",
     description: "m x'' = F",
     default_experiment: (0.0, 1.0, 0.01),
 };
 
-static LAYOUT: Layout = Layout {
+const LAYOUT: Layout = Layout {
     start: Vr::x_start as u32,
-    n_q: 1,
     max_step: Vr::max_step as u32,
     map: PlantMap {
         states: &[Vr::x as u32, Vr::v as u32],
@@ -43,27 +50,28 @@ static LAYOUT: Layout = Layout {
     },
 };
 
+/// The cart's one parameter, read from the table's first row.
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
+struct Mass(f64);
+
+impl TableParams for Mass {
+    fn read(v: &Values) -> Result<Mass> {
+        Ok(Mass(v.real(Vr::m)))
+    }
+}
+
+/// The cart's physics.
 #[derive(Debug, Clone, Copy, Default)]
 struct Cart;
 
-impl PlantModel for Cart {
-    type Params = f64;
+impl PlantDynamics for Cart {
+    type Params = Mass;
     type State = [f64; 2];
     const WHAT: &'static str = "cart";
     const N_STATES: usize = 2;
+    const N_Q: usize = 1;
+    const N_OUTPUTS: usize = 2;
 
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-    fn variables() -> &'static [Variable] {
-        ROWS
-    }
-    fn layout() -> &'static Layout {
-        &LAYOUT
-    }
-    fn params(v: &Values) -> Result<f64> {
-        Ok(v.real(Vr::m))
-    }
     fn at_rest(q: &[f64]) -> [f64; 2] {
         [q[0], 0.0]
     }
@@ -73,25 +81,42 @@ impl PlantModel for Cart {
     fn from_states(x: &[f64]) -> [f64; 2] {
         [x[0], x[1]]
     }
-    fn advance(s: &[f64; 2], h: f64, _max_step: f64, f: &[f64], m: &f64) -> StepResult<[f64; 2]> {
-        let a = f[0] / m;
+    fn advance_held(
+        s: &[f64; 2],
+        h: f64,
+        _max_step: f64,
+        f: &[f64],
+        m: &Mass,
+    ) -> StepResult<[f64; 2]> {
+        let a = f[0] / m.0;
         Ok([s[0] + s[1] * h + 0.5 * a * h * h, s[1] + a * h])
     }
-    fn outputs(s: &[f64; 2], _m: &f64, out: &mut [f64]) {
+    fn outputs(s: &[f64; 2], _m: &Mass, out: &mut [f64]) {
         out.copy_from_slice(s);
     }
     fn evaluate<T: Real>(
         x: &[T],
         f: &[T],
-        m: &f64,
+        m: &Mass,
         der: &mut [T],
         out: &mut [T],
     ) -> StepResult<()> {
         der[0] = x[1];
-        der[1] = f[0] / T::from(*m);
+        der[1] = f[0] / T::from(m.0);
         out.copy_from_slice(x);
         Ok(())
     }
+}
+
+/// The cart plant FMU's own part: its table.
+#[derive(Debug, Clone, Copy, Default)]
+struct CartTable;
+
+impl PlantTable for CartTable {
+    type Dynamics = Cart;
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = ROWS;
+    const LAYOUT: &'static Layout = &LAYOUT;
 }
 
 // ---- its controller: F = k (x_d - x) - c v --------------------------------------------------
@@ -110,54 +135,62 @@ mod law {
         }
     }
 
-    pub static INFO: ModelInfo = ModelInfo {
+    pub const INFO: ModelInfo = ModelInfo {
         model_identifier: "cart_controller",
         model_name: "a PD controller of the cart",
         description: "F = k (x_d - x) - c v",
         default_experiment: (0.0, 1.0, 0.01),
     };
 
-    pub static LAYOUT: controller::Layout = controller::Layout {
+    pub const LAYOUT: controller::Layout = controller::Layout {
         inputs: Vr::x as u32..Vr::x_d as u32 + 1,
         outputs: Vr::force as u32..Vr::force as u32 + 1,
         torques: 1,
     };
 }
 
-#[derive(Debug, Clone, Copy, Default)]
-struct Pd;
+/// The PD law: stiffness and damping.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Pd {
+    k: f64,
+    c: f64,
+}
 
-impl ControlLaw for Pd {
-    type Law = (f64, f64);
+impl ControlMap for Pd {
     const WHAT: &'static str = "PD controller";
+    const N_INPUTS: usize = 3;
+    const N_OUTPUTS: usize = 1;
 
-    fn info() -> &'static ModelInfo {
-        &law::INFO
-    }
-    fn variables() -> &'static [Variable] {
-        law::ROWS
-    }
-    fn layout() -> &'static controller::Layout {
-        &law::LAYOUT
-    }
-    fn law(v: &Values) -> Result<(f64, f64)> {
-        let (k, c) = (v.real(law::Vr::k), v.real(law::Vr::c));
-        if k == 0.0 && c == 0.0 {
-            return Err(Error::refused("k and c are both 0: no control"));
-        }
-        Ok((k, c))
-    }
-    fn outputs<T: Real>(law: &(f64, f64), u: &[T], out: &mut [T]) -> Result<bool> {
-        out[0] = T::from(law.0) * (u[2] - u[0]) - T::from(law.1) * u[1];
+    fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> std::result::Result<bool, String> {
+        out[0] = T::from(self.k) * (u[2] - u[0]) - T::from(self.c) * u[1];
         Ok(false)
     }
-    fn warning(_law: &(f64, f64), _u: &[f64], _out: &[f64], _t: f64) -> String {
+    fn warning(&self, _u: &[f64], _out: &[f64], _t: f64) -> String {
         unreachable!("the PD law has no singularity")
     }
 }
 
-type CartPlant = PlantFmu<Cart>;
-type CartController = ControllerFmu<Pd>;
+/// The cart controller FMU's own part: its table and how its law is made.
+#[derive(Debug, Clone, Copy, Default)]
+struct PdTable;
+
+impl ControllerTable for PdTable {
+    type Law = Pd;
+    const INFO: &'static ModelInfo = &law::INFO;
+    const VARIABLES: &'static [Variable] = law::ROWS;
+    const LAYOUT: &'static controller::Layout = &law::LAYOUT;
+
+    fn law(v: &Values) -> Result<Pd> {
+        let (k, c) = (v.real(law::Vr::k), v.real(law::Vr::c));
+        if k == 0.0 && c == 0.0 {
+            return Err(Error::refused("k and c are both 0: no control"));
+        }
+        Ok(Pd { k, c })
+    }
+}
+
+type CartPlant = PlantFmu<CartTable>;
+type CartController = ControllerFmu<PdTable>;
 
 fn logger() -> Logger {
     Logger::new(None, mobman_fmi2::api::CATEGORIES, false)

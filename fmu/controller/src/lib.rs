@@ -4,33 +4,15 @@
 //! the inputs set at the same communication point.
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{ControlLaw, Layout};
-use mobman_fmu_common::plant::slice_array;
+use mobman_fmu_common::controller::{rows, ControllerTable, Layout};
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
-use mobman_model::controller::{split_inputs, GAIN_RANGE};
-use mobman_model::math::Real;
+use mobman_model::controller::GAIN_RANGE;
 use mobman_model::Controller;
 
-/// Every input: the torques depend on all of them.
-const ALL_INPUTS: &[u32] = &{
-    let mut a = [0u32; 27];
-    let mut i = 0;
-    while i < 27 {
-        a[i] = Vr::x_E as u32 + i as u32;
-        i += 1;
-    }
-    a
-};
-/// Every parameter (rows 0..15) and every input (15..42): what the initial torques depend on.
-const ALL_KNOWNS: &[u32] = &{
-    let mut a = [0u32; 42];
-    let mut i = 0;
-    while i < 42 {
-        a[i] = i as u32;
-        i += 1;
-    }
-    a
-};
+/// Every input: the torques depend on all of them; initially on every parameter (rows 0..15)
+/// and input (15..42).
+const ALL_INPUTS: &[u32] = &rows::<27>(Vr::x_E as u32);
+const ALL_KNOWNS: &[u32] = &rows::<42>(0);
 const _: () = assert!(
     Vr::x_E as u32 == 15 && Vr::y_F_ddot_d as u32 == 41,
     "inputs are rows 15..42"
@@ -87,40 +69,30 @@ variables! {
     }
 }
 
-static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
+const TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_controller",
     model_name: "mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)",
     description: "tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The differential drive's model-based controller (`mobman_model::controller`).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct DiffDriveLaw;
-
-static LAYOUT: Layout = Layout {
+const LAYOUT: Layout = Layout {
     inputs: Vr::x_E as u32..Vr::y_F_ddot_d as u32 + 1,
     outputs: Vr::tau_l as u32..Vr::det_J_a as u32 + 1,
     torques: 4,
 };
 
-impl ControlLaw for DiffDriveLaw {
+/// The table over the differential drive's control law (`mobman_model::controller`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Table;
+
+impl ControllerTable for Table {
     type Law = Controller;
-    const WHAT: &'static str = "controller";
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &TABLE
-    }
-
-    fn layout() -> &'static Layout {
-        &LAYOUT
-    }
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = &TABLE;
+    const LAYOUT: &'static Layout = &LAYOUT;
 
     fn law(v: &Values) -> Result<Controller> {
         let p = params(v).map_err(|e| e.context("estimate"))?;
@@ -132,30 +104,10 @@ impl ControlLaw for DiffDriveLaw {
         c.validate().map_err(|e| Error::refused(e.to_string()))?;
         Ok(c)
     }
-
-    fn outputs<T: Real>(c: &Controller, u: &[T], out: &mut [T]) -> Result<bool> {
-        let (m, r) = split_inputs(slice_array(u));
-        let o = c.control(&m, &r);
-        out[..4].copy_from_slice(o.tau.as_slice());
-        out[4..8].copy_from_slice(o.e.as_slice());
-        out[8] = o.det_j_a;
-        Ok(o.damped)
-    }
-
-    fn warning(c: &Controller, u: &[f64], out: &[f64], t: f64) -> String {
-        let theta_2 = u[(Vr::theta_2 as u32 - Vr::x_E as u32) as usize];
-        format!(
-            "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {theta_2} rad, det_J_a = {:.3e} m^4): \
-             the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
-            mobman_model::math::sin(theta_2).abs(),
-            c.damping_threshold,
-            out[8]
-        )
-    }
 }
 
 /// The controller FMU.
-pub type ControllerFmu = mobman_fmu_common::controller::ControllerFmu<DiffDriveLaw>;
+pub type ControllerFmu = mobman_fmu_common::controller::ControllerFmu<Table>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");

@@ -8,7 +8,7 @@
 //! sin(theta_2)` is singular only where the arm is.
 
 use crate::car_dynamics::{m_star_v_star, CarDynamicsError, CarParamError, CarParams, Q6};
-use crate::controller::GAIN_RANGE;
+use crate::controller::{DAMPING_THRESHOLD, GAIN_RANGE};
 use crate::math::{c, sin, sin_cos, Real};
 use crate::V4;
 use nalgebra::{Matrix4, SVector, Vector2, Vector4};
@@ -294,4 +294,34 @@ pub fn split_inputs<T: Real>(u: &[T; 32]) -> (CarMeasurement<T>, CarReference<T>
         beta_ddot: u[31],
     };
     (m, r)
+}
+
+impl crate::controller::ControlMap for CarController {
+    const WHAT: &'static str = "car controller";
+    const N_INPUTS: usize = 32;
+    const N_OUTPUTS: usize = 11;
+
+    fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String> {
+        let (m, r) = split_inputs(u.try_into().expect("32 inputs"));
+        let theta_2 = m.q[5].value();
+        let near = sin(theta_2).abs() < DAMPING_THRESHOLD;
+        let o = self
+            .control(&m, &r)
+            .map_err(|e| format!("no torques: {e} (theta_2 = {theta_2} rad)"))?;
+        out[..4].copy_from_slice(o.tau.as_slice());
+        out[4..8].copy_from_slice(o.e.as_slice());
+        out[8..10].copy_from_slice(&o.e_f);
+        out[10] = o.det_j;
+        Ok(near)
+    }
+
+    fn warning(&self, u: &[f64], _out: &[f64], t: f64) -> String {
+        let theta_2 = u[11];
+        format!(
+            "t = {t}: |sin theta_2| = {:.3e} is below {DAMPING_THRESHOLD} (theta_2 = {theta_2} rad): \
+             the arm is near its singularity, where det J = d_look r l_1 l_2 sin(theta_2) \
+             vanishes and the torques grow without bound (warned once)",
+            sin(theta_2).abs(),
+        )
+    }
 }

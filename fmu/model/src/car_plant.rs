@@ -209,3 +209,63 @@ pub fn evaluate<T: Real>(
     let der = std::array::from_fn(|i| if i < 6 { q_dot[i] } else { v_dot[i - 6] });
     Ok((der, outputs(&q, &v, p)))
 }
+
+/// The car-like platform's plant.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct CarLike;
+
+impl crate::plant::PlantDynamics for CarLike {
+    type Params = CarParams;
+    type State = CarState;
+    const WHAT: &'static str = "car plant";
+    const N_STATES: usize = 10;
+    const N_Q: usize = 6;
+    const N_OUTPUTS: usize = 19;
+
+    fn at_rest(q: &[f64]) -> CarState {
+        CarState::at_rest(Q6::from_column_slice(q))
+    }
+
+    fn to_states(s: &CarState, x: &mut [f64]) {
+        x[..6].copy_from_slice(s.q.as_slice());
+        x[6..].copy_from_slice(s.v.as_slice());
+    }
+
+    fn from_states(x: &[f64]) -> CarState {
+        CarState {
+            q: Q6::from_column_slice(&x[..6]),
+            v: V4::from_column_slice(&x[6..]),
+        }
+    }
+
+    fn advance_held(
+        s: &CarState,
+        h: f64,
+        max_step: f64,
+        tau: &[f64],
+        p: &CarParams,
+    ) -> Result<CarState, DynamicsError> {
+        advance_held(s, h, max_step, &V4::from_column_slice(tau), p)
+    }
+
+    fn outputs(s: &CarState, p: &CarParams, out: &mut [f64]) {
+        out.copy_from_slice(&CarOutputs::new(s, p).to_array());
+    }
+
+    fn evaluate<T: Real>(
+        x: &[T],
+        tau: &[T],
+        p: &CarParams,
+        der: &mut [T],
+        out: &mut [T],
+    ) -> Result<(), DynamicsError> {
+        let (d, o) = evaluate(
+            x.try_into().expect("10 states"),
+            tau.try_into().expect("4 torques"),
+            p,
+        )?;
+        der.copy_from_slice(&d);
+        out.copy_from_slice(&o);
+        Ok(())
+    }
+}

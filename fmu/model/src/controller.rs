@@ -253,3 +253,47 @@ pub fn error_disturbance(
     let jv_hat = j1_hat.transpose() * operational::v_bar(q, v_dot, estimate)?;
     Some((M4::identity() - jm_inv * jm_hat) * x_star - jm_inv * (jv_hat - jv))
 }
+
+/// A control law as an FMU sees it: a static map of `N_INPUTS` inputs (in the FMU table's
+/// order) to `N_OUTPUTS` outputs (the torques first), for any scalar, which says when the arm
+/// is near its singularity, and what the warning then says. [`Controller`] is the differential
+/// drive's, [`crate::car_control::CarController`] the car-like platform's.
+pub trait ControlMap:
+    std::fmt::Debug + Copy + Serialize + serde::de::DeserializeOwned + 'static
+{
+    /// What messages call it.
+    const WHAT: &'static str;
+    const N_INPUTS: usize;
+    const N_OUTPUTS: usize;
+    /// The outputs at the inputs `u`, into `out`; `true` when the arm is near its singularity.
+    /// A refusal says why, in words.
+    fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String>;
+    /// What the warning near the singularity says, at `t`, inputs `u` and outputs `out`.
+    fn warning(&self, u: &[f64], out: &[f64], t: f64) -> String;
+}
+
+impl ControlMap for Controller {
+    const WHAT: &'static str = "controller";
+    const N_INPUTS: usize = 27;
+    const N_OUTPUTS: usize = 9;
+
+    fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String> {
+        let (m, r) = split_inputs(u.try_into().expect("27 inputs"));
+        let o = self.control(&m, &r);
+        out[..4].copy_from_slice(o.tau.as_slice());
+        out[4..8].copy_from_slice(o.e.as_slice());
+        out[8] = o.det_j_a;
+        Ok(o.damped)
+    }
+
+    fn warning(&self, u: &[f64], out: &[f64], t: f64) -> String {
+        let theta_2 = u[10];
+        format!(
+            "t = {t}: |sin theta_2| = {:.3e} is below {} (theta_2 = {theta_2} rad, det_J_a = {:.3e} m^4): \
+             the arm is near its singularity (Eq. 12); J_a^-1 is damped from now on (warned once)",
+            sin(theta_2).abs(),
+            self.damping_threshold,
+            out[8]
+        )
+    }
+}

@@ -106,3 +106,102 @@ pub fn evaluate<T: Real>(
     let der = std::array::from_fn(|i| if i < 5 { q_dot[i] } else { v_ddot[i - 5] });
     Ok((der, PlantOutputs::of(&q, &v_dot, p).to_array()))
 }
+
+/// A platform's plant as an integrator and an FMU see it: its parameters and state, the state
+/// as an array of `N_STATES` numbers (`q` then the rates), one step under held torques, every
+/// output, and the map of states and torques for any scalar. The differential drive is
+/// [`DiffDrive`], the car-like platform [`crate::car_plant::CarLike`].
+pub trait PlantDynamics: 'static {
+    type Params: std::fmt::Debug + Copy + Default + serde::Serialize + serde::de::DeserializeOwned;
+    type State: std::fmt::Debug + Copy + Default + serde::Serialize + serde::de::DeserializeOwned;
+    /// What messages call it.
+    const WHAT: &'static str;
+    /// The number of states, of configuration coordinates (the first states), of outputs.
+    const N_STATES: usize;
+    const N_Q: usize;
+    const N_OUTPUTS: usize;
+
+    /// At rest in configuration `q` (`N_Q` numbers).
+    fn at_rest(q: &[f64]) -> Self::State;
+    /// The state as `N_STATES` numbers, and back.
+    fn to_states(s: &Self::State, x: &mut [f64]);
+    fn from_states(x: &[f64]) -> Self::State;
+    /// One step of `h` under the inputs `tau` held, in substeps of at most `max_step`.
+    fn advance_held(
+        s: &Self::State,
+        h: f64,
+        max_step: f64,
+        tau: &[f64],
+        p: &Self::Params,
+    ) -> Result<Self::State, DynamicsError>;
+    /// Every output (`N_OUTPUTS`), into `out`.
+    fn outputs(s: &Self::State, p: &Self::Params, out: &mut [f64]);
+    /// The state derivatives `der` and the outputs `out` at the states `x` and torques `tau`.
+    fn evaluate<T: Real>(
+        x: &[T],
+        tau: &[T],
+        p: &Self::Params,
+        der: &mut [T],
+        out: &mut [T],
+    ) -> Result<(), DynamicsError>;
+}
+
+/// The differential-drive platform's plant.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct DiffDrive;
+
+impl PlantDynamics for DiffDrive {
+    type Params = Params;
+    type State = PlantState;
+    const WHAT: &'static str = "plant";
+    const N_STATES: usize = 9;
+    const N_Q: usize = 5;
+    const N_OUTPUTS: usize = 18;
+
+    fn at_rest(q: &[f64]) -> PlantState {
+        PlantState::at_rest(SVector::from_column_slice(q))
+    }
+
+    fn to_states(s: &PlantState, x: &mut [f64]) {
+        x[..5].copy_from_slice(s.q.as_slice());
+        x[5..].copy_from_slice(s.v_dot.as_slice());
+    }
+
+    fn from_states(x: &[f64]) -> PlantState {
+        PlantState {
+            q: SVector::from_column_slice(&x[..5]),
+            v_dot: Vector4::from_column_slice(&x[5..]),
+        }
+    }
+
+    fn advance_held(
+        s: &PlantState,
+        h: f64,
+        max_step: f64,
+        tau: &[f64],
+        p: &Params,
+    ) -> Result<PlantState, DynamicsError> {
+        integrator::advance_held(s, h, max_step, &Vector4::from_column_slice(tau), p)
+    }
+
+    fn outputs(s: &PlantState, p: &Params, out: &mut [f64]) {
+        out.copy_from_slice(&PlantOutputs::new(s, p).to_array());
+    }
+
+    fn evaluate<T: Real>(
+        x: &[T],
+        tau: &[T],
+        p: &Params,
+        der: &mut [T],
+        out: &mut [T],
+    ) -> Result<(), DynamicsError> {
+        let (d, o) = evaluate(
+            x.try_into().expect("9 states"),
+            tau.try_into().expect("4 torques"),
+            p,
+        )?;
+        der.copy_from_slice(&d);
+        out.copy_from_slice(&o);
+        Ok(())
+    }
+}

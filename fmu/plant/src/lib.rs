@@ -2,13 +2,11 @@
 //! manipulator (Eq. 21) as a Co-Simulation and Model Exchange FMU (FMI 2.0 and 3.0): its
 //! variable table and its model for the plant role of `mobman_fmu_common::plant`.
 
-use mobman_fmi::{variables, Deps, ModelInfo, Values, Variable};
-use mobman_fmu_common::plant::{slice_array, Layout, PlantFmu, PlantModel, StepResult};
+use mobman_fmi::{variables, Deps, ModelInfo, Variable};
+use mobman_fmu_common::plant::{on_state, Layout, PlantFmu, PlantTable};
 use mobman_fmu_common::plant_map::PlantMap;
-use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
-use mobman_model::integrator::{self, DEFAULT_MAX_STEP, MIN_MAX_STEP};
-use mobman_model::math::Real;
-use mobman_model::{plant, Params, PlantOutputs, PlantState, Q, V4};
+use mobman_fmu_common::{table, vr as pvr, N_PARAMS};
+use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
 
 // Exact dependencies on the states (Model Exchange) and inputs, by value reference.
 const V: u32 = Vr::theta_l_dot as u32;
@@ -18,6 +16,7 @@ const WHEELS: &[u32] = &[V, V + 1];
 const HEADING_AND_WHEELS: &[u32] = &[PHI, V, V + 1];
 const ARM_AND_RATES: &[u32] = &[TH[0], TH[1], V, V + 1, V + 2, V + 3];
 const POSE_AND_RATES: &[u32] = &[PHI, TH[0], TH[1], V, V + 1, V + 2, V + 3];
+const TAU: u32 = Vr::tau_l as u32;
 const ACCELERATION: &[u32] = &[
     TH[0],
     TH[1],
@@ -25,23 +24,25 @@ const ACCELERATION: &[u32] = &[
     V + 1,
     V + 2,
     V + 3,
-    Vr::tau_l as u32,
-    Vr::tau_r as u32,
-    Vr::tau_1 as u32,
-    Vr::tau_2 as u32,
+    TAU,
+    TAU + 1,
+    TAU + 2,
+    TAU + 3,
+];
+/// The continuous states, in the order of the `der(...)` rows: `q`, then `v_dot`.
+const STATES: &[u32] = &[
+    Vr::x_F as u32,
+    Vr::y_F as u32,
+    PHI,
+    TH[0],
+    TH[1],
+    V,
+    V + 1,
+    V + 2,
+    V + 3,
 ];
 const fn own(vr: Vr) -> Deps {
-    Deps::On(match vr {
-        Vr::x_F => &[Vr::x_F as u32],
-        Vr::y_F => &[Vr::y_F as u32],
-        Vr::phi => &[Vr::phi as u32],
-        Vr::theta_1 => &[Vr::theta_1 as u32],
-        Vr::theta_2 => &[Vr::theta_2 as u32],
-        Vr::theta_l_dot => &[V],
-        Vr::theta_r_dot => &[V + 1],
-        Vr::theta_1_dot => &[V + 2],
-        _ => &[V + 3],
-    })
+    on_state(STATES, vr as u32)
 }
 
 const E_START: &[u32] = &[
@@ -103,31 +104,20 @@ variables! {
 
 /// The plant's layout: the 9 states (spec §3.2, in the order of the `der(...)` rows), the
 /// torques, the derivatives, the 18 outputs.
-static LAYOUT: Layout = Layout {
+const LAYOUT: Layout = Layout {
     start: Vr::x_F_start as u32,
-    n_q: 5,
     max_step: Vr::max_step as u32,
     map: PlantMap {
-        states: &[
-            Vr::x_F as u32,
-            Vr::y_F as u32,
-            PHI,
-            TH[0],
-            TH[1],
-            V,
-            V + 1,
-            V + 2,
-            V + 3,
-        ],
+        states: STATES,
         inputs: Vr::tau_l as u32..Vr::tau_2 as u32 + 1,
         derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
         outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
     },
 };
 
-static TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
+const TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_plant",
     model_name: "mobman plant: differential-drive mobile manipulator",
     description:
@@ -135,78 +125,19 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The differential-drive platform's plant model (`mobman_model::dynamics`, `integrator`).
+/// The table over the platform's physics.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct DiffDrive;
+pub struct Table;
 
-impl PlantModel for DiffDrive {
-    type Params = Params;
-    type State = PlantState;
-    const WHAT: &'static str = "plant";
-    const N_STATES: usize = 9;
-
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        &TABLE
-    }
-
-    fn layout() -> &'static Layout {
-        &LAYOUT
-    }
-
-    fn params(v: &Values) -> mobman_fmi::Result<Params> {
-        params(v)
-    }
-
-    fn at_rest(q: &[f64]) -> PlantState {
-        PlantState::at_rest(Q::from_column_slice(q))
-    }
-
-    fn to_states(s: &PlantState, x: &mut [f64]) {
-        x[..5].copy_from_slice(s.q.as_slice());
-        x[5..].copy_from_slice(s.v_dot.as_slice());
-    }
-
-    fn from_states(x: &[f64]) -> PlantState {
-        PlantState {
-            q: Q::from_column_slice(&x[..5]),
-            v_dot: V4::from_column_slice(&x[5..]),
-        }
-    }
-
-    fn advance(
-        s: &PlantState,
-        h: f64,
-        max_step: f64,
-        tau: &[f64],
-        p: &Params,
-    ) -> StepResult<PlantState> {
-        integrator::advance_held(s, h, max_step, &V4::from_column_slice(tau), p)
-    }
-
-    fn outputs(s: &PlantState, p: &Params, out: &mut [f64]) {
-        out.copy_from_slice(&PlantOutputs::new(s, p).to_array());
-    }
-
-    fn evaluate<T: Real>(
-        x: &[T],
-        tau: &[T],
-        p: &Params,
-        der: &mut [T],
-        out: &mut [T],
-    ) -> StepResult<()> {
-        let (d, o) = plant::evaluate(slice_array(x), slice_array(tau), p)?;
-        der.copy_from_slice(&d);
-        out.copy_from_slice(&o);
-        Ok(())
-    }
+impl PlantTable for Table {
+    type Dynamics = mobman_model::plant::DiffDrive;
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = &TABLE;
+    const LAYOUT: &'static Layout = &LAYOUT;
 }
 
-/// The plant FMU.
-pub type Plant = PlantFmu<DiffDrive>;
+/// The FMU.
+pub type Plant = PlantFmu<Table>;
 
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");
