@@ -204,205 +204,17 @@ macro_rules! export_fmu {
             ) -> fmi3Status {
                 unsafe { api::set_values::<$m, _>(c, Call::SetInt32, vr, n_vr, v, n_v) }
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Float32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetFloat32, vr, n_vr, v, n_v, "Float32")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Float32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetFloat32, vr, n_vr, v, n_v, "Float32")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Int8,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::GetInt8, vr, n_vr, v, n_v, "Int8") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Int8,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::SetInt8, vr, n_vr, v, n_v, "Int8") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3UInt8,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::GetUInt8, vr, n_vr, v, n_v, "UInt8") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3UInt8,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::SetUInt8, vr, n_vr, v, n_v, "UInt8") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Int16,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::GetInt16, vr, n_vr, v, n_v, "Int16") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Int16,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::SetInt16, vr, n_vr, v, n_v, "Int16") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3UInt16,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetUInt16, vr, n_vr, v, n_v, "UInt16")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3UInt16,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetUInt16, vr, n_vr, v, n_v, "UInt16")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3UInt32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetUInt32, vr, n_vr, v, n_v, "UInt32")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3UInt32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetUInt32, vr, n_vr, v, n_v, "UInt32")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Int64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::GetInt64, vr, n_vr, v, n_v, "Int64") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Int64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { api::none_of_type::<$m, _>(c, Call::SetInt64, vr, n_vr, v, n_v, "Int64") }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3UInt64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetUInt64, vr, n_vr, v, n_v, "UInt64")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3UInt64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetUInt64, vr, n_vr, v, n_v, "UInt64")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Boolean,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetBoolean, vr, n_vr, v, n_v, "Boolean")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetBoolean(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Boolean,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetBoolean, vr, n_vr, v, n_v, "Boolean")
-                }
+            // The types no variable of these FMUs has: every value reference is unknown.
+            $crate::none_of_type! { $m;
+                fmi3GetFloat32 / fmi3SetFloat32: fmi3Float32 = GetFloat32 / SetFloat32, "Float32";
+                fmi3GetInt8 / fmi3SetInt8: fmi3Int8 = GetInt8 / SetInt8, "Int8";
+                fmi3GetUInt8 / fmi3SetUInt8: fmi3UInt8 = GetUInt8 / SetUInt8, "UInt8";
+                fmi3GetInt16 / fmi3SetInt16: fmi3Int16 = GetInt16 / SetInt16, "Int16";
+                fmi3GetUInt16 / fmi3SetUInt16: fmi3UInt16 = GetUInt16 / SetUInt16, "UInt16";
+                fmi3GetUInt32 / fmi3SetUInt32: fmi3UInt32 = GetUInt32 / SetUInt32, "UInt32";
+                fmi3GetInt64 / fmi3SetInt64: fmi3Int64 = GetInt64 / SetInt64, "Int64";
+                fmi3GetUInt64 / fmi3SetUInt64: fmi3UInt64 = GetUInt64 / SetUInt64, "UInt64";
+                fmi3GetBoolean / fmi3SetBoolean: fmi3Boolean = GetBoolean / SetBoolean, "Boolean";
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetString(
@@ -844,4 +656,33 @@ macro_rules! export_fmu {
             }
         }
     };
+}
+
+/// The getter and setter of each variable type no FMU of this project has (FMI 3.0 defines
+/// them all): each answers with `fmi3Error` for any value reference, through one core call.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! none_of_type {
+    ($m:ty; $($get:ident / $set:ident : $t:ty = $cget:ident / $cset:ident, $name:literal;)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            v: *mut $t,
+            n_v: usize,
+        ) -> fmi3Status {
+            unsafe { api::none_of_type::<$m, _>(c, Call::$cget, vr, n_vr, v, n_v, $name) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            v: *const $t,
+            n_v: usize,
+        ) -> fmi3Status {
+            unsafe { api::none_of_type::<$m, _>(c, Call::$cset, vr, n_vr, v, n_v, $name) }
+        }
+    )* };
 }
