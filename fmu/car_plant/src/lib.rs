@@ -4,8 +4,7 @@
 //! of `mobman_fmu_common::plant`.
 
 use mobman_fmi::{variables, Deps, ModelInfo, Variable};
-use mobman_fmu_common::plant::{on_state, Layout, PlantFmu, PlantTable};
-use mobman_fmu_common::plant_map::PlantMap;
+use mobman_fmu_common::plant::on_state;
 use mobman_fmu_common::{car_table, N_CAR_PARAMS};
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
 
@@ -117,19 +116,6 @@ variables! {
     }
 }
 
-/// The car plant's layout: the 10 states (in the order of the `der(...)` rows), the torques;
-/// the derivatives, the 19 outputs.
-const LAYOUT: Layout = Layout {
-    start: Vr::x_F_start as u32,
-    max_step: Vr::max_step as u32,
-    map: PlantMap {
-        states: STATES,
-        inputs: Vr::tau_w as u32..Vr::tau_2 as u32 + 1,
-        derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
-        outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
-    },
-};
-
 const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
 const INFO: ModelInfo = ModelInfo {
@@ -139,22 +125,11 @@ const INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The table over the platform's physics.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Table;
-
-impl PlantTable for Table {
-    type Dynamics = mobman_model::car_plant::CarLike;
-    const INFO: &'static ModelInfo = &INFO;
-    const VARIABLES: &'static [Variable] = &TABLE;
-    const LAYOUT: &'static Layout = &LAYOUT;
-}
-
-/// The FMU.
-pub type CarPlant = PlantFmu<Table>;
-
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");
 
-mobman_fmi2::export_fmu!(CarPlant);
-mobman_fmi3::export_fmu!(CarPlant);
+mobman_fmu_common::plant_fmu! {
+    CarPlant over mobman_model::car_plant::CarLike, info INFO, table TABLE, states STATES,
+    start x_F_start, max_step max_step, inputs tau_w..=tau_2,
+    derivatives der_x_F..=der_theta_2_dot, outputs x_E..=constraint_residual
+}

@@ -190,3 +190,50 @@ impl<P: PlantTable> Model for PlantFmu<P> {
         )
     }
 }
+
+/// A plant FMU from its table: the layout (`Vr` names of the table's rows), the [`PlantTable`]
+/// over the platform's physics, the FMU type and both editions' exports.
+///
+/// ```ignore
+/// mobman_fmu_common::plant_fmu! {
+///     Plant over mobman_model::plant::DiffDrive, info INFO, table TABLE, states STATES,
+///     start x_F_start, max_step max_step, inputs tau_l..=tau_2,
+///     derivatives der_x_F..=der_theta_2_dot, outputs x_E..=constraint_residual
+/// }
+/// ```
+#[macro_export]
+macro_rules! plant_fmu {
+    ($fmu:ident over $dynamics:ty, info $info:ident, table $table:ident, states $states:ident,
+     start $start:ident, max_step $max_step:ident, inputs $i0:ident..=$i1:ident,
+     derivatives $d0:ident..=$d1:ident, outputs $o0:ident..=$o1:ident $(,)?) => {
+        /// The FMU's layout: its states (in the order of the `der(...)` rows), torques,
+        /// derivatives and outputs.
+        const LAYOUT: $crate::plant::Layout = $crate::plant::Layout {
+            start: Vr::$start as u32,
+            max_step: Vr::$max_step as u32,
+            map: $crate::plant_map::PlantMap {
+                states: $states,
+                inputs: Vr::$i0 as u32..Vr::$i1 as u32 + 1,
+                derivatives: Vr::$d0 as u32..Vr::$d1 as u32 + 1,
+                outputs: Vr::$o0 as u32..Vr::$o1 as u32 + 1,
+            },
+        };
+
+        /// The FMU's table over the platform's physics.
+        #[derive(Debug, Clone, Copy, Default)]
+        pub struct Table;
+
+        impl $crate::plant::PlantTable for Table {
+            type Dynamics = $dynamics;
+            const INFO: &'static mobman_fmi::ModelInfo = &$info;
+            const VARIABLES: &'static [mobman_fmi::Variable] = &$table;
+            const LAYOUT: &'static $crate::plant::Layout = &LAYOUT;
+        }
+
+        /// The FMU.
+        pub type $fmu = $crate::plant::PlantFmu<Table>;
+
+        mobman_fmi2::export_fmu!($fmu);
+        mobman_fmi3::export_fmu!($fmu);
+    };
+}

@@ -3,8 +3,7 @@
 //! variable table and its model for the plant role of `mobman_fmu_common::plant`.
 
 use mobman_fmi::{variables, Deps, ModelInfo, Variable};
-use mobman_fmu_common::plant::{on_state, Layout, PlantFmu, PlantTable};
-use mobman_fmu_common::plant_map::PlantMap;
+use mobman_fmu_common::plant::on_state;
 use mobman_fmu_common::{table, vr as pvr, N_PARAMS};
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
 
@@ -102,19 +101,6 @@ variables! {
     }
 }
 
-/// The plant's layout: the 9 states (spec §3.2, in the order of the `der(...)` rows), the
-/// torques, the derivatives, the 18 outputs.
-const LAYOUT: Layout = Layout {
-    start: Vr::x_F_start as u32,
-    max_step: Vr::max_step as u32,
-    map: PlantMap {
-        states: STATES,
-        inputs: Vr::tau_l as u32..Vr::tau_2 as u32 + 1,
-        derivatives: Vr::der_x_F as u32..Vr::der_theta_2_dot as u32 + 1,
-        outputs: Vr::x_E as u32..Vr::constraint_residual as u32 + 1,
-    },
-};
-
 const TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
 const INFO: ModelInfo = ModelInfo {
@@ -125,22 +111,11 @@ const INFO: ModelInfo = ModelInfo {
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The table over the platform's physics.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Table;
-
-impl PlantTable for Table {
-    type Dynamics = mobman_model::plant::DiffDrive;
-    const INFO: &'static ModelInfo = &INFO;
-    const VARIABLES: &'static [Variable] = &TABLE;
-    const LAYOUT: &'static Layout = &LAYOUT;
-}
-
-/// The FMU.
-pub type Plant = PlantFmu<Table>;
-
 /// The FMU's readme (equations and use), shipped as its documentation.
 pub const README: &str = include_str!("../README.md");
 
-mobman_fmi2::export_fmu!(Plant);
-mobman_fmi3::export_fmu!(Plant);
+mobman_fmu_common::plant_fmu! {
+    Plant over mobman_model::plant::DiffDrive, info INFO, table TABLE, states STATES,
+    start x_F_start, max_step max_step, inputs tau_l..=tau_2,
+    derivatives der_x_F..=der_theta_2_dot, outputs x_E..=constraint_residual
+}
