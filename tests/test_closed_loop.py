@@ -109,7 +109,7 @@ def test_fmu_warnings_reach_the_result_with_their_time():
     t, fmu, message = warnings[0]
     assert (t, fmu, message.level) == (0.0, "controller", "Warning")
     assert "singularity" in message.text and "det_J_a" in message.text
-    from mobman.cli import report_messages
+    from mobman.runs import report_messages
 
     class Sink(list):
         def write(self, text):
