@@ -73,10 +73,26 @@ def study(
     output=None,
     platform="diff",
 ):
-    """Runs the design and returns ``{method, samples, seed, runs, indices: {output: {name: ...}}}``.
+    """Runs a Sobol or Morris design over the ±5 % box of the controller's estimates.
 
-    ``samples`` is SALib's ``N``: a power of 2 for Sobol (Saltelli's scheme balances then).
-    ``platform="car"``: the car-like loop's 14 parameters.
+    Parameters
+    ----------
+    method : {"sobol", "morris"}
+        Sobol first-order and total indices, or Morris screening.
+    samples : int
+        SALib's ``N``: a power of 2 for Sobol (Saltelli's scheme balances then; ``N (k + 2)``
+        runs), Morris trajectories (``N (k + 1)`` runs).
+    seed : int
+        The sampling and bootstrap seed.
+    jobs, step, fmus, progress, scheduler, output
+        As for :func:`mobman.sensitivity.study`.
+    platform : {"diff", "car"}
+        The differential drive's 13 estimates, or the car-like loop's 14.
+
+    Returns
+    -------
+    dict
+        ``{method, samples, seed, runs, indices: {output: {name: ...}}}``.
     """
     names = parameter_names(fmus, platform)
     x = sample(method, samples, seed, names)

@@ -85,10 +85,35 @@ def study(
     output=None,
     platform="diff",
 ):
-    """The regression study (a), (b), (c). Returns a dict shaped like ``baseline.json``'s
-    ``figures``. ``jobs``, ``scheduler`` and ``output`` as for :func:`mobman.studies.run_tasks`
-    (``output`` keeps every run; a rerun with it runs only what is missing); ``platform="car"``:
-    the car-like loop, its 14 parameters and spec §8's 3-5 % set."""
+    """The regression study: (a) the paper's set, (b) one at a time, (c) Monte Carlo.
+
+    Parameters
+    ----------
+    samples : int
+        Monte Carlo samples.
+    seed : int
+        Their seed (the same seed gives the same samples, and figures, bit for bit).
+    jobs : int
+        1 runs in this process; more, on a local dask cluster of that many workers.
+    step : float
+        Communication step (s).
+    fmus : path-like, optional
+        The directory of the ``.fmu`` files.
+    progress : file, optional
+        Where a line of what runs and tqdm's bar go (None: silent).
+    scheduler : str, optional
+        An existing dask cluster's address, instead of a local one.
+    output : path-like, optional
+        A JSON-lines file that keeps every run; a rerun with it runs only what is missing.
+    platform : {"diff", "car"}
+        The differential drive, or the car-like loop (its 14 parameters, spec §8's 3-5 % set).
+
+    Returns
+    -------
+    dict
+        Shaped like ``baseline.json``'s ``figures``: ``exact``, ``paper_set``,
+        ``one_at_a_time``, ``monte_carlo``.
+    """
     exact_figs, torques = exact_run(fmus, step, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     nominal = nominal_parameters(fmus, platform)
@@ -123,7 +148,14 @@ def part(
     output=None,
     platform="diff",
 ):
-    """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run."""
+    """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run; the
+    other parameters as for :func:`study`.
+
+    Returns
+    -------
+    dict
+        ``exact`` and ``one_at_a_time`` or ``monte_carlo``, as in :func:`study`.
+    """
     exact_figs, torques = exact_run(fmus, step, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     if method == "oat":
@@ -192,7 +224,20 @@ DEFAULT_TOLERANCES = {
 
 
 def compare(figures, baseline):
-    """Figures outside their band: a list of ``(path, value, baseline value)``."""
+    """Figures outside their band.
+
+    Parameters
+    ----------
+    figures : dict
+        A study's figures (:func:`study`, :func:`part`).
+    baseline : dict
+        A baseline (:func:`load_baseline`): its ``figures`` and ``tolerances``.
+
+    Returns
+    -------
+    list of tuple
+        ``(path, value, baseline value)`` of each figure outside ``relative`` or ``absolute``.
+    """
     tol = baseline["tolerances"]
     rel, ab = tol["relative"], tol["absolute"]
     out = []

@@ -97,9 +97,24 @@ def settled_key(settled_after=1.5):
 
 
 def summarize(result, reference_torques=None, settled_after=1.5):
-    """The figures of one run (m, m, N m): the largest error from ``settled_after`` s on (named
-    by :func:`settled_key`; None for a run that ends before), the error at the end, and the
-    largest change of any torque against ``reference_torques``."""
+    """The figures of one run.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        The run.
+    reference_torques : ndarray, optional
+        The torques of the run to compare with (the exact-parameter run).
+    settled_after : float
+        Where the settled error starts (s).
+
+    Returns
+    -------
+    dict
+        The largest error from ``settled_after`` on (m; named by :func:`settled_key`; None for a
+        run that ends before), ``error_at_end`` (m), and with ``reference_torques``
+        ``max_torque_change`` (N m).
+    """
     import numpy as np
 
     e = np.abs(result.errors())
