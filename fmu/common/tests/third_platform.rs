@@ -193,7 +193,11 @@ type CartPlant = PlantFmu<CartTable>;
 type CartController = ControllerFmu<PdTable>;
 
 fn logger() -> Logger {
-    Logger::new(None, mobman_fmi2::api::CATEGORIES, false)
+    Logger::new(
+        None,
+        <mobman_fmi2::state::Call as mobman_fmi::Edition>::CATEGORIES,
+        false,
+    )
 }
 
 #[test]

@@ -3,21 +3,14 @@
 //! Fatal), and the one conversion from [`crate::Error`] to a status with its log message.
 //! A refused call changes nothing in the instance. Also the checked views of C arguments.
 
+use crate::edition::Edition;
 use crate::error::{Error, Kind, Result};
 use crate::instance::{tag, Instance};
 use crate::model::Model;
-use crate::state::{Call, FsmState};
+use crate::state::FsmState;
 use crate::Status;
 use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-
-/// What the core needs of a front-end: which edition a pointer belongs to (part of every tag)
-/// and the identity of a model in that edition (the GUID, the instantiation token), which a
-/// serialized FMU state carries.
-pub trait Edition: Call {
-    const EDITION: u8;
-    fn token<M: Model>() -> String;
-}
 
 /// The text of a caught panic.
 pub fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
@@ -39,6 +32,19 @@ pub unsafe fn instance<'a, M: Model, C: Edition>(c: *mut c_void) -> Option<&'a m
     // SAFETY: as documented.
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     (inst.tag == tag::<M>(C::EDITION)).then_some(inst)
+}
+
+/// The guard, answering in the edition's status type: what every exported instance call
+/// goes through.
+///
+/// # Safety
+/// As for [`instance`].
+pub unsafe fn call<M: Model, C: Edition>(
+    c: *mut c_void,
+    call: C,
+    f: impl FnOnce(&mut Instance<M>) -> Result,
+) -> C::Status {
+    C::status(unsafe { entry::<M, C>(c, call, f) })
 }
 
 /// The guard. The call's status is OK, raised to Warning by any warning logged during it, or

@@ -6,6 +6,8 @@
 //! standards' calls come down to ([`ops`]), logging through the importer's callback, the
 //! checked FMU-state format, the unwind guard, and what both XML dialects share.
 
+pub mod api;
+pub mod edition;
 pub mod error;
 pub mod guard;
 pub mod instance;
@@ -17,6 +19,7 @@ pub mod state;
 pub mod variables;
 pub mod xml;
 
+pub use edition::Edition;
 pub use error::{Error, Kind, Result};
 pub use logger::Logger;
 pub use model::{Model, Values};

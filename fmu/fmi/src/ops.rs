@@ -3,8 +3,9 @@
 //! values and their checks, stepping, partial derivatives, FMU states and the Model Exchange
 //! quantities. Each function refuses before it changes anything.
 
+use crate::edition::Edition;
 use crate::error::{Error, Kind, Result};
-use crate::guard::{self, Edition};
+use crate::guard;
 use crate::instance::{tag, Core, Instance, StateBox};
 use crate::logger::Logger;
 use crate::model::{Model, Values};
@@ -98,6 +99,24 @@ pub fn exit_initialization_mode<M: Model>(inst: &mut Instance<M>) -> Result {
         Interface::CoSimulation => FsmState::StepComplete,
         Interface::ModelExchange => FsmState::EventMode,
     };
+    Ok(())
+}
+
+/// Model Exchange: Event Mode (from Continuous-Time Mode).
+pub fn enter_event_mode<M: Model>(inst: &mut Instance<M>) -> Result {
+    inst.core.state = FsmState::EventMode;
+    Ok(())
+}
+
+/// Model Exchange: Continuous-Time Mode (from Event Mode).
+pub fn enter_continuous_time_mode<M: Model>(inst: &mut Instance<M>) -> Result {
+    inst.core.state = FsmState::ContinuousTimeMode;
+    Ok(())
+}
+
+/// FMI 3.0 Co-Simulation: Step Mode (after Event Mode).
+pub fn enter_step_mode<M: Model>(inst: &mut Instance<M>) -> Result {
+    inst.core.state = FsmState::StepComplete;
     Ok(())
 }
 
@@ -648,13 +667,13 @@ pub fn get_nominals<M: Model>(inst: &mut Instance<M>, x: &mut [f64]) -> Result {
 }
 
 /// The models have no event indicators: only an empty request is answered.
-pub fn no_event_indicators(n: usize) -> Result {
+pub fn no_event_indicators(n: usize, what: &str) -> Result {
     if n == 0 {
         return Ok(());
     }
     Err(Error::new(
         Kind::BadValue,
-        format!("ni = {n}, but this FMU has no event indicators"),
+        format!("{what} = {n}, but this FMU has no event indicators"),
     ))
 }
 

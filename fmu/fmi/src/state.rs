@@ -1,6 +1,5 @@
-//! The states an instance can be in, both standards' together, and what a front-end's table of
-//! calls tells the guard. Each front-end owns its standard's table (which call is legal in
-//! which state); the concepts are shared: FMI 3.0's Step Mode is FMI 2.0's `StepComplete`,
+//! The states an instance can be in, both standards' together (each front-end's table in
+//! [`crate::edition::Edition`] says which call is legal in which); the concepts are shared: FMI 3.0's Step Mode is FMI 2.0's `StepComplete`,
 //! FMI 3.0's Step Discarded is FMI 2.0's `StepFailed`.
 
 use serde::{Deserialize, Serialize};
@@ -50,29 +49,3 @@ pub const fn mask(states: &[FsmState]) -> u16 {
 
 /// Every state but Fatal, where only freeing the instance is left.
 pub const ANY_BUT_FATAL: u16 = !FsmState::Fatal.bit();
-
-/// An instance-level call of a front-end, as the guard needs it: the front-end's table says in
-/// which states (of both interfaces together) the call is legal, and which interface it belongs
-/// to when only one.
-pub trait Call: Copy {
-    /// The C function's name, for messages.
-    fn name(self) -> &'static str;
-    /// The states in which the standard allows the call, as a [`mask`].
-    fn mask(self) -> u16;
-    /// Whether the call belongs to Co-Simulation only.
-    fn co_simulation_only(self) -> bool;
-    /// Whether the call belongs to Model Exchange only.
-    fn model_exchange_only(self) -> bool;
-    /// Whether the standard allows this call in `state` of an instance of `interface`.
-    fn allowed_in(self, state: FsmState, interface: Interface) -> bool {
-        let other_interface = match interface {
-            Interface::CoSimulation => self.model_exchange_only(),
-            Interface::ModelExchange => self.co_simulation_only(),
-        };
-        !other_interface && self.mask() & state.bit() != 0
-    }
-    /// Where the standard says so, for the message of a refused call.
-    fn rule(interface: Interface) -> &'static str;
-    /// The state's name in this standard's words.
-    fn state_name(state: FsmState) -> &'static str;
-}

@@ -1,44 +1,19 @@
-//! The FMI 2.0 front-end of every common and Co-Simulation function, called by
-//! [`crate::export_fmu!`]: the C arguments become slices, the core's guard checks the state
-//! (the table of [`crate::state`]) and catches panics, the core's operations do the work, and
-//! the core's status becomes `fmi2Status` once, here.
+//! The FMI 2.0 functions that FMI 3.0 does not share, called by [`crate::export_fmu!`]
+//! (the shared ones the export macro calls in the core's [`mobman_fmi::api`]): instantiation's
+//! arguments, `fmi2SetupExperiment`, the step and its status queries, the input and output
+//! derivatives, and Model Exchange's `fmi2NewDiscreteStates`.
 
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use crate::state::Call;
 use crate::sys::*;
-use mobman_fmi::guard::{self, c_str, c_strs, put, slice, slice_mut};
-use mobman_fmi::logger::{self, Category, Logger, Sink};
-use mobman_fmi::{ops, Error, Kind, Model, Status};
+use mobman_fmi::api::Request;
+use mobman_fmi::guard::{self, c_str, put};
+use mobman_fmi::logger::{self, Sink};
+use mobman_fmi::state::Interface;
+use mobman_fmi::{ops, Edition, Error, Kind, Model};
 
 use fmi2Status::*;
-
-/// The log categories of the FMI 2.0 edition (`<LogCategories>`).
-pub const CATEGORIES: &[Category] = &[
-    (logger::STATUS_WARNING, "Warnings (fmi2Warning)"),
-    (logger::STATUS_DISCARD, "Discarded steps (fmi2Discard)"),
-    (logger::STATUS_ERROR, "Errors (fmi2Error); always logged"),
-    (
-        logger::STATUS_FATAL,
-        "Fatal errors (fmi2Fatal); always logged",
-    ),
-    (
-        "logStatusPending",
-        "Pending asynchronous steps (never used: steps are synchronous)",
-    ),
-    (logger::FMI_CALL, "Every fmi2 call with its arguments"),
-    (logger::ALL, "Everything"),
-];
-
-pub fn status(s: Status) -> fmi2Status {
-    match s {
-        Status::Ok => fmi2OK,
-        Status::Warning => fmi2Warning,
-        Status::Discard => fmi2Discard,
-        Status::Error => fmi2Error,
-        Status::Fatal => fmi2Fatal,
-    }
-}
 
 /// The core's guard, answering in `fmi2Status`. Only called from the exported functions, with
 /// the importer's pointer (whose validity the standard promises; the guard checks its tag).
@@ -48,7 +23,7 @@ pub(crate) fn entry<M: Model>(
     f: impl FnOnce(&mut mobman_fmi::instance::Instance<M>) -> mobman_fmi::Result,
 ) -> fmi2Status {
     // SAFETY: see above.
-    status(unsafe { guard::entry::<M, Call>(c, call, f) })
+    unsafe { guard::call::<M, Call>(c, call, f) }
 }
 
 /// The importer's `logger`, always called with `"%s"` as format and one string.
@@ -62,7 +37,7 @@ fn sink(callbacks: fmi2CallbackFunctions, instance_name: &str) -> Option<Sink> {
             logger(
                 callbacks.componentEnvironment,
                 name.as_ptr(),
-                status(s),
+                Call::status(s),
                 category.as_ptr(),
                 c"%s".as_ptr(),
                 message.as_ptr(),
@@ -95,90 +70,29 @@ pub unsafe fn instantiate<M: Model>(
     }
     // SAFETY: checked non-null; the importer passes a valid fmi2CallbackFunctions.
     let callbacks = unsafe { *functions };
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        // SAFETY: the strings are NUL-terminated or NULL (checked in c_str).
-        let name = unsafe { c_str(instance_name) };
-        let fail = |why: String| {
-            Logger::new(sink(callbacks, name.unwrap_or("")), CATEGORIES, false)
-                .status(Status::Error, &format!("fmi2Instantiate: {why}"));
-            std::ptr::null_mut()
-        };
-        let Some(name) = name.filter(|n| !n.is_empty()) else {
-            return fail("instanceName is NULL, empty or not UTF-8".into());
-        };
-        let interface = match fmu_type {
-            x if x == fmi2CoSimulation => mobman_fmi::state::Interface::CoSimulation,
-            x if x == fmi2ModelExchange && M::N_STATES > 0 => {
-                mobman_fmi::state::Interface::ModelExchange
-            }
-            _ => {
-                let what = if M::N_STATES > 0 {
-                    "Co-Simulation and Model Exchange"
-                } else {
-                    "Co-Simulation only"
-                };
-                return fail(format!(
-                    "{} supports {what} (fmuType = {fmu_type})",
-                    M::info().model_identifier
-                ));
-            }
-        };
-        let expected = crate::xml::guid::<M>();
-        match unsafe { c_str(guid) } {
-            Some(g) if g == expected => {}
-            Some(g) => {
-                return fail(format!(
-                    "GUID \"{g}\" does not match this FMU's \"{expected}\""
-                ))
-            }
-            None => return fail("fmuGUID is NULL".into()),
-        }
-        let log = Logger::new(sink(callbacks, name), CATEGORIES, logging_on != fmi2False);
-        let resource_dir = match unsafe { c_str(resource_location) } {
-            None => None,
-            Some(uri) => match guard::resource_path(uri) {
-                Ok(p) => Some(p),
-                Err(why) => {
-                    // The models need no resources, so this does not stop instantiation.
-                    log.warning(&format!(
-                        "fmi2Instantiate: {why}; going on without resources"
-                    ));
-                    None
-                }
-            },
-        };
-        ops::new_instance::<M, Call>(name, log, resource_dir, interface)
-    }));
-    result.unwrap_or_else(|p| {
-        Logger::new(sink(callbacks, ""), CATEGORIES, false).status(
-            Status::Error,
-            &format!(
-                "fmi2Instantiate: internal error (panic: {})",
-                guard::panic_text(&*p)
-            ),
-        );
-        std::ptr::null_mut()
-    })
-}
-
-pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
-    unsafe { ops::free_instance::<M, Call>(c, "fmi2FreeInstance") }
-}
-
-// ---- set-up and life cycle ---------------------------------------------------------------
-
-pub unsafe fn set_debug_logging<M: Model>(
-    c: fmi2Component,
-    logging_on: fmi2Boolean,
-    n: usize,
-    categories: *const fmi2String,
-) -> fmi2Status {
-    entry::<M>(c, Call::SetDebugLogging, |inst| {
-        let names = unsafe { c_strs(categories, n, "categories")? };
-        inst.log
-            .set_categories(logging_on != fmi2False, &names)
-            .map_err(|e| Error::new(Kind::BadValue, e))
-    })
+    let interface = match fmu_type {
+        x if x == fmi2CoSimulation => Ok(Interface::CoSimulation),
+        x if x == fmi2ModelExchange && M::N_STATES > 0 => Ok(Interface::ModelExchange),
+        _ => Err(format!("fmuType = {fmu_type}")),
+    };
+    // SAFETY: the strings are NUL-terminated or NULL (the standard's promise).
+    let name = unsafe { c_str(instance_name) }.unwrap_or("");
+    let resources = || match unsafe { c_str(resource_location) } {
+        None => Ok(None),
+        Some(uri) => guard::resource_path(uri).map(Some),
+    };
+    unsafe {
+        mobman_fmi::api::instantiate::<M, Call>(Request {
+            call: "fmi2Instantiate",
+            instance_name,
+            token: guid,
+            interface,
+            checks: Ok(()),
+            logging_on: logging_on != fmi2False,
+            sink: &|| sink(callbacks, name),
+            resources: &resources,
+        })
+    }
 }
 
 pub unsafe fn setup_experiment<M: Model>(
@@ -197,153 +111,6 @@ pub unsafe fn setup_experiment<M: Model>(
         ));
         ops::setup_experiment(inst, start_time, stop)
     })
-}
-
-pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    entry::<M>(c, Call::EnterInitializationMode, |inst| {
-        inst.log.call("fmi2EnterInitializationMode");
-        ops::enter_initialization_mode(inst)
-    })
-}
-
-pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    entry::<M>(c, Call::ExitInitializationMode, |inst| {
-        inst.log.call("fmi2ExitInitializationMode");
-        ops::exit_initialization_mode(inst)
-    })
-}
-
-pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
-    entry::<M>(c, Call::Terminate, |inst| {
-        inst.log.call("fmi2Terminate");
-        ops::terminate(inst)
-    })
-}
-
-pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
-    entry::<M>(c, Call::Reset, |inst| {
-        inst.log.call("fmi2Reset");
-        ops::reset(inst)
-    })
-}
-
-// ---- values ------------------------------------------------------------------------------
-
-unsafe fn get_values<M: Model, T: ops::Scalar>(
-    c: fmi2Component,
-    call: Call,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut T,
-) -> fmi2Status {
-    entry::<M>(c, call, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let out = unsafe { slice_mut(value, n, "value")? };
-        ops::get_values(inst, call.name(), vrs, out, None)
-    })
-}
-
-unsafe fn set_values<M: Model, T: ops::Scalar>(
-    c: fmi2Component,
-    call: Call,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const T,
-) -> fmi2Status {
-    entry::<M>(c, call, |inst| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        let vals = unsafe { slice(value, n, "value")? };
-        let state = <Call as mobman_fmi::state::Call>::state_name(inst.core.state);
-        ops::set_values(inst, call.name(), vrs, vals, None, state)
-    })
-}
-
-/// Boolean and String: the FMUs have none, so any value reference is unknown.
-unsafe fn none_of_type<M: Model, T>(
-    c: fmi2Component,
-    call: Call,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const T,
-    what: &str,
-) -> fmi2Status {
-    entry::<M>(c, call, |_| {
-        let vrs = unsafe { slice(vr, n, "vr")? };
-        unsafe { slice(value, n, "value")? };
-        ops::no_variables_of_type(vrs, what)
-    })
-}
-
-pub unsafe fn get_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe { get_values::<M, _>(c, Call::GetReal, vr, n, value) }
-}
-
-pub unsafe fn get_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    unsafe { get_values::<M, _>(c, Call::GetInteger, vr, n, value) }
-}
-
-pub unsafe fn get_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    unsafe { none_of_type::<M, _>(c, Call::GetBoolean, vr, n, value, "Boolean") }
-}
-
-pub unsafe fn get_string<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    unsafe { none_of_type::<M, _>(c, Call::GetString, vr, n, value, "String") }
-}
-
-pub unsafe fn set_real<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Real,
-) -> fmi2Status {
-    unsafe { set_values::<M, _>(c, Call::SetReal, vr, n, value) }
-}
-
-pub unsafe fn set_integer<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    unsafe { set_values::<M, _>(c, Call::SetInteger, vr, n, value) }
-}
-
-pub unsafe fn set_boolean<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    unsafe { none_of_type::<M, _>(c, Call::SetBoolean, vr, n, value, "Boolean") }
-}
-
-pub unsafe fn set_string<M: Model>(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    value: *const fmi2String,
-) -> fmi2Status {
-    unsafe { none_of_type::<M, _>(c, Call::SetString, vr, n, value, "String") }
 }
 
 // ---- stepping ----------------------------------------------------------------------------
@@ -449,25 +216,6 @@ pub unsafe fn get_string_status<M: Model>(
 
 // ---- derivatives -------------------------------------------------------------------------
 
-pub unsafe fn get_directional_derivative<M: Model>(
-    c: fmi2Component,
-    unknown: *const fmi2ValueReference,
-    n_unknown: usize,
-    known: *const fmi2ValueReference,
-    n_known: usize,
-    dv_known: *const fmi2Real,
-    dv_unknown: *mut fmi2Real,
-) -> fmi2Status {
-    let call = Call::GetDirectionalDerivative;
-    entry::<M>(c, call, |inst| {
-        let unknowns = unsafe { slice(unknown, n_unknown, "vUnknown_ref")? };
-        let knowns = unsafe { slice(known, n_known, "vKnown_ref")? };
-        let dv = unsafe { slice(dv_known, n_known, "dvKnown")? };
-        let out = unsafe { slice_mut(dv_unknown, n_unknown, "dvUnknown")? };
-        ops::directional_derivative(inst, call.name(), unknowns, knowns, dv, out)
-    })
-}
-
 pub unsafe fn set_real_input_derivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
@@ -486,75 +234,15 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
     })
 }
 
-pub unsafe fn get_real_output_derivatives<M: Model>(
+// ---- Model Exchange ----------------------------------------------------------------------
+
+pub unsafe fn new_discrete_states<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    n: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    info: *mut fmi2EventInfo,
 ) -> fmi2Status {
-    entry::<M>(c, Call::GetRealOutputDerivatives, |_| {
-        if n == 0 {
-            return Ok(());
-        }
-        Err(Error::new(
-            Kind::Unsupported,
-            "not supported (maxOutputDerivativeOrder=\"0\")",
-        ))
-    })
-}
-
-// ---- FMU state (the core's group) -------------------------------------------------------
-
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    let call = Call::GetFMUstate;
-    entry::<M>(c, call, |inst| unsafe {
-        ops::get_fmu_state::<M, Call>(inst, call, s)
-    })
-}
-
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
-    let call = Call::SetFMUstate;
-    entry::<M>(c, call, |inst| unsafe {
-        ops::set_fmu_state::<M, Call>(inst, call, s)
-    })
-}
-
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
-    let call = Call::FreeFMUstate;
-    entry::<M>(c, call, |inst| unsafe {
-        ops::free_fmu_state::<M, Call>(inst, call, s)
-    })
-}
-
-pub unsafe fn serialized_fmu_state_size<M: Model>(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    entry::<M>(c, Call::SerializedFMUstateSize, |_| unsafe {
-        ops::serialized_fmu_state_size::<M, Call>(s, size)
-    })
-}
-
-pub unsafe fn serialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    bytes: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    entry::<M>(c, Call::SerializeFMUstate, |_| unsafe {
-        ops::serialize_fmu_state::<M, Call>(s, bytes as *mut u8, size)
-    })
-}
-
-pub unsafe fn deserialize_fmu_state<M: Model>(
-    c: fmi2Component,
-    bytes: *const fmi2Byte,
-    size: usize,
-    s: *mut fmi2FMUstate,
-) -> fmi2Status {
-    entry::<M>(c, Call::DeSerializeFMUstate, |_| unsafe {
-        ops::deserialize_fmu_state::<M, Call>(bytes as *const u8, size, s)
+    entry::<M>(c, Call::NewDiscreteStates, |inst| {
+        inst.log.call("fmi2NewDiscreteStates");
+        // No discrete states, no time events: the event iteration is over at once.
+        unsafe { put(info, "fmi2EventInfo*", fmi2EventInfo::default()) }
     })
 }

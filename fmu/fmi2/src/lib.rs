@@ -4,12 +4,14 @@
 //! [`export_fmu!`] (beside `mobman_fmi3::export_fmu!` for the 3.0 edition).
 
 pub mod api;
-pub mod me;
 pub mod state;
 pub mod sys;
 pub mod xml;
 
 pub use xml::{guid, model_description};
+
+#[doc(hidden)]
+pub use mobman_fmi as core;
 
 /// Exports the FMI 2.0 API for the [`Model`] type `$m` from this cdylib: every Co-Simulation
 /// function, and the Model Exchange ones (which refuse, as `fmi2Instantiate` does, unless the
@@ -20,8 +22,11 @@ macro_rules! export_fmu {
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
+            use $crate::api;
+            use $crate::core::api as shared;
+            use $crate::core::ops;
+            use $crate::state::Call;
             use $crate::sys::*;
-            use $crate::{api, me};
 
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
@@ -38,7 +43,9 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { api::set_debug_logging::<$m>(c, on, n, cats) }
+                unsafe {
+                    shared::set_debug_logging::<$m, _>(c, Call::SetDebugLogging, on != 0, n, cats)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -58,7 +65,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { api::free_instance::<$m>(c) }
+                unsafe { shared::free_instance::<$m, Call>(c, "fmi2FreeInstance") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -75,19 +82,31 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { api::enter_initialization_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(
+                        c,
+                        Call::EnterInitializationMode,
+                        ops::enter_initialization_mode,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { api::exit_initialization_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(
+                        c,
+                        Call::ExitInitializationMode,
+                        ops::exit_initialization_mode,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { api::terminate::<$m>(c) }
+                unsafe { shared::transition::<$m, _>(c, Call::Terminate, ops::terminate) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { api::reset::<$m>(c) }
+                unsafe { shared::transition::<$m, _>(c, Call::Reset, ops::reset) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -96,7 +115,7 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { api::get_real::<$m>(c, vr, n, v) }
+                unsafe { shared::get_values::<$m, _, _>(c, Call::GetReal, vr, n, v, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetInteger(
@@ -105,7 +124,7 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { api::get_integer::<$m>(c, vr, n, v) }
+                unsafe { shared::get_values::<$m, _, _>(c, Call::GetInteger, vr, n, v, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -114,7 +133,9 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { api::get_boolean::<$m>(c, vr, n, v) }
+                unsafe {
+                    shared::none_of_type::<$m, _, _>(c, Call::GetBoolean, vr, n, v, n, "Boolean")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetString(
@@ -123,7 +144,9 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { api::get_string::<$m>(c, vr, n, v) }
+                unsafe {
+                    shared::none_of_type::<$m, _, _>(c, Call::GetString, vr, n, v, n, "String")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -132,7 +155,7 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { api::set_real::<$m>(c, vr, n, v) }
+                unsafe { shared::set_values::<$m, _, _>(c, Call::SetReal, vr, n, v, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetInteger(
@@ -141,7 +164,7 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Integer,
             ) -> fmi2Status {
-                unsafe { api::set_integer::<$m>(c, vr, n, v) }
+                unsafe { shared::set_values::<$m, _, _>(c, Call::SetInteger, vr, n, v, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetBoolean(
@@ -150,7 +173,9 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { api::set_boolean::<$m>(c, vr, n, v) }
+                unsafe {
+                    shared::none_of_type::<$m, _, _>(c, Call::SetBoolean, vr, n, v, n, "Boolean")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetString(
@@ -159,28 +184,30 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { api::set_string::<$m>(c, vr, n, v) }
+                unsafe {
+                    shared::none_of_type::<$m, _, _>(c, Call::SetString, vr, n, v, n, "String")
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { api::get_fmu_state::<$m>(c, s) }
+                unsafe { shared::get_fmu_state::<$m, _>(c, Call::GetFMUstate, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { api::set_fmu_state::<$m>(c, s) }
+                unsafe { shared::set_fmu_state::<$m, _>(c, Call::SetFMUstate, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { api::free_fmu_state::<$m>(c, s) }
+                unsafe { shared::free_fmu_state::<$m, _>(c, Call::FreeFMUstate, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -188,7 +215,14 @@ macro_rules! export_fmu {
                 s: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
-                unsafe { api::serialized_fmu_state_size::<$m>(c, s, size) }
+                unsafe {
+                    shared::serialized_fmu_state_size::<$m, _>(
+                        c,
+                        Call::SerializedFMUstateSize,
+                        s,
+                        size,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -197,7 +231,15 @@ macro_rules! export_fmu {
                 bytes: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
-                unsafe { api::serialize_fmu_state::<$m>(c, s, bytes, size) }
+                unsafe {
+                    shared::serialize_fmu_state::<$m, _>(
+                        c,
+                        Call::SerializeFMUstate,
+                        s,
+                        bytes as *mut u8,
+                        size,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -206,7 +248,15 @@ macro_rules! export_fmu {
                 size: usize,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { api::deserialize_fmu_state::<$m>(c, bytes, size, s) }
+                unsafe {
+                    shared::deserialize_fmu_state::<$m, _>(
+                        c,
+                        Call::DeSerializeFMUstate,
+                        bytes as *const u8,
+                        size,
+                        s,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -219,8 +269,18 @@ macro_rules! export_fmu {
                 dv_unknown: *mut fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    api::get_directional_derivative::<$m>(
-                        c, unknown, n_unknown, known, n_known, dv_known, dv_unknown,
+                    shared::partial_derivative::<$m, _>(
+                        c,
+                        Call::GetDirectionalDerivative,
+                        false,
+                        unknown,
+                        n_unknown,
+                        known,
+                        n_known,
+                        dv_known,
+                        n_known,
+                        dv_unknown,
+                        n_unknown,
                     )
                 }
             }
@@ -237,12 +297,14 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                vr: *const fmi2ValueReference,
+                _vr: *const fmi2ValueReference,
                 n: usize,
-                order: *const fmi2Integer,
-                v: *mut fmi2Real,
+                _order: *const fmi2Integer,
+                _v: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { api::get_real_output_derivatives::<$m>(c, vr, n, order, v) }
+                unsafe {
+                    shared::no_output_derivatives::<$m, _>(c, Call::GetRealOutputDerivatives, n, n)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -291,33 +353,46 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe { me::enter_event_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(c, Call::EnterEventMode, ops::enter_event_mode)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component,
                 info: *mut fmi2EventInfo,
             ) -> fmi2Status {
-                unsafe { me::new_discrete_states::<$m>(c, info) }
+                unsafe { api::new_discrete_states::<$m>(c, info) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe { me::enter_continuous_time_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(
+                        c,
+                        Call::EnterContinuousTimeMode,
+                        ops::enter_continuous_time_mode,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                 c: fmi2Component,
-                no_prior: fmi2Boolean,
+                _no_prior: fmi2Boolean,
                 enter_event_mode: *mut fmi2Boolean,
                 terminate: *mut fmi2Boolean,
             ) -> fmi2Status {
                 unsafe {
-                    me::completed_integrator_step::<$m>(c, no_prior, enter_event_mode, terminate)
+                    shared::completed_integrator_step::<$m, _, _>(
+                        c,
+                        Call::CompletedIntegratorStep,
+                        enter_event_mode,
+                        terminate,
+                    )
                 }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
-                unsafe { me::set_time::<$m>(c, t) }
+                unsafe { shared::set_time::<$m, _>(c, Call::SetTime, t) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetContinuousStates(
@@ -325,7 +400,9 @@ macro_rules! export_fmu {
                 x: *const fmi2Real,
                 nx: usize,
             ) -> fmi2Status {
-                unsafe { me::set_continuous_states::<$m>(c, x, nx) }
+                unsafe {
+                    shared::set_continuous_states::<$m, _>(c, Call::SetContinuousStates, x, nx)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDerivatives(
@@ -333,15 +410,23 @@ macro_rules! export_fmu {
                 dx: *mut fmi2Real,
                 nx: usize,
             ) -> fmi2Status {
-                unsafe { me::get_derivatives::<$m>(c, dx, nx) }
+                unsafe {
+                    shared::state_vector::<$m, _>(
+                        c,
+                        Call::GetDerivatives,
+                        dx,
+                        nx,
+                        ops::get_derivatives,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetEventIndicators(
                 c: fmi2Component,
-                z: *mut fmi2Real,
+                _z: *mut fmi2Real,
                 ni: usize,
             ) -> fmi2Status {
-                unsafe { me::get_event_indicators::<$m>(c, z, ni) }
+                unsafe { shared::get_event_indicators::<$m, _>(c, Call::GetEventIndicators, ni) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetContinuousStates(
@@ -349,7 +434,15 @@ macro_rules! export_fmu {
                 x: *mut fmi2Real,
                 nx: usize,
             ) -> fmi2Status {
-                unsafe { me::get_continuous_states::<$m>(c, x, nx) }
+                unsafe {
+                    shared::state_vector::<$m, _>(
+                        c,
+                        Call::GetContinuousStates,
+                        x,
+                        nx,
+                        ops::get_continuous_states,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
@@ -357,7 +450,15 @@ macro_rules! export_fmu {
                 x: *mut fmi2Real,
                 nx: usize,
             ) -> fmi2Status {
-                unsafe { me::get_nominals_of_continuous_states::<$m>(c, x, nx) }
+                unsafe {
+                    shared::state_vector::<$m, _>(
+                        c,
+                        Call::GetNominalsOfContinuousStates,
+                        x,
+                        nx,
+                        ops::get_nominals,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(

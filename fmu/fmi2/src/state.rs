@@ -2,24 +2,13 @@
 //! 3.2.3), which call is legal in which state for each interface type (the states are the
 //! core's, shared with FMI 3.0).
 
-use mobman_fmi::state::{mask, Call as CoreCall, FsmState, Interface, ANY_BUT_FATAL};
+use crate::sys::fmi2Status::{self, *};
+use mobman_fmi::edition::{Args, Edition};
+use mobman_fmi::logger::Category;
+use mobman_fmi::state::{mask, FsmState, ANY_BUT_FATAL};
+use mobman_fmi::Model;
 
-macro_rules! calls {
-    ($($c:ident),* $(,)?) => {
-        /// Every instance-level call of the FMI 2.0 API (Co-Simulation and Model Exchange).
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Call { $($c),* }
-
-        impl Call {
-            /// The `fmi2` function name, for messages.
-            pub fn name(self) -> &'static str {
-                match self { $(Call::$c => concat!("fmi2", stringify!($c))),* }
-            }
-        }
-    };
-}
-
-calls! {
+mobman_fmi::calls! { "fmi2";
     SetDebugLogging,
     FreeInstance,
     SetupExperiment,
@@ -91,51 +80,82 @@ const ME_READABLE: u16 = mask(&[
     Error,
 ]);
 
-/// The calls of one interface only.
-const fn co_simulation_only(c: Call) -> bool {
-    use Call::*;
-    matches!(
-        c,
-        SetRealInputDerivatives
-            | GetRealOutputDerivatives
-            | DoStep
-            | CancelStep
-            | GetStatus
-            | GetRealStatus
-            | GetIntegerStatus
-            | GetBooleanStatus
-            | GetStringStatus
-    )
-}
+impl Edition for Call {
+    const EDITION: u8 = 2;
+    type Status = fmi2Status;
+    const STATUSES: [fmi2Status; 5] = [fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal];
+    const CATEGORIES: &'static [Category] = mobman_fmi::log_categories!(
+        "fmi2",
+        "Discarded steps",
+        (
+            "logStatusPending",
+            "Pending asynchronous steps (never used: steps are synchronous)"
+        ),
+    );
+    const RULES: [&'static str; 2] = [
+        "FMI 2.0 Co-Simulation, section 4.2.4",
+        "FMI 2.0 Model Exchange, section 3.2.3",
+    ];
+    const STATE_NAMES: [&'static str; 9] = [
+        "Instantiated",
+        "InitializationMode",
+        "StepComplete",
+        "StepFailed",
+        "Terminated",
+        "Error",
+        "Fatal",
+        "EventMode",
+        "ContinuousTimeMode",
+    ];
+    const ARGS: Args = Args {
+        token: "fmuGUID",
+        value_references: "vr",
+        values: "value",
+        states: "x",
+        n_states: "nx",
+        n_event_indicators: "ni",
+    };
+    const TIME_HAS_VR: bool = false;
 
-const fn model_exchange_only(c: Call) -> bool {
-    use Call::*;
-    matches!(
-        c,
-        EnterEventMode
-            | NewDiscreteStates
-            | EnterContinuousTimeMode
-            | CompletedIntegratorStep
-            | SetTime
-            | SetContinuousStates
-            | GetDerivatives
-            | GetEventIndicators
-            | GetContinuousStates
-            | GetNominalsOfContinuousStates
-    )
-}
-
-impl CoreCall for Call {
     fn name(self) -> &'static str {
-        Call::name(self)
+        self.c_name()
+    }
+
+    fn token<M: Model>() -> String {
+        crate::xml::guid::<M>()
     }
 
     fn co_simulation_only(self) -> bool {
-        co_simulation_only(self)
+        use Call::*;
+        matches!(
+            self,
+            SetRealInputDerivatives
+                | GetRealOutputDerivatives
+                | DoStep
+                | CancelStep
+                | GetStatus
+                | GetRealStatus
+                | GetIntegerStatus
+                | GetBooleanStatus
+                | GetStringStatus
+        )
     }
 
     fn model_exchange_only(self) -> bool {
-        model_exchange_only(self)
+        use Call::*;
+        matches!(
+            self,
+            EnterEventMode
+                | NewDiscreteStates
+                | EnterContinuousTimeMode
+                | CompletedIntegratorStep
+                | SetTime
+                | SetContinuousStates
+                | GetDerivatives
+                | GetEventIndicators
+                | GetContinuousStates
+                | GetNominalsOfContinuousStates
+        )
     }
 
     fn mask(self) -> u16 {
@@ -172,34 +192,5 @@ impl CoreCall for Call {
                 Error,
             ]),
         }
-    }
-
-    fn rule(interface: Interface) -> &'static str {
-        match interface {
-            Interface::CoSimulation => "FMI 2.0 Co-Simulation, section 4.2.4",
-            Interface::ModelExchange => "FMI 2.0 Model Exchange, section 3.2.3",
-        }
-    }
-
-    fn state_name(state: FsmState) -> &'static str {
-        match state {
-            FsmState::Instantiated => "Instantiated",
-            FsmState::InitializationMode => "InitializationMode",
-            FsmState::StepComplete => "StepComplete",
-            FsmState::StepFailed => "StepFailed",
-            FsmState::Terminated => "Terminated",
-            FsmState::Error => "Error",
-            FsmState::Fatal => "Fatal",
-            FsmState::EventMode => "EventMode",
-            FsmState::ContinuousTimeMode => "ContinuousTimeMode",
-        }
-    }
-}
-
-impl mobman_fmi::guard::Edition for Call {
-    const EDITION: u8 = 2;
-
-    fn token<M: mobman_fmi::Model>() -> String {
-        crate::xml::guid::<M>()
     }
 }

@@ -1,9 +1,9 @@
 //! The FMI 2.0 dialect of `modelDescription.xml` and the GUID, generated from the variable
 //! table (with the core's shared pieces: units, categories, dependencies).
 
-use crate::api::CATEGORIES;
 use mobman_fmi::variables::{Causality, Variable};
 use mobman_fmi::xml::{self as x, empty, end, start, W};
+use mobman_fmi::Edition;
 use mobman_fmi::Model;
 
 /// The GUID: a name-based UUID (v5) of the interface, so it changes whenever the interface does.
@@ -79,7 +79,7 @@ fn write<M: Model>() -> std::io::Result<String> {
         ],
     )?;
     x::unit_definitions(&mut w, vars, &[])?;
-    x::log_categories(&mut w, CATEGORIES)?;
+    x::log_categories(&mut w, crate::state::Call::CATEGORIES)?;
     x::default_experiment::<M>(&mut w)?;
 
     start(&mut w, "ModelVariables", &[])?;

@@ -11,6 +11,9 @@ pub mod xml;
 
 pub use xml::{instantiation_token, model_description};
 
+#[doc(hidden)]
+pub use mobman_fmi as core;
+
 /// Exports the FMI 3.0 API for the [`mobman_fmi::Model`] type `$m` from this cdylib: every
 /// function of the standard; those of Model Exchange refuse (as its instantiation does) unless
 /// the model opts in with `N_STATES > 0`.
@@ -21,6 +24,8 @@ macro_rules! export_fmu {
             #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
             use super::*;
             use $crate::api;
+            use $crate::core::api as shared;
+            use $crate::core::ops;
             use $crate::state::Call;
             use $crate::sys::*;
 
@@ -35,7 +40,7 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const fmi3String,
             ) -> fmi3Status {
-                unsafe { api::set_debug_logging::<$m>(c, on, n, cats) }
+                unsafe { shared::set_debug_logging::<$m, _>(c, Call::SetDebugLogging, on, n, cats) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
@@ -106,7 +111,7 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-                unsafe { api::free_instance::<$m>(c) }
+                unsafe { shared::free_instance::<$m, Call>(c, "fmi3FreeInstance") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(
@@ -130,19 +135,27 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::exit_initialization_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(
+                        c,
+                        Call::ExitInitializationMode,
+                        ops::exit_initialization_mode,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::enter_event_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(c, Call::EnterEventMode, ops::enter_event_mode)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::terminate::<$m>(c) }
+                unsafe { shared::transition::<$m, _>(c, Call::Terminate, ops::terminate) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::reset::<$m>(c) }
+                unsafe { shared::transition::<$m, _>(c, Call::Reset, ops::reset) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
@@ -158,11 +171,17 @@ macro_rules! export_fmu {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::enter_continuous_time_mode::<$m>(c) }
+                unsafe {
+                    shared::transition::<$m, _>(
+                        c,
+                        Call::EnterContinuousTimeMode,
+                        ops::enter_continuous_time_mode,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::enter_step_mode::<$m>(c) }
+                unsafe { shared::transition::<$m, _>(c, Call::EnterStepMode, ops::enter_step_mode) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetFloat64(
@@ -172,7 +191,7 @@ macro_rules! export_fmu {
                 v: *mut fmi3Float64,
                 n_v: usize,
             ) -> fmi3Status {
-                unsafe { api::get_values::<$m, _>(c, Call::GetFloat64, vr, n_vr, v, n_v) }
+                unsafe { shared::get_values::<$m, _, _>(c, Call::GetFloat64, vr, n_vr, v, n_v) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetFloat64(
@@ -182,7 +201,7 @@ macro_rules! export_fmu {
                 v: *const fmi3Float64,
                 n_v: usize,
             ) -> fmi3Status {
-                unsafe { api::set_values::<$m, _>(c, Call::SetFloat64, vr, n_vr, v, n_v) }
+                unsafe { shared::set_values::<$m, _, _>(c, Call::SetFloat64, vr, n_vr, v, n_v) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetInt32(
@@ -192,7 +211,7 @@ macro_rules! export_fmu {
                 v: *mut fmi3Int32,
                 n_v: usize,
             ) -> fmi3Status {
-                unsafe { api::get_values::<$m, _>(c, Call::GetInt32, vr, n_vr, v, n_v) }
+                unsafe { shared::get_values::<$m, _, _>(c, Call::GetInt32, vr, n_vr, v, n_v) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetInt32(
@@ -202,7 +221,7 @@ macro_rules! export_fmu {
                 v: *const fmi3Int32,
                 n_v: usize,
             ) -> fmi3Status {
-                unsafe { api::set_values::<$m, _>(c, Call::SetInt32, vr, n_vr, v, n_v) }
+                unsafe { shared::set_values::<$m, _, _>(c, Call::SetInt32, vr, n_vr, v, n_v) }
             }
             // The types no variable of these FMUs has: every value reference is unknown.
             $crate::none_of_type! { $m;
@@ -225,7 +244,7 @@ macro_rules! export_fmu {
                 n_v: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetString, vr, n_vr, v, n_v, "String")
+                    shared::none_of_type::<$m, _, _>(c, Call::GetString, vr, n_vr, v, n_v, "String")
                 }
             }
             #[unsafe(no_mangle)]
@@ -237,7 +256,7 @@ macro_rules! export_fmu {
                 n_v: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetString, vr, n_vr, v, n_v, "String")
+                    shared::none_of_type::<$m, _, _>(c, Call::SetString, vr, n_vr, v, n_v, "String")
                 }
             }
             #[unsafe(no_mangle)]
@@ -250,7 +269,7 @@ macro_rules! export_fmu {
                 n_v: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::none_of_type::<$m, _>(c, Call::GetBinary, vr, n_vr, v, n_v, "Binary")
+                    shared::none_of_type::<$m, _, _>(c, Call::GetBinary, vr, n_vr, v, n_v, "Binary")
                 }
             }
             #[unsafe(no_mangle)]
@@ -263,7 +282,7 @@ macro_rules! export_fmu {
                 n_v: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::none_of_type::<$m, _>(c, Call::SetBinary, vr, n_vr, v, n_v, "Binary")
+                    shared::none_of_type::<$m, _, _>(c, Call::SetBinary, vr, n_vr, v, n_v, "Binary")
                 }
             }
             #[unsafe(no_mangle)]
@@ -397,21 +416,21 @@ macro_rules! export_fmu {
                 c: fmi3Instance,
                 s: *mut fmi3FMUState,
             ) -> fmi3Status {
-                unsafe { api::get_fmu_state::<$m>(c, s) }
+                unsafe { shared::get_fmu_state::<$m, _>(c, Call::GetFMUState, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetFMUState(
                 c: fmi3Instance,
                 s: fmi3FMUState,
             ) -> fmi3Status {
-                unsafe { api::set_fmu_state::<$m>(c, s) }
+                unsafe { shared::set_fmu_state::<$m, _>(c, Call::SetFMUState, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3FreeFMUState(
                 c: fmi3Instance,
                 s: *mut fmi3FMUState,
             ) -> fmi3Status {
-                unsafe { api::free_fmu_state::<$m>(c, s) }
+                unsafe { shared::free_fmu_state::<$m, _>(c, Call::FreeFMUState, s) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
@@ -419,7 +438,14 @@ macro_rules! export_fmu {
                 s: fmi3FMUState,
                 size: *mut usize,
             ) -> fmi3Status {
-                unsafe { api::serialized_fmu_state_size::<$m>(c, s, size) }
+                unsafe {
+                    shared::serialized_fmu_state_size::<$m, _>(
+                        c,
+                        Call::SerializedFMUStateSize,
+                        s,
+                        size,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SerializeFMUState(
@@ -428,7 +454,9 @@ macro_rules! export_fmu {
                 bytes: *mut fmi3Byte,
                 size: usize,
             ) -> fmi3Status {
-                unsafe { api::serialize_fmu_state::<$m>(c, s, bytes, size) }
+                unsafe {
+                    shared::serialize_fmu_state::<$m, _>(c, Call::SerializeFMUState, s, bytes, size)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3DeserializeFMUState(
@@ -437,7 +465,15 @@ macro_rules! export_fmu {
                 size: usize,
                 s: *mut fmi3FMUState,
             ) -> fmi3Status {
-                unsafe { api::deserialize_fmu_state::<$m>(c, bytes, size, s) }
+                unsafe {
+                    shared::deserialize_fmu_state::<$m, _>(
+                        c,
+                        Call::DeserializeFMUState,
+                        bytes,
+                        size,
+                        s,
+                    )
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
@@ -452,9 +488,10 @@ macro_rules! export_fmu {
                 n_sensitivity: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::partial_derivative::<$m>(
+                    shared::partial_derivative::<$m, _>(
                         c,
                         Call::GetDirectionalDerivative,
+                        false,
                         unknowns,
                         n_unknowns,
                         knowns,
@@ -479,9 +516,10 @@ macro_rules! export_fmu {
                 n_sensitivity: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::partial_derivative::<$m>(
+                    shared::partial_derivative::<$m, _>(
                         c,
                         Call::GetAdjointDerivative,
+                        true,
                         unknowns,
                         n_unknowns,
                         knowns,
@@ -518,17 +556,22 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
                 c: fmi3Instance,
-                no_prior: fmi3Boolean,
+                _no_prior: fmi3Boolean,
                 enter_event_mode: *mut fmi3Boolean,
                 terminate: *mut fmi3Boolean,
             ) -> fmi3Status {
                 unsafe {
-                    api::completed_integrator_step::<$m>(c, no_prior, enter_event_mode, terminate)
+                    shared::completed_integrator_step::<$m, _, _>(
+                        c,
+                        Call::CompletedIntegratorStep,
+                        enter_event_mode,
+                        terminate,
+                    )
                 }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
-                unsafe { api::set_time::<$m>(c, t) }
+                unsafe { shared::set_time::<$m, _>(c, Call::SetTime, t) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3SetContinuousStates(
@@ -536,7 +579,9 @@ macro_rules! export_fmu {
                 x: *const fmi3Float64,
                 nx: usize,
             ) -> fmi3Status {
-                unsafe { api::set_continuous_states::<$m>(c, x, nx) }
+                unsafe {
+                    shared::set_continuous_states::<$m, _>(c, Call::SetContinuousStates, x, nx)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
@@ -545,13 +590,12 @@ macro_rules! export_fmu {
                 nx: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::state_vector::<$m>(
+                    shared::state_vector::<$m, _>(
                         c,
                         Call::GetContinuousStateDerivatives,
                         x,
                         nx,
-                        "derivatives",
-                        mobman_fmi::ops::get_derivatives,
+                        ops::get_derivatives,
                     )
                 }
             }
@@ -562,13 +606,12 @@ macro_rules! export_fmu {
                 nx: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::state_vector::<$m>(
+                    shared::state_vector::<$m, _>(
                         c,
                         Call::GetContinuousStates,
                         x,
                         nx,
-                        "continuousStates",
-                        mobman_fmi::ops::get_continuous_states,
+                        ops::get_continuous_states,
                     )
                 }
             }
@@ -579,23 +622,22 @@ macro_rules! export_fmu {
                 nx: usize,
             ) -> fmi3Status {
                 unsafe {
-                    api::state_vector::<$m>(
+                    shared::state_vector::<$m, _>(
                         c,
                         Call::GetNominalsOfContinuousStates,
                         x,
                         nx,
-                        "nominals",
-                        mobman_fmi::ops::get_nominals,
+                        ops::get_nominals,
                     )
                 }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetEventIndicators(
                 c: fmi3Instance,
-                z: *mut fmi3Float64,
+                _z: *mut fmi3Float64,
                 n: usize,
             ) -> fmi3Status {
-                unsafe { api::get_event_indicators::<$m>(c, z, n) }
+                unsafe { shared::get_event_indicators::<$m, _>(c, Call::GetEventIndicators, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
@@ -614,13 +656,15 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
                 c: fmi3Instance,
-                vr: *const fmi3ValueReference,
+                _vr: *const fmi3ValueReference,
                 n_vr: usize,
-                orders: *const fmi3Int32,
-                v: *mut fmi3Float64,
+                _orders: *const fmi3Int32,
+                _v: *mut fmi3Float64,
                 n_v: usize,
             ) -> fmi3Status {
-                unsafe { api::get_output_derivatives::<$m>(c, vr, n_vr, orders, v, n_v) }
+                unsafe {
+                    shared::no_output_derivatives::<$m, _>(c, Call::GetOutputDerivatives, n_vr, n_v)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3DoStep(
@@ -672,7 +716,7 @@ macro_rules! none_of_type {
             v: *mut $t,
             n_v: usize,
         ) -> fmi3Status {
-            unsafe { api::none_of_type::<$m, _>(c, Call::$cget, vr, n_vr, v, n_v, $name) }
+            unsafe { shared::none_of_type::<$m, _, _>(c, Call::$cget, vr, n_vr, v, n_v, $name) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(
@@ -682,7 +726,7 @@ macro_rules! none_of_type {
             v: *const $t,
             n_v: usize,
         ) -> fmi3Status {
-            unsafe { api::none_of_type::<$m, _>(c, Call::$cset, vr, n_vr, v, n_v, $name) }
+            unsafe { shared::none_of_type::<$m, _, _>(c, Call::$cset, vr, n_vr, v, n_v, $name) }
         }
     )* };
 }

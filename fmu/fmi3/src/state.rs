@@ -5,27 +5,13 @@
 //! Mode are never entered: instantiation refuses `eventModeUsed`, the FMUs have no structural
 //! parameters, no intermediate updates and no clocks.
 
-use mobman_fmi::state::{mask, Call as CoreCall, FsmState, Interface, ANY_BUT_FATAL};
+use crate::sys::fmi3Status::{self, *};
+use mobman_fmi::edition::{Args, Edition};
+use mobman_fmi::logger::Category;
+use mobman_fmi::state::{mask, FsmState, ANY_BUT_FATAL};
+use mobman_fmi::Model;
 
-macro_rules! calls {
-    ($($c:ident),* $(,)?) => {
-        /// Every instance-level call of the FMI 3.0 API.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Call { $($c),* }
-
-        impl Call {
-            /// The `fmi3` function name, for messages.
-            pub fn name(self) -> &'static str {
-                match self { $(Call::$c => concat!("fmi3", stringify!($c))),* }
-            }
-
-            /// Every call, for tests that go through the table.
-            pub const ALL: &'static [Call] = &[$(Call::$c),*];
-        }
-    };
-}
-
-calls! {
+mobman_fmi::calls! { "fmi3";
     SetDebugLogging,
     EnterInitializationMode,
     ExitInitializationMode,
@@ -137,42 +123,67 @@ const PARTIALS: u16 = mask(&[
     Terminated,
 ]);
 
-const fn co_simulation_only(c: Call) -> bool {
-    use Call::*;
-    matches!(
-        c,
-        EnterStepMode | GetOutputDerivatives | DoStep | EvaluateDiscreteStates
-    )
-}
+impl Edition for Call {
+    const EDITION: u8 = 3;
+    type Status = fmi3Status;
+    const STATUSES: [fmi3Status; 5] = [fmi3OK, fmi3Warning, fmi3Discard, fmi3Error, fmi3Fatal];
+    const CATEGORIES: &'static [Category] = mobman_fmi::log_categories!("fmi3", "Discarded calls");
+    const RULES: [&'static str; 2] = [
+        "FMI 3.0 Co-Simulation, section 4.2",
+        "FMI 3.0 Model Exchange, section 3.2",
+    ];
+    const STATE_NAMES: [&'static str; 9] = [
+        "Instantiated",
+        "Initialization Mode",
+        "Step Mode",
+        "Step Discarded",
+        "Terminated",
+        "Error",
+        "Fatal",
+        "Event Mode",
+        "Continuous-Time Mode",
+    ];
+    const ARGS: Args = Args {
+        token: "instantiationToken",
+        value_references: "valueReferences",
+        values: "values",
+        states: "continuousStates",
+        n_states: "nContinuousStates",
+        n_event_indicators: "nEventIndicators",
+    };
+    const TIME_HAS_VR: bool = true;
 
-const fn model_exchange_only(c: Call) -> bool {
-    use Call::*;
-    matches!(
-        c,
-        EnterContinuousTimeMode
-            | CompletedIntegratorStep
-            | SetTime
-            | SetContinuousStates
-            | GetContinuousStateDerivatives
-            | GetEventIndicators
-            | GetContinuousStates
-            | GetNominalsOfContinuousStates
-            | GetNumberOfEventIndicators
-            | GetNumberOfContinuousStates
-    )
-}
-
-impl CoreCall for Call {
     fn name(self) -> &'static str {
-        Call::name(self)
+        self.c_name()
+    }
+
+    fn token<M: Model>() -> String {
+        crate::xml::instantiation_token::<M>()
     }
 
     fn co_simulation_only(self) -> bool {
-        co_simulation_only(self)
+        use Call::*;
+        matches!(
+            self,
+            EnterStepMode | GetOutputDerivatives | DoStep | EvaluateDiscreteStates
+        )
     }
 
     fn model_exchange_only(self) -> bool {
-        model_exchange_only(self)
+        use Call::*;
+        matches!(
+            self,
+            EnterContinuousTimeMode
+                | CompletedIntegratorStep
+                | SetTime
+                | SetContinuousStates
+                | GetContinuousStateDerivatives
+                | GetEventIndicators
+                | GetContinuousStates
+                | GetNominalsOfContinuousStates
+                | GetNumberOfEventIndicators
+                | GetNumberOfContinuousStates
+        )
     }
 
     fn mask(self) -> u16 {
@@ -221,34 +232,5 @@ impl CoreCall for Call {
             // Scheduled Execution is not provided.
             ActivateModelPartition => 0,
         }
-    }
-
-    fn rule(interface: Interface) -> &'static str {
-        match interface {
-            Interface::CoSimulation => "FMI 3.0 Co-Simulation, section 4.2",
-            Interface::ModelExchange => "FMI 3.0 Model Exchange, section 3.2",
-        }
-    }
-
-    fn state_name(state: FsmState) -> &'static str {
-        match state {
-            FsmState::Instantiated => "Instantiated",
-            FsmState::InitializationMode => "Initialization Mode",
-            FsmState::StepComplete => "Step Mode",
-            FsmState::StepFailed => "Step Discarded",
-            FsmState::Terminated => "Terminated",
-            FsmState::Error => "Error",
-            FsmState::Fatal => "Fatal",
-            FsmState::EventMode => "Event Mode",
-            FsmState::ContinuousTimeMode => "Continuous-Time Mode",
-        }
-    }
-}
-
-impl mobman_fmi::guard::Edition for Call {
-    const EDITION: u8 = 3;
-
-    fn token<M: mobman_fmi::Model>() -> String {
-        crate::xml::instantiation_token::<M>()
     }
 }

@@ -3,9 +3,10 @@
 //! `Int32` elements, the independent variable `time`, `<ModelStructure>` naming value
 //! references.
 
-use crate::api::{time_vr, CATEGORIES};
+use crate::api::time_vr;
 use mobman_fmi::variables::{Causality, Variable};
 use mobman_fmi::xml::{self as x, empty, end, start, W};
+use mobman_fmi::Edition;
 use mobman_fmi::Model;
 
 /// The instantiation token: a name-based UUID (v5) of the 3.0 interface (the table and the
@@ -76,7 +77,7 @@ fn write<M: Model>() -> std::io::Result<String> {
     ]);
     empty(&mut w, "CoSimulation", &a)?;
     x::unit_definitions(&mut w, vars, &["s"])?;
-    x::log_categories(&mut w, CATEGORIES)?;
+    x::log_categories(&mut w, crate::state::Call::CATEGORIES)?;
     x::default_experiment::<M>(&mut w)?;
 
     start(&mut w, "ModelVariables", &[])?;

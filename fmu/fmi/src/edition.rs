@@ -1,0 +1,114 @@
+//! What a front-end tells the core about its standard, in one trait implemented on its enum of
+//! calls: the state-machine table (which call is legal in which state, and for which interface
+//! type), the status type and its values, the log categories, the words it names states and
+//! arguments with, and the token that identifies a model. With it the core does all the rest:
+//! the guard, instantiation, the shared calls of [`crate::api`].
+
+use crate::logger::Category;
+use crate::model::Model;
+use crate::state::{FsmState, Interface};
+use crate::Status;
+
+/// How a standard names the arguments the shared calls check (for the messages).
+pub struct Args {
+    /// The GUID or the instantiation token.
+    pub token: &'static str,
+    pub value_references: &'static str,
+    pub values: &'static str,
+    pub states: &'static str,
+    pub n_states: &'static str,
+    pub n_event_indicators: &'static str,
+}
+
+/// One standard, as the core needs it. Implemented by the front-end on its `Call` enum (made
+/// with [`calls!`](crate::calls)).
+pub trait Edition: Copy + Eq + 'static {
+    /// Part of every instance's and FMU state's tag (one library holds both editions).
+    const EDITION: u8;
+    /// `fmi2Status` or `fmi3Status`.
+    type Status: Copy;
+    /// This standard's status for each of the core's, in the order of [`Status`].
+    const STATUSES: [Self::Status; 5];
+    /// `<LogCategories>`: must contain the core's six (see [`crate::logger`]).
+    const CATEGORIES: &'static [Category];
+    /// Where the standard states the Co-Simulation and the Model Exchange state machine.
+    const RULES: [&'static str; 2];
+    /// The standard's names of the core's states, in the order of [`FsmState`].
+    const STATE_NAMES: [&'static str; 9];
+    const ARGS: Args;
+    /// Whether the standard gives the independent variable a value reference (FMI 3.0: the
+    /// row after the table).
+    const TIME_HAS_VR: bool;
+
+    /// The C function's name, for messages.
+    fn name(self) -> &'static str;
+    /// The states in which the standard allows the call, as a [`crate::state::mask`].
+    fn mask(self) -> u16;
+    /// Whether the call belongs to Co-Simulation only.
+    fn co_simulation_only(self) -> bool;
+    /// Whether the call belongs to Model Exchange only.
+    fn model_exchange_only(self) -> bool;
+    /// The identity of a model in this standard (GUID, instantiation token), which a
+    /// serialized FMU state carries.
+    fn token<M: Model>() -> String;
+
+    /// Whether the standard allows this call in `state` of an instance of `interface`.
+    fn allowed_in(self, state: FsmState, interface: Interface) -> bool {
+        let other_interface = match interface {
+            Interface::CoSimulation => self.model_exchange_only(),
+            Interface::ModelExchange => self.co_simulation_only(),
+        };
+        !other_interface && self.mask() & state.bit() != 0
+    }
+    fn status(s: Status) -> Self::Status {
+        Self::STATUSES[s as usize]
+    }
+    fn rule(interface: Interface) -> &'static str {
+        Self::RULES[interface as usize]
+    }
+    fn state_name(state: FsmState) -> &'static str {
+        Self::STATE_NAMES[state as usize]
+    }
+    /// The value reference of the independent variable, if it has one.
+    fn time_vr<M: Model>() -> Option<u32> {
+        Self::TIME_HAS_VR.then(|| M::variables().len() as u32)
+    }
+}
+
+/// A front-end's enum `Call` of every instance-level function, named as the C function without
+/// its prefix (`"fmi2"`, `"fmi3"`), with `name()` and `ALL`.
+#[macro_export]
+macro_rules! calls {
+    ($prefix:literal; $($c:ident),* $(,)?) => {
+        /// Every instance-level call of this standard's API.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Call { $($c),* }
+
+        impl Call {
+            /// The C function's name.
+            pub const fn c_name(self) -> &'static str {
+                match self { $(Call::$c => concat!($prefix, stringify!($c))),* }
+            }
+
+            /// Every call, for tests that go through the table.
+            pub const ALL: &'static [Call] = &[$(Call::$c),*];
+        }
+    };
+}
+
+/// A front-end's `<LogCategories>`: the core's six, described with the standard's status names
+/// (`"fmi2"` gives `fmi2Warning`, ...) and what a discarded call is in it, then any of its own.
+#[macro_export]
+macro_rules! log_categories {
+    ($prefix:literal, $discarded:literal $(, ($name:expr, $what:expr))* $(,)?) => {
+        &[
+            ($crate::logger::STATUS_WARNING, concat!("Warnings (", $prefix, "Warning)")),
+            ($crate::logger::STATUS_DISCARD, concat!($discarded, " (", $prefix, "Discard)")),
+            ($crate::logger::STATUS_ERROR, concat!("Errors (", $prefix, "Error); always logged")),
+            ($crate::logger::STATUS_FATAL, concat!("Fatal errors (", $prefix, "Fatal); always logged")),
+            $(($name, $what),)*
+            ($crate::logger::FMI_CALL, concat!("Every ", $prefix, " call with its arguments")),
+            ($crate::logger::ALL, "Everything"),
+        ]
+    };
+}
