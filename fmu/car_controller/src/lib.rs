@@ -5,7 +5,8 @@
 //! at the same communication point.
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{rows, ControllerFmu, ControllerTable, Layout};
+use mobman_fmu_common::controller::{ControllerFmu, ControllerTable, Layout};
+use mobman_fmu_common::rows;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{CarController, D_LOOK_DEFAULT};
 use mobman_model::controller::GAIN_RANGE;

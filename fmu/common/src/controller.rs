@@ -11,18 +11,6 @@ use serde::{Deserialize, Serialize};
 use std::fmt::Debug;
 use std::ops::Range;
 
-/// `[first, first + 1, ..., first + N - 1]`: the value references of `N` consecutive rows
-/// (a controller's torques depend on every input, initially on every parameter and input).
-pub const fn rows<const N: usize>(first: u32) -> [u32; N] {
-    let mut a = [0u32; N];
-    let mut i = 0;
-    while i < N {
-        a[i] = first + i as u32;
-        i += 1;
-    }
-    a
-}
-
 /// The most inputs a controller may have (stack buffers of the adapter).
 pub const MAX_INPUTS: usize = 64;
 /// The most outputs a controller may have.

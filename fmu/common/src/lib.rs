@@ -1,11 +1,13 @@
-//! What the plant and controller FMUs share: the role adapters ([`plant::PlantFmu`],
-//! [`controller::ControllerFmu`]), which implement the core's `Model` once for every platform,
+//! What the FMU crates share: the role adapters ([`plant::PlantFmu`],
+//! [`controller::ControllerFmu`], [`source::SourceFmu`]), which implement the core's `Model`
+//! once for every platform,
 //! and the 13 model parameters (spec §1), or the car platform's 14 (spec §8), as the first rows
 //! of their variable tables, read back as one `Params` or `CarParams`.
 
 pub mod controller;
 pub mod plant;
 pub mod plant_map;
+pub mod source;
 pub mod step;
 
 use mobman_fmi::{Error, Values, Variable};
@@ -32,6 +34,18 @@ pub mod vr {
     pub const ALL: [u32; 13] = [
         m_0, m_1, m_2, J_0, J_1, J_2, r, b, l_G, l_1, l_2, l_c1, l_c2,
     ];
+}
+
+/// `[first, first + 1, ..., first + N - 1]`: the value references of `N` consecutive rows
+/// (a controller's torques depend on every input, a plan on every parameter).
+pub const fn rows<const N: usize>(first: u32) -> [u32; N] {
+    let mut a = [0u32; N];
+    let mut i = 0;
+    while i < N {
+        a[i] = first + i as u32;
+        i += 1;
+    }
+    a
 }
 
 /// Number of model-parameter rows at the head of a table.

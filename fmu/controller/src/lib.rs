@@ -4,7 +4,8 @@
 //! the inputs set at the same communication point.
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{rows, ControllerTable, Layout};
+use mobman_fmu_common::controller::{ControllerTable, Layout};
+use mobman_fmu_common::rows;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::controller::GAIN_RANGE;
 use mobman_model::Controller;

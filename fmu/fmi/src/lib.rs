@@ -9,6 +9,7 @@
 pub mod api;
 pub mod edition;
 pub mod error;
+pub mod exports;
 pub mod guard;
 pub mod instance;
 pub mod logger;

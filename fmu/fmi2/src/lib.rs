@@ -24,10 +24,27 @@ macro_rules! export_fmu {
             use super::*;
             use $crate::api;
             use $crate::core::api as shared;
-            use $crate::core::ops;
             use $crate::state::Call;
             use $crate::sys::*;
 
+            $crate::core::export_shared! { $m, fmi2Status;
+                transitions: fmi2EnterInitializationMode = EnterInitializationMode
+                    => enter_initialization_mode, fmi2ExitInitializationMode
+                    = ExitInitializationMode => exit_initialization_mode, fmi2Terminate = Terminate
+                    => terminate, fmi2Reset = Reset => reset, fmi2EnterEventMode = EnterEventMode
+                    => enter_event_mode, fmi2EnterContinuousTimeMode = EnterContinuousTimeMode
+                    => enter_continuous_time_mode;
+                fmu_state: fmi2GetFMUstate = GetFMUstate, fmi2SetFMUstate = SetFMUstate,
+                    fmi2FreeFMUstate = FreeFMUstate, fmi2SerializedFMUstateSize
+                    = SerializedFMUstateSize, fmi2SerializeFMUstate = SerializeFMUstate,
+                    fmi2DeSerializeFMUstate = DeSerializeFMUstate;
+                model_exchange: fmi2SetTime = SetTime, fmi2SetContinuousStates
+                    = SetContinuousStates, fmi2GetEventIndicators = GetEventIndicators;
+                vectors: fmi2GetDerivatives = GetDerivatives => get_derivatives,
+                    fmi2GetContinuousStates = GetContinuousStates => get_continuous_states,
+                    fmi2GetNominalsOfContinuousStates = GetNominalsOfContinuousStates
+                    => get_nominals;
+            }
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
                 api::get_types_platform()
@@ -79,34 +96,6 @@ macro_rules! export_fmu {
                 unsafe {
                     api::setup_experiment::<$m>(c, tol_defined, tol, start, stop_defined, stop)
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    shared::transition::<$m, _>(
-                        c,
-                        Call::EnterInitializationMode,
-                        ops::enter_initialization_mode,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    shared::transition::<$m, _>(
-                        c,
-                        Call::ExitInitializationMode,
-                        ops::exit_initialization_mode,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { shared::transition::<$m, _>(c, Call::Terminate, ops::terminate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { shared::transition::<$m, _>(c, Call::Reset, ops::reset) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -186,76 +175,6 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe {
                     shared::none_of_type::<$m, _, _>(c, Call::SetString, vr, n, v, n, "String")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { shared::get_fmu_state::<$m, _>(c, Call::GetFMUstate, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { shared::set_fmu_state::<$m, _>(c, Call::SetFMUstate, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(
-                c: fmi2Component,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe { shared::free_fmu_state::<$m, _>(c, Call::FreeFMUstate, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::serialized_fmu_state_size::<$m, _>(
-                        c,
-                        Call::SerializedFMUstateSize,
-                        s,
-                        size,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                s: fmi2FMUstate,
-                bytes: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::serialize_fmu_state::<$m, _>(
-                        c,
-                        Call::SerializeFMUstate,
-                        s,
-                        bytes as *mut u8,
-                        size,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                bytes: *const fmi2Byte,
-                size: usize,
-                s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::deserialize_fmu_state::<$m, _>(
-                        c,
-                        Call::DeSerializeFMUstate,
-                        bytes as *const u8,
-                        size,
-                        s,
-                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -352,27 +271,11 @@ macro_rules! export_fmu {
                 unsafe { api::get_boolean_status::<$m>(c, k, v) }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    shared::transition::<$m, _>(c, Call::EnterEventMode, ops::enter_event_mode)
-                }
-            }
-            #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2NewDiscreteStates(
                 c: fmi2Component,
                 info: *mut fmi2EventInfo,
             ) -> fmi2Status {
                 unsafe { api::new_discrete_states::<$m>(c, info) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    shared::transition::<$m, _>(
-                        c,
-                        Call::EnterContinuousTimeMode,
-                        ops::enter_continuous_time_mode,
-                    )
-                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -387,76 +290,6 @@ macro_rules! export_fmu {
                         Call::CompletedIntegratorStep,
                         enter_event_mode,
                         terminate,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
-                unsafe { shared::set_time::<$m, _>(c, Call::SetTime, t) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetContinuousStates(
-                c: fmi2Component,
-                x: *const fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::set_continuous_states::<$m, _>(c, Call::SetContinuousStates, x, nx)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDerivatives(
-                c: fmi2Component,
-                dx: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetDerivatives,
-                        dx,
-                        nx,
-                        ops::get_derivatives,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetEventIndicators(
-                c: fmi2Component,
-                _z: *mut fmi2Real,
-                ni: usize,
-            ) -> fmi2Status {
-                unsafe { shared::get_event_indicators::<$m, _>(c, Call::GetEventIndicators, ni) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetContinuousStates,
-                        x,
-                        nx,
-                        ops::get_continuous_states,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
-                c: fmi2Component,
-                x: *mut fmi2Real,
-                nx: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetNominalsOfContinuousStates,
-                        x,
-                        nx,
-                        ops::get_nominals,
                     )
                 }
             }

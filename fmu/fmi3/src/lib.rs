@@ -25,10 +25,27 @@ macro_rules! export_fmu {
             use super::*;
             use $crate::api;
             use $crate::core::api as shared;
-            use $crate::core::ops;
             use $crate::state::Call;
             use $crate::sys::*;
 
+            $crate::core::export_shared! { $m, fmi3Status;
+                transitions: fmi3ExitInitializationMode = ExitInitializationMode
+                    => exit_initialization_mode, fmi3EnterEventMode = EnterEventMode
+                    => enter_event_mode, fmi3Terminate = Terminate => terminate, fmi3Reset = Reset
+                    => reset, fmi3EnterContinuousTimeMode = EnterContinuousTimeMode
+                    => enter_continuous_time_mode, fmi3EnterStepMode = EnterStepMode
+                    => enter_step_mode;
+                fmu_state: fmi3GetFMUState = GetFMUState, fmi3SetFMUState = SetFMUState,
+                    fmi3FreeFMUState = FreeFMUState, fmi3SerializedFMUStateSize
+                    = SerializedFMUStateSize, fmi3SerializeFMUState = SerializeFMUState,
+                    fmi3DeserializeFMUState = DeserializeFMUState;
+                model_exchange: fmi3SetTime = SetTime, fmi3SetContinuousStates
+                    = SetContinuousStates, fmi3GetEventIndicators = GetEventIndicators;
+                vectors: fmi3GetContinuousStateDerivatives = GetContinuousStateDerivatives
+                    => get_derivatives, fmi3GetContinuousStates = GetContinuousStates
+                    => get_continuous_states, fmi3GetNominalsOfContinuousStates
+                    = GetNominalsOfContinuousStates => get_nominals;
+            }
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi3GetVersion() -> fmi3String {
                 api::get_version()
@@ -134,30 +151,6 @@ macro_rules! export_fmu {
                 }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe {
-                    shared::transition::<$m, _>(
-                        c,
-                        Call::ExitInitializationMode,
-                        ops::exit_initialization_mode,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe {
-                    shared::transition::<$m, _>(c, Call::EnterEventMode, ops::enter_event_mode)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3Terminate(c: fmi3Instance) -> fmi3Status {
-                unsafe { shared::transition::<$m, _>(c, Call::Terminate, ops::terminate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
-                unsafe { shared::transition::<$m, _>(c, Call::Reset, ops::reset) }
-            }
-            #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
                 unsafe { api::enter_configuration_mode::<$m>(c) }
             }
@@ -168,20 +161,6 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
                 unsafe { api::evaluate_discrete_states::<$m>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe {
-                    shared::transition::<$m, _>(
-                        c,
-                        Call::EnterContinuousTimeMode,
-                        ops::enter_continuous_time_mode,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { shared::transition::<$m, _>(c, Call::EnterStepMode, ops::enter_step_mode) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetFloat64(
@@ -412,70 +391,6 @@ macro_rules! export_fmu {
                 }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetFMUState(
-                c: fmi3Instance,
-                s: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { shared::get_fmu_state::<$m, _>(c, Call::GetFMUState, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFMUState(
-                c: fmi3Instance,
-                s: fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { shared::set_fmu_state::<$m, _>(c, Call::SetFMUState, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3FreeFMUState(
-                c: fmi3Instance,
-                s: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe { shared::free_fmu_state::<$m, _>(c, Call::FreeFMUState, s) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
-                c: fmi3Instance,
-                s: fmi3FMUState,
-                size: *mut usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::serialized_fmu_state_size::<$m, _>(
-                        c,
-                        Call::SerializedFMUStateSize,
-                        s,
-                        size,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SerializeFMUState(
-                c: fmi3Instance,
-                s: fmi3FMUState,
-                bytes: *mut fmi3Byte,
-                size: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::serialize_fmu_state::<$m, _>(c, Call::SerializeFMUState, s, bytes, size)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3DeserializeFMUState(
-                c: fmi3Instance,
-                bytes: *const fmi3Byte,
-                size: usize,
-                s: *mut fmi3FMUState,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::deserialize_fmu_state::<$m, _>(
-                        c,
-                        Call::DeserializeFMUState,
-                        bytes,
-                        size,
-                        s,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
                 c: fmi3Instance,
                 unknowns: *const fmi3ValueReference,
@@ -568,76 +483,6 @@ macro_rules! export_fmu {
                         terminate,
                     )
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
-                unsafe { shared::set_time::<$m, _>(c, Call::SetTime, t) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(
-                c: fmi3Instance,
-                x: *const fmi3Float64,
-                nx: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::set_continuous_states::<$m, _>(c, Call::SetContinuousStates, x, nx)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                c: fmi3Instance,
-                x: *mut fmi3Float64,
-                nx: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetContinuousStateDerivatives,
-                        x,
-                        nx,
-                        ops::get_derivatives,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(
-                c: fmi3Instance,
-                x: *mut fmi3Float64,
-                nx: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetContinuousStates,
-                        x,
-                        nx,
-                        ops::get_continuous_states,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                c: fmi3Instance,
-                x: *mut fmi3Float64,
-                nx: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::state_vector::<$m, _>(
-                        c,
-                        Call::GetNominalsOfContinuousStates,
-                        x,
-                        nx,
-                        ops::get_nominals,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(
-                c: fmi3Instance,
-                _z: *mut fmi3Float64,
-                n: usize,
-            ) -> fmi3Status {
-                unsafe { shared::get_event_indicators::<$m, _>(c, Call::GetEventIndicators, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(

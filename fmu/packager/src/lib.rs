@@ -277,3 +277,19 @@ pub fn main<M: Model>(docs: &Docs) {
         }
     }
 }
+
+/// An FMU crate's `src/bin/package.rs`: `package_main! { model, readme, reference CSV,
+/// drawing }` is the whole binary (its `main` calls [`main`] with those documents).
+#[macro_export]
+macro_rules! package_main {
+    ($model:ty, $readme:expr, $csv:expr, $drawing:ident) => {
+        fn main() {
+            let docs = $crate::Docs {
+                readme: $readme,
+                reference_csv: $csv,
+                drawing: $crate::$drawing,
+            };
+            $crate::main::<$model>(&docs);
+        }
+    };
+}

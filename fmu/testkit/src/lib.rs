@@ -638,8 +638,9 @@ mod freshness {
     fn a_library_is_checked_against_the_crates_it_is_built_from() {
         let car = super::library_sources("car_plant");
         assert_eq!(car, ["car_plant", "model", "fmi", "fmi2", "fmi3", "common"]);
-        // The trajectory does not use the parameter rows: a change there does not stale it.
+        // The trajectory does not use the controller: a change there does not stale it.
         let traj = super::library_sources("trajectory");
-        assert_eq!(traj, ["trajectory", "model", "fmi", "fmi2", "fmi3"]);
+        assert_eq!(traj, ["trajectory", "model", "fmi", "fmi2", "fmi3", "common"]);
+        assert!(!traj.contains(&"controller".to_string()));
     }
 }

@@ -1,18 +1,17 @@
-//! `mobman_trajectory`: the end-effector / platform planner of section 3 as an FMI 2.0
-//! co-simulation FMU, for the differential-drive (`platform = 1`) or car-like (`2`) platform.
-//! After `fmi2DoStep(t, h)` the outputs are the plan at `t + h`.
+//! `mobman_trajectory`: the end-effector / platform planner of section 3 as a Co-Simulation
+//! FMU (FMI 2.0 and 3.0), for the differential-drive (`platform = 1`) or car-like (`2`)
+//! platform: its variable table and its plan for the source role of
+//! `mobman_fmu_common::source`. After `DoStep(t, h)` the outputs are the plan at `t + h`.
 
-use mobman_fmi::Result;
-use mobman_fmi::{variables, Deps, Error, Logger, Model, ModelInfo, Values, Variable};
+use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
+use mobman_fmu_common::rows;
+use mobman_fmu_common::source::{SourceFmu, SourceTable};
 use mobman_model::params::LENGTH_RANGE as LEN;
 use mobman_model::planner::{L_RANGE, MOTION_TIME_RANGE};
 use mobman_model::{Params, Plan, Platform, Scenario};
-use serde::{Deserialize, Serialize};
 
 /// Every parameter (rows 0..19): each output depends on all of them initially.
-const ALL_PARAMS: &[u32] = &[
-    0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
-];
+const ALL_PARAMS: &[u32] = &rows::<19>(0);
 const _: () = assert!(Vr::l as u32 == 18, "parameters are rows 0..19");
 
 variables! {
@@ -66,21 +65,19 @@ variables! {
     }
 }
 
-static INFO: ModelInfo = ModelInfo {
+const INFO: ModelInfo = ModelInfo {
     model_identifier: "mobman_trajectory",
     model_name: "mobman trajectory: end-effector and platform path planner",
     description: "Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos & Poulakakis, section 3)",
     default_experiment: (0.0, 8.0, 0.001),
 };
 
-/// The scenario and geometry; the plan is rebuilt from them when needed (it is a pure
-/// function of the parameters), so the FMU state is small.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
-pub struct Trajectory {
-    inputs: Option<(Scenario, Params)>,
-    #[serde(skip)]
-    plan: Option<Plan>,
-}
+/// The trajectory's table over the planner (`mobman_model::planner`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Table;
+
+/// The trajectory FMU.
+pub type Trajectory = SourceFmu<Table>;
 
 fn read(v: &Values) -> Result<(Scenario, Params)> {
     let code = v.integer(Vr::platform);
@@ -114,76 +111,40 @@ fn read(v: &Values) -> Result<(Scenario, Params)> {
     Ok((scenario, geometry))
 }
 
-impl Trajectory {
-    fn plan(&mut self) -> Result<&Plan> {
-        if self.plan.is_none() {
-            let (sc, geo) = self
-                .inputs
-                .ok_or_else(|| Error::failed("the trajectory is not initialized"))?;
-            self.plan = Some(
-                Plan::new(&sc, &geo)
-                    .map_err(|e| Error::refused(format!("infeasible plan: {e}")))?,
-            );
-        }
-        Ok(self.plan.as_ref().expect("set above"))
+impl SourceTable for Table {
+    type Inputs = (Scenario, Params);
+    type Plan = Plan;
+    const INFO: &'static ModelInfo = &INFO;
+    const VARIABLES: &'static [Variable] = ROWS;
+
+    fn read(v: &Values) -> Result<(Scenario, Params)> {
+        read(v)
     }
 
-    fn write_outputs(&mut self, v: &mut Values, t: f64) -> Result {
-        let plan = self.plan()?;
+    fn plan((scenario, geometry): &(Scenario, Params)) -> Result<Plan> {
+        Plan::new(scenario, geometry).map_err(|e| Error::refused(format!("infeasible plan: {e}")))
+    }
+
+    fn write(plan: &Plan, v: &mut Values, t: f64) {
         let s = plan.sample(t);
         let f0 = plan.f_start();
         v.set_reals(Vr::x_E_d, s.x.as_slice());
         v.set_reals(Vr::x_E_dot_d, s.x_dot.as_slice());
         v.set_reals(Vr::x_E_ddot_d, s.x_ddot.as_slice());
-        v.set_reals(
-            Vr::phi_d,
-            &[
-                s.q[2],
-                s.q[3],
-                s.q[4],
-                s.theta_1_dot,
-                s.theta_2_dot,
-                s.theta_l_dot,
-                s.theta_r_dot,
-                s.omega,
-                s.gamma,
-                f0.x,
-                f0.y,
-                s.det_j,
-            ],
+        let (q, rates) = (
+            &s.q,
+            [s.theta_1_dot, s.theta_2_dot, s.theta_l_dot, s.theta_r_dot],
         );
+        let [a, b, c, d] = rates;
+        let planned = [
+            q[2], q[3], q[4], a, b, c, d, s.omega, s.gamma, f0.x, f0.y, s.det_j,
+        ];
+        v.set_reals(Vr::phi_d, &planned);
         let beta = match plan.scenario().platform {
             Platform::CarLike => plan.beta(t),
             Platform::DifferentialDrive => (0.0, 0.0, 0.0),
         };
         v.set_reals(Vr::beta_d, &[beta.0, beta.1, beta.2]);
-        Ok(())
-    }
-}
-
-impl Model for Trajectory {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
-
-    fn variables() -> &'static [Variable] {
-        ROWS
-    }
-
-    fn initialize(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result {
-        *self = Trajectory {
-            inputs: Some(read(v)?),
-            plan: None,
-        };
-        self.write_outputs(v, t)
-    }
-
-    fn update_outputs(&mut self, v: &mut Values, t: f64, _log: &mut Logger) -> Result {
-        self.write_outputs(v, t)
-    }
-
-    fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _log: &mut Logger) -> Result {
-        self.write_outputs(v, t + h)
     }
 }
 

@@ -1,0 +1,71 @@
+//! The exported C functions whose signatures both standards share (up to their type names:
+//! every instance and FMU state is a `void*`, every real a `double`): each front-end's export
+//! macro calls [`export_shared!`] with its own names for them.
+
+/// Exports, for the model `$m` and the edition's `Call` enum and status type, the shared
+/// functions under the edition's names: the life-cycle transitions (`name = Call => op`), the
+/// FMU-state group, and Model Exchange's time, state vectors and event indicators. Expanded
+/// inside a front-end's export module (where `Call` and the status type are in scope).
+#[macro_export]
+macro_rules! export_shared {
+    (
+        $m:ty, $status:ty;
+        transitions: $($t:ident = $tc:ident => $top:ident),+;
+        fmu_state: $get:ident = $getc:ident, $set:ident = $setc:ident, $free:ident = $freec:ident,
+            $size:ident = $sizec:ident, $ser:ident = $serc:ident, $de:ident = $dec:ident;
+        model_exchange: $time:ident = $timec:ident, $states:ident = $statesc:ident,
+            $ind:ident = $indc:ident;
+        vectors: $($v:ident = $vc:ident => $vop:ident),+;
+    ) => {
+        type Ptr = *mut ::std::ffi::c_void;
+        use $crate::api as shared_calls;
+        $(
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $t(c: Ptr) -> $status {
+                unsafe { shared_calls::transition::<$m, _>(c, Call::$tc, $crate::ops::$top) }
+            }
+        )+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(c: Ptr, s: *mut Ptr) -> $status {
+            unsafe { shared_calls::get_fmu_state::<$m, _>(c, Call::$getc, s) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(c: Ptr, s: Ptr) -> $status {
+            unsafe { shared_calls::set_fmu_state::<$m, _>(c, Call::$setc, s) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $free(c: Ptr, s: *mut Ptr) -> $status {
+            unsafe { shared_calls::free_fmu_state::<$m, _>(c, Call::$freec, s) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $size(c: Ptr, s: Ptr, size: *mut usize) -> $status {
+            unsafe { shared_calls::serialized_fmu_state_size::<$m, _>(c, Call::$sizec, s, size) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $ser(c: Ptr, s: Ptr, bytes: *mut u8, size: usize) -> $status {
+            unsafe { shared_calls::serialize_fmu_state::<$m, _>(c, Call::$serc, s, bytes, size) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $de(c: Ptr, bytes: *const u8, size: usize, s: *mut Ptr) -> $status {
+            unsafe { shared_calls::deserialize_fmu_state::<$m, _>(c, Call::$dec, bytes, size, s) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $time(c: Ptr, t: f64) -> $status {
+            unsafe { shared_calls::set_time::<$m, _>(c, Call::$timec, t) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $states(c: Ptr, x: *const f64, nx: usize) -> $status {
+            unsafe { shared_calls::set_continuous_states::<$m, _>(c, Call::$statesc, x, nx) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $ind(c: Ptr, _z: *mut f64, n: usize) -> $status {
+            unsafe { shared_calls::get_event_indicators::<$m, _>(c, Call::$indc, n) }
+        }
+        $(
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $v(c: Ptr, x: *mut f64, nx: usize) -> $status {
+                unsafe { shared_calls::state_vector::<$m, _>(c, Call::$vc, x, nx, $crate::ops::$vop) }
+            }
+        )+
+    };
+}
