@@ -4,8 +4,7 @@
 //! role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 
-use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{ControllerFmu, ControllerTable, Layout};
+use mobman_fmi::{variables, Deps, Error, Result, Values, Variable};
 use mobman_fmu_common::rows;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{CarController, D_LOOK_DEFAULT};
@@ -107,47 +106,24 @@ variables! {
 
 const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
-const INFO: ModelInfo = ModelInfo {
-    model_identifier: "mobman_car_controller",
-    model_name: "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
-    description: "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
-    default_experiment: (0.0, 8.0, 0.001),
-};
+mobman_fmu_common::fmu_info! { "mobman_car_controller", "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
+"tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
+include_str!("../README.md") }
 
-const LAYOUT: Layout = Layout {
-    inputs: Vr::x_E as u32..Vr::x_E as u32 + N_INPUTS as u32,
-    outputs: Vr::tau_w as u32..Vr::det_J as u32 + 1,
-    torques: 4,
-};
-
-/// The table over the car-like platform's look-ahead law (`mobman_model::car_control`).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Table;
-
-impl ControllerTable for Table {
-    type Law = CarController;
-    const INFO: &'static ModelInfo = &INFO;
-    const VARIABLES: &'static [Variable] = &TABLE;
-    const LAYOUT: &'static Layout = &LAYOUT;
-
-    fn law(v: &Values) -> Result<CarController> {
-        let p = car_params(v).map_err(|e| e.context("estimate"))?;
-        let c = CarController {
-            k_p: v.real(Vr::k_p),
-            k_v: v.real(Vr::k_v),
-            d_look: v.real(Vr::d_look),
-            ..CarController::new(p)
-        };
-        c.validate().map_err(|e| Error::refused(e.to_string()))?;
-        Ok(c)
-    }
+/// The law of the table's estimates, gains and look-ahead distance, validated.
+fn law(v: &Values) -> Result<CarController> {
+    let p = car_params(v).map_err(|e| e.context("estimate"))?;
+    let c = CarController {
+        k_p: v.real(Vr::k_p),
+        k_v: v.real(Vr::k_v),
+        d_look: v.real(Vr::d_look),
+        ..CarController::new(p)
+    };
+    c.validate().map_err(|e| Error::refused(e.to_string()))?;
+    Ok(c)
 }
 
-/// The car controller FMU.
-pub type CarControllerFmu = ControllerFmu<Table>;
-
-/// The FMU's readme (equations and use), shipped as its documentation.
-pub const README: &str = include_str!("../README.md");
-
-mobman_fmi2::export_fmu!(CarControllerFmu);
-mobman_fmi3::export_fmu!(CarControllerFmu);
+mobman_fmu_common::controller_fmu! {
+    CarControllerFmu over CarController, info INFO, table TABLE, inputs x_E..=beta_ddot_d,
+    outputs tau_w..=det_J, torques 4, law law
+}

@@ -3,7 +3,7 @@
 //! variable table and its model (`mobman_model::car_dynamics`, `car_plant`) for the plant role
 //! of `mobman_fmu_common::plant`.
 
-use mobman_fmi::{variables, Deps, ModelInfo, Variable};
+use mobman_fmi::{variables, Deps, Variable};
 use mobman_fmu_common::plant::on_state;
 use mobman_fmu_common::{car_table, N_CAR_PARAMS};
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
@@ -118,15 +118,9 @@ variables! {
 
 const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
 
-const INFO: ModelInfo = ModelInfo {
-    model_identifier: "mobman_car_plant",
-    model_name: "mobman car plant: car-like (tricycle) mobile manipulator",
-    description: "Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos & Poulakakis, who plan it but give no dynamics)",
-    default_experiment: (0.0, 8.0, 0.001),
-};
-
-/// The FMU's readme (equations and use), shipped as its documentation.
-pub const README: &str = include_str!("../README.md");
+mobman_fmu_common::fmu_info! { "mobman_car_plant", "mobman car plant: car-like (tricycle) mobile manipulator",
+"Reduced nonholonomic dynamics M*(gamma, theta) v_dot + V* = tau of the car-like platform (beyond Papadopoulos & Poulakakis, who plan it but give no dynamics)",
+include_str!("../README.md") }
 
 mobman_fmu_common::plant_fmu! {
     CarPlant over mobman_model::car_plant::CarLike, info INFO, table TABLE, states STATES,

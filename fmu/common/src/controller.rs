@@ -155,3 +155,58 @@ fn index(range: &Range<u32>, vr: u32, what: &str) -> Result<usize> {
         .then(|| (vr - range.start) as usize)
         .ok_or_else(|| Error::new(Kind::UnknownVariable, format!("vr {vr} is not {what}")))
 }
+
+/// A controller FMU from its table: `controller_fmu! { Name over Law, info INFO, table TABLE,
+/// inputs first..=last, outputs first..=last, torques N, law make }` (with `make(&Values) ->
+/// Result<Law>`, the law of the table's estimates and gains) gives the layout, the
+/// [`ControllerTable`], the FMU type and both editions' exports.
+#[macro_export]
+macro_rules! controller_fmu {
+    ($fmu:ident over $law:ty, info $info:ident, table $table:ident, inputs $i0:ident..=$i1:ident,
+     outputs $o0:ident..=$o1:ident, torques $n:literal, law $make:path $(,)?) => {
+        /// Where the controller role's variables sit in the table.
+        const LAYOUT: $crate::controller::Layout = $crate::controller::Layout {
+            inputs: Vr::$i0 as u32..Vr::$i1 as u32 + 1,
+            outputs: Vr::$o0 as u32..Vr::$o1 as u32 + 1,
+            torques: $n,
+        };
+
+        /// The FMU's table over the platform's control law.
+        #[derive(Debug, Clone, Copy, Default)]
+        pub struct Table;
+
+        impl $crate::controller::ControllerTable for Table {
+            type Law = $law;
+            const INFO: &'static mobman_fmi::ModelInfo = &$info;
+            const VARIABLES: &'static [mobman_fmi::Variable] = &$table;
+            const LAYOUT: &'static $crate::controller::Layout = &LAYOUT;
+
+            fn law(v: &mobman_fmi::Values) -> mobman_fmi::Result<$law> {
+                $make(v)
+            }
+        }
+
+        /// The FMU.
+        pub type $fmu = $crate::controller::ControllerFmu<Table>;
+
+        mobman_fmi2::export_fmu!($fmu);
+        mobman_fmi3::export_fmu!($fmu);
+    };
+}
+
+/// An FMU's [`ModelInfo`] `INFO` (default experiment: 0 to 8 s at 1 ms, the paper's scenario)
+/// and its readme `README`: `fmu_info! { "id", "name", "description", include_str!(...) }`.
+#[macro_export]
+macro_rules! fmu_info {
+    ($id:literal, $name:literal, $description:literal, $readme:expr $(,)?) => {
+        const INFO: mobman_fmi::ModelInfo = mobman_fmi::ModelInfo {
+            model_identifier: $id,
+            model_name: $name,
+            description: $description,
+            default_experiment: (0.0, 8.0, 0.001),
+        };
+
+        /// The FMU's readme (equations and use), shipped as its documentation.
+        pub const README: &str = $readme;
+    };
+}

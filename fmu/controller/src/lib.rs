@@ -3,8 +3,7 @@
 //! controller role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer
 //! the inputs set at the same communication point.
 
-use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
-use mobman_fmu_common::controller::{ControllerTable, Layout};
+use mobman_fmi::{variables, Deps, Error, Result, Values, Variable};
 use mobman_fmu_common::rows;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::controller::GAIN_RANGE;
@@ -72,46 +71,23 @@ variables! {
 
 const TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
-const INFO: ModelInfo = ModelInfo {
-    model_identifier: "mobman_controller",
-    model_name: "mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)",
-    description: "tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
-    default_experiment: (0.0, 8.0, 0.001),
-};
+mobman_fmu_common::fmu_info! { "mobman_controller", "mobman controller: model-based operational-space control (parameters m_0 ... l_c2 are its estimates)",
+"tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
+include_str!("../README.md") }
 
-const LAYOUT: Layout = Layout {
-    inputs: Vr::x_E as u32..Vr::y_F_ddot_d as u32 + 1,
-    outputs: Vr::tau_l as u32..Vr::det_J_a as u32 + 1,
-    torques: 4,
-};
-
-/// The table over the differential drive's control law (`mobman_model::controller`).
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Table;
-
-impl ControllerTable for Table {
-    type Law = Controller;
-    const INFO: &'static ModelInfo = &INFO;
-    const VARIABLES: &'static [Variable] = &TABLE;
-    const LAYOUT: &'static Layout = &LAYOUT;
-
-    fn law(v: &Values) -> Result<Controller> {
-        let p = params(v).map_err(|e| e.context("estimate"))?;
-        let c = Controller {
-            k_p: v.real(Vr::k_p),
-            k_v: v.real(Vr::k_v),
-            ..Controller::new(p)
-        };
-        c.validate().map_err(|e| Error::refused(e.to_string()))?;
-        Ok(c)
-    }
+/// The law of the table's estimates and gains, validated.
+fn law(v: &Values) -> Result<Controller> {
+    let p = params(v).map_err(|e| e.context("estimate"))?;
+    let c = Controller {
+        k_p: v.real(Vr::k_p),
+        k_v: v.real(Vr::k_v),
+        ..Controller::new(p)
+    };
+    c.validate().map_err(|e| Error::refused(e.to_string()))?;
+    Ok(c)
 }
 
-/// The controller FMU.
-pub type ControllerFmu = mobman_fmu_common::controller::ControllerFmu<Table>;
-
-/// The FMU's readme (equations and use), shipped as its documentation.
-pub const README: &str = include_str!("../README.md");
-
-mobman_fmi2::export_fmu!(ControllerFmu);
-mobman_fmi3::export_fmu!(ControllerFmu);
+mobman_fmu_common::controller_fmu! {
+    ControllerFmu over Controller, info INFO, table TABLE, inputs x_E..=y_F_ddot_d,
+    outputs tau_l..=det_J_a, torques 4, law law
+}

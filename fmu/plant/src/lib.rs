@@ -2,7 +2,7 @@
 //! manipulator (Eq. 21) as a Co-Simulation and Model Exchange FMU (FMI 2.0 and 3.0): its
 //! variable table and its model for the plant role of `mobman_fmu_common::plant`.
 
-use mobman_fmi::{variables, Deps, ModelInfo, Variable};
+use mobman_fmi::{variables, Deps, Variable};
 use mobman_fmu_common::plant::on_state;
 use mobman_fmu_common::{table, vr as pvr, N_PARAMS};
 use mobman_model::integrator::{DEFAULT_MAX_STEP, MIN_MAX_STEP};
@@ -103,16 +103,9 @@ variables! {
 
 const TABLE: [Variable; N_PARAMS as usize + ROWS.len()] = table(ROWS);
 
-const INFO: ModelInfo = ModelInfo {
-    model_identifier: "mobman_plant",
-    model_name: "mobman plant: differential-drive mobile manipulator",
-    description:
-        "Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos & Poulakakis, Eq. 21)",
-    default_experiment: (0.0, 8.0, 0.001),
-};
-
-/// The FMU's readme (equations and use), shipped as its documentation.
-pub const README: &str = include_str!("../README.md");
+mobman_fmu_common::fmu_info! { "mobman_plant", "mobman plant: differential-drive mobile manipulator",
+"Reduced nonholonomic dynamics M* v_ddot + V* = tau (Papadopoulos & Poulakakis, Eq. 21)",
+include_str!("../README.md") }
 
 mobman_fmu_common::plant_fmu! {
     Plant over mobman_model::plant::DiffDrive, info INFO, table TABLE, states STATES,

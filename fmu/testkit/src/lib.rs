@@ -640,7 +640,10 @@ mod freshness {
         assert_eq!(car, ["car_plant", "model", "fmi", "fmi2", "fmi3", "common"]);
         // The trajectory does not use the controller: a change there does not stale it.
         let traj = super::library_sources("trajectory");
-        assert_eq!(traj, ["trajectory", "model", "fmi", "fmi2", "fmi3", "common"]);
+        assert_eq!(
+            traj,
+            ["trajectory", "model", "fmi", "fmi2", "fmi3", "common"]
+        );
         assert!(!traj.contains(&"controller".to_string()));
     }
 }

@@ -65,12 +65,9 @@ variables! {
     }
 }
 
-const INFO: ModelInfo = ModelInfo {
-    model_identifier: "mobman_trajectory",
-    model_name: "mobman trajectory: end-effector and platform path planner",
-    description: "Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos & Poulakakis, section 3)",
-    default_experiment: (0.0, 8.0, 0.001),
-};
+mobman_fmu_common::fmu_info! { "mobman_trajectory", "mobman trajectory: end-effector and platform path planner",
+"Reference x_d, x_dot_d, x_ddot_d and planned actuator rates (Papadopoulos & Poulakakis, section 3)",
+include_str!("../README.md") }
 
 /// The trajectory's table over the planner (`mobman_model::planner`).
 #[derive(Debug, Clone, Copy, Default)]
@@ -147,9 +144,6 @@ impl SourceTable for Table {
         v.set_reals(Vr::beta_d, &[beta.0, beta.1, beta.2]);
     }
 }
-
-/// The FMU's readme (equations and use), shipped as its documentation.
-pub const README: &str = include_str!("../README.md");
 
 mobman_fmi2::export_fmu!(Trajectory);
 mobman_fmi3::export_fmu!(Trajectory);
