@@ -18,6 +18,23 @@ use std::path::PathBuf;
 
 type C<T> = *mut T;
 
+/// A C Boolean of either standard (FMI 2.0's `int`, FMI 3.0's `bool`).
+pub trait CBool: Copy + Default {
+    fn is_true(self) -> bool;
+}
+
+impl CBool for i32 {
+    fn is_true(self) -> bool {
+        self != 0
+    }
+}
+
+impl CBool for bool {
+    fn is_true(self) -> bool {
+        self
+    }
+}
+
 // ---- instances -------------------------------------------------------------------------
 
 /// What an instantiation asks for, as the edition's function received it.
@@ -177,8 +194,14 @@ pub unsafe fn set_values<M: Model, E: Edition, T: ops::Scalar>(
             check_n_values(n_vr, n_values)?;
             let vrs = slice(vr, n_vr, E::ARGS.value_references)?;
             let vals = slice(values, n_values, E::ARGS.values)?;
-            let state = E::state_name(inst.core.state);
-            ops::set_values(inst, call.name(), vrs, vals, E::time_vr::<M>(), state)
+            ops::set_values(
+                inst,
+                call.name(),
+                vrs,
+                vals,
+                E::time_vr::<M>(),
+                E::state_name,
+            )
         })
     }
 }

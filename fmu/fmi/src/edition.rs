@@ -20,9 +20,30 @@ pub struct Args {
     pub n_event_indicators: &'static str,
 }
 
+impl Args {
+    /// The names in the order of the fields: token, value references, values, states, their
+    /// number, the number of event indicators.
+    pub const fn named(names: [&'static str; 6]) -> Args {
+        let [token, value_references, values, states, n_states, n_event_indicators] = names;
+        Args {
+            token,
+            value_references,
+            values,
+            states,
+            n_states,
+            n_event_indicators,
+        }
+    }
+}
+
+/// The C function of a call: implemented by [`calls!`](crate::calls).
+pub trait CallName {
+    fn name(self) -> &'static str;
+}
+
 /// One standard, as the core needs it. Implemented by the front-end on its `Call` enum (made
 /// with [`calls!`](crate::calls)).
-pub trait Edition: Copy + Eq + 'static {
+pub trait Edition: CallName + Copy + Eq + 'static {
     /// Part of every instance's and FMU state's tag (one library holds both editions).
     const EDITION: u8;
     /// `fmi2Status` or `fmi3Status`.
@@ -33,15 +54,14 @@ pub trait Edition: Copy + Eq + 'static {
     const CATEGORIES: &'static [Category];
     /// Where the standard states the Co-Simulation and the Model Exchange state machine.
     const RULES: [&'static str; 2];
-    /// The standard's names of the core's states, in the order of [`FsmState`].
-    const STATE_NAMES: [&'static str; 9];
+    /// The standard's names of the core's states, in the order of [`FsmState`], separated by
+    /// `|`.
+    const STATE_NAMES: &'static str;
     const ARGS: Args;
     /// Whether the standard gives the independent variable a value reference (FMI 3.0: the
     /// row after the table).
     const TIME_HAS_VR: bool;
 
-    /// The C function's name, for messages.
-    fn name(self) -> &'static str;
     /// The states in which the standard allows the call, as a [`crate::state::mask`].
     fn mask(self) -> u16;
     /// Whether the call belongs to Co-Simulation only.
@@ -67,7 +87,10 @@ pub trait Edition: Copy + Eq + 'static {
         Self::RULES[interface as usize]
     }
     fn state_name(state: FsmState) -> &'static str {
-        Self::STATE_NAMES[state as usize]
+        Self::STATE_NAMES
+            .split('|')
+            .nth(state as usize)
+            .unwrap_or("?")
     }
     /// The value reference of the independent variable, if it has one.
     fn time_vr<M: Model>() -> Option<u32> {
@@ -84,12 +107,13 @@ macro_rules! calls {
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Call { $($c),* }
 
-        impl Call {
-            /// The C function's name.
-            pub const fn c_name(self) -> &'static str {
+        impl $crate::edition::CallName for Call {
+            fn name(self) -> &'static str {
                 match self { $(Call::$c => concat!($prefix, stringify!($c))),* }
             }
+        }
 
+        impl Call {
             /// Every call, for tests that go through the table.
             pub const ALL: &'static [Call] = &[$(Call::$c),*];
         }

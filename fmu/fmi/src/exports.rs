@@ -4,21 +4,37 @@
 
 /// Exports, for the model `$m` and the edition's `Call` enum and status type, the shared
 /// functions under the edition's names: the life-cycle transitions (`name = Call => op`), the
-/// FMU-state group, and Model Exchange's time, state vectors and event indicators. Expanded
+/// FMU-state group, freeing and debug logging, and Model Exchange's time, state vectors, event
+/// indicators and completed integrator steps (`$boolean` is the edition's Boolean). Expanded
 /// inside a front-end's export module (where `Call` and the status type are in scope).
 #[macro_export]
 macro_rules! export_shared {
     (
-        $m:ty, $status:ty;
+        $m:ty, $status:ty, $boolean:ty;
+        instance: $free_instance:ident, $logging:ident = $loggingc:ident;
         transitions: $($t:ident = $tc:ident => $top:ident),+;
         fmu_state: $get:ident = $getc:ident, $set:ident = $setc:ident, $free:ident = $freec:ident,
             $size:ident = $sizec:ident, $ser:ident = $serc:ident, $de:ident = $dec:ident;
         model_exchange: $time:ident = $timec:ident, $states:ident = $statesc:ident,
-            $ind:ident = $indc:ident;
+            $ind:ident = $indc:ident, $completed:ident = $completedc:ident;
         vectors: $($v:ident = $vc:ident => $vop:ident),+;
     ) => {
         type Ptr = *mut ::std::ffi::c_void;
         use $crate::api as shared_calls;
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $free_instance(c: Ptr) {
+            unsafe { shared_calls::free_instance::<$m, Call>(c, stringify!($free_instance)) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $logging(
+            c: Ptr,
+            on: $boolean,
+            n: usize,
+            categories: *const *const ::std::ffi::c_char,
+        ) -> $status {
+            let on = $crate::api::CBool::is_true(on);
+            unsafe { shared_calls::set_debug_logging::<$m, _>(c, Call::$loggingc, on, n, categories) }
+        }
         $(
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn $t(c: Ptr) -> $status {
@@ -60,6 +76,16 @@ macro_rules! export_shared {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $ind(c: Ptr, _z: *mut f64, n: usize) -> $status {
             unsafe { shared_calls::get_event_indicators::<$m, _>(c, Call::$indc, n) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $completed(
+            c: Ptr,
+            _no_set_prior: $boolean,
+            enter_event_mode: *mut $boolean,
+            terminate_simulation: *mut $boolean,
+        ) -> $status {
+            let (e, t) = (enter_event_mode, terminate_simulation);
+            unsafe { shared_calls::completed_integrator_step::<$m, _, _>(c, Call::$completedc, e, t) }
         }
         $(
             #[unsafe(no_mangle)]

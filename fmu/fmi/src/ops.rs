@@ -254,7 +254,7 @@ pub fn get_values<M: Model, T: Scalar>(
     Ok(())
 }
 
-fn check_settable(var: &Variable, state: FsmState, state_name: &str) -> Result {
+fn check_settable(var: &Variable, state: FsmState, state_name: StateName) -> Result {
     if var.settable_in(state) {
         return Ok(());
     }
@@ -266,11 +266,17 @@ fn check_settable(var: &Variable, state: FsmState, state_name: &str) -> Result {
     Err(Error::new(
         Kind::NotSettable,
         format!(
-            "{} (vr {}) is {article} {:?} and cannot be set in state {state_name}",
-            var.name, var.vr, var.causality
+            "{} (vr {}) is {article} {:?} and cannot be set in state {}",
+            var.name,
+            var.vr,
+            var.causality,
+            state_name(state)
         ),
     ))
 }
+
+/// The edition's name of a state (only formatted when a call is refused).
+pub type StateName = fn(FsmState) -> &'static str;
 
 /// Writes `vals` at `vrs`; every value is checked before any is written.
 pub fn set_values<M: Model, T: Scalar>(
@@ -279,7 +285,7 @@ pub fn set_values<M: Model, T: Scalar>(
     vrs: &[u32],
     vals: &[T],
     time_vr: TimeVr,
-    state_name: &str,
+    state_name: StateName,
 ) -> Result {
     for (&r, &x) in vrs.iter().zip(vals) {
         if Some(r) == time_vr {

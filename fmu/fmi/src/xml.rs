@@ -281,3 +281,26 @@ pub fn flag(b: bool) -> &'static str {
         "false"
     }
 }
+
+/// Opens `<fmiModelDescription>` with the attributes both dialects write, in their order:
+/// the version, the name, the identity (`guid` or `instantiationToken`), the description, the
+/// generating front-end, flat names; then the dialect's `extra` ones.
+pub fn open_model_description(
+    w: &mut W,
+    info: &crate::ModelInfo,
+    version: &str,
+    identity: (&str, &str),
+    tool: &str,
+    extra: &[(&str, &str)],
+) -> std::io::Result<()> {
+    let mut attrs = vec![
+        ("fmiVersion", version),
+        ("modelName", info.model_name),
+        identity,
+        ("description", info.description),
+        ("generationTool", tool),
+        ("variableNamingConvention", "flat"),
+    ];
+    attrs.extend_from_slice(extra);
+    start(w, "fmiModelDescription", &attrs)
+}

@@ -27,7 +27,8 @@ macro_rules! export_fmu {
             use $crate::state::Call;
             use $crate::sys::*;
 
-            $crate::core::export_shared! { $m, fmi2Status;
+            $crate::core::export_shared! { $m, fmi2Status, fmi2Boolean;
+                instance: fmi2FreeInstance, fmi2SetDebugLogging = SetDebugLogging;
                 transitions: fmi2EnterInitializationMode = EnterInitializationMode
                     => enter_initialization_mode, fmi2ExitInitializationMode
                     = ExitInitializationMode => exit_initialization_mode, fmi2Terminate = Terminate
@@ -39,7 +40,8 @@ macro_rules! export_fmu {
                     = SerializedFMUstateSize, fmi2SerializeFMUstate = SerializeFMUstate,
                     fmi2DeSerializeFMUstate = DeSerializeFMUstate;
                 model_exchange: fmi2SetTime = SetTime, fmi2SetContinuousStates
-                    = SetContinuousStates, fmi2GetEventIndicators = GetEventIndicators;
+                    = SetContinuousStates, fmi2GetEventIndicators = GetEventIndicators,
+                    fmi2CompletedIntegratorStep = CompletedIntegratorStep;
                 vectors: fmi2GetDerivatives = GetDerivatives => get_derivatives,
                     fmi2GetContinuousStates = GetContinuousStates => get_continuous_states,
                     fmi2GetNominalsOfContinuousStates = GetNominalsOfContinuousStates
@@ -52,17 +54,6 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi2GetVersion() -> fmi2String {
                 api::get_version()
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                on: fmi2Boolean,
-                n: usize,
-                cats: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::set_debug_logging::<$m, _>(c, Call::SetDebugLogging, on != 0, n, cats)
-                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -79,10 +70,6 @@ macro_rules! export_fmu {
                         name, kind, guid, resources, functions, visible, logging_on,
                     )
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { shared::free_instance::<$m, Call>(c, "fmi2FreeInstance") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -276,22 +263,6 @@ macro_rules! export_fmu {
                 info: *mut fmi2EventInfo,
             ) -> fmi2Status {
                 unsafe { api::new_discrete_states::<$m>(c, info) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
-                c: fmi2Component,
-                _no_prior: fmi2Boolean,
-                enter_event_mode: *mut fmi2Boolean,
-                terminate: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::completed_integrator_step::<$m, _, _>(
-                        c,
-                        Call::CompletedIntegratorStep,
-                        enter_event_mode,
-                        terminate,
-                    )
-                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(

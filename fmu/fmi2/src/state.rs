@@ -96,30 +96,10 @@ impl Edition for Call {
         "FMI 2.0 Co-Simulation, section 4.2.4",
         "FMI 2.0 Model Exchange, section 3.2.3",
     ];
-    const STATE_NAMES: [&'static str; 9] = [
-        "Instantiated",
-        "InitializationMode",
-        "StepComplete",
-        "StepFailed",
-        "Terminated",
-        "Error",
-        "Fatal",
-        "EventMode",
-        "ContinuousTimeMode",
-    ];
-    const ARGS: Args = Args {
-        token: "fmuGUID",
-        value_references: "vr",
-        values: "value",
-        states: "x",
-        n_states: "nx",
-        n_event_indicators: "ni",
-    };
+    const STATE_NAMES: &'static str =
+        "Instantiated|InitializationMode|StepComplete|StepFailed|Terminated|Error|Fatal|EventMode|ContinuousTimeMode";
+    const ARGS: Args = Args::named(["fmuGUID", "vr", "value", "x", "nx", "ni"]);
     const TIME_HAS_VR: bool = false;
-
-    fn name(self) -> &'static str {
-        self.c_name()
-    }
 
     fn token<M: Model>() -> String {
         crate::xml::guid::<M>()

@@ -28,21 +28,15 @@ fn write<M: Model>() -> std::io::Result<String> {
     let vars = x::rows::<M>();
     let guid = guid::<M>();
     let mut w = x::writer()?;
-    start(
+    let tool = concat!("mobman-fmi2 ", env!("CARGO_PKG_VERSION"));
+    let identity = ("guid", guid.as_str());
+    x::open_model_description(
         &mut w,
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "2.0"),
-            ("modelName", info.model_name),
-            ("guid", &guid),
-            ("description", info.description),
-            (
-                "generationTool",
-                concat!("mobman-fmi2 ", env!("CARGO_PKG_VERSION")),
-            ),
-            ("variableNamingConvention", "flat"),
-            ("numberOfEventIndicators", "0"),
-        ],
+        info,
+        "2.0",
+        identity,
+        tool,
+        &[("numberOfEventIndicators", "0")],
     )?;
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     if M::N_STATES > 0 {

@@ -28,7 +28,8 @@ macro_rules! export_fmu {
             use $crate::state::Call;
             use $crate::sys::*;
 
-            $crate::core::export_shared! { $m, fmi3Status;
+            $crate::core::export_shared! { $m, fmi3Status, fmi3Boolean;
+                instance: fmi3FreeInstance, fmi3SetDebugLogging = SetDebugLogging;
                 transitions: fmi3ExitInitializationMode = ExitInitializationMode
                     => exit_initialization_mode, fmi3EnterEventMode = EnterEventMode
                     => enter_event_mode, fmi3Terminate = Terminate => terminate, fmi3Reset = Reset
@@ -40,7 +41,8 @@ macro_rules! export_fmu {
                     = SerializedFMUStateSize, fmi3SerializeFMUState = SerializeFMUState,
                     fmi3DeserializeFMUState = DeserializeFMUState;
                 model_exchange: fmi3SetTime = SetTime, fmi3SetContinuousStates
-                    = SetContinuousStates, fmi3GetEventIndicators = GetEventIndicators;
+                    = SetContinuousStates, fmi3GetEventIndicators = GetEventIndicators,
+                    fmi3CompletedIntegratorStep = CompletedIntegratorStep;
                 vectors: fmi3GetContinuousStateDerivatives = GetContinuousStateDerivatives
                     => get_derivatives, fmi3GetContinuousStates = GetContinuousStates
                     => get_continuous_states, fmi3GetNominalsOfContinuousStates
@@ -49,15 +51,6 @@ macro_rules! export_fmu {
             #[unsafe(no_mangle)]
             pub extern "C" fn fmi3GetVersion() -> fmi3String {
                 api::get_version()
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetDebugLogging(
-                c: fmi3Instance,
-                on: fmi3Boolean,
-                n: usize,
-                cats: *const fmi3String,
-            ) -> fmi3Status {
-                unsafe { shared::set_debug_logging::<$m, _>(c, Call::SetDebugLogging, on, n, cats) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
@@ -125,10 +118,6 @@ macro_rules! export_fmu {
                         name, token, resources, visible, logging_on, env, log,
                     )
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3FreeInstance(c: fmi3Instance) {
-                unsafe { shared::free_instance::<$m, Call>(c, "fmi3FreeInstance") }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3EnterInitializationMode(
@@ -264,101 +253,18 @@ macro_rules! export_fmu {
                     shared::none_of_type::<$m, _, _>(c, Call::SetBinary, vr, n_vr, v, n_v, "Binary")
                 }
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetClock(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *mut fmi3Clock,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::GetClock, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetClock(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *const fmi3Clock,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::SetClock, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *mut fmi3Float64,
-                _q: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::GetIntervalDecimal, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *mut fmi3UInt64,
-                _r: *mut fmi3UInt64,
-                _q: *mut fmi3IntervalQualifier,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::GetIntervalFraction, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::GetShiftDecimal, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *mut fmi3UInt64,
-                _r: *mut fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::GetShiftFraction, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *const fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::SetIntervalDecimal, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *const fmi3UInt64,
-                _r: *const fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::SetIntervalFraction, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *const fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::SetShiftDecimal, vr, n_vr) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _v: *const fmi3UInt64,
-                _r: *const fmi3UInt64,
-            ) -> fmi3Status {
-                unsafe { api::no_clocks::<$m>(c, Call::SetShiftFraction, vr, n_vr) }
+            // The FMUs have no clocks: only an empty request succeeds.
+            $crate::no_clocks! { $m;
+                fmi3GetClock = GetClock(_v: *mut fmi3Clock);
+                fmi3SetClock = SetClock(_v: *const fmi3Clock);
+                fmi3GetIntervalDecimal = GetIntervalDecimal(_v: *mut fmi3Float64, _q: *mut fmi3IntervalQualifier);
+                fmi3GetIntervalFraction = GetIntervalFraction(_v: *mut fmi3UInt64, _r: *mut fmi3UInt64, _q: *mut fmi3IntervalQualifier);
+                fmi3GetShiftDecimal = GetShiftDecimal(_v: *mut fmi3Float64);
+                fmi3GetShiftFraction = GetShiftFraction(_v: *mut fmi3UInt64, _r: *mut fmi3UInt64);
+                fmi3SetIntervalDecimal = SetIntervalDecimal(_v: *const fmi3Float64);
+                fmi3SetIntervalFraction = SetIntervalFraction(_v: *const fmi3UInt64, _r: *const fmi3UInt64);
+                fmi3SetShiftDecimal = SetShiftDecimal(_v: *const fmi3Float64);
+                fmi3SetShiftFraction = SetShiftFraction(_v: *const fmi3UInt64, _r: *const fmi3UInt64);
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
@@ -390,61 +296,9 @@ macro_rules! export_fmu {
                     )
                 }
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                c: fmi3Instance,
-                unknowns: *const fmi3ValueReference,
-                n_unknowns: usize,
-                knowns: *const fmi3ValueReference,
-                n_knowns: usize,
-                seed: *const fmi3Float64,
-                n_seed: usize,
-                sensitivity: *mut fmi3Float64,
-                n_sensitivity: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::partial_derivative::<$m, _>(
-                        c,
-                        Call::GetDirectionalDerivative,
-                        false,
-                        unknowns,
-                        n_unknowns,
-                        knowns,
-                        n_knowns,
-                        seed,
-                        n_seed,
-                        sensitivity,
-                        n_sensitivity,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                c: fmi3Instance,
-                unknowns: *const fmi3ValueReference,
-                n_unknowns: usize,
-                knowns: *const fmi3ValueReference,
-                n_knowns: usize,
-                seed: *const fmi3Float64,
-                n_seed: usize,
-                sensitivity: *mut fmi3Float64,
-                n_sensitivity: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::partial_derivative::<$m, _>(
-                        c,
-                        Call::GetAdjointDerivative,
-                        true,
-                        unknowns,
-                        n_unknowns,
-                        knowns,
-                        n_knowns,
-                        seed,
-                        n_seed,
-                        sensitivity,
-                        n_sensitivity,
-                    )
-                }
+            $crate::partial_derivatives! { $m;
+                fmi3GetDirectionalDerivative = GetDirectionalDerivative, false;
+                fmi3GetAdjointDerivative = GetAdjointDerivative, true;
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
@@ -465,22 +319,6 @@ macro_rules! export_fmu {
                         values_changed,
                         next_defined,
                         next,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                c: fmi3Instance,
-                _no_prior: fmi3Boolean,
-                enter_event_mode: *mut fmi3Boolean,
-                terminate: *mut fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::completed_integrator_step::<$m, _, _>(
-                        c,
-                        Call::CompletedIntegratorStep,
-                        enter_event_mode,
-                        terminate,
                     )
                 }
             }
@@ -572,6 +410,53 @@ macro_rules! none_of_type {
             n_v: usize,
         ) -> fmi3Status {
             unsafe { shared::none_of_type::<$m, _, _>(c, Call::$cset, vr, n_vr, v, n_v, $name) }
+        }
+    )* };
+}
+
+/// The clock functions (`name = Call(the other arguments)`): the FMUs have no clocks, so each
+/// accepts only an empty request.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! no_clocks {
+    ($m:ty; $($name:ident = $call:ident($($arg:ident: $t:ty),*);)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            $($arg: $t),*
+        ) -> fmi3Status {
+            unsafe { api::no_clocks::<$m>(c, Call::$call, vr, n_vr) }
+        }
+    )* };
+}
+
+/// `fmi3GetDirectionalDerivative` and `fmi3GetAdjointDerivative` (`name = Call, adjoint`): the
+/// same arguments, the core's one function.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! partial_derivatives {
+    ($m:ty; $($name:ident = $call:ident, $adjoint:literal;)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(
+            c: fmi3Instance,
+            unknowns: *const fmi3ValueReference,
+            n_unknowns: usize,
+            knowns: *const fmi3ValueReference,
+            n_knowns: usize,
+            seed: *const fmi3Float64,
+            n_seed: usize,
+            sensitivity: *mut fmi3Float64,
+            n_sensitivity: usize,
+        ) -> fmi3Status {
+            let (u, k) = (unknowns, knowns);
+            let (s, out) = (seed, sensitivity);
+            unsafe {
+                shared::partial_derivative::<$m, _>(
+                    c, Call::$call, $adjoint, u, n_unknowns, k, n_knowns, s, n_seed, out, n_sensitivity,
+                )
+            }
         }
     )* };
 }

@@ -132,30 +132,17 @@ impl Edition for Call {
         "FMI 3.0 Co-Simulation, section 4.2",
         "FMI 3.0 Model Exchange, section 3.2",
     ];
-    const STATE_NAMES: [&'static str; 9] = [
-        "Instantiated",
-        "Initialization Mode",
-        "Step Mode",
-        "Step Discarded",
-        "Terminated",
-        "Error",
-        "Fatal",
-        "Event Mode",
-        "Continuous-Time Mode",
-    ];
-    const ARGS: Args = Args {
-        token: "instantiationToken",
-        value_references: "valueReferences",
-        values: "values",
-        states: "continuousStates",
-        n_states: "nContinuousStates",
-        n_event_indicators: "nEventIndicators",
-    };
+    const STATE_NAMES: &'static str =
+        "Instantiated|Initialization Mode|Step Mode|Step Discarded|Terminated|Error|Fatal|Event Mode|Continuous-Time Mode";
+    const ARGS: Args = Args::named([
+        "instantiationToken",
+        "valueReferences",
+        "values",
+        "continuousStates",
+        "nContinuousStates",
+        "nEventIndicators",
+    ]);
     const TIME_HAS_VR: bool = true;
-
-    fn name(self) -> &'static str {
-        self.c_name()
-    }
 
     fn token<M: Model>() -> String {
         crate::xml::instantiation_token::<M>()

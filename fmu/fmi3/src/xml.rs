@@ -36,21 +36,9 @@ fn write<M: Model>() -> std::io::Result<String> {
     let vars = x::rows::<M>();
     let token = instantiation_token::<M>();
     let mut w = x::writer()?;
-    start(
-        &mut w,
-        "fmiModelDescription",
-        &[
-            ("fmiVersion", "3.0"),
-            ("modelName", info.model_name),
-            ("instantiationToken", &token),
-            ("description", info.description),
-            (
-                "generationTool",
-                concat!("mobman-fmi3 ", env!("CARGO_PKG_VERSION")),
-            ),
-            ("variableNamingConvention", "flat"),
-        ],
-    )?;
+    let tool = concat!("mobman-fmi3 ", env!("CARGO_PKG_VERSION"));
+    let identity = ("instantiationToken", token.as_str());
+    x::open_model_description(&mut w, info, "3.0", identity, tool, &[])?;
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     let common = [
         ("modelIdentifier", info.model_identifier),
