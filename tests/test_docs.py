@@ -79,3 +79,47 @@ def test_the_slug_follows_githubs_rule():
     assert (
         slug("The car-like platform ([spec §8](docs/specification.md#8))") == "the-car-like-platform-spec-8"
     )
+
+
+def _public_functions():
+    """``(module, qualified name, node)`` of every public function of the test-bench that takes
+    arguments (methods of public classes included)."""
+    import ast
+
+    for path in sorted((ROOT / "testbench" / "mobman").glob("*.py")):
+        tree = ast.parse(path.read_text())
+        todo = [(node, "") for node in tree.body]
+        while todo:
+            node, owner = todo.pop()
+            if isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
+                todo += [(child, node.name + ".") for child in node.body]
+            elif isinstance(node, ast.FunctionDef) and not node.name.startswith("_"):
+                a = node.args
+                named = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs if x.arg not in ("self", "cls")]
+                if named or a.vararg or a.kwarg:
+                    yield path.stem, owner + node.name, node
+
+
+def test_every_public_function_of_the_testbench_documents_its_parameters():
+    # numpydoc: a "Parameters" section naming each argument (issue 21).
+    import ast
+
+    bad = []
+    for module, name, node in _public_functions():
+        doc = ast.get_docstring(node) or ""
+        if "Parameters\n----------" not in doc:
+            bad.append(f"{module}.{name}: no Parameters section")
+            continue
+        section = doc.split("Parameters\n----------", 1)[1]
+        args = node.args
+        named = [
+            x.arg for x in args.posonlyargs + args.args + args.kwonlyargs if x.arg not in ("self", "cls")
+        ]
+        named += [f"*{args.vararg.arg}"] if args.vararg else []
+        named += [f"**{args.kwarg.arg}"] if args.kwarg else []
+        listed = set(re.findall(r"^([*\w][\w, *]*?)(?: :|$)", section, re.M))
+        listed = {n.strip() for entry in listed for n in entry.split(",")}
+        missing = [n for n in named if n not in listed]
+        if missing:
+            bad.append(f"{module}.{name}: {missing} not in its Parameters section")
+    assert not bad, "\n".join(bad)

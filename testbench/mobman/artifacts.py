@@ -36,7 +36,17 @@ def sizes(fmus=None, fmi_version=2):
 
 
 def format_sizes(found):
-    """One line: the range of each kind in MB (1e6 bytes)."""
+    """One line: the range of each kind in MB (1e6 bytes).
+
+    Parameters
+    ----------
+    found : dict
+        ``{kind: [bytes, ...]}`` (:func:`sizes`).
+
+    Returns
+    -------
+    str
+    """
 
     def span(values):
         low, high = min(values) / 1e6, max(values) / 1e6

@@ -22,7 +22,17 @@ from mobman.studies import Runner
 def master_overhead(loop, steps):
     """Seconds the master's loop costs with the FMUs taken out: ``loop``'s own schedule (its
     calls, their counts, offsets and extra arguments) for ``steps`` steps, each call to a C
-    function that does nothing (libc's ``abs``), the statuses checked as the loop does."""
+    function that does nothing (libc's ``abs``), the statuses checked as the loop does.
+
+    Parameters
+    ----------
+    loop : mobman.master.ClosedLoop
+    steps : int
+
+    Returns
+    -------
+    float
+    """
     fmus = loop.instantiate()
     try:
         columns, _, calls, _, stepping = loop.schedule(fmus)
@@ -58,7 +68,17 @@ def master_overhead(loop, steps):
 def fmu_share(repeat):
     """Milliseconds the same 8 s loop takes through the FMUs' C ABI with a Rust master
     (``fmu-loop`` of the repository's ``target/release``, or ``$MOBMAN_FMU_LOOP``): the FMUs'
-    share measured on its own; None where the tool is not built."""
+    share measured on its own; None where the tool is not built.
+
+    Parameters
+    ----------
+    repeat : int
+        How many runs (the fastest counts).
+
+    Returns
+    -------
+    float or None
+    """
     tool = (
         os.environ.get("MOBMAN_FMU_LOOP") or Path(__file__).resolve().parents[2] / "target/release/fmu-loop"
     )
@@ -70,7 +90,20 @@ def fmu_share(repeat):
 
 def bench(setup, repeat=5, fmi=2):
     """The figures of ``mobman bench`` for ``setup`` (a :class:`mobman.runs.Setup`): a dict of
-    seconds (``None`` where a share cannot be measured here) and the shipped sizes."""
+    seconds (``None`` where a share cannot be measured here) and the shipped sizes.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+    repeat : int
+        Runs per figure (the fastest counts).
+    fmi : {2, 3}
+        The edition.
+
+    Returns
+    -------
+    dict
+    """
     loop = setup.loop(executor="python")
     totals, loops, masters = [], [], []
     for _ in range(repeat):
@@ -108,7 +141,19 @@ def bench(setup, repeat=5, fmi=2):
 
 
 def format_bench(f, fmi=2):
-    """:func:`bench`'s figures as the lines ``mobman bench`` prints."""
+    """:func:`bench`'s figures as the lines ``mobman bench`` prints.
+
+    Parameters
+    ----------
+    f : dict
+        :func:`bench`'s figures.
+    fmi : {2, 3}
+
+    Returns
+    -------
+    str
+        The lines, joined.
+    """
     which = "car-like closed loop" if f["platform"] == "car" else "paper scenario"
     best, steps = f["python_loop"], f["steps"]
     lines = [

@@ -33,7 +33,7 @@ def _write_json(doc, *paths):
             _wrote(path)
 
 
-def cmd_run(args):
+def _cmd_run(args):
     from mobman.runs import run_case, run_summary, summary_header
 
     setup = _setup(args)
@@ -52,7 +52,7 @@ def cmd_run(args):
     return 0
 
 
-def cmd_demo(args):
+def _cmd_demo(args):
     """The paper's scenario with exact parameters and with the 3-5 % errors: one table."""
     from mobman.runs import run_case, summary_header
 
@@ -69,7 +69,7 @@ def cmd_demo(args):
     return 0
 
 
-def cmd_poles(args):
+def _cmd_poles(args):
     from mobman import figures, poles
     from mobman.linearize import exact_report, exact_report_json, format_exact_report
 
@@ -96,7 +96,7 @@ def cmd_poles(args):
     return 0 if stable else 1
 
 
-def cmd_sensitivity(args):
+def _cmd_sensitivity(args):
     from mobman import global_sensitivity as gs
     from mobman import sensitivity
 
@@ -130,7 +130,7 @@ def cmd_sensitivity(args):
     return 1 if bad else 0
 
 
-def cmd_bench(args):
+def _cmd_bench(args):
     """The paper scenario end to end, and its two shares, each measured on its own; the
     stepping loop by the Python master and by the compiled executor of the same schedule."""
     from mobman.bench import bench, format_bench
@@ -139,7 +139,7 @@ def cmd_bench(args):
     return 0
 
 
-def cmd_report(args):
+def _cmd_report(args):
     """The demo, the animation, the poles and the sensitivity study on one HTML page with the
     spec §5 and §8 checks marked passed or failed."""
     from mobman import report
@@ -157,7 +157,7 @@ def cmd_report(args):
     return 0 if all(c.passed for c in checks) else 1
 
 
-def cmd_animate(args):
+def _cmd_animate(args):
     """The paper's scenario (exact, or with --param-error) as a GIF of the simulated robot."""
     from mobman.runs import animation
 
@@ -168,7 +168,7 @@ def cmd_animate(args):
     return 0
 
 
-def cmd_plan(args):
+def _cmd_plan(args):
     """The planner alone (the trajectory FMU) for either platform: CSV, paths and snapshots."""
     from mobman.planning import plan_report
 
@@ -182,7 +182,7 @@ def cmd_plan(args):
     return 0
 
 
-def cmd_ssp(args):
+def _cmd_ssp(args):
     from mobman import ssp
 
     name = "mobman_car_closed_loop.ssp" if args.platform == "car" else "mobman_closed_loop.ssp"
@@ -287,9 +287,9 @@ _JSON = _option("--json", metavar="FILE", help="also write the figures as JSON t
 _METHODS = ("regression", "oat", "monte-carlo", "sobol", "morris")
 #: Each command: its function, its help and its options.
 _COMMANDS = {
-    "run": (cmd_run, "the paper's scenario: results and figures", [_PARAM_ERROR, _OUT, _STOP, _JSON]),
+    "run": (_cmd_run, "the paper's scenario: results and figures", [_PARAM_ERROR, _OUT, _STOP, _JSON]),
     "poles": (
-        cmd_poles,
+        _cmd_poles,
         "closed-loop error poles against python-control",
         [
             _PARAM_ERROR,
@@ -299,7 +299,7 @@ _COMMANDS = {
         ],
     ),
     "sensitivity": (
-        cmd_sensitivity,
+        _cmd_sensitivity,
         "parameter-error studies and the baseline check",
         [
             _OUT,
@@ -324,12 +324,12 @@ _COMMANDS = {
         ],
     ),
     "demo": (
-        cmd_demo,
+        _cmd_demo,
         "the paper's scenario, exact and with parameter errors: table and figures",
         [_OUT, _STOP],
     ),
     "report": (
-        cmd_report,
+        _cmd_report,
         "one HTML page: every figure, the tables, the spec §5 and §8 checks",
         [
             _OUT,
@@ -338,7 +338,7 @@ _COMMANDS = {
         ],
     ),
     "animate": (
-        cmd_animate,
+        _cmd_animate,
         "the simulated robot of the paper's scenario as a GIF",
         [
             _PARAM_ERROR,
@@ -348,17 +348,17 @@ _COMMANDS = {
         ],
     ),
     "plan": (
-        cmd_plan,
+        _cmd_plan,
         "the planner alone (trajectory FMU), either platform: CSV and figures",
         [_STOP, _OUT, _JSON],
     ),
     "ssp": (
-        cmd_ssp,
+        _cmd_ssp,
         "the closed loop as an SSP 1.0 package",
         [_option("--out", help="the .ssp (default: dist/)")],
     ),
     "bench": (
-        cmd_bench,
+        _cmd_bench,
         "timing of the co-simulation (prints figures, asserts nothing)",
         [_option("--repeat", type=_positive(int), default=5, help="runs, the best counts (default: 5)")],
     ),
@@ -417,6 +417,18 @@ def _check(args):
 
 
 def main(argv=None):
+    """The ``mobman`` command: parses ``argv``, runs the command, prints.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0, 1 for a failed check, 2 for bad input (one line on standard error).
+    """
     args = parser().parse_args(argv)
     try:
         _check(args)

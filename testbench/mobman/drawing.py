@@ -167,7 +167,18 @@ def _axes(ax):
 def frames_svg(path, car=False):
     """The frames and angles: world axes x, y; the platform's heading phi; the arm's angles
     theta_1 (from the heading) and theta_2 (from the upper arm); the lengths. ``car``: the
-    car-like platform, with the steering angle gamma, the wheelbase l and the look-ahead point P."""
+    car-like platform, with the steering angle gamma, the wheelbase l and the look-ahead point P.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The SVG written.
+    car : bool
+
+    Returns
+    -------
+    pathlib.Path
+    """
     plt.rcParams["svg.fonttype"] = "none"  # labels stay text (searchable, selectable)
     plt.rcParams["svg.hashsalt"] = "mobman"
     fig, ax = plt.subplots(figsize=(6, 5))
@@ -184,7 +195,20 @@ def frames_svg(path, car=False):
 
 
 def icon_png(path, size=256, car=False):
-    """The icon: the robot alone, square."""
+    """The icon: the robot alone, square.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The PNG written.
+    size : int
+        Its side (px).
+    car : bool
+
+    Returns
+    -------
+    pathlib.Path
+    """
     fig = plt.figure(figsize=(size / 100, size / 100), dpi=100)
     ax = fig.add_axes([0, 0, 1, 1])
     if car:
@@ -204,6 +228,12 @@ def icon_png(path, size=256, car=False):
 
 
 def main(argv=None):
+    """``python -m mobman.drawing [--out DIR]``: writes the drawings and icons the ``.fmu`` files carry.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+    """
     p = argparse.ArgumentParser(description="the FMUs' drawing (frames.svg) and icon (model.png)")
     p.add_argument("--out", default="fmu/common/assets", help="directory (default: fmu/common/assets)")
     args = p.parse_args(argv)

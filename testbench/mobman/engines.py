@@ -38,7 +38,17 @@ CAR_SIGNALS = (
 
 
 def signals(ssp):
-    """What to record of an ``.ssp``: the car loop's signals if it carries the car plant."""
+    """What to record of an ``.ssp``: the car loop's signals if it carries the car plant.
+
+    Parameters
+    ----------
+    ssp : str or path-like
+
+    Returns
+    -------
+    list of str
+        ``<component>.<variable>`` names.
+    """
     with zipfile.ZipFile(ssp) as z:
         car = "resources/mobman_car_plant.fmu" in z.namelist()
     return CAR_SIGNALS if car else SIGNALS
@@ -48,6 +58,12 @@ def read_ssd(ssp, ssd="SystemStructure.ssd"):
     """Components, connections and parameter values of one system description of an ``.ssp``,
     read as the SSP standard says an engine applies them: every ``ParameterBinding`` of a
     component, in document order, each parameter overriding what an earlier one set.
+
+    Parameters
+    ----------
+    ssp : str or path-like
+    ssd : str
+        The system description inside the package.
 
     Returns
     -------
@@ -86,7 +102,22 @@ def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
     """ecos. It reads only an SSP's default system, ``SystemStructure.ssd``, and applies a
     parameter set named at initialization: the ``paper`` case is that. For a variant, the same
     system is built through ecos's structure API (``EcosSimulationStructure``: models,
-    connections, and the variant's values as a named parameter set), read from the variant's SSD."""
+    connections, and the variant's values as a named parameter set), read from the variant's SSD.
+
+    Parameters
+    ----------
+    ssp : str or path-like
+    case : str
+        The case (``"paper"``, or a variant's set name).
+    step : float
+        The communication step (s).
+    stop_time : float
+
+    Returns
+    -------
+    dict
+        ``{<component>.<variable>: numpy.ndarray}`` and ``time``.
+    """
     from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
     EcosLib.set_log_level("warn")
@@ -127,7 +158,20 @@ def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
 
 def run_libcosim(ssp, case="paper", step=1e-3, stop_time=8.0):
     """libcosim: its own SSP reader on the unpacked package, given the case's system description
-    (libcosim loads a ``.ssd`` file as well as a folder holding ``SystemStructure.ssd``)."""
+    (libcosim loads a ``.ssd`` file as well as a folder holding ``SystemStructure.ssd``).
+
+    Parameters
+    ----------
+    ssp : str or path-like
+    case : str
+    step : float
+    stop_time : float
+
+    Returns
+    -------
+    dict
+        As for :func:`run_ecos`.
+    """
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -162,7 +206,20 @@ def run_libcosim(ssp, case="paper", step=1e-3, stop_time=8.0):
 
 
 def gaps(engine, bench):
-    """Largest absolute difference of each signal group between an engine and the fmpy bench."""
+    """Largest absolute difference of each signal group between an engine and the fmpy bench.
+
+    Parameters
+    ----------
+    engine : dict
+        An engine's signals (:func:`run_ecos`, :func:`run_libcosim`).
+    bench : mobman.master.Result
+        The fmpy run of the same case.
+
+    Returns
+    -------
+    dict
+        ``{group: largest difference}``.
+    """
     groups = {
         "e (m)": [f"controller.e_{a}" for a in ("x_E", "y_E", "x_F", "y_F")],
         "tau (N m)": [f"controller.tau_{a}" for a in ("l", "r", "1", "2")],

@@ -108,7 +108,27 @@ class Schedule:
 
     def run(self, run, rows, n, k0, t0, h, lag):
         """Points ``k0 ..= n``; None when all went OK, else ``(k, index, status)`` of the first
-        call that did not (``index`` counts the value calls, then the steps)."""
+        call that did not (``index`` counts the value calls, then the steps).
+
+        Parameters
+        ----------
+        run : ctypes function
+            The executor's ``run`` entry point.
+        rows : numpy.ndarray
+            The result rows (float64, C order), written in place.
+        n : int
+            The last communication point.
+        k0 : int
+            The first.
+        t0, h : float
+            The start time and the step (s).
+        lag : int
+            The Jacobi delay in values: how far back the held row lies (0: Gauss-Seidel).
+
+        Returns
+        -------
+        None or tuple
+        """
         stopped = _Stopped()
         code = run(
             self.calls,

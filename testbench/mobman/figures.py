@@ -18,7 +18,24 @@ WHEEL = 0.10
 
 def plan(platform, fmus=None, interval=0.01, stop_time=6.5, parameters=None):
     """The trajectory FMU alone (``platform`` 1 or 2, any other ``parameters`` by name),
-    sampled every ``interval`` s."""
+    sampled every ``interval`` s.
+
+    Parameters
+    ----------
+    platform : {1, 2}
+        The trajectory's ``platform``.
+    fmus : str, path-like or dict, optional
+    interval : float
+        The sampling interval (s).
+    stop_time : float
+    parameters : dict, optional
+        The trajectory's other parameters, by name.
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` and ``time``.
+    """
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
     return simulate_fmu(
         str(paths["trajectory"]),
@@ -37,7 +54,15 @@ def _save(fig, path):
 
 
 def fig4_paths(p, path):
-    """Fig. 4: the desired paths of the end effector E (the crack) and of the platform point F."""
+    """Fig. 4: the desired paths of the end effector E (the crack) and of the platform point F.
+
+    Parameters
+    ----------
+    p : dict
+        A :func:`plan`.
+    path : str or path-like
+        The image written.
+    """
     fig, ax = plt.subplots(figsize=(6, 6))
     ax.plot(p["x_E_d"], p["y_E_d"], label="end effector E (crack)")
     ax.plot(p["x_F_d"], p["y_F_d"], "--", label="platform point F")
@@ -56,14 +81,36 @@ def _rot(phi):
 
 
 def planned_pose(p, i):
-    """The planned pose at sample ``i`` of a plan: ``(x_F, y_F, phi, theta_1, theta_2, gamma)``."""
+    """The planned pose at sample ``i`` of a plan: ``(x_F, y_F, phi, theta_1, theta_2, gamma)``.
+
+    Parameters
+    ----------
+    p : dict
+        A :func:`plan`.
+    i : int
+
+    Returns
+    -------
+    tuple of float
+    """
     gamma = p["gamma_d"][i] if "gamma_d" in p.dtype.names else 0.0
     return (p["x_F_d"][i], p["y_F_d"][i], p["phi_d"][i], p["theta_1_d"][i], p["theta_2_d"][i], gamma)
 
 
 def simulated_pose(result, i):
     """The plant's pose at communication point ``i`` of a closed-loop result (the car's steering
-    angle last; 0 for the differential drive)."""
+    angle last; 0 for the differential drive).
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    i : int
+
+    Returns
+    -------
+    tuple of float
+    """
     names = ("x_F", "y_F", "phi", "theta_1", "theta_2")
     gamma = result["plant.gamma"][i] if "plant.gamma" in result.names else 0.0
     return (*(result[f"plant.{n}"][i] for n in names), gamma)
@@ -114,7 +161,18 @@ def _draw_pose(ax, pose, platform, geometry, alpha, color="C3", body="0.35", lw=
 def snapshot_indices(p, count):
     """Indices of ``count`` samples of the plan ``p`` evenly spaced along the path of F, from
     start to goal: the rest-to-rest time law crowds poses equally spaced in time at both ends,
-    so these are spaced by distance travelled."""
+    so these are spaced by distance travelled.
+
+    Parameters
+    ----------
+    p : dict
+        A :func:`plan`.
+    count : int
+
+    Returns
+    -------
+    list of int
+    """
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(p["x_F_d"]), np.diff(p["y_F_d"])))])
     return [int(np.searchsorted(arc, a)) for a in np.linspace(0.0, arc[-1], count)]
 
@@ -124,7 +182,20 @@ def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
     do not pile up where the motion starts and stops), each labelled with its time, over both
     paths: the plan, and with ``simulated`` (a closed-loop result) the simulated robot in front
     of the planned poses. The planned paths are drawn last, thin, so that the simulated ones
-    under them never hide them."""
+    under them never hide them.
+
+    Parameters
+    ----------
+    p : dict
+        A :func:`plan`.
+    platform : {"diff", "car"}
+    geometry : dict
+        The trajectory's geometry parameters (:func:`mobman.runs.geometry`).
+    path : str or path-like
+        The image written.
+    count : int
+    simulated : mobman.master.Result, optional
+    """
     fig, ax = plt.subplots(figsize=(7.5, 7.5))
     for i in snapshot_indices(p, count):
         t = p["time"][i]
@@ -167,7 +238,19 @@ def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
 def fig_torques(result, joints, title, path, exact=None):
     """Figs. 7-8, 10-11: wheel or joint torques; with ``exact`` (the exact-parameter run) also
     its torques, dashed, so that the change the parameter errors make can be seen. On the car
-    (spec §8) the platform's torques are the drive ``tau_w`` and the steering ``tau_g``."""
+    (spec §8) the platform's torques are the drive ``tau_w`` and the steering ``tau_g``.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    joints : bool
+        The joints' torques (else the platform's).
+    title : str
+    path : str or path-like
+        The image written.
+    exact : mobman.master.Result, optional
+    """
     car = getattr(result, "platform", "diff") == "car"
     if joints:
         names, labels = ("tau_1", "tau_2"), ("shoulder tau_1", "elbow tau_2")
@@ -196,7 +279,16 @@ def fig_torques(result, joints, title, path, exact=None):
 
 def fig9_errors(result, path, exact=None):
     """Fig. 9: position errors of E and F with parameter errors; with ``exact`` (the
-    exact-parameter run) its errors dashed beside them (they vanish as the design says)."""
+    exact-parameter run) its errors dashed beside them (they vanish as the design says).
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    path : str or path-like
+        The image written.
+    exact : mobman.master.Result, optional
+    """
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, (n, label) in enumerate(
         (("e_x_E", "e x_E"), ("e_y_E", "e y_E"), ("e_x_F", "e x_F"), ("e_y_F", "e y_F"))
@@ -218,7 +310,16 @@ def fig9_errors(result, path, exact=None):
 
 def pole_zero(report, path, title="Closed-loop error poles"):
     """Pole-zero map: the design, the sample-and-hold prediction and the measured poles; the
-    legend below the axes, clear of the poles."""
+    legend below the axes, clear of the poles.
+
+    Parameters
+    ----------
+    report : dict
+        A :func:`mobman.poles.pole_report`.
+    path : str or path-like
+        The image written.
+    title : str
+    """
     fig, ax = plt.subplots(figsize=(6.5, 5.5))
     lin = np.concatenate([x["poles"] for x in report["linearized"]])
     ident = np.ravel(report["identified"])
@@ -242,7 +343,21 @@ ANIMATION_PIXELS, ANIMATION_DPI = 840, 120
 
 def animate(result, plan_p, geometry, path, fps=10, every=0.1):
     """A GIF of the simulated robot (a closed-loop result, either platform) over its plan:
-    one frame every ``every`` s of simulated time, played at ``fps`` frames per second."""
+    one frame every ``every`` s of simulated time, played at ``fps`` frames per second.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    plan_p : dict
+        Its :func:`plan`.
+    geometry : dict
+    path : str or path-like
+        The image written.
+    fps : int
+    every : float
+        Simulated seconds per frame.
+    """
     platform = 2 if getattr(result, "platform", "diff") == "car" else 1
     from matplotlib.animation import FuncAnimation, PillowWriter
 
@@ -274,7 +389,15 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
 
 def fig_error_vs_design(result, path):
     """Each axis of e(t) with exact parameters and python-control's designed response from the
-    same e(0), e_dot(0): the curves lie on each other; the gap (right axis) is the sample and hold."""
+    same e(0), e_dot(0): the curves lie on each other; the gap (right axis) is the sample and hold.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        The run with exact estimates.
+    path : str or path-like
+        The image written.
+    """
     from mobman.poles import PLATFORM_AXES, design_response
 
     e = result.errors()
@@ -302,7 +425,19 @@ CONSTRAINT_WINDOW = 0.04
 
 
 def window_maxima(t, values, window):
-    """``(start times, maxima)`` of ``values`` over consecutive windows of ``window`` s."""
+    """``(start times, maxima)`` of ``values`` over consecutive windows of ``window`` s.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+    values : numpy.ndarray
+    window : float
+        The window (s).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+    """
     n = max(1, round(window / (t[1] - t[0])))
     count = -(-len(values) // n)
     padded = np.full(count * n, -np.inf)
@@ -311,7 +446,15 @@ def window_maxima(t, values, window):
 
 
 def fig_constraint(exact, with_errors, path):
-    """The nonholonomic constraint's residual |A(q) q_dot| in both runs, against 1e-12 m/s."""
+    """The nonholonomic constraint's residual |A(q) q_dot| in both runs, against 1e-12 m/s.
+
+    Parameters
+    ----------
+    exact, with_errors : mobman.master.Result
+        The two runs.
+    path : str or path-like
+        The image written.
+    """
     fig, ax = plt.subplots(figsize=(7, 3.5))
     for r, label, style in ((exact, "exact parameters", "-"), (with_errors, "3-5 % errors", "--")):
         t, peak = window_maxima(r.time, np.abs(r["plant.constraint_residual"]), CONSTRAINT_WINDOW)
@@ -338,7 +481,17 @@ def _look_ahead_points(x, y, beta, d):
 
 
 def fig_car_paths(result, d_look, path):
-    """The car-like loop's paths: E, the look-ahead point P and F, planned and simulated."""
+    """The car-like loop's paths: E, the look-ahead point P and F, planned and simulated.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    d_look : float
+        The look-ahead distance (m).
+    path : str or path-like
+        The image written.
+    """
     fig, ax = plt.subplots(figsize=(7, 7))
     r = result
     p_d = _look_ahead_points(r["trajectory.x_F_d"], r["trajectory.y_F_d"], r["trajectory.beta_d"], d_look)
@@ -363,7 +516,16 @@ def fig_car_paths(result, d_look, path):
 
 def fig_car_errors(result, path, exact=None):
     """The car-like loop's errors: ``e_E`` and ``e_P`` (designed) and ``e_F`` (reported, the
-    fork's internal dynamics); with ``exact`` its designed errors dashed beside them."""
+    fork's internal dynamics); with ``exact`` its designed errors dashed beside them.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    path : str or path-like
+        The image written.
+    exact : mobman.master.Result, optional
+    """
     fig, (ax, base) = plt.subplots(1, 2, figsize=(11, 4))
     for k, n in enumerate(("e_x_E", "e_y_E", "e_x_P", "e_y_P")):
         ax.plot(result.time, 1e3 * result[f"controller.{n}"], color=f"C{k}", label=n.replace("_", " ", 1))
@@ -391,7 +553,15 @@ def fig_car_errors(result, path, exact=None):
 
 def fig_car_steering(result, path):
     """The steering angle through the cusp and ``det J`` (spec §8: gamma passes -90 deg while
-    det J, which does not depend on it, stays away from 0)."""
+    det J, which does not depend on it, stays away from 0).
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        A closed-loop run.
+    path : str or path-like
+        The image written.
+    """
     fig, (ax, det) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
     ax.plot(result.time, np.degrees(result["plant.gamma"]), label="gamma (plant)")
     ax.plot(

@@ -77,7 +77,17 @@ SYMBOLS = {
 
 def read_description(path):
     """The model description of the ``.fmu`` (or XML) at ``path``; a file that is not one is a
-    ``ValueError`` naming it (not zipfile's or lxml's exception)."""
+    ``ValueError`` naming it (not zipfile's or lxml's exception).
+
+    Parameters
+    ----------
+    path : str or path-like
+        An ``.fmu`` file or a ``modelDescription.xml``.
+
+    Returns
+    -------
+    fmpy.model_description.ModelDescription
+    """
     import zipfile
 
     try:
@@ -94,7 +104,20 @@ def fmu_dir(fmus=None, fmi_version=2):
     """The directory of the FMUs: ``fmus`` itself, the folder of ``fmus["plant"]`` when it is a
     dict of paths, ``$MOBMAN_FMUS``, the FMUs an installed wheel carries, or the repository's
     ``dist/``; for ``fmi_version=3``, the ``fmi3/`` folder of the last three (where ``make
-    fmus`` writes the FMI 3.0 editions)."""
+    fmus`` writes the FMI 3.0 editions).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        A directory, or a dict of paths by role (``"plant"``, ``"controller"``,
+        ``"trajectory"``).
+    fmi_version : {2, 3}
+        The edition.
+
+    Returns
+    -------
+    pathlib.Path
+    """
     if isinstance(fmus, dict):
         return Path(fmus["plant"]).parent
     if fmus is not None:
@@ -123,6 +146,20 @@ MODEL_IDENTIFIERS = {
 def find_fmus(dist=None, fmi_version=2, platform="diff"):
     """Paths of the closed loop's three FMUs of ``platform`` in ``dist`` (default:
     :func:`fmu_dir` of the edition).
+
+    Parameters
+    ----------
+    dist : str or path-like, optional
+        The directory (see :func:`fmu_dir`).
+    fmi_version : {2, 3}
+        The edition.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    dict
+        ``{"plant": path, "controller": path, "trajectory": path}``.
 
     Raises
     ------
@@ -158,7 +195,31 @@ class FmuError(RuntimeError):
 def result(status, fmu, call, time, messages):
     """The one place an FMI status becomes a result: OK and Warning are returned (a warning's
     message stays with the instance), anything worse raises :class:`FmuError` with ``messages()``,
-    the messages the FMU logged."""
+    the messages the FMU logged.
+
+    Parameters
+    ----------
+    status : int
+        The FMI status the call returned (0 OK ... 4 Fatal).
+    fmu : str
+        The instance's name, for the message.
+    call : str
+        The C function, for the message.
+    time : float
+        The simulation time of the call.
+    messages : callable
+        Returns the messages the FMU logged since the last call.
+
+    Returns
+    -------
+    int
+        ``status`` when it is OK or Warning.
+
+    Raises
+    ------
+    FmuError
+        For Discard, Error and Fatal.
+    """
     if 0 <= status <= 1:
         return status
     raise FmuError(fmu, call, time, status, messages())
@@ -289,7 +350,22 @@ class FmuInstance:
         return out
 
     def check(self, status, call, time):
-        """``status`` of ``call`` at ``time`` as a result (see :func:`result`)."""
+        """``status`` of ``call`` at ``time`` as a result (see :func:`result`).
+
+        Parameters
+        ----------
+        status : int
+            The FMI status.
+        call : str
+            The C function.
+        time : float
+            The simulation time.
+
+        Returns
+        -------
+        int
+            ``status`` (OK or Warning); worse raises :class:`FmuError`.
+        """
         return result(status, self.name, call, time, self.take_messages)
 
     def _call(self, call, time, fn, *args):
@@ -301,18 +377,53 @@ class FmuInstance:
             raise  # a status check() lets pass is not one fmpy raises on
 
     def vrs(self, names):
-        """Value references of ``names`` (``KeyError`` naming the variable if unknown)."""
+        """Value references of ``names`` (``KeyError`` naming the variable if unknown).
+
+        Parameters
+        ----------
+        names : iterable of str
+
+        Returns
+        -------
+        list of int
+        """
         try:
             return [self.variables[n].valueReference for n in names]
         except KeyError as exc:
             raise KeyError(f"{self.name} has no variable {exc.args[0]}") from None
 
     def names(self, causality):
+        """The names of the variables of ``causality``, in table order.
+
+        Parameters
+        ----------
+        causality : str
+            ``"parameter"``, ``"input"``, ``"output"``, ``"local"``, ...
+
+        Returns
+        -------
+        list of str
+        """
         return [v.name for v in self.model_description.modelVariables if v.causality == causality]
 
     def set_parameters(self, values, time=0.0):
         """Sets variables by name (reals and integers): parameters before
-        :meth:`exit_initialization`, inputs at any communication point."""
+        :meth:`exit_initialization`, inputs at any communication point.
+
+        Parameters
+        ----------
+        values : dict
+            ``{name: value}``; integers are set as FMI Integers (``Int32``), the rest as reals.
+        time : float
+            The simulation time, for a failure's message.
+
+        Raises
+        ------
+        KeyError
+            For a name the FMU does not have.
+        FmuError
+            When the FMU refuses a value.
+        """
         for name, value in values.items():
             var = self.variables.get(name)
             if var is None:
@@ -323,14 +434,39 @@ class FmuInstance:
             self._call(f"{call}({name})", time, getattr(self._fmu, method), [var.valueReference], [number])
 
     def enter_initialization(self, start_time, stop_time):
+        """Initialization Mode with the experiment's times (FMI 2.0: `fmi2SetupExperiment` first).
+
+        Parameters
+        ----------
+        start_time, stop_time : float
+            The experiment's start and stop time.
+        """
         for call, fn, args in self.edition.initialization(self._fmu, start_time, stop_time):
             self._call(call, start_time, fn, *args)
 
     def exit_initialization(self, time):
+        """Leaves Initialization Mode (the FMU computes its initial values).
+
+        Parameters
+        ----------
+        time : float
+            The start time, for a failure's message.
+        """
         self._call(f"fmi{self.fmi_version}ExitInitializationMode", time, self._fmu.exitInitializationMode)
 
     def get_reals(self, names, time=0.0):
-        """Reals by name (a set-up call; the loop uses the bound functions)."""
+        """Reals by name (a set-up call; the loop uses the bound functions).
+
+        Parameters
+        ----------
+        names : iterable of str
+        time : float
+            The simulation time, for a failure's message.
+
+        Returns
+        -------
+        list of float
+        """
         getter = getattr(self._fmu, self.edition.get_real)
         return list(self._call(self.symbols["get"], time, getter, self.vrs(names)))
 
@@ -338,7 +474,19 @@ class FmuInstance:
         """The getter (``direction="get"``) or setter (``"set"``) of reals bound to ``names``:
         ``(function, component, vr address, n, extra)``; the loop calls
         ``function(component, vr, n, buffer address, *extra)`` (FMI 3.0's ``nValues`` is in
-        ``extra``)."""
+        ``extra``).
+
+        Parameters
+        ----------
+        direction : {"get", "set"}
+        names : sequence of str
+            The reals, in the order of the buffer the loop passes.
+
+        Returns
+        -------
+        tuple
+            ``(function, component, vr address, n, extra)``.
+        """
         vr = (ctypes.c_uint * len(names))(*self.vrs(names))
         self._keep.append(vr)
         symbol = self.symbols[direction]
@@ -353,20 +501,56 @@ class FmuInstance:
         return fn, self.component, self.edition.step_extra(self._keep)
 
     def step(self, t, h):
-        """One communication step from ``t`` over ``h`` (outside the loop), checked."""
+        """One communication step from ``t`` over ``h`` (outside the loop), checked.
+
+        Parameters
+        ----------
+        t : float
+            The communication point.
+        h : float
+            The step size.
+        """
         if self._stepper is None:
             self._stepper = self.bind_step()
         fn, c, extra = self._stepper
         self.check(fn(c, t, h, 1, *extra), self.symbols["step"], t)
 
     def get_state(self, time=0.0):
-        """A copy of the instance's FMU state (``fmi2GetFMUstate`` / ``fmi3GetFMUState``)."""
+        """A copy of the instance's FMU state (``fmi2GetFMUstate`` / ``fmi3GetFMUState``).
+
+        Parameters
+        ----------
+        time : float
+            The simulation time, for a failure's message.
+
+        Returns
+        -------
+        ctypes.c_void_p
+            The FMU state; free it with :meth:`free_state`.
+        """
         return self._call(self.edition.state_calls[0], time, self._fmu.getFMUState)
 
     def set_state(self, state, time=0.0):
+        """The instance continues from ``state`` (``fmi2SetFMUstate`` / ``fmi3SetFMUState``).
+
+        Parameters
+        ----------
+        state : ctypes.c_void_p
+            A state of :meth:`get_state` of an instance of this FMU.
+        time : float
+            The simulation time, for a failure's message.
+        """
         self._call(self.edition.state_calls[1], time, self._fmu.setFMUState, state)
 
     def free_state(self, state, time=0.0):
+        """Frees ``state`` (``fmi2FreeFMUstate`` / ``fmi3FreeFMUState``).
+
+        Parameters
+        ----------
+        state : ctypes.c_void_p
+        time : float
+            The simulation time, for a failure's message.
+        """
         self._call(self.edition.state_calls[2], time, self._fmu.freeFMUState, state)
 
     def reset(self):
@@ -391,7 +575,18 @@ class FmuInstance:
 
 def edition_dir(fmus, fmi_version):
     """The directory of the FMUs of edition ``fmi_version`` (:func:`fmu_dir`); a directory that
-    holds the other edition is a ``ValueError`` saying where the right one is."""
+    holds the other edition is a ``ValueError`` saying where the right one is.
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        As for :func:`fmu_dir`.
+    fmi_version : {2, 3}
+
+    Returns
+    -------
+    pathlib.Path
+    """
     path = fmu_dir(fmus, fmi_version)
     plant = path / "mobman_plant.fmu"
     if plant.exists():
@@ -411,7 +606,20 @@ PLATFORM_OPTION = {
 
 def variable_names(fmus, fmi_version, platform, role):
     """The variable names of ``role``'s FMU on ``platform``, or None when it cannot be read (a
-    run then says what is wrong)."""
+    run then says what is wrong).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        As for :func:`fmu_dir`.
+    fmi_version : {2, 3}
+    platform : {"diff", "car"}
+    role : {"plant", "controller", "trajectory"}
+
+    Returns
+    -------
+    set of str or None
+    """
     import zipfile
 
     try:
@@ -423,7 +631,22 @@ def variable_names(fmus, fmi_version, platform, role):
 def check_settings(settings, fmus, fmi_version, platform):
     """Each ``(role, name, value)`` of ``settings`` names a variable of the FMU that runs on
     ``platform``: a plan of the other platform, or a variable only the other platform's FMU
-    has, is a ``ValueError`` naming the option that runs it."""
+    has, is a ``ValueError`` naming the option that runs it.
+
+    Parameters
+    ----------
+    settings : iterable of (str, str, float)
+        ``(role, variable name, value)``, as ``--set role.name=value`` gives them.
+    fmus : str, path-like or dict, optional
+        As for :func:`fmu_dir`.
+    fmi_version : {2, 3}
+    platform : {"diff", "car"}
+
+    Raises
+    ------
+    ValueError
+        Naming the option (``--platform``) under which the setting would run.
+    """
     other = "car" if platform == "diff" else "diff"
     for role, name, value in settings:
         if role == "trajectory" and name == "platform" and value in PLATFORM_OPTION:

@@ -28,12 +28,36 @@ LEVELS = 4
 
 
 def problem(names):
-    """SALib's problem: every relative error in ``[-BOX, BOX]``."""
+    """SALib's problem: every relative error in ``[-BOX, BOX]``.
+
+    Parameters
+    ----------
+    names : sequence of str
+        The parameters.
+
+    Returns
+    -------
+    dict
+    """
     return {"num_vars": len(names), "names": list(names), "bounds": [[-BOX, BOX]] * len(names)}
 
 
 def sample(method, samples, seed, names):
-    """The design's points (rows of relative errors)."""
+    """The design's points (rows of relative errors).
+
+    Parameters
+    ----------
+    method : {"sobol", "morris"}
+    samples : int
+        SALib's ``N`` (Sobol: ``N (k + 2)`` rows; Morris: ``N (k + 1)``).
+    seed : int
+    names : sequence of str
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(rows, len(names))``.
+    """
     from SALib.sample import morris as morris_sample
     from SALib.sample import sobol as sobol_sample
 
@@ -45,7 +69,23 @@ def sample(method, samples, seed, names):
 
 
 def analyze(method, x, y, seed, names):
-    """The indices of one output ``y`` (one value per row of ``x``), by parameter."""
+    """The indices of one output ``y`` (one value per row of ``x``), by parameter.
+
+    Parameters
+    ----------
+    method : {"sobol", "morris"}
+    x : numpy.ndarray
+        The design (:func:`sample`).
+    y : numpy.ndarray
+        One output per row of ``x``.
+    seed : int
+    names : sequence of str
+
+    Returns
+    -------
+    dict
+        ``{parameter: {index: value}}``.
+    """
     from SALib.analyze import morris, sobol
 
     if method == "sobol":
@@ -127,7 +167,19 @@ WHY = (
 
 def compare(result, reference):
     """Indices outside their band (``|value - baseline| > conf + baseline conf``): a list of
-    ``(output, parameter, index, value, baseline value)``."""
+    ``(output, parameter, index, value, baseline value)``.
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`study` result.
+    reference : dict
+        The baseline's result of the same study.
+
+    Returns
+    -------
+    list of tuple
+    """
     out = []
     for output, table in reference["indices"].items():
         for name, ref in table.items():
@@ -139,14 +191,38 @@ def compare(result, reference):
 
 
 def ranking(result, output, key=None):
-    """Parameter names by decreasing index (total ``ST`` for Sobol, ``mu_star`` for Morris)."""
+    """Parameter names by decreasing index (total ``ST`` for Sobol, ``mu_star`` for Morris).
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`study` result.
+    output : str
+        The figure.
+    key : str, optional
+        The index (default: ``ST`` or ``mu_star``).
+
+    Returns
+    -------
+    list of str
+    """
     key = key or ("ST" if result["method"] == "sobol" else "mu_star")
     table = result["indices"][output]
     return sorted(table, key=lambda n: -table[n][key])
 
 
 def format_study(result):
-    """The table ``mobman sensitivity --method sobol|morris`` prints."""
+    """The table ``mobman sensitivity --method sobol|morris`` prints.
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`study` result.
+
+    Returns
+    -------
+    str
+    """
     sobol = result["method"] == "sobol"
     head = "S1 (+-95%)     ST (+-95%)" if sobol else "mu* (+-95%)        sigma"
     lines = [f"{result['method']}: {result['runs']} runs, N = {result['samples']}, seed {result['seed']}"]
@@ -165,7 +241,15 @@ def format_study(result):
 
 
 def bar_chart(result, path):
-    """The indices as bars with their confidence intervals, one panel per output."""
+    """The indices as bars with their confidence intervals, one panel per output.
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`study` result.
+    path : str or path-like
+        The PNG to write.
+    """
     import matplotlib
 
     matplotlib.use("Agg")

@@ -105,13 +105,36 @@ class Linearizer:
         self._me.setReal([self.p_vr[n] for n in self.torques], [float(t) for t in tau])
 
     def outputs(self, x, names=None):
-        """The plant's outputs ``names`` (all by default) in state ``x``."""
+        """The plant's outputs ``names`` (all by default) in state ``x``.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The plant's continuous states.
+        names : sequence of str, optional
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         self._at(x, np.zeros(len(self.torques)))
         names = self.p_out if names is None else names
         return dict(zip(names, self._me.getReal([self.p_vr[n] for n in names]), strict=True))
 
     def plant(self, x, tau):
-        """The plant linearized at state ``x`` and torques ``tau``: a ``StateSpace``."""
+        """The plant linearized at state ``x`` and torques ``tau``: a ``StateSpace``.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The plant's continuous states.
+        tau : numpy.ndarray
+            The four torques.
+
+        Returns
+        -------
+        control.StateSpace
+        """
         self._at(x, tau)
         vr, ders = self.p_vr, self.derivatives
         a = self._jacobian(self._me, vr, ders, self.states)
@@ -121,7 +144,22 @@ class Linearizer:
         return control.ss(a, b, c, d, states=self.states, inputs=list(self.torques), outputs=self.p_out)
 
     def controller(self, measurement, reference):
-        """The controller's gains at the given inputs (dicts by name): ``(tau, K_m, K_r)``."""
+        """The controller's gains at the given inputs (dicts by name): ``(tau, K_m, K_r)``.
+
+        Parameters
+        ----------
+        measurement : dict
+            The plant's outputs the controller reads, by name.
+        reference : dict
+            The trajectory's outputs it reads, by name.
+
+        Returns
+        -------
+        tau : numpy.ndarray
+            The torques.
+        K_m, K_r : numpy.ndarray
+            Their exact Jacobians with respect to the measurement and the reference.
+        """
         vr = self.c_vr
         values = {**measurement, **reference}
         self._ctl.setReal([vr[n] for n in values], [float(v) for v in values.values()])
@@ -133,7 +171,19 @@ class Linearizer:
     def closed_loop(self, x, reference):
         """The continuous closed loop linearized at plant state ``x`` and reference values
         ``reference`` (dict by name): ``A_cl = A + B K_m C_m``, a ``StateSpace`` with the
-        plant's states and outputs."""
+        plant's states and outputs.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            The plant's continuous states.
+        reference : dict
+            The trajectory's outputs, by name.
+
+        Returns
+        -------
+        control.StateSpace
+        """
         measured = self.outputs(x, self.measurement)
         tau, k_m, _ = self.controller(measured, reference)
         p = self.plant(x, tau)
@@ -145,14 +195,34 @@ class Linearizer:
 
     def rest_state(self, q=None):
         """A state at rest: ``q`` (default: the paper's end configuration, the trajectory's
-        plan at its end) with zero rates."""
+        plan at its end) with zero rates.
+
+        Parameters
+        ----------
+        q : sequence of float, optional
+            The configuration.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         if q is None:
             q = _planned_end(self)
         return np.concatenate([np.asarray(q, dtype=float), np.zeros(self.n - len(q))])
 
     def rest_reference(self, x):
         """The reference that holds the plant at rest in state ``x``: ``x_d`` its operational
-        position (for the car also ``beta_d = phi + gamma``: P's), zero rates and accelerations."""
+        position (for the car also ``beta_d = phi + gamma``: P's), zero rates and accelerations.
+
+        Parameters
+        ----------
+        x : numpy.ndarray
+            A state at rest.
+
+        Returns
+        -------
+        dict
+        """
         out = self.outputs(x, ["x_E", "y_E", "x_F", "y_F"])
         ref = {f"{n}_d": v for n, v in out.items()}
         if self.platform == "car":
@@ -197,7 +267,19 @@ def _planned_end(lin):
 
 def rest_poles(lin, x=None):
     """Poles of the exactly linearized continuous closed loop at rest (in ``x``, default the
-    paper's end configuration), and its characteristic polynomial's coefficients."""
+    paper's end configuration), and its characteristic polynomial's coefficients.
+
+    Parameters
+    ----------
+    lin : Linearizer
+    x : numpy.ndarray, optional
+        A state at rest.
+
+    Returns
+    -------
+    poles : numpy.ndarray
+    coefficients : numpy.ndarray
+    """
     x = lin.rest_state() if x is None else x
     cl = lin.closed_loop(x, lin.rest_reference(x))
     poles = np.sort_complex(control.poles(cl))
@@ -207,7 +289,22 @@ def rest_poles(lin, x=None):
 def designed_rest_polynomial(k_p, k_v, n_axes=4, free=1):
     """``(s^2 + k_v s + k_p)^4 s^free``: four designed error axes and the ``free`` coordinates
     nothing restores at rest (their poles are 0): the heading on the differential drive; the
-    heading and the fork's angle about P on the car."""
+    heading and the fork's angle about P on the car.
+
+    Parameters
+    ----------
+    k_p, k_v : float
+        The gains.
+    n_axes : int
+        The designed error axes.
+    free : int
+        The coordinates nothing restores at rest.
+
+    Returns
+    -------
+    numpy.ndarray
+        The coefficients, highest power first.
+    """
     poly = np.array([1.0])
     for _ in range(n_axes):
         poly = np.polymul(poly, [1.0, k_v, k_p])
@@ -291,6 +388,27 @@ def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
     5 ms by default). With ``hold = H`` the torques are sampled every ``H`` and held: over each
     hold ``x' = f(x, tau_k)``, ``Phi_p' = A Phi_p``, ``Gamma' = A Gamma + B``, and the step's map
     is ``Phi_p + Gamma K_m C_m``. Every matrix is from the FMUs' directional derivatives.
+
+    Parameters
+    ----------
+    lin : Linearizer
+    x0 : numpy.ndarray
+        The plant state at ``t0``.
+    t0 : float
+        The start (s).
+    delta : float
+        The interval (s).
+    h : float, optional
+        The integration step (s).
+    hold : float, optional
+        The sample-and-hold period (s); None for continuous control.
+    fmus : str, path-like or dict, optional
+        The FMUs whose trajectory gives the reference.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``Phi_z``.
     """
     paths = fmus if isinstance(fmus, dict) else lin.paths
     clock = _Reference(paths, lin.reference, lin.platform)
@@ -352,7 +470,20 @@ def transition(lin, x0, t0, delta=0.1, h=None, hold=None, fmus=None):
 def axis_poles(phi_z, delta):
     """The pole pair of each error axis from its 2x2 block of ``Phi_z`` (``e_i``, ``e_dot_i``):
     ``log`` of the block's eigenvalues over ``delta``, and the pair's mean
-    ``log(det) / (2 delta)`` (well conditioned where the pair is double)."""
+    ``log(det) / (2 delta)`` (well conditioned where the pair is double).
+
+    Parameters
+    ----------
+    phi_z : numpy.ndarray
+        A transition matrix in error coordinates (:func:`transition`).
+    delta : float
+        Its interval (s).
+
+    Returns
+    -------
+    list of dict
+        Per axis: ``poles`` and ``mean``.
+    """
     out = []
     for i in range(4):
         block = phi_z[np.ix_([i, 4 + i], [i, 4 + i])]
@@ -429,7 +560,17 @@ def exact_report(fmus=None, platform="diff", controller_parameters=None, times=A
 
 
 def transition_poles(phi_z, delta):
-    """The error poles ``log(eig(Phi_z)) / delta`` of a transition matrix, sorted."""
+    """The error poles ``log(eig(Phi_z)) / delta`` of a transition matrix, sorted.
+
+    Parameters
+    ----------
+    phi_z : numpy.ndarray
+    delta : float
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     return np.sort_complex(np.log(np.linalg.eigvals(phi_z).astype(complex)) / delta)
 
 
@@ -438,7 +579,17 @@ def _pairs(values):
 
 
 def exact_report_json(report):
-    """:func:`exact_report` as JSON-ready data (poles as ``[re, im]`` pairs)."""
+    """:func:`exact_report` as JSON-ready data (poles as ``[re, im]`` pairs).
+
+    Parameters
+    ----------
+    report : dict
+        An :func:`exact_report`.
+
+    Returns
+    -------
+    dict
+    """
     from mobman.poles import sampled_design
 
     d = report["delta"]
@@ -457,7 +608,17 @@ def exact_report_json(report):
 
 
 def format_exact_report(report):
-    """:func:`exact_report` as text."""
+    """:func:`exact_report` as text.
+
+    Parameters
+    ----------
+    report : dict
+        An :func:`exact_report`.
+
+    Returns
+    -------
+    str
+    """
     from mobman.poles import sampled_design
 
     poles, d = report["poles"], report["delta"]

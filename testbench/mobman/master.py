@@ -62,7 +62,18 @@ def wiring(names):
 
 
 def connections(names):
-    """``(source role, source name, sink role, sink name)`` for every connection of the loop."""
+    """``(source role, source name, sink role, sink name)`` for every connection of the loop.
+
+    Parameters
+    ----------
+    names : dict
+        The variable names of each role's FMU (``{"plant": ..., "controller": ...,
+        "trajectory": ...}``).
+
+    Returns
+    -------
+    list of tuple
+    """
     w = wiring(names)
     return (
         [("trajectory", n, "controller", n) for n in w["reference"]]
@@ -114,7 +125,18 @@ class Result:
         return self.data.dtype.names
 
     def stack(self, fmu, names):
-        """Columns ``fmu.name`` side by side, shape ``(n, len(names))``."""
+        """Columns ``fmu.name`` side by side, shape ``(n, len(names))``.
+
+        Parameters
+        ----------
+        fmu : str
+            The role (``"plant"``, ``"controller"``, ``"trajectory"``).
+        names : sequence of str
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         return np.column_stack([self.data[f"{fmu}.{n}"] for n in names])
 
     def errors(self):
@@ -133,7 +155,12 @@ class Result:
         return self.stack("controller", TORQUES[self.platform])
 
     def to_csv(self, path):
-        """Writes every signal, one column each, full precision (the folder made if missing)."""
+        """Writes every signal, one column each, full precision (the folder made if missing).
+
+        Parameters
+        ----------
+        path : str or path-like
+        """
         Path(path).parent.mkdir(parents=True, exist_ok=True)
         with open(path, "w", newline="") as f:
             w = csv.writer(f)
@@ -242,7 +269,15 @@ class ClosedLoop:
             raise
 
     def initialize(self, fmus, stop_time):
-        """Set-up and initialization of the three instances, in dependency order."""
+        """Set-up and initialization of the three instances, in dependency order.
+
+        Parameters
+        ----------
+        fmus : dict of mobman.fmu.FmuInstance
+            The three instances by role.
+        stop_time : float
+            The experiment's stop time.
+        """
         traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]
         traj.enter_initialization(0.0, stop_time)
         traj.set_parameters(self.parameters["trajectory"])
@@ -262,7 +297,17 @@ class ClosedLoop:
         """``q_d(0)`` from an initialized trajectory instance, in the order of ``q``. For the car
         the steering state is ``gamma = beta_d(0) - phi_d(0)``, the fork along the first motion
         (spec §8): the trajectory's ``gamma_d`` lies in (-90 deg, 90 deg] and jumps at the cusp,
-        it is not a steering state."""
+        it is not a steering state.
+
+        Parameters
+        ----------
+        traj : mobman.fmu.FmuInstance
+            The trajectory instance, initialized.
+
+        Returns
+        -------
+        list of float
+        """
         planned = {n: f"{n}_d" for n in self.configuration}
         if self.platform == "car":
             planned["gamma"] = "beta_d"
@@ -274,6 +319,11 @@ class ClosedLoop:
     @staticmethod
     def layout(fmus):
         """Columns of a result row and the wiring by shared names.
+
+        Parameters
+        ----------
+        fmus : dict of mobman.fmu.FmuInstance
+            The three instances by role.
 
         Returns
         -------
@@ -339,7 +389,18 @@ class ClosedLoop:
         ``calls`` each bound: ``(function, component, vr address, n, byte offset in the row,
         extra)``; ``order`` the instances in stepping order and ``stepping`` their bound
         ``(function, component, extra)`` steps. The Python loop, the compiled executor and the
-        bench's timing of the master all run this one schedule."""
+        bench's timing of the master all run this one schedule.
+
+        Parameters
+        ----------
+        fmus : dict of mobman.fmu.FmuInstance
+            The three instances by role, initialized.
+
+        Returns
+        -------
+        tuple
+            ``(columns, who, calls, order, stepping)``, as above.
+        """
         columns, wires = self.layout(fmus)
         col = {c: i for i, c in enumerate(columns)}
         traj, ctl, plant = fmus["trajectory"], fmus["controller"], fmus["plant"]

@@ -36,7 +36,17 @@ MEASURED_RATE = tuple(f"{a[0]}_{a[2]}_dot" for a in AXES)
 
 
 def default_gains(fmus=None):
-    """``(k_p, k_v)``: the controller FMU's defaults, read from its model description."""
+    """``(k_p, k_v)``: the controller FMU's defaults, read from its model description.
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+
+    Returns
+    -------
+    tuple of float
+    """
     md = read_description(find_fmus(fmus)["controller"])
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("k_p", "k_v")}
     return start["k_p"], start["k_v"]
@@ -54,6 +64,11 @@ def design(k_p=None, k_v=None):
 
     ``k_p``, ``k_v`` default to the controller FMU's own defaults (36 and 12: a double pole
     at -6).
+
+    Parameters
+    ----------
+    k_p, k_v : float, optional
+        The position and velocity gains (default: :func:`default_gains`).
 
     Returns
     -------
@@ -75,7 +90,22 @@ def design(k_p=None, k_v=None):
 
 
 def design_response(t, e0, e_dot0, k_p=None, k_v=None):
-    """python-control's free response of the designed error system from ``e0``, ``e_dot0``."""
+    """python-control's free response of the designed error system from ``e0``, ``e_dot0``.
+
+    Parameters
+    ----------
+    t : array_like
+        The times (s).
+    e0, e_dot0 : float
+        The initial error (m) and its rate (m/s).
+    k_p, k_v : float, optional
+        The position and velocity gains (default: :func:`default_gains`).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``e(t)``.
+    """
     sys, _ = design(k_p, k_v)
     resp = control.initial_response(sys, T=np.asarray(t), X0=[e0, e_dot0])
     return np.squeeze(resp.outputs)
@@ -84,7 +114,20 @@ def design_response(t, e0, e_dot0, k_p=None, k_v=None):
 def sampled_design(k_p=None, k_v=None, h=1e-3):
     """Poles the design gets under sample and hold: python-control's ZOH discretization of one
     feedback-linearized axis (a double integrator) with the same gains, mapped back by
-    ``log(z) / h``. Sample and hold splits the double pole: about -5.70 and -6.36 at 1 ms."""
+    ``log(z) / h``. Sample and hold splits the double pole: about -5.70 and -6.36 at 1 ms.
+
+    Parameters
+    ----------
+    k_p, k_v : float, optional
+        The position and velocity gains (default: :func:`default_gains`).
+    h : float
+        The communication step (s) over which the torques are held.
+
+    Returns
+    -------
+    numpy.ndarray
+        The two poles (1/s).
+    """
     k_p, k_v = _gains(k_p, k_v)
     axis = control.ss([[0.0, 1.0], [0.0, 0.0]], [[0.0], [1.0]], [[1.0, 0.0]], [[0.0]])
     d = control.c2d(axis, h, "zoh")
@@ -93,7 +136,19 @@ def sampled_design(k_p=None, k_v=None, h=1e-3):
 
 
 def look_ahead(paths, parameters=None):
-    """The car controller's ``d_look`` (m): as set, else its model description's default."""
+    """The car controller's ``d_look`` (m): as set, else its model description's default.
+
+    Parameters
+    ----------
+    paths : dict
+        The FMUs by role (:func:`mobman.fmu.find_fmus`).
+    parameters : dict, optional
+        ``{role: {name: value}}`` the run sets.
+
+    Returns
+    -------
+    float
+    """
     if "d_look" in (parameters or {}):
         return float(parameters["d_look"])
     md = read_description(paths["controller"])
@@ -203,6 +258,17 @@ def identify(t, e, window=(0.0, 1.5), decimate=10):
     ``e[k+2] = a1 e[k+1] + a0 e[k]`` is fitted by least squares on the samples in ``window``
     (every ``decimate``-th); the roots of ``z^2 - a1 z - a0`` map to ``log(z) / dt``.
 
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The times (s), uniformly spaced.
+    e : numpy.ndarray
+        The errors, shape ``(len(t), n_axes)``.
+    window : (float, float)
+        The fitted interval (s).
+    decimate : int
+        Every how many samples one is fitted.
+
     Returns
     -------
     numpy.ndarray
@@ -224,7 +290,19 @@ def pair_gap(pair, target):
     """How far a pole pair is from a double pole at ``target``, in the well-conditioned terms of
     its characteristic polynomial: the larger relative gap of the mean ``(p1 + p2) / 2`` and of
     the natural frequency ``sqrt(p1 p2)``. (The split of a double pole is ill-conditioned: a
-    relative perturbation ``eps`` of the loop moves the poles apart by ``~sqrt(eps)``.)"""
+    relative perturbation ``eps`` of the loop moves the poles apart by ``~sqrt(eps)``.)
+
+    Parameters
+    ----------
+    pair : sequence of complex
+        Two poles.
+    target : float
+        The double pole (1/s).
+
+    Returns
+    -------
+    float
+    """
     p1, p2 = pair
     mean = (p1 + p2) / 2
     wn = cmath.sqrt(p1 * p2)
@@ -232,13 +310,31 @@ def pair_gap(pair, target):
 
 
 def pole_gap(poles, reference):
-    """Largest relative gap between sorted poles and sorted reference poles."""
+    """Largest relative gap between sorted poles and sorted reference poles.
+
+    Parameters
+    ----------
+    poles, reference : sequence of complex
+
+    Returns
+    -------
+    float
+    """
     a, b = np.sort_complex(np.ravel(poles)), np.sort_complex(np.ravel(reference))
     return float(np.max(np.abs(a - b) / np.abs(b)))
 
 
 def pole_report(loop, result=None, times=(1.0, 2.5, 4.0, 5.5, 7.0)):
     """Design, sample-and-hold prediction, linearization and identification side by side.
+
+    Parameters
+    ----------
+    loop : mobman.master.ClosedLoop
+        The loop whose poles are measured.
+    result : mobman.master.Result, optional
+        Its run (made if not given).
+    times : sequence of float
+        Where along the motion the loop is linearized (s).
 
     Returns
     -------
@@ -267,7 +363,17 @@ def _fmt(p):
 
 
 def format_report(report):
-    """The table ``mobman poles`` prints."""
+    """The table ``mobman poles`` prints.
+
+    Parameters
+    ----------
+    report : dict
+        A :func:`pole_report`.
+
+    Returns
+    -------
+    str
+    """
     d, target, sampled = report["design"], report["target"], report["sampled"]
     lines = [
         f"design (python-control): poles {', '.join(_fmt(p) for p in d['poles'])}; damping "
@@ -291,7 +397,17 @@ def format_report(report):
 
 
 def stable(report):
-    """Whether every measured pole lies in the open left half-plane."""
+    """Whether every measured pole lies in the open left half-plane.
+
+    Parameters
+    ----------
+    report : dict
+        A :func:`pole_report`.
+
+    Returns
+    -------
+    bool
+    """
     poles = [lin["poles"] for lin in report["linearized"]] + list(report["identified"])
     return all(float(np.max(np.real(p))) < 0 for p in poles) and not math.isnan(
         float(np.real(poles[0]).max())
@@ -299,7 +415,17 @@ def stable(report):
 
 
 def report_json(report):
-    """:func:`pole_report`'s measured poles as JSON-ready data (``[re, im]`` pairs)."""
+    """:func:`pole_report`'s measured poles as JSON-ready data (``[re, im]`` pairs).
+
+    Parameters
+    ----------
+    report : dict
+        A :func:`pole_report`.
+
+    Returns
+    -------
+    dict
+    """
 
     def pairs(values):
         return [[float(np.real(p)), float(np.imag(p))] for p in np.ravel(values)]

@@ -67,12 +67,36 @@ def _starts(md):
 
 
 def times(md):
+    """The output times of the default experiment, every ``OUTPUT_INTERVAL``.
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    numpy.ndarray
+    """
     exp = md.defaultExperiment
     n = round((float(exp.stopTime) - float(exp.startTime)) / OUTPUT_INTERVAL)
     return float(exp.startTime) + OUTPUT_INTERVAL * np.arange(n + 1)
 
 
 def arm_tip(theta_1, theta_2, l_1, l_2):
+    """The arm's tip relative to its base F (Eq. 4's arm terms).
+
+    Parameters
+    ----------
+    theta_1, theta_2 : float
+        The shoulder angle (from the heading) and the elbow angle (rad).
+    l_1, l_2 : float
+        The link lengths (m).
+
+    Returns
+    -------
+    tuple of float
+    """
     return (
         l_1 * cos(theta_1) + l_2 * cos(theta_1 + theta_2),
         l_1 * sin(theta_1) + l_2 * sin(theta_1 + theta_2),
@@ -81,14 +105,37 @@ def arm_tip(theta_1, theta_2, l_1, l_2):
 
 def parabola(x_0, y_0, x_1, y_1, slope_0):
     """``(c0, c1, c2)`` of ``y = c0 + c1 x + c2 x^2`` through ``(x_0, y_0)`` and ``(x_1, y_1)``
-    with slope ``slope_0`` at ``x_0``, in closed form (``y = y_0 + m u + c2 u^2``, ``u = x - x_0``)."""
+    with slope ``slope_0`` at ``x_0``, in closed form (``y = y_0 + m u + c2 u^2``, ``u = x - x_0``).
+
+    Parameters
+    ----------
+    x_0, y_0, x_1, y_1 : float
+        The two points.
+    slope_0 : float
+        The slope at ``x_0``.
+
+    Returns
+    -------
+    tuple of float
+    """
     dx = x_1 - x_0
     c2 = (y_1 - y_0 - slope_0 * dx) / (dx * dx)
     return y_0 - slope_0 * x_0 + c2 * x_0 * x_0, slope_0 - 2 * c2 * x_0, c2
 
 
 def trajectory(md):
-    """Columns of the trajectory FMU's default run, by output name."""
+    """Columns of the trajectory FMU's default run, by output name.
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` at :func:`times`.
+    """
     p = _starts(md)
     t = times(md)
     big_t = p["motion_time"]
@@ -139,7 +186,18 @@ def trajectory(md):
 
 
 def plant(md):
-    """Columns of the plant FMU's default run (no torque: at rest at its start)."""
+    """Columns of the plant FMU's default run (no torque: at rest at its start).
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` at :func:`times`.
+    """
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -174,7 +232,18 @@ def plant(md):
 
 
 def controller(md):
-    """Columns of the controller FMU's default run (constant default inputs)."""
+    """Columns of the controller FMU's default run (constant default inputs).
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` at :func:`times`.
+    """
     p = _starts(md)
     t = times(md)
     det = p["l_G"] * p["l_1"] * p["l_2"] * (p["r"] * p["r"]) * sin(p["theta_2"]) / p["b"]
@@ -185,7 +254,18 @@ def controller(md):
 
 
 def car_plant(md):
-    """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8)."""
+    """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8).
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` at :func:`times`.
+    """
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -212,7 +292,18 @@ def car_plant(md):
 def car_controller(md):
     """Columns of the car controller FMU's default run: with its default inputs (all zero but
     ``theta_2``) P and its reference coincide, the errors and torques are zero, and
-    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (spec §8)."""
+    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (spec §8).
+
+    Parameters
+    ----------
+    md : fmpy.model_description.ModelDescription
+        The FMU's model description (its start values and default experiment).
+
+    Returns
+    -------
+    dict
+        ``{output: numpy.ndarray}`` at :func:`times`.
+    """
     p = _starts(md)
     t = times(md)
     det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * sin(p["theta_2"])
@@ -232,13 +323,30 @@ REFERENCES = {
 
 
 def reference(fmu_or_xml):
-    """``(time, {output: column})`` of the reference result of a ``.fmu`` (or its XML)."""
+    """``(time, {output: column})`` of the reference result of a ``.fmu`` (or its XML).
+
+    Parameters
+    ----------
+    fmu_or_xml : str or path-like
+
+    Returns
+    -------
+    tuple
+    """
     md = read_model_description(str(fmu_or_xml))
     columns = REFERENCES[md.coSimulation.modelIdentifier](md)
     return times(md), columns
 
 
 def write_csv(path, t, columns):
+    """Writes a reference CSV: ``time`` and each column, every value in full precision (``repr``).
+
+    Parameters
+    ----------
+    path : pathlib.Path
+    t : numpy.ndarray
+    columns : dict
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -248,6 +356,12 @@ def write_csv(path, t, columns):
 
 
 def main(argv=None):
+    """``python -m mobman.reference [--xml DIR] [--out DIR]``: every FMU's reference CSV from its checked-in model description.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+    """
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--xml", default="modelDescription", help="the checked-in model descriptions")
     ap.add_argument("--out", default="fmu", help="writes OUT/<crate>/<id>_ref.csv")

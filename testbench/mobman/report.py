@@ -25,7 +25,22 @@ class Check:
 
 def error_checks(exact, with_errors, figure, prefix=""):
     """Error dynamics (exact parameters: within 1e-4 m of the design, ``|e(8 s)| <= 1e-8 m``) and
-    convergence with the 3-5 % set (``|e(8 s)| <= 1e-5 m``); ``prefix`` starts each name."""
+    convergence with the 3-5 % set (``|e(8 s)| <= 1e-5 m``); ``prefix`` starts each name.
+
+    Parameters
+    ----------
+    exact : mobman.master.Result
+        The run with exact estimates.
+    with_errors : mobman.master.Result
+        The run with the 3-5 % set.
+    figure : str
+        The image the checks show.
+    prefix : str
+
+    Returns
+    -------
+    list of Check
+    """
     e = exact.errors()
     t = exact.time
     h = t[1] - t[0]
@@ -54,7 +69,20 @@ def error_checks(exact, with_errors, figure, prefix=""):
 
 
 def pole_checks(exact_report, error_report, figures, prefix=""):
-    """Measured poles within 1 % of the design's -6 (exact), in the left half-plane (3-5 %)."""
+    """Measured poles within 1 % of the design's -6 (exact), in the left half-plane (3-5 %).
+
+    Parameters
+    ----------
+    exact_report, error_report : dict
+        :func:`mobman.poles.pole_report` of both runs.
+    figures : dict
+        The images by name.
+    prefix : str
+
+    Returns
+    -------
+    list of Check
+    """
     target = exact_report["target"]
     pairs = [pair for lin in exact_report["linearized"] for pair in lin["axes"]] + list(
         exact_report["identified"]
@@ -80,7 +108,20 @@ def pole_checks(exact_report, error_report, figures, prefix=""):
 
 
 def invariant_checks(exact, with_errors, figure):
-    """The nonholonomic constraint ``|A(q) q_dot| <= 1e-12 m/s`` throughout both runs."""
+    """The nonholonomic constraint ``|A(q) q_dot| <= 1e-12 m/s`` throughout both runs.
+
+    Parameters
+    ----------
+    exact : mobman.master.Result
+        The run with exact estimates.
+    with_errors : mobman.master.Result
+        The run with the 3-5 % set.
+    figure : str
+
+    Returns
+    -------
+    list of Check
+    """
     worst = max(float(np.abs(r["plant.constraint_residual"]).max()) for r in (exact, with_errors))
     return [Check("|A(q) q_dot| <= 1e-12 m/s throughout", worst <= 1e-12, f"largest {worst:.1e} m/s", figure)]
 
@@ -88,7 +129,21 @@ def invariant_checks(exact, with_errors, figure):
 def car_checks(exact, with_errors, figures):
     """spec §8's figures of the car-like loop besides its error and pole checks: F's error
     below 2e-5 m from 2 s on (exact), the steering angle passing -90 deg near the cusp with
-    ``det J`` away from 0, and both constraint rows within 1e-12 m/s in both runs."""
+    ``det J`` away from 0, and both constraint rows within 1e-12 m/s in both runs.
+
+    Parameters
+    ----------
+    exact : mobman.master.Result
+        The run with exact estimates.
+    with_errors : mobman.master.Result
+        The run with the 3-5 % set.
+    figures : dict
+        The images by name.
+
+    Returns
+    -------
+    list of Check
+    """
     t = exact.time
     e_f = float(np.abs(exact.base_errors())[t >= 2.0].max())
     e_f_err = float(np.abs(with_errors.base_errors()[-1]).max())
@@ -124,7 +179,20 @@ def car_checks(exact, with_errors, figures):
 
 def exact_pole_checks(rest_gap, along, prefix=""):
     """The exact linearization (directional derivatives): at rest the characteristic polynomial
-    is the design's to 1e-8; along the motion each axis' pair has its mean at -6 to 1e-6."""
+    is the design's to 1e-8; along the motion each axis' pair has its mean at -6 to 1e-6.
+
+    Parameters
+    ----------
+    rest_gap : float
+        The largest relative gap of the characteristic polynomial at rest.
+    along : list of dict
+        The axis pairs along the motion (:func:`mobman.linearize.axis_poles`).
+    prefix : str
+
+    Returns
+    -------
+    list of Check
+    """
     worst = max(abs(mean + 6.0) for _, means in along for mean in means)
     times = ", ".join(f"{t:g}" for t, _ in along)
     return [
@@ -165,7 +233,15 @@ _SCRIPT = (
 
 def write(path, checks, sections):
     """The page: the checks first (passed/failed, figure), then each ``(title, text, images)``
-    section. Returns the path."""
+    section. Returns the path.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The HTML page.
+    checks : list of Check
+    sections : list of (str, str, list)
+    """
     passed = sum(c.passed for c in checks)
     rows = "".join(
         f'<tr><td class="{"passed" if c.passed else "failed"}">{"passed" if c.passed else "FAILED"}</td>'

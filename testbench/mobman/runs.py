@@ -52,7 +52,16 @@ class Setup:
     verbose: bool = False
 
     def on(self, platform):
-        """The same setup on another platform."""
+        """The same setup on another platform.
+
+        Parameters
+        ----------
+        platform : {"diff", "car"}
+
+        Returns
+        -------
+        Setup
+        """
         return replace(self, platform=platform)
 
     def paths(self):
@@ -60,7 +69,17 @@ class Setup:
         return find_fmus(self.fmus, platform=self.platform)
 
     def parameters(self, param_error=False):
-        """``{fmu: {name: value}}``: the 3-5 % estimates with ``param_error``, then the settings."""
+        """``{fmu: {name: value}}``: the 3-5 % estimates with ``param_error``, then the settings.
+
+        Parameters
+        ----------
+        param_error : bool
+            The controller's estimates off by the paper's 3-5 % set.
+
+        Returns
+        -------
+        dict
+        """
         parameters = {}
         if param_error:
             from mobman.sensitivity import nominal_parameters
@@ -73,7 +92,19 @@ class Setup:
         return parameters
 
     def loop(self, param_error=False, **options):
-        """The closed loop of this setup (``options`` go to :class:`ClosedLoop`)."""
+        """The closed loop of this setup (``options`` go to :class:`ClosedLoop`).
+
+        Parameters
+        ----------
+        param_error : bool
+            As for :meth:`parameters`.
+        **options
+            More arguments of :class:`mobman.master.ClosedLoop`.
+
+        Returns
+        -------
+        mobman.master.ClosedLoop
+        """
         return ClosedLoop(
             fmus=self.fmus,
             step=self.step,
@@ -84,7 +115,17 @@ class Setup:
 
 
 def geometry(paths):
-    """The trajectory's geometry parameters by name, for the drawings."""
+    """The trajectory's geometry parameters by name, for the drawings.
+
+    Parameters
+    ----------
+    paths : dict
+        The FMUs by role.
+
+    Returns
+    -------
+    dict
+    """
     md = read_description(paths["trajectory"])
     return {v.name: float(v.start) for v in md.modelVariables if v.name in GEOMETRY}
 
@@ -92,7 +133,16 @@ def geometry(paths):
 def run_summary(result):
     """The figures of one run: :func:`mobman.studies.summarize`'s (the settled error is None for
     a run shorter than 1.5 s), the stop time, the largest torques and constraint residual, the
-    warnings; on the car also F's error (internal dynamics) after 2 s and at the end."""
+    warnings; on the car also F's error (internal dynamics) after 2 s and at the end.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+
+    Returns
+    -------
+    dict
+    """
     tau = np.abs(result.torques())
     doc = {
         "stop_time": float(result.time[-1]),
@@ -123,12 +173,31 @@ CAR_SUMMARY_HEADER = (
 
 
 def summary_header(platform):
-    """The header of the summary table of ``platform``."""
+    """The header of the summary table of ``platform``.
+
+    Parameters
+    ----------
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    str
+    """
     return CAR_SUMMARY_HEADER if platform == "car" else SUMMARY_HEADER
 
 
 def summary_line(name, result):
-    """One row of the summary table: the run ``name`` and its :func:`run_summary`."""
+    """One row of the summary table: the run ``name`` and its :func:`run_summary`.
+
+    Parameters
+    ----------
+    name : str
+    result : mobman.master.Result
+
+    Returns
+    -------
+    str
+    """
     f = run_summary(result)
     settled = f["max_error_after_1_5_s"]
     settled = f"{settled * 1e3:>12.4f} mm" if settled is not None else f"{'n/a (< 1.5 s)':>15}"
@@ -142,7 +211,16 @@ def summary_line(name, result):
 
 
 def report_messages(result, verbose=False, stream=None):
-    """Prints the FMUs' warnings of a run (spec §4), or every message with ``verbose``."""
+    """Prints the FMUs' warnings of a run (spec §4), or every message with ``verbose``.
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+    verbose : bool
+        Every message, not only warnings and worse.
+    stream : file-like, optional
+        Where to print (default: standard error).
+    """
     stream = sys.stderr if stream is None else stream
     for t, fmu, m in result.messages:
         if verbose or m.status >= 1:
@@ -194,7 +272,25 @@ def run_case(setup, param_error, stop, out):
 
 
 def paper_figures(result, exact, paths, loop, out):
-    """Figs. 4-8 of the exact run, or Figs. 9-11 with the 3-5 % errors (``exact`` beside)."""
+    """Figs. 4-8 of the exact run, or Figs. 9-11 with the 3-5 % errors (``exact`` beside).
+
+    Parameters
+    ----------
+    result : mobman.master.Result
+        The run drawn.
+    exact : mobman.master.Result or None
+        The exact run, drawn beside a run with errors.
+    paths : dict
+        The FMUs by role.
+    loop : mobman.master.ClosedLoop
+        The loop that ran ``result``.
+    out : pathlib.Path
+        The folder written.
+
+    Returns
+    -------
+    list of pathlib.Path
+    """
     if exact is not None:
         return [
             figures.fig9_errors(result, out / "fig9_errors_param_error.png", exact=exact),
@@ -227,7 +323,17 @@ def paper_figures(result, exact, paths, loop, out):
 def car_figures(result, exact, paths, loop, out):
     """The car-like loop's figures (spec §8): paths of E, P, F, snapshots with the fork, the
     errors, the steering through the cusp and the torques; with the 3-5 % errors the errors and
-    torques with ``exact`` beside."""
+    torques with ``exact`` beside.
+
+    Parameters
+    ----------
+    result, exact, paths, loop, out
+        As for :func:`paper_figures`.
+
+    Returns
+    -------
+    list of pathlib.Path
+    """
     from mobman.poles import look_ahead
 
     case = "_param_error" if exact is not None else ""
@@ -255,7 +361,23 @@ def car_figures(result, exact, paths, loop, out):
 
 
 def animation(setup, result, out, name="exact", fps=10):
-    """The GIF of a run of ``setup`` (the car's named ``car_robot_*``): the file written."""
+    """The GIF of a run of ``setup`` (the car's named ``car_robot_*``): the file written.
+
+    Parameters
+    ----------
+    setup : Setup
+    result : mobman.master.Result
+    out : pathlib.Path
+        The folder written.
+    name : str
+        The run's name in the file name.
+    fps : int
+        Frames per second.
+
+    Returns
+    -------
+    pathlib.Path
+    """
     paths = setup.paths()
     code, prefix = (2, "car_") if setup.platform == "car" else (1, "")
     path = Path(out) / f"{prefix}robot_{name}.gif"
@@ -264,7 +386,17 @@ def animation(setup, result, out, name="exact", fps=10):
 
 def writable_folders(folders):
     """Makes each ``(option, folder)`` of ``folders`` and checks it can be written, before any
-    work: a ``ValueError`` naming the option for the first that cannot."""
+    work: a ``ValueError`` naming the option for the first that cannot.
+
+    Parameters
+    ----------
+    folders : iterable of (str, path-like or None)
+        ``(option, folder)``; a None folder is skipped.
+
+    Raises
+    ------
+    ValueError
+    """
     import os
 
     for option, folder in folders:

@@ -55,30 +55,97 @@ def _section(fmus, platform):
 
 def parameter_names(fmus=None, platform="diff"):
     """The model parameters, as the plant and controller FMUs name them (spec §1: 13; the car
-    FMUs', spec §8: 14)."""
+    FMUs', spec §8: 14).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
+        read.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(_section(fmus, platform)["parameters"])
 
 
 def paper_relative_errors(fmus=None, platform="diff"):
     """The 3-5 % errors of the controller's estimates, by parameter (spec §2; spec §8's set
-    for the car: without ``b``, with ``J_s +5 %`` and ``l -4 %``)."""
+    for the car: without ``b``, with ``J_s +5 %`` and ``l -4 %``).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
+        read.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    dict
+        ``{parameter: relative error}`` (``0.05`` is +5 %).
+    """
     return dict(_section(fmus, platform)["parameter_error"])
 
 
 def initial_offset(fmus=None, platform="diff"):
     """The plant's initial error on q_d(0): (0.02 m, -0.02 m, 0, +2 deg, -2 deg) on
-    ``x_F, y_F, phi, theta_1, theta_2`` (spec §2), 0 on the car's ``gamma`` (spec §8)."""
+    ``x_F, y_F, phi, theta_1, theta_2`` (spec §2), 0 on the car's ``gamma`` (spec §8).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
+        read.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    tuple of float
+        In the order of :func:`configuration_names` (m, m, rad, ...).
+    """
     return tuple(_section(fmus, platform)["initial_offset"])
 
 
 def configuration_names(fmus=None, platform="diff"):
     """The order of ``q``: ``x_F, y_F, phi, theta_1, theta_2`` (with ``gamma`` after ``phi`` for
-    the car)."""
+    the car).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
+        read.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(_section(fmus, platform)["configuration"])
 
 
 def plant_start_names(fmus=None, platform="diff"):
-    """The plant's start parameters, in the order of ``q`` (spec §3: ``<coordinate>_start``)."""
+    """The plant's start parameters, in the order of ``q`` (spec §3: ``<coordinate>_start``).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
+        read.
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    tuple of str
+    """
     return tuple(f"{n}_start" for n in configuration_names(fmus, platform))
 
 

@@ -30,7 +30,20 @@ LEVELS = (-0.05, -0.03, 0.03, 0.05)
 
 def nominal_parameters(fmus=None, platform="diff"):
     """The plant's true parameters: the start values its model description declares (the car
-    plant's with ``platform="car"``)."""
+    plant's with ``platform="car"``).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    dict
+        ``{parameter: value}`` in the order of :func:`mobman.scenario.parameter_names`.
+    """
     paths = find_fmus(fmus, platform=platform) if not isinstance(fmus, dict) else fmus
     md = read_description(paths["plant"])
     names = parameter_names(paths, platform)
@@ -39,11 +52,43 @@ def nominal_parameters(fmus=None, platform="diff"):
 
 
 def tasks_one_at_a_time(fmus=None, platform="diff"):
+    """Study (b)'s tasks: each estimate alone at each of ``LEVELS`` (-5 %, -3 %, +3 %, +5 %).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    list of (str, dict)
+        ``(label, {parameter: relative error})``.
+    """
     names = parameter_names(fmus, platform)
     return [(f"{name} {level:+.0%}", {name: level}) for name in names for level in LEVELS]
 
 
 def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
+    """Study (c)'s tasks: every estimate off by 3-5 % with a random sign, ``samples`` times.
+
+    Parameters
+    ----------
+    samples : int
+        How many samples.
+    seed : int
+        The seed of NumPy's generator (the same seed gives the same tasks).
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+
+    Returns
+    -------
+    list of (str, dict)
+        ``(label, {parameter: relative error})``.
+    """
     rng = np.random.default_rng(seed)
     names = parameter_names(fmus, platform)
     tasks = []
@@ -55,14 +100,41 @@ def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
 
 
 def exact_run(fmus=None, step=1e-3, platform="diff"):
-    """The exact-parameter run's figures and torques (what the torque changes are against)."""
+    """The exact-parameter run's figures and torques (what the torque changes are against).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    step : float
+        The communication step (s).
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    figures : dict
+        As :func:`mobman.studies.summarize` gives them.
+    torques : numpy.ndarray
+        The exact run's torques, shape ``(n, 4)``.
+    """
     exact = ClosedLoop(fmus=fmus, step=step, platform=platform).run(8.0)
     torques = exact.torques()
     return summarize(exact, torques), torques
 
 
 def distribution(results):
-    """Minimum, median and maximum of each figure over Monte Carlo samples."""
+    """Minimum, median and maximum of each figure over Monte Carlo samples.
+
+    Parameters
+    ----------
+    results : dict
+        ``{label: figures}`` of the samples.
+
+    Returns
+    -------
+    dict
+        ``{figure: {"min": ..., "median": ..., "max": ...}}``.
+    """
     keys = next(iter(results.values())).keys()
     return {
         k: {
@@ -151,6 +223,13 @@ def part(
     """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run; the
     other parameters as for :func:`study`.
 
+    Parameters
+    ----------
+    method : {"oat", "monte-carlo"}
+        Study (b) or study (c).
+    samples, seed, jobs, step, fmus, progress, scheduler, output, platform
+        As for :func:`study`.
+
     Returns
     -------
     dict
@@ -174,7 +253,19 @@ def part(
 
 def load_baseline(path=BASELINE, platform="diff"):
     """The baseline file; with ``platform="car"`` its ``car`` section (the car-like loop's
-    figures) with the file's tolerances."""
+    figures) with the file's tolerances.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The baseline file (default: the one the package ships).
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    dict
+        ``{"figures": ..., "tolerances": ..., ...}``.
+    """
     doc = json.loads(Path(path).read_text())
     if platform == "diff":
         return doc
@@ -185,7 +276,16 @@ def load_baseline(path=BASELINE, platform="diff"):
 
 def write_baseline(figures, path=BASELINE, platform="diff"):
     """Stores ``figures`` as the new baseline (of ``platform``: the car's under ``car``), keeping
-    the tolerances and their reasons (and any global indices, and the other platform's)."""
+    the tolerances and their reasons (and any global indices, and the other platform's).
+
+    Parameters
+    ----------
+    figures : dict
+        A regression study's figures (:func:`study`).
+    path : str or path-like
+        The baseline file to write.
+    platform : {"diff", "car"}
+    """
     old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
     data = {**old, "tolerances": old.get("tolerances", DEFAULT_TOLERANCES)}
     if platform == "diff":
@@ -197,7 +297,18 @@ def write_baseline(figures, path=BASELINE, platform="diff"):
 
 def write_global_baseline(result, why, path=BASELINE, platform="diff"):
     """Stores a Sobol or Morris result in the baseline's ``global`` section (the car's under
-    ``car``), with why its bands are its confidence intervals; the rest of the file stays."""
+    ``car``), with why its bands are its confidence intervals; the rest of the file stays.
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`mobman.global_sensitivity.study` result.
+    why : str
+        The reason stored beside the bands.
+    path : str or path-like
+        The baseline file to write.
+    platform : {"diff", "car"}
+    """
     old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
     home = old if platform == "diff" else dict(old.get(platform, {}))
     section = dict(home.get("global", {}))
@@ -258,7 +369,17 @@ def compare(figures, baseline):
 
 
 def format_study(figures):
-    """The tables ``mobman sensitivity`` prints (of what ``figures`` holds)."""
+    """The tables ``mobman sensitivity`` prints (of what ``figures`` holds).
+
+    Parameters
+    ----------
+    figures : dict
+        A study's figures (:func:`study` or :func:`part`).
+
+    Returns
+    -------
+    str
+    """
     lines = [f"{'case':<20}{'max |e| t>=1.5 s':>18}{'|e(8 s)|':>12}{'max |d tau|':>14}"]
 
     def row(label, f):
@@ -288,6 +409,26 @@ DEFAULT_SAMPLES = {"regression": 20, "oat": 20, "monte-carlo": 20, "sobol": 16, 
 def baseline_study(method, check=False, update=False, baseline=None, samples=None, seed=1, platform="diff"):
     """What a study against (or into) a baseline runs: ``(baseline path, samples, stored)``,
     ``stored`` the baseline's figures of that study when ``check`` (else None).
+
+    Parameters
+    ----------
+    method : str
+        The study (``"regression"``, ``"sobol"``, ``"morris"``, ...).
+    check : bool
+        Compare with the baseline.
+    update : bool
+        Store the result as the baseline.
+    baseline : str or path-like, optional
+        The baseline file (default: the one the package ships; required with ``update``).
+    samples : int, optional
+        The samples asked for (default: the method's, or the baseline's with ``check``).
+    seed : int
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    tuple
+        ``(path, samples, stored)``.
 
     Raises
     ------
@@ -321,7 +462,20 @@ def baseline_study(method, check=False, update=False, baseline=None, samples=Non
 
 
 def check_lines(method, bad):
-    """The lines a baseline check prints: each figure out of its band, then the verdict."""
+    """The lines a baseline check prints: each figure out of its band, then the verdict.
+
+    Parameters
+    ----------
+    method : str
+        ``"regression"``, ``"sobol"`` or ``"morris"``.
+    bad : list of tuple
+        What the comparison found out of band (:func:`compare`,
+        :func:`mobman.global_sensitivity.compare`).
+
+    Returns
+    -------
+    list of str
+    """
     if method == "regression":
         lines = [f"outside its band: {path}: {value} (baseline {ref})" for path, value, ref in bad]
         what = "figure(s)"

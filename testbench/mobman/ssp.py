@@ -63,7 +63,19 @@ def _plan_binding(platform):
 
 def plant_start(paths, platform="diff"):
     """The plant start of spec §2 (§8 for the car): ``q_d(0)`` from the trajectory FMU, as the
-    master forms it, plus the offset."""
+    master forms it, plus the offset.
+
+    Parameters
+    ----------
+    paths : dict
+        The FMUs by role (:func:`mobman.fmu.find_fmus`).
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    dict
+        ``{<coordinate>_start: value}``.
+    """
     loop = ClosedLoop(fmus=paths, platform=platform)
     traj = FmuInstance(paths["trajectory"], "trajectory")
     try:
@@ -78,7 +90,20 @@ def plant_start(paths, platform="diff"):
 
 
 def parameter_sets(paths, mds, platform="diff"):
-    """``{set: {role: {name: value}}}`` of the two parameter sets."""
+    """``{set: {role: {name: value}}}`` of the two parameter sets.
+
+    Parameters
+    ----------
+    paths : dict
+        The FMUs by role (:func:`mobman.fmu.find_fmus`).
+    mds : dict
+        The model descriptions by role.
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    dict
+    """
     from mobman.sensitivity import nominal_parameters
 
     start = plant_start(paths, platform)
@@ -116,14 +141,42 @@ def _parameter_lines(md, values, indent):
 def system_name(car, set_name):
     """The ``name`` of a case's ``SystemStructureDescription``: the package's name for the
     default system, with the case appended for a variant. Engines that read every SSD of a
-    package as a variant (OMSimulator) key the variants by this name, so no two may share it."""
+    package as a variant (OMSimulator) key the variants by this name, so no two may share it.
+
+    Parameters
+    ----------
+    car : bool
+        The car-like loop's package.
+    set_name : str
+        The case (``"paper"`` is the default system).
+
+    Returns
+    -------
+    str
+    """
     base = "mobman_car_closed_loop" if car else "mobman_closed_loop"
     return base if SSDS[set_name] == "SystemStructure.ssd" else f"{base}_{set_name}"
 
 
 def ssd_text(mds, values, set_name, stop_time=8.0):
     """The system description of one case: ``values`` is ``{role: {name: value}}`` of the set
-    ``set_name``, bound inline, one binding per component."""
+    ``set_name``, bound inline, one binding per component.
+
+    Parameters
+    ----------
+    mds : dict
+        The model descriptions by role.
+    values : dict
+        ``{role: {name: value}}``.
+    set_name : str
+        The case.
+    stop_time : float
+        The default experiment's stop time (s).
+
+    Returns
+    -------
+    str
+    """
     names = _names(mds)
     car = mds["plant"].coSimulation.modelIdentifier == "mobman_car_plant"
     system = system_name(car, set_name)
@@ -187,7 +240,21 @@ def ssd_text(mds, values, set_name, stop_time=8.0):
 
 
 def ssv_text(mds, values, set_name):
-    """One case as a standalone SSV file, parameters named ``<component>.<parameter>``."""
+    """One case as a standalone SSV file, parameters named ``<component>.<parameter>``.
+
+    Parameters
+    ----------
+    mds : dict
+        The model descriptions by role.
+    values : dict
+        ``{role: {name: value}}``.
+    set_name : str
+        The case.
+
+    Returns
+    -------
+    str
+    """
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         f'<ssv:ParameterSet xmlns:ssv="{NS["ssv"]}" version="1.0" name="{set_name}">',
@@ -241,7 +308,13 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
 
 
 def unpack(ssp, directory):
-    """Unzips an ``.ssp`` into ``directory`` (replaced)."""
+    """Unzips an ``.ssp`` into ``directory`` (replaced).
+
+    Parameters
+    ----------
+    ssp : str or path-like
+    directory : str or path-like
+    """
     directory = Path(directory)
     shutil.rmtree(directory, ignore_errors=True)
     with zipfile.ZipFile(ssp) as z:
@@ -250,7 +323,16 @@ def unpack(ssp, directory):
 
 
 def validate(ssp):
-    """Problems fmpy's SSP 1.0 schemas find in every SSD and SSV of the package (empty if none)."""
+    """Problems fmpy's SSP 1.0 schemas find in every SSD and SSV of the package (empty if none).
+
+    Parameters
+    ----------
+    ssp : str or path-like
+
+    Returns
+    -------
+    list of str
+    """
     from fmpy.ssp.ssd import validate_tree
     from lxml import etree
 
@@ -269,5 +351,14 @@ def validate(ssp):
 
 
 def temporary_unpacked(ssp):
-    """An unpacked copy of ``ssp`` in a new temporary directory."""
+    """An unpacked copy of ``ssp`` in a new temporary directory.
+
+    Parameters
+    ----------
+    ssp : str or path-like
+
+    Returns
+    -------
+    pathlib.Path
+    """
     return unpack(ssp, Path(tempfile.mkdtemp(prefix="mobman_ssp_")) / "closed_loop")

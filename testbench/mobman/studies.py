@@ -64,7 +64,19 @@ class Runner:
             self.used = False
 
     def run(self, parameters, stop_time=8.0):
-        """One run from 0 to ``stop_time`` with ``parameters`` (``{role: {name: value}}``)."""
+        """One run from 0 to ``stop_time`` with ``parameters`` (``{role: {name: value}}``).
+
+        Parameters
+        ----------
+        parameters : dict
+            ``{role: {name: value}}`` set on top of the scenario.
+        stop_time : float
+            The end of the run (s).
+
+        Returns
+        -------
+        mobman.master.Result
+        """
         self._ensure()
         start = time.perf_counter()
         if self.used:
@@ -92,7 +104,17 @@ class Runner:
 
 
 def settled_key(settled_after=1.5):
-    """The name of the largest error from ``settled_after`` on: ``max_error_after_1_5_s``."""
+    """The name of the largest error from ``settled_after`` on: ``max_error_after_1_5_s``.
+
+    Parameters
+    ----------
+    settled_after : float
+        The time (s) from which the error counts.
+
+    Returns
+    -------
+    str
+    """
     return f"max_error_after_{settled_after:g}_s".replace(".", "_")
 
 
@@ -127,7 +149,23 @@ def summarize(result, reference_torques=None, settled_after=1.5):
 
 
 def run_task(runner, task, nominal, options):
-    """One task on ``runner``: a record ``{label, errors, status, figures | error, seconds}``."""
+    """One task on ``runner``: a record ``{label, errors, status, figures | error, seconds}``.
+
+    Parameters
+    ----------
+    runner : Runner
+        The reused instances that run it.
+    task : (str, dict)
+        ``(label, {parameter: relative error})``.
+    nominal : dict
+        The true parameters the estimates are off from.
+    options : dict
+        ``stop_time``, ``reference_torques``, ``step``, ...
+
+    Returns
+    -------
+    dict
+    """
     label, errors = task
     start = time.perf_counter()
     record = {"label": label, "errors": dict(errors)}
@@ -149,7 +187,20 @@ def run_task(runner, task, nominal, options):
 
 def bundle(fmus=None, fmi_version=2, platform="diff"):
     """The closed loop's three ``.fmu`` files and ``mobman_scenario.json`` as bytes, with their
-    digest."""
+    digest.
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    fmi_version : {2, 3}
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    dict
+        ``{"digest": ..., "files": {name: bytes}, "platform": ...}``.
+    """
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version, platform)
     files = {Path(paths[role]).name: Path(paths[role]).read_bytes() for role in ROLES}
     scenario = Path(paths["plant"]).with_name(SCENARIO_FILE)
@@ -180,7 +231,22 @@ def _runner_for(blob, step):
 
 def remote_task(task, blob, context):
     """What a dask worker runs: the task on this worker's runner for the bundle; ``context`` is
-    ``{"nominal": ..., "options": ...}``, scattered once like the bundle."""
+    ``{"nominal": ..., "options": ...}``, scattered once like the bundle.
+
+    Parameters
+    ----------
+    task : (str, dict)
+        As for :func:`run_task`.
+    blob : dict
+        A :func:`bundle`.
+    context : dict
+        ``{"nominal": ..., "options": ...}``.
+
+    Returns
+    -------
+    dict
+        The record (:func:`run_task`).
+    """
     options = context["options"]
     return run_task(_runner_for(blob, options.get("step", 1e-3)), task, context["nominal"], options)
 
@@ -190,7 +256,17 @@ def remote_task(task, blob, context):
 
 def read_output(path):
     """The records already in a study's output (a line cut short by an interruption is
-    ignored)."""
+    ignored).
+
+    Parameters
+    ----------
+    path : str or path-like
+        The JSON-lines file.
+
+    Returns
+    -------
+    list of dict
+    """
     records = []
     path = Path(path)
     if not path.exists():
@@ -236,7 +312,17 @@ def local_cluster(jobs):
     dask's scheduler serves its health and metrics routes over HTTP whatever it is told (the
     server starts in ``Scheduler.__init__``); with no address it takes port 8787 and warns
     "Port 8787 is already in use" when another cluster has it. Port 0 on loopback gives it a
-    free port, silently, reachable from this machine only."""
+    free port, silently, reachable from this machine only.
+
+    Parameters
+    ----------
+    jobs : int
+        The number of workers.
+
+    Returns
+    -------
+    dask.distributed.LocalCluster
+    """
     from distributed import LocalCluster
 
     return LocalCluster(
@@ -270,6 +356,14 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
     output : path-like, optional
         JSON-lines file: runs already recorded there are not run again, new ones are appended
         as they finish.
+    progress : file-like, optional
+        Where the progress bar goes (tqdm; None: no bar).
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+
+    Returns
+    -------
+    dict
     """
     labels = [label for label, _ in tasks]
     if len(set(labels)) != len(labels):
@@ -327,7 +421,17 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
 
 
 def figures(records):
-    """``{label: figures}`` of the records that ran; a failed run raises, naming it."""
+    """``{label: figures}`` of the records that ran; a failed run raises, naming it.
+
+    Parameters
+    ----------
+    records : dict
+        ``{label: record}``.
+
+    Returns
+    -------
+    dict
+    """
     failed = [(label, r.get("error")) for label, r in records.items() if r["status"] != "ok"]
     if failed:
         raise ValueError(f"{len(failed)} run(s) failed, e.g. {failed[0][0]}: {failed[0][1]}")
