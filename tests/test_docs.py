@@ -82,44 +82,78 @@ def test_the_slug_follows_githubs_rule():
 
 
 def _public_functions():
-    """``(module, qualified name, node)`` of every public function of the test-bench that takes
-    arguments (methods of public classes included)."""
-    import ast
+    """``(module, qualified name, function)`` of every public function of the test-bench that
+    takes arguments (methods of public classes included), as ``help()`` shows them."""
+    import importlib
+    import inspect
 
     for path in sorted((ROOT / "testbench" / "mobman").glob("*.py")):
-        tree = ast.parse(path.read_text())
-        todo = [(node, "") for node in tree.body]
-        while todo:
-            node, owner = todo.pop()
-            if isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
-                todo += [(child, node.name + ".") for child in node.body]
-            elif isinstance(node, ast.FunctionDef) and not node.name.startswith("_"):
-                a = node.args
-                named = [x.arg for x in a.posonlyargs + a.args + a.kwonlyargs if x.arg not in ("self", "cls")]
-                if named or a.vararg or a.kwarg:
-                    yield path.stem, owner + node.name, node
+        if path.stem.startswith("_"):
+            continue
+        module = importlib.import_module(f"mobman.{path.stem}")
+        owned = [(n, f) for n, f in vars(module).items() if getattr(f, "__module__", None) == module.__name__]
+        for name, obj in owned:
+            if name.startswith("_"):
+                continue
+            members = [(name, obj)] if inspect.isfunction(obj) else []
+            if inspect.isclass(obj):
+                members = [
+                    (f"{name}.{m}", f)
+                    for m, f in vars(obj).items()
+                    if not m.startswith("_") and inspect.isfunction(getattr(f, "__func__", f))
+                ]
+            for qualified, member in members:
+                f = getattr(member, "__func__", member)
+                args = [p for p in inspect.signature(f).parameters.values() if p.name not in ("self", "cls")]
+                if args:
+                    yield path.stem, qualified, f, args
 
 
 def test_every_public_function_of_the_testbench_documents_its_parameters():
     # numpydoc: a "Parameters" section naming each argument (issue 21).
-    import ast
+    import inspect
 
     bad = []
-    for module, name, node in _public_functions():
-        doc = ast.get_docstring(node) or ""
+    for module, name, f, args in _public_functions():
+        doc = inspect.getdoc(f) or ""
         if "Parameters\n----------" not in doc:
             bad.append(f"{module}.{name}: no Parameters section")
             continue
         section = doc.split("Parameters\n----------", 1)[1]
-        args = node.args
-        named = [
-            x.arg for x in args.posonlyargs + args.args + args.kwonlyargs if x.arg not in ("self", "cls")
-        ]
-        named += [f"*{args.vararg.arg}"] if args.vararg else []
-        named += [f"**{args.kwarg.arg}"] if args.kwarg else []
         listed = set(re.findall(r"^([*\w][\w, *]*?)(?: :|$)", section, re.M))
         listed = {n.strip() for entry in listed for n in entry.split(",")}
-        missing = [n for n in named if n not in listed]
+        star = {inspect.Parameter.VAR_POSITIONAL: "*", inspect.Parameter.VAR_KEYWORD: "**"}
+        missing = [star.get(p.kind, "") + p.name for p in args if star.get(p.kind, "") + p.name not in listed]
         if missing:
             bad.append(f"{module}.{name}: {missing} not in its Parameters section")
     assert not bad, "\n".join(bad)
+
+
+def test_shared_parameter_descriptions_join_the_functions_own():
+    from mobman._docstrings import parameters
+
+    @parameters("b : int\n    Second.\n")
+    def f(a, b):
+        """Summary.
+
+        Parameters
+        ----------
+        a : int
+            First.
+
+        Returns
+        -------
+        int
+        """
+
+    @parameters("x : float\n    Only.\n")
+    def g(x):
+        """Summary.
+
+        Returns
+        -------
+        float
+        """
+
+    assert f.__doc__.split("Returns")[0].endswith("a : int\n    First.\nb : int\n    Second.\n\n")
+    assert g.__doc__.startswith("Summary.\n\nParameters\n----------\nx : float\n    Only.\n\nReturns")

@@ -9,6 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from fmpy import simulate_fmu
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus
 
 # Drawing sizes (m): the platform as spec §1's 0.5 m x 0.3 m plate (J_0), wheels of radius r.
@@ -16,15 +17,13 @@ PLATE = (0.5, 0.3)
 WHEEL = 0.10
 
 
+@parameters(FMUS, PLATFORM)
 def plan(platform, fmus=None, interval=0.01, stop_time=6.5, parameters=None):
     """The trajectory FMU alone (``platform`` 1 or 2, any other ``parameters`` by name),
     sampled every ``interval`` s.
 
     Parameters
     ----------
-    platform : {1, 2}
-        The trajectory's ``platform``.
-    fmus : str, path-like or dict, optional
     interval : float
         The sampling interval (s).
     stop_time : float

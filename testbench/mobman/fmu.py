@@ -21,6 +21,8 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
 from fmpy.logging import addLoggerProxy
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
+
 _STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
 # fmpy's native proxy formats the "%s" messages, but it keeps one Python logger for the whole
@@ -604,16 +606,14 @@ PLATFORM_OPTION = {
 }
 
 
+@parameters(FMUS, PLATFORM)
 def variable_names(fmus, fmi_version, platform, role):
     """The variable names of ``role``'s FMU on ``platform``, or None when it cannot be read (a
     run then says what is wrong).
 
     Parameters
     ----------
-    fmus : str, path-like or dict, optional
-        As for :func:`fmu_dir`.
     fmi_version : {2, 3}
-    platform : {"diff", "car"}
     role : {"plant", "controller", "trajectory"}
 
     Returns
@@ -628,6 +628,7 @@ def variable_names(fmus, fmi_version, platform, role):
         return None
 
 
+@parameters(FMUS, PLATFORM)
 def check_settings(settings, fmus, fmi_version, platform):
     """Each ``(role, name, value)`` of ``settings`` names a variable of the FMU that runs on
     ``platform``: a plan of the other platform, or a variable only the other platform's FMU
@@ -637,10 +638,7 @@ def check_settings(settings, fmus, fmi_version, platform):
     ----------
     settings : iterable of (str, str, float)
         ``(role, variable name, value)``, as ``--set role.name=value`` gives them.
-    fmus : str, path-like or dict, optional
-        As for :func:`fmu_dir`.
     fmi_version : {2, 3}
-    platform : {"diff", "car"}
 
     Raises
     ------

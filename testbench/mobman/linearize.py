@@ -31,6 +31,7 @@ import numpy as np
 from fmpy import extract
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus, read_description
 
 TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
@@ -497,15 +498,12 @@ def axis_poles(phi_z, delta):
 ALONG = (1.0, 2.5, 4.0, 5.5)
 
 
+@parameters(FMUS, PLATFORM)
 def exact_report(fmus=None, platform="diff", controller_parameters=None, times=ALONG, delta=0.1):
     """The exact linearization of the closed loop at rest and along the motion.
 
     Parameters
     ----------
-    fmus : directory or dict, optional
-        Where the FMUs are.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
     controller_parameters : dict, optional
         The controller's estimates and gains by name (the 3-5 % set, other gains).
     times : sequence of float

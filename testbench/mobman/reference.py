@@ -34,8 +34,15 @@ import mpmath
 import numpy as np
 from fmpy import read_model_description
 
+from mobman._docstrings import parameters
+
 #: Output times of the reference results (s): every 10 ms of the 8 s default experiment.
 OUTPUT_INTERVAL = 0.01
+#: The model description each reference is computed from.
+MD = """\
+md : fmpy.model_description.ModelDescription
+    The FMU's model description (its start values and default experiment).
+"""
 
 
 #: Working precision of the elementary functions (bits): far beyond a double's 53, so rounding
@@ -51,7 +58,13 @@ def _correctly_rounded(name):
         return values[0] if np.ndim(x) == 0 else np.array(values).reshape(np.shape(x))
 
     function.__name__ = name
-    function.__doc__ = f"``{name}`` of a float or an array, correctly rounded to a double."
+    function.__doc__ = f"""``{name}`` of a float or an array, correctly rounded to a double.
+
+    Parameters
+    ----------
+    x : float or array_like
+        In radians.
+    """
     return function
 
 
@@ -66,13 +79,9 @@ def _starts(md):
     }
 
 
+@parameters(MD)
 def times(md):
     """The output times of the default experiment, every ``OUTPUT_INTERVAL``.
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
 
     Returns
     -------
@@ -123,19 +132,9 @@ def parabola(x_0, y_0, x_1, y_1, slope_0):
     return y_0 - slope_0 * x_0 + c2 * x_0 * x_0, slope_0 - 2 * c2 * x_0, c2
 
 
+@parameters(MD)
 def trajectory(md):
-    """Columns of the trajectory FMU's default run, by output name.
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
-
-    Returns
-    -------
-    dict
-        ``{output: numpy.ndarray}`` at :func:`times`.
-    """
+    """Columns of the trajectory FMU's default run, by output name."""
     p = _starts(md)
     t = times(md)
     big_t = p["motion_time"]
@@ -185,19 +184,9 @@ def trajectory(md):
     }
 
 
+@parameters(MD)
 def plant(md):
-    """Columns of the plant FMU's default run (no torque: at rest at its start).
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
-
-    Returns
-    -------
-    dict
-        ``{output: numpy.ndarray}`` at :func:`times`.
-    """
+    """Columns of the plant FMU's default run (no torque: at rest at its start)."""
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -231,19 +220,9 @@ def plant(md):
     return out
 
 
+@parameters(MD)
 def controller(md):
-    """Columns of the controller FMU's default run (constant default inputs).
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
-
-    Returns
-    -------
-    dict
-        ``{output: numpy.ndarray}`` at :func:`times`.
-    """
+    """Columns of the controller FMU's default run (constant default inputs)."""
     p = _starts(md)
     t = times(md)
     det = p["l_G"] * p["l_1"] * p["l_2"] * (p["r"] * p["r"]) * sin(p["theta_2"]) / p["b"]
@@ -253,19 +232,9 @@ def controller(md):
     return out
 
 
+@parameters(MD)
 def car_plant(md):
-    """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8).
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
-
-    Returns
-    -------
-    dict
-        ``{output: numpy.ndarray}`` at :func:`times`.
-    """
+    """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8)."""
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -289,21 +258,11 @@ def car_plant(md):
     return out
 
 
+@parameters(MD)
 def car_controller(md):
     """Columns of the car controller FMU's default run: with its default inputs (all zero but
     ``theta_2``) P and its reference coincide, the errors and torques are zero, and
-    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (spec §8).
-
-    Parameters
-    ----------
-    md : fmpy.model_description.ModelDescription
-        The FMU's model description (its start values and default experiment).
-
-    Returns
-    -------
-    dict
-        ``{output: numpy.ndarray}`` at :func:`times`.
-    """
+    ``det_J = d_look r l_1 l_2 sin(theta_2)`` (spec §8)."""
     p = _starts(md)
     t = times(md)
     det = p["d_look"] * p["r"] * p["l_1"] * p["l_2"] * sin(p["theta_2"])

@@ -12,6 +12,7 @@ import functools
 import json
 from pathlib import Path
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import fmu_dir
 
 SCENARIO_FILE = "mobman_scenario.json"
@@ -53,17 +54,10 @@ def _section(fmus, platform):
     return doc["car"]
 
 
+@parameters(FMUS, PLATFORM)
 def parameter_names(fmus=None, platform="diff"):
     """The model parameters, as the plant and controller FMUs name them (spec §1: 13; the car
     FMUs', spec §8: 14).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
-        read.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -72,17 +66,10 @@ def parameter_names(fmus=None, platform="diff"):
     return tuple(_section(fmus, platform)["parameters"])
 
 
+@parameters(FMUS, PLATFORM)
 def paper_relative_errors(fmus=None, platform="diff"):
     """The 3-5 % errors of the controller's estimates, by parameter (spec §2; spec §8's set
     for the car: without ``b``, with ``J_s +5 %`` and ``l -4 %``).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
-        read.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -92,17 +79,10 @@ def paper_relative_errors(fmus=None, platform="diff"):
     return dict(_section(fmus, platform)["parameter_error"])
 
 
+@parameters(FMUS, PLATFORM)
 def initial_offset(fmus=None, platform="diff"):
     """The plant's initial error on q_d(0): (0.02 m, -0.02 m, 0, +2 deg, -2 deg) on
     ``x_F, y_F, phi, theta_1, theta_2`` (spec §2), 0 on the car's ``gamma`` (spec §8).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
-        read.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -112,17 +92,10 @@ def initial_offset(fmus=None, platform="diff"):
     return tuple(_section(fmus, platform)["initial_offset"])
 
 
+@parameters(FMUS, PLATFORM)
 def configuration_names(fmus=None, platform="diff"):
     """The order of ``q``: ``x_F, y_F, phi, theta_1, theta_2`` (with ``gamma`` after ``phi`` for
     the car).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
-        read.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -131,16 +104,9 @@ def configuration_names(fmus=None, platform="diff"):
     return tuple(_section(fmus, platform)["configuration"])
 
 
+@parameters(FMUS, PLATFORM)
 def plant_start_names(fmus=None, platform="diff"):
     """The plant's start parameters, in the order of ``q`` (spec §3: ``<coordinate>_start``).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs' directory (see :func:`mobman.fmu.fmu_dir`), whose ``mobman_scenario.json`` is
-        read.
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
 from mobman.scenario import paper_relative_errors, parameter_names
@@ -28,16 +29,10 @@ BASELINE = Path(__file__).with_name("baseline.json")
 LEVELS = (-0.05, -0.03, 0.03, 0.05)
 
 
+@parameters(FMUS, PLATFORM)
 def nominal_parameters(fmus=None, platform="diff"):
     """The plant's true parameters: the start values its model description declares (the car
     plant's with ``platform="car"``).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmu.fmu_dir`).
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -51,15 +46,9 @@ def nominal_parameters(fmus=None, platform="diff"):
     return {n: start[n] for n in names}
 
 
+@parameters(FMUS, PLATFORM)
 def tasks_one_at_a_time(fmus=None, platform="diff"):
     """Study (b)'s tasks: each estimate alone at each of ``LEVELS`` (-5 %, -3 %, +3 %, +5 %).
-
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmu.fmu_dir`).
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -70,6 +59,7 @@ def tasks_one_at_a_time(fmus=None, platform="diff"):
     return [(f"{name} {level:+.0%}", {name: level}) for name in names for level in LEVELS]
 
 
+@parameters(FMUS, PLATFORM)
 def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
     """Study (c)'s tasks: every estimate off by 3-5 % with a random sign, ``samples`` times.
 
@@ -79,10 +69,6 @@ def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
         How many samples.
     seed : int
         The seed of NumPy's generator (the same seed gives the same tasks).
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmu.fmu_dir`).
-    platform : {"diff", "car"}
-        The differential drive or the car-like platform.
 
     Returns
     -------
@@ -99,16 +85,14 @@ def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
     return tasks
 
 
+@parameters(FMUS, PLATFORM)
 def exact_run(fmus=None, step=1e-3, platform="diff"):
     """The exact-parameter run's figures and torques (what the torque changes are against).
 
     Parameters
     ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmu.fmu_dir`).
     step : float
         The communication step (s).
-    platform : {"diff", "car"}
 
     Returns
     -------
@@ -146,6 +130,7 @@ def distribution(results):
     }
 
 
+@parameters(FMUS, PLATFORM)
 def study(
     samples=20,
     seed=1,
@@ -169,16 +154,12 @@ def study(
         1 runs in this process; more, on a local dask cluster of that many workers.
     step : float
         Communication step (s).
-    fmus : path-like, optional
-        The directory of the ``.fmu`` files.
     progress : file, optional
         Where a line of what runs and tqdm's bar go (None: silent).
     scheduler : str, optional
         An existing dask cluster's address, instead of a local one.
     output : path-like, optional
         A JSON-lines file that keeps every run; a rerun with it runs only what is missing.
-    platform : {"diff", "car"}
-        The differential drive, or the car-like loop (its 14 parameters, spec §8's 3-5 % set).
 
     Returns
     -------

@@ -30,6 +30,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import FmuInstance, find_fmus, read_description
 from mobman.master import ROLES, ClosedLoop, connections
 from mobman.scenario import paper_relative_errors, parameter_error_set, plant_start_names
@@ -271,6 +272,7 @@ def ssv_text(mds, values, set_name):
     return "\n".join(lines) + "\n"
 
 
+@parameters(FMUS, PLATFORM)
 def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     """Writes the ``.ssp``: a zip of the SSDs of :data:`SSDS`, ``resources/*.ssv`` and
     ``resources/*.fmu``.
@@ -279,12 +281,8 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     ----------
     out : path-like
         The ``.ssp`` file to write.
-    fmus : directory or dict, optional
-        Where the FMUs are (the repository's ``dist/`` by default).
     unpacked : path-like, optional
         Also lay the package out unzipped in this directory (libcosim reads that form).
-    platform : {"diff", "car"}
-        The differential drive's closed loop or the car-like one (spec §8).
 
     Returns
     -------

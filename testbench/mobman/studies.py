@@ -29,6 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import FmuError, find_fmus
 from mobman.master import ROLES, ClosedLoop
 from mobman.scenario import SCENARIO_FILE, parameter_error_set
@@ -185,16 +186,14 @@ def run_task(runner, task, nominal, options):
 # ---- the FMUs as bytes, for workers without the client's files ------------------------------
 
 
+@parameters(FMUS, PLATFORM)
 def bundle(fmus=None, fmi_version=2, platform="diff"):
     """The closed loop's three ``.fmu`` files and ``mobman_scenario.json`` as bytes, with their
     digest.
 
     Parameters
     ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmu.fmu_dir`).
     fmi_version : {2, 3}
-    platform : {"diff", "car"}
 
     Returns
     -------
