@@ -296,74 +296,7 @@ pub unsafe fn no_output_derivatives<M: Model, E: Edition>(
     }
 }
 
-// ---- FMU state ---------------------------------------------------------------------------
-
-pub unsafe fn get_fmu_state<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    s: C<*mut c_void>,
-) -> E::Status {
-    unsafe { guard::call::<M, E>(c, call, |inst| ops::get_fmu_state::<M, E>(inst, call, s)) }
-}
-
-pub unsafe fn set_fmu_state<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    s: *mut c_void,
-) -> E::Status {
-    unsafe { guard::call::<M, E>(c, call, |inst| ops::set_fmu_state::<M, E>(inst, call, s)) }
-}
-
-pub unsafe fn free_fmu_state<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    s: C<*mut c_void>,
-) -> E::Status {
-    unsafe { guard::call::<M, E>(c, call, |inst| ops::free_fmu_state::<M, E>(inst, call, s)) }
-}
-
-pub unsafe fn serialized_fmu_state_size<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    s: *mut c_void,
-    size: C<usize>,
-) -> E::Status {
-    unsafe { guard::call::<M, E>(c, call, |_| ops::serialized_fmu_state_size::<M, E>(s, size)) }
-}
-
-pub unsafe fn serialize_fmu_state<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    s: *mut c_void,
-    bytes: C<u8>,
-    size: usize,
-) -> E::Status {
-    unsafe {
-        guard::call::<M, E>(c, call, |_| {
-            ops::serialize_fmu_state::<M, E>(s, bytes, size)
-        })
-    }
-}
-
-pub unsafe fn deserialize_fmu_state<M: Model, E: Edition>(
-    c: *mut c_void,
-    call: E,
-    bytes: *const u8,
-    size: usize,
-    s: C<*mut c_void>,
-) -> E::Status {
-    unsafe {
-        guard::call::<M, E>(c, call, |_| {
-            ops::deserialize_fmu_state::<M, E>(bytes, size, s)
-        })
-    }
-}
-
 // ---- Model Exchange ------------------------------------------------------------------------
-
-pub unsafe fn set_time<M: Model, E: Edition>(c: *mut c_void, call: E, time: f64) -> E::Status {
-    unsafe { guard::call::<M, E>(c, call, |inst| ops::set_time(inst, time)) }
-}
 
 pub unsafe fn set_continuous_states<M: Model, E: Edition>(
     c: *mut c_void,

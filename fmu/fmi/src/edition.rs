@@ -136,3 +136,45 @@ macro_rules! log_categories {
         ]
     };
 }
+
+/// A front-end's [`Edition`] from its data: `edition! { Call: edition N, status T [the five
+/// values], categories (log_categories! arguments), rules [CS, ME], states "A|B|...", args
+/// [six names], time_has_vr BOOL, token path::to::token_fn, co_simulation_only [calls],
+/// model_exchange_only [calls], mask mask_fn }` (`mask_fn(Call) -> u16` is the standard's
+/// table of which call is legal in which state).
+#[macro_export]
+macro_rules! edition {
+    (Call: edition $n:literal, status $status:ty [$($s:ident),* $(,)?],
+     categories ($($cat:tt)*), rules [$cs:literal, $me:literal], states $states:literal,
+     args [$($arg:literal),* $(,)?], time_has_vr $time:literal, token $($token:ident)::+,
+     co_simulation_only [$($co:ident),* $(,)?], model_exchange_only [$($mo:ident),* $(,)?],
+     mask $mask:path $(,)?) => {
+        impl $crate::edition::Edition for Call {
+            const EDITION: u8 = $n;
+            type Status = $status;
+            const STATUSES: [$status; 5] = [$($s),*];
+            const CATEGORIES: &'static [$crate::logger::Category] =
+                $crate::log_categories!($($cat)*);
+            const RULES: [&'static str; 2] = [$cs, $me];
+            const STATE_NAMES: &'static str = $states;
+            const ARGS: $crate::edition::Args = $crate::edition::Args::named([$($arg),*]);
+            const TIME_HAS_VR: bool = $time;
+
+            fn token<M: $crate::Model>() -> String {
+                $($token)::+::<M>()
+            }
+
+            fn co_simulation_only(self) -> bool {
+                matches!(self, $(Call::$co)|*)
+            }
+
+            fn model_exchange_only(self) -> bool {
+                matches!(self, $(Call::$mo)|*)
+            }
+
+            fn mask(self) -> u16 {
+                $mask(self)
+            }
+        }
+    };
+}

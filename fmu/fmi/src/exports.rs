@@ -43,31 +43,40 @@ macro_rules! export_shared {
         )+
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(c: Ptr, s: *mut Ptr) -> $status {
-            unsafe { shared_calls::get_fmu_state::<$m, _>(c, Call::$getc, s) }
+            let call = Call::$getc;
+            let op = |i: &mut _| unsafe { $crate::ops::get_fmu_state::<$m, Call>(i, call, s) };
+            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(c: Ptr, s: Ptr) -> $status {
-            unsafe { shared_calls::set_fmu_state::<$m, _>(c, Call::$setc, s) }
+            let call = Call::$setc;
+            let op = |i: &mut _| unsafe { $crate::ops::set_fmu_state::<$m, Call>(i, call, s) };
+            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $free(c: Ptr, s: *mut Ptr) -> $status {
-            unsafe { shared_calls::free_fmu_state::<$m, _>(c, Call::$freec, s) }
+            let call = Call::$freec;
+            let op = |i: &mut _| unsafe { $crate::ops::free_fmu_state::<$m, Call>(i, call, s) };
+            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $size(c: Ptr, s: Ptr, size: *mut usize) -> $status {
-            unsafe { shared_calls::serialized_fmu_state_size::<$m, _>(c, Call::$sizec, s, size) }
+            let op = |_: &mut _| unsafe { $crate::ops::serialized_fmu_state_size::<$m, Call>(s, size) };
+            unsafe { $crate::guard::call::<$m, Call>(c, Call::$sizec, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $ser(c: Ptr, s: Ptr, bytes: *mut u8, size: usize) -> $status {
-            unsafe { shared_calls::serialize_fmu_state::<$m, _>(c, Call::$serc, s, bytes, size) }
+            let op = |_: &mut _| unsafe { $crate::ops::serialize_fmu_state::<$m, Call>(s, bytes, size) };
+            unsafe { $crate::guard::call::<$m, Call>(c, Call::$serc, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $de(c: Ptr, bytes: *const u8, size: usize, s: *mut Ptr) -> $status {
-            unsafe { shared_calls::deserialize_fmu_state::<$m, _>(c, Call::$dec, bytes, size, s) }
+            let op = |_: &mut _| unsafe { $crate::ops::deserialize_fmu_state::<$m, Call>(bytes, size, s) };
+            unsafe { $crate::guard::call::<$m, Call>(c, Call::$dec, op) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $time(c: Ptr, t: f64) -> $status {
-            unsafe { shared_calls::set_time::<$m, _>(c, Call::$timec, t) }
+            unsafe { $crate::guard::call::<$m, Call>(c, Call::$timec, |i| $crate::ops::set_time(i, t)) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $states(c: Ptr, x: *const f64, nx: usize) -> $status {

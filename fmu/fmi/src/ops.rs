@@ -80,9 +80,26 @@ pub fn setup_experiment<M: Model>(
     Ok(())
 }
 
-pub fn enter_initialization_mode<M: Model>(inst: &mut Instance<M>) -> Result {
-    inst.core.state = FsmState::InitializationMode;
-    Ok(())
+/// The calls that only move the instance to another state (their checks are the state table's).
+macro_rules! entering {
+    ($($(#[$doc:meta])* $name:ident => $state:ident;)*) => { $(
+        $(#[$doc])*
+        pub fn $name<M: Model>(inst: &mut Instance<M>) -> Result {
+            inst.core.state = FsmState::$state;
+            Ok(())
+        }
+    )* };
+}
+
+entering! {
+    enter_initialization_mode => InitializationMode;
+    /// Model Exchange: Event Mode (from Continuous-Time Mode).
+    enter_event_mode => EventMode;
+    /// Model Exchange: Continuous-Time Mode (from Event Mode).
+    enter_continuous_time_mode => ContinuousTimeMode;
+    /// FMI 3.0 Co-Simulation: Step Mode (after Event Mode).
+    enter_step_mode => StepComplete;
+    terminate => Terminated;
 }
 
 /// Initializes the model (on a copy: a refused initialization leaves the instance in
@@ -99,29 +116,6 @@ pub fn exit_initialization_mode<M: Model>(inst: &mut Instance<M>) -> Result {
         Interface::CoSimulation => FsmState::StepComplete,
         Interface::ModelExchange => FsmState::EventMode,
     };
-    Ok(())
-}
-
-/// Model Exchange: Event Mode (from Continuous-Time Mode).
-pub fn enter_event_mode<M: Model>(inst: &mut Instance<M>) -> Result {
-    inst.core.state = FsmState::EventMode;
-    Ok(())
-}
-
-/// Model Exchange: Continuous-Time Mode (from Event Mode).
-pub fn enter_continuous_time_mode<M: Model>(inst: &mut Instance<M>) -> Result {
-    inst.core.state = FsmState::ContinuousTimeMode;
-    Ok(())
-}
-
-/// FMI 3.0 Co-Simulation: Step Mode (after Event Mode).
-pub fn enter_step_mode<M: Model>(inst: &mut Instance<M>) -> Result {
-    inst.core.state = FsmState::StepComplete;
-    Ok(())
-}
-
-pub fn terminate<M: Model>(inst: &mut Instance<M>) -> Result {
-    inst.core.state = FsmState::Terminated;
     Ok(())
 }
 

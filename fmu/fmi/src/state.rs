@@ -49,3 +49,34 @@ pub const fn mask(states: &[FsmState]) -> u16 {
 
 /// Every state but Fatal, where only freeing the instance is left.
 pub const ANY_BUT_FATAL: u16 = !FsmState::Fatal.bit();
+
+// What both standards' tables agree on.
+use FsmState::*;
+
+/// The getters: every state after instantiation (Error too, for diagnosis).
+pub const READABLE: u16 = mask(&[
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    EventMode,
+    ContinuousTimeMode,
+]);
+/// The setters of reals: parameters before initialization ends, inputs in Step, Event and
+/// Continuous-Time Mode (which variable may be set when is the table's `settable_in`).
+pub const SETTABLE: u16 = mask(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+]);
+/// Model Exchange's reads of the continuous-time quantities.
+pub const ME_READABLE: u16 = mask(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);

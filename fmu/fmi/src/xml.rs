@@ -282,25 +282,29 @@ pub fn flag(b: bool) -> &'static str {
     }
 }
 
-/// Opens `<fmiModelDescription>` with the attributes both dialects write, in their order:
-/// the version, the name, the identity (`guid` or `instantiationToken`), the description, the
-/// generating front-end, flat names; then the dialect's `extra` ones.
-pub fn open_model_description(
-    w: &mut W,
-    info: &crate::ModelInfo,
-    version: &str,
+/// A writer with `<fmiModelDescription>` opened, with the attributes both dialects write in
+/// their order: the version (`edition`.0), the name, the identity (`guid` or `instantiationToken`
+/// and its value), the description, the generating front-end, flat names; then the dialect's
+/// `extra`.
+pub fn open_model_description<M: Model>(
+    edition: u8,
     identity: (&str, &str),
-    tool: &str,
     extra: &[(&str, &str)],
-) -> std::io::Result<()> {
+) -> std::io::Result<W> {
+    let info = M::info();
+    let version = format!("{edition}.0");
+    // The front-ends are versioned with the core (one workspace version).
+    let tool = format!("mobman-fmi{edition} {}", env!("CARGO_PKG_VERSION"));
     let mut attrs = vec![
-        ("fmiVersion", version),
+        ("fmiVersion", version.as_str()),
         ("modelName", info.model_name),
         identity,
         ("description", info.description),
-        ("generationTool", tool),
+        ("generationTool", tool.as_str()),
         ("variableNamingConvention", "flat"),
     ];
     attrs.extend_from_slice(extra);
-    start(w, "fmiModelDescription", &attrs)
+    let mut w = writer()?;
+    start(&mut w, "fmiModelDescription", &attrs)?;
+    Ok(w)
 }

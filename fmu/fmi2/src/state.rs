@@ -3,10 +3,7 @@
 //! core's, shared with FMI 3.0).
 
 use crate::sys::fmi2Status::{self, *};
-use mobman_fmi::edition::{Args, Edition};
-use mobman_fmi::logger::Category;
-use mobman_fmi::state::{mask, FsmState, ANY_BUT_FATAL};
-use mobman_fmi::Model;
+use mobman_fmi::state::{mask, FsmState, ANY_BUT_FATAL, ME_READABLE, READABLE, SETTABLE};
 
 mobman_fmi::calls! { "fmi2";
     SetDebugLogging,
@@ -54,123 +51,58 @@ mobman_fmi::calls! { "fmi2";
 
 use FsmState::*;
 
-const READABLE: u16 = mask(&[
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-    EventMode,
-    ContinuousTimeMode,
-]);
-const SETTABLE: u16 = mask(&[
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    EventMode,
-    ContinuousTimeMode,
-]);
 const STATUS: u16 = mask(&[StepComplete, StepFailed, Terminated]);
-/// Model Exchange's reads of the continuous-time quantities (FMI 2.0 section 3.2.3).
-const ME_READABLE: u16 = mask(&[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    Terminated,
-    Error,
-]);
 
-impl Edition for Call {
-    const EDITION: u8 = 2;
-    type Status = fmi2Status;
-    const STATUSES: [fmi2Status; 5] = [fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal];
-    const CATEGORIES: &'static [Category] = mobman_fmi::log_categories!(
-        "fmi2",
-        "Discarded steps",
-        (
-            "logStatusPending",
-            "Pending asynchronous steps (never used: steps are synchronous)"
-        ),
-    );
-    const RULES: [&'static str; 2] = [
-        "FMI 2.0 Co-Simulation, section 4.2.4",
-        "FMI 2.0 Model Exchange, section 3.2.3",
-    ];
-    const STATE_NAMES: &'static str =
-        "Instantiated|InitializationMode|StepComplete|StepFailed|Terminated|Error|Fatal|EventMode|ContinuousTimeMode";
-    const ARGS: Args = Args::named(["fmuGUID", "vr", "value", "x", "nx", "ni"]);
-    const TIME_HAS_VR: bool = false;
+mobman_fmi::edition! {
+    Call: edition 2, status fmi2Status [fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal],
+    categories ("fmi2", "Discarded steps", ("logStatusPending", "Pending asynchronous steps (never used: steps are synchronous)")),
+    rules ["FMI 2.0 Co-Simulation, section 4.2.4", "FMI 2.0 Model Exchange, section 3.2.3"],
+    states "Instantiated|InitializationMode|StepComplete|StepFailed|Terminated|Error|Fatal|EventMode|ContinuousTimeMode",
+    args ["fmuGUID", "vr", "value", "x", "nx", "ni"],
+    time_has_vr false, token crate::xml::guid,
+    co_simulation_only [
+        SetRealInputDerivatives, GetRealOutputDerivatives, DoStep, CancelStep, GetStatus,
+        GetRealStatus, GetIntegerStatus, GetBooleanStatus, GetStringStatus
+    ],
+    model_exchange_only [
+        EnterEventMode, NewDiscreteStates, EnterContinuousTimeMode, CompletedIntegratorStep,
+        SetTime, SetContinuousStates, GetDerivatives, GetEventIndicators, GetContinuousStates,
+        GetNominalsOfContinuousStates
+    ],
+    mask allowed_states,
+}
 
-    fn token<M: Model>() -> String {
-        crate::xml::guid::<M>()
-    }
-
-    fn co_simulation_only(self) -> bool {
-        use Call::*;
-        matches!(
-            self,
-            SetRealInputDerivatives
-                | GetRealOutputDerivatives
-                | DoStep
-                | CancelStep
-                | GetStatus
-                | GetRealStatus
-                | GetIntegerStatus
-                | GetBooleanStatus
-                | GetStringStatus
-        )
-    }
-
-    fn model_exchange_only(self) -> bool {
-        use Call::*;
-        matches!(
-            self,
-            EnterEventMode
-                | NewDiscreteStates
-                | EnterContinuousTimeMode
-                | CompletedIntegratorStep
-                | SetTime
-                | SetContinuousStates
-                | GetDerivatives
-                | GetEventIndicators
-                | GetContinuousStates
-                | GetNominalsOfContinuousStates
-        )
-    }
-
-    fn mask(self) -> u16 {
-        use Call::*;
-        match self {
-            SetDebugLogging | FreeInstance | Reset => ANY_BUT_FATAL,
-            GetFMUstate | SetFMUstate | FreeFMUstate => ANY_BUT_FATAL,
-            SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => ANY_BUT_FATAL,
-            SetupExperiment | EnterInitializationMode => mask(&[Instantiated]),
-            ExitInitializationMode => mask(&[InitializationMode]),
-            Terminate => mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]),
-            GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
-            SetReal | SetRealInputDerivatives => SETTABLE,
-            // Model Exchange sets only Reals in Continuous-Time Mode.
-            SetInteger | SetBoolean | SetString => SETTABLE & !ContinuousTimeMode.bit(),
-            GetRealOutputDerivatives => mask(&[StepComplete, StepFailed, Terminated, Error]),
-            DoStep => mask(&[StepComplete]),
-            // Only legal in StepInProgress, which a synchronous slave never enters.
-            CancelStep => 0,
-            GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
-                STATUS
-            }
-            EnterEventMode | CompletedIntegratorStep | SetContinuousStates => {
-                mask(&[ContinuousTimeMode])
-            }
-            NewDiscreteStates | EnterContinuousTimeMode => mask(&[EventMode]),
-            SetTime => mask(&[EventMode, ContinuousTimeMode]),
-            GetDerivatives | GetEventIndicators | GetContinuousStates => ME_READABLE,
-            GetNominalsOfContinuousStates => mask(&[
-                Instantiated,
-                EventMode,
-                ContinuousTimeMode,
-                Terminated,
-                Error,
-            ]),
+/// Which call the standard allows in which state (of both interfaces together).
+const fn allowed_states(call: Call) -> u16 {
+    use Call::*;
+    match call {
+        SetDebugLogging | FreeInstance | Reset => ANY_BUT_FATAL,
+        GetFMUstate | SetFMUstate | FreeFMUstate => ANY_BUT_FATAL,
+        SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => ANY_BUT_FATAL,
+        SetupExperiment | EnterInitializationMode => mask(&[Instantiated]),
+        ExitInitializationMode => mask(&[InitializationMode]),
+        Terminate => mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode]),
+        GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
+        SetReal | SetRealInputDerivatives => SETTABLE,
+        // Model Exchange sets only Reals in Continuous-Time Mode.
+        SetInteger | SetBoolean | SetString => SETTABLE & !ContinuousTimeMode.bit(),
+        GetRealOutputDerivatives => mask(&[StepComplete, StepFailed, Terminated, Error]),
+        DoStep => mask(&[StepComplete]),
+        // Only legal in StepInProgress, which a synchronous slave never enters.
+        CancelStep => 0,
+        GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => STATUS,
+        EnterEventMode | CompletedIntegratorStep | SetContinuousStates => {
+            mask(&[ContinuousTimeMode])
         }
+        NewDiscreteStates | EnterContinuousTimeMode => mask(&[EventMode]),
+        SetTime => mask(&[EventMode, ContinuousTimeMode]),
+        GetDerivatives | GetEventIndicators | GetContinuousStates => ME_READABLE,
+        GetNominalsOfContinuousStates => mask(&[
+            Instantiated,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ]),
     }
 }

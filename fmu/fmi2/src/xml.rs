@@ -24,27 +24,21 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
 }
 
 fn write<M: Model>() -> std::io::Result<String> {
-    let info = M::info();
-    let vars = x::rows::<M>();
-    let guid = guid::<M>();
-    let mut w = x::writer()?;
-    let tool = concat!("mobman-fmi2 ", env!("CARGO_PKG_VERSION"));
-    let identity = ("guid", guid.as_str());
-    x::open_model_description(
-        &mut w,
-        info,
-        "2.0",
-        identity,
-        tool,
+    let identity = guid::<M>();
+    let mut w = x::open_model_description::<M>(
+        2,
+        ("guid", &identity),
         &[("numberOfEventIndicators", "0")],
     )?;
+    let id = M::info().model_identifier;
+    let vars = x::rows::<M>();
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     if M::N_STATES > 0 {
         empty(
             &mut w,
             "ModelExchange",
             &[
-                ("modelIdentifier", info.model_identifier),
+                ("modelIdentifier", id),
                 ("needsExecutionTool", "false"),
                 ("completedIntegratorStepNotNeeded", "true"),
                 ("canBeInstantiatedOnlyOncePerProcess", "false"),
@@ -59,7 +53,7 @@ fn write<M: Model>() -> std::io::Result<String> {
         &mut w,
         "CoSimulation",
         &[
-            ("modelIdentifier", info.model_identifier),
+            ("modelIdentifier", id),
             ("needsExecutionTool", "false"),
             ("canHandleVariableCommunicationStepSize", "true"),
             ("canInterpolateInputs", "false"),

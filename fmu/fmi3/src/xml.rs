@@ -32,16 +32,13 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
 }
 
 fn write<M: Model>() -> std::io::Result<String> {
-    let info = M::info();
+    let identity = instantiation_token::<M>();
+    let mut w = x::open_model_description::<M>(3, ("instantiationToken", &identity), &[])?;
+    let id = M::info().model_identifier;
     let vars = x::rows::<M>();
-    let token = instantiation_token::<M>();
-    let mut w = x::writer()?;
-    let tool = concat!("mobman-fmi3 ", env!("CARGO_PKG_VERSION"));
-    let identity = ("instantiationToken", token.as_str());
-    x::open_model_description(&mut w, info, "3.0", identity, tool, &[])?;
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     let common = [
-        ("modelIdentifier", info.model_identifier),
+        ("modelIdentifier", id),
         ("needsExecutionTool", "false"),
         ("canBeInstantiatedOnlyOncePerProcess", "false"),
         ("canGetAndSetFMUState", "true"),
