@@ -134,8 +134,12 @@ def _cmd_bench(args):
     """The paper scenario end to end, and its two shares, each measured on its own; the
     stepping loop by the Python master and by the compiled executor of the same schedule."""
     from mobman.bench import bench, format_bench
+    from mobman.scaling import format_throughput, throughput
 
-    print(format_bench(bench(_setup(args), args.repeat, args.fmi), args.fmi))
+    setup = _setup(args)
+    print(format_bench(bench(setup, args.repeat, args.fmi), args.fmi))
+    if args.studies > 0:
+        print(format_throughput(throughput(setup, args.studies, scheduler=args.scheduler)), flush=True)
     return 0
 
 
@@ -284,6 +288,7 @@ _PARAM_ERROR = _option("--param-error", **_FLAG, help="the controller's estimate
 _STOP = _option("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
 _OUT = _option("--out", help="output directory (default: out/COMMAND; made if missing)")
 _JSON = _option("--json", metavar="FILE", help="also write the figures as JSON to FILE")
+_SCHEDULER = _option("--scheduler", metavar="ADDRESS", help="an existing dask cluster, e.g. tcp://host:8786")
 _METHODS = ("regression", "oat", "monte-carlo", "sobol", "morris")
 #: Each command: its function, its help and its options.
 _COMMANDS = {
@@ -304,19 +309,13 @@ _COMMANDS = {
         [
             _OUT,
             _JSON,
-            _option(
-                "--method", choices=_METHODS, default="regression", help="the study (default: regression)"
-            ),
-            _option(
-                "--samples",
-                type=_positive(int),
-                help="Monte Carlo samples or SALib's N (default: the method's)",
-            ),
+            _option("--method", choices=_METHODS, default="regression", help="the study (regression)"),
+            _option("--samples", type=_positive(int), help="Monte Carlo samples or SALib's N (method's)"),
             _option("--seed", type=int, default=1, help="sampling seed (default: 1)"),
             _option(
                 "--jobs", type=_positive(int), default=1, help="local dask workers; 1: this process (default)"
             ),
-            _option("--scheduler", metavar="ADDRESS", help="an existing dask cluster, e.g. tcp://host:8786"),
+            _SCHEDULER,
             _option("--output", metavar="FILE.jsonl", help="every run appended as it ends; a rerun resumes"),
             _option("--check", **_FLAG, help="compare with the baseline (regression, sobol, morris)"),
             _option("--update-baseline", **_FLAG, help="store these figures in --baseline FILE"),
@@ -360,7 +359,11 @@ _COMMANDS = {
     "bench": (
         _cmd_bench,
         "timing of the co-simulation (prints figures, asserts nothing)",
-        [_option("--repeat", type=_positive(int), default=5, help="runs, the best counts (default: 5)")],
+        [
+            _option("--repeat", type=_positive(int), default=5, help="runs, the best counts (default: 5)"),
+            _option("--studies", type=int, default=400, help="runs per throughput study (400; 0: none)"),
+            _SCHEDULER,
+        ],
     ),
 }
 

@@ -150,7 +150,9 @@ def summarize(result, reference_torques=None, settled_after=1.5):
 
 
 def run_task(runner, task, nominal, options):
-    """One task on ``runner``: a record ``{label, errors, status, figures | error, seconds}``.
+    """One task on ``runner``: a record ``{label, errors, status, figures | error, seconds,
+    stages, worker}``; ``stages`` are the seconds of its parts: ``setup`` (reset, parameters,
+    initialization), ``loop`` (the stepping loop) and ``summary`` (the figures).
 
     Parameters
     ----------
@@ -173,8 +175,14 @@ def run_task(runner, task, nominal, options):
     try:
         parameters = {"controller": parameter_error_set(nominal, errors)}
         result = runner.run(parameters, options.get("stop_time", 8.0))
+        summary = time.perf_counter()
         record["status"] = "ok"
         record["figures"] = summarize(result, options.get("reference_torques"))
+        record["stages"] = {
+            "setup": runner.overhead[-1],
+            "loop": result.timing["loop"],
+            "summary": time.perf_counter() - summary,
+        }
     except (FmuError, ValueError) as exc:
         record["status"] = "failed"
         record["error"] = str(exc)
@@ -250,6 +258,52 @@ def remote_task(task, blob, context):
     return run_task(_runner_for(blob, options.get("step", 1e-3)), task, context["nominal"], options)
 
 
+def remote_batch(tasks, blob, context):
+    """:func:`remote_task` of each of ``tasks`` in turn: one dask task for several runs, so that
+    dask's cost per task (scheduling, transfer, a result's serialization) is shared by them.
+
+    Parameters
+    ----------
+    tasks : list of (str, dict)
+    blob, context
+        As for :func:`remote_task`.
+
+    Returns
+    -------
+    list of dict
+    """
+    return [remote_task(task, blob, context) for task in tasks]
+
+
+#: The most runs in one dask task: about a second of work, so that records keep arriving.
+MAX_BATCH = 25
+
+
+def batches(todo, workers):
+    """``todo`` in consecutive batches, each a quarter of what is left per worker (at most
+    :data:`MAX_BATCH`, at least one run): large while there is much to do, so that dask's cost
+    per task is shared by many runs, and single runs at the end, so that no worker waits for
+    another's last batch (guided self-scheduling).
+
+    Parameters
+    ----------
+    todo : list
+        The tasks.
+    workers : int
+        The threads the cluster runs tasks on.
+
+    Returns
+    -------
+    list of list
+    """
+    out, i = [], 0
+    while i < len(todo):
+        size = max(1, min(MAX_BATCH, (len(todo) - i) // (2 * max(1, workers))))
+        out.append(todo[i : i + size])
+        i += size
+    return out
+
+
 # ---- output: JSON lines, resumable ----------------------------------------------------------
 
 
@@ -304,9 +358,16 @@ def _bar(total, progress):
     return tqdm(total=total, unit="run", file=stream, disable=not getattr(stream, "isatty", lambda: False)())
 
 
+#: This process's local clusters, by their number of workers: started once, reused by every
+#: study of the process (a command's several studies, a script's), closed when it ends.
+_CLUSTERS = {}
+
+
 def local_cluster(jobs):
-    """A ``LocalCluster`` of ``jobs`` single-threaded worker processes, every socket on
-    loopback and no dashboard.
+    """The ``LocalCluster`` of ``jobs`` single-threaded worker processes, every socket on
+    loopback and no dashboard: started at the first call, the same one after (its workers keep
+    their unpacked FMUs between studies), closed when the process ends (or by
+    :func:`close_clusters`).
 
     dask's scheduler serves its health and metrics routes over HTTP whatever it is told (the
     server starts in ``Scheduler.__init__``); with no address it takes port 8787 and warns
@@ -322,18 +383,40 @@ def local_cluster(jobs):
     -------
     dask.distributed.LocalCluster
     """
+    cluster = _CLUSTERS.get(jobs)
+    if cluster is not None and cluster.status.name == "running":
+        return cluster
+    import dask
     from distributed import LocalCluster
 
-    return LocalCluster(
-        n_workers=jobs,
-        threads_per_worker=1,
-        processes=True,
-        host="127.0.0.1",
-        dashboard_address="127.0.0.1:0",
-        scheduler_kwargs={"dashboard": False},
-        worker_dashboard_address=None,
-        silence_logs=logging.ERROR,
-    )
+    if not _CLUSTERS:
+        atexit.register(close_clusters)
+    # What a worker would spend beside the runs: glibc trimming its heap at every free (dask's
+    # MALLOC_TRIM_THRESHOLD_, which also stops large arrays reusing freed memory: each run's
+    # result would come from fresh pages) and the statistical profiler sampling its threads.
+    quiet = {
+        "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+        "distributed.worker.profile.enabled": False,
+    }
+    with dask.config.set(quiet):
+        cluster = _CLUSTERS[jobs] = LocalCluster(
+            n_workers=jobs,
+            threads_per_worker=1,
+            processes=True,
+            host="127.0.0.1",
+            dashboard_address="127.0.0.1:0",
+            scheduler_kwargs={"dashboard": False},
+            worker_dashboard_address=None,
+            silence_logs=logging.ERROR,
+        )
+    return cluster
+
+
+def close_clusters():
+    """Closes this process's local clusters (:func:`local_cluster`)."""
+    while _CLUSTERS:
+        _, cluster = _CLUSTERS.popitem()
+        cluster.close()
 
 
 def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, progress=None, fmus=None):
@@ -405,18 +488,20 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
             bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")), broadcast=True
         )
         context = client.scatter({"nominal": nominal, "options": options}, broadcast=True)
-        # A task is a pure function of its arguments: dask may retry one whose worker died.
-        futures = [client.submit(remote_task, task, blob, context, retries=2, pure=False) for task in todo]
+        # A batch is a pure function of its arguments: dask may retry one whose worker died.
+        workers = sum(client.nthreads().values()) or jobs
+        futures = [
+            client.submit(remote_batch, batch, blob, context, retries=2, pure=False)
+            for batch in batches(todo, workers)
+        ]
         with client.as_current():  # as_completed finds its client as the current one
             for future in as_completed(futures):
-                record = future.result()
-                done[record["label"]] = record
-                out.write(record)
-                bar.update()
+                for record in future.result():
+                    done[record["label"]] = record
+                    out.write(record)
+                    bar.update()
     finally:
         client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 def figures(records):
