@@ -79,13 +79,24 @@ def test_sensitivity_check_against_the_baseline(tmp_path):
     assert figs["paper_set"]["error_at_end"] <= 1e-5
 
 
+def test_bench_prints_runs_per_minute_for_one_and_two_workers():
+    # Issue 22: figures only (they depend on the machine's load); every study's runs all ran.
+    r = run("bench", "--repeat", "1", "--studies", "12")
+    assert r.returncode == 0, r.stderr
+    rows = [line for line in r.stdout.splitlines() if "runs/min" in line]
+    assert len(rows) == 2 and "1 local (1 worker)" in rows[0] and "2 local (2 workers)" in rows[1], r.stdout
+    assert "x one worker" in rows[1] and "studies of 12 runs" in r.stdout
+    assert r.stdout.count("a run:") == 2 and "loop" in r.stdout
+
+
 def test_bench_measures_both_shares_on_their_own():
     # Issue 14: the master's share (FMUs replaced by a no-op) and the FMUs' share (the same calls
     # from a Rust master) are two separate measurements, each printed. Figures only: how they
     # compare depends on the machine's load (a loaded CI machine once timed the master alone
     # above the whole loop), so nothing here orders them.
-    r = run("bench", "--repeat", "3")
+    r = run("bench", "--repeat", "3", "--studies", "0")
     assert r.returncode == 0, r.stderr
+    assert "runs/min" not in r.stdout
     ms = {}
     for line in r.stdout.splitlines():
         for key in ("stepping loop", "the master alone", "the FMUs alone"):

@@ -111,6 +111,30 @@ def test_local_cluster_gives_the_serial_records(setup, serial):
     assert len({r["worker"] for r in on_cluster.values()}) == 2
 
 
+def test_batches_cover_every_task_once_in_order_and_end_with_single_runs():
+    todo = list(range(400))
+    for workers in (1, 2, 3, 8):
+        parts = studies.batches(todo, workers)
+        assert [t for part in parts for t in part] == todo
+        assert max(map(len, parts)) <= studies.MAX_BATCH and min(map(len, parts)) >= 1
+        assert all(len(p) == 1 for p in parts[-workers:])
+    assert len(studies.batches(todo, 2)) < 40  # dask's cost per task shared by 10+ runs
+    assert studies.batches([], 2) == [] and studies.batches([1], 4) == [[1]]
+
+
+def test_batched_runs_on_two_workers_give_the_serial_records(setup):
+    # Issue 22: with enough tasks the first dask tasks hold several runs each.
+    nominal, options, tasks = setup
+    tasks = tasks + sensitivity.tasks_monte_carlo(9, 11)[5:]
+    assert max(map(len, studies.batches(tasks, 2))) > 1
+    serial = studies.run_tasks(tasks, nominal, options)
+    batched = studies.run_tasks(tasks, nominal, options, jobs=2)
+    assert list(batched) == list(serial)
+    assert _figures(batched) == _figures(serial)
+    assert {r["status"] for r in batched.values()} == {"ok"}
+    assert all(set(r["stages"]) == {"setup", "loop", "summary"} for r in batched.values())
+
+
 @pytest.fixture
 def cluster(tmp_path):
     """A dask scheduler and two workers as separate processes on loopback, each in its own

@@ -115,9 +115,11 @@ impl<C: ControllerTable> Model for ControllerFmu<C> {
     }
 
     fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64, _log: &mut Logger) -> Result {
-        // Memoryless: the outputs already answer the inputs held since t.
+        // Memoryless: nothing to advance; the outputs answer the inputs when read.
         Ok(())
     }
+
+    const STEP_WRITES_OUTPUTS: bool = false;
 
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
 

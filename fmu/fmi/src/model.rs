@@ -86,8 +86,14 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// Write the outputs at `t` for the current inputs (after inputs changed in step mode).
     fn update_outputs(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result;
 
-    /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h`.
+    /// Advance from `t` over `h` with the inputs held, and write the outputs at `t + h` (unless
+    /// [`Model::STEP_WRITES_OUTPUTS`] says they are left to [`Model::update_outputs`]).
     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, log: &mut Logger) -> Result;
+
+    /// Whether [`Model::do_step`] writes the outputs. A memoryless map (a control law: outputs
+    /// of the inputs alone) has nothing to advance, and its outputs are computed when read, once
+    /// for the inputs of that point, not once more at every step.
+    const STEP_WRITES_OUTPUTS: bool = true;
 
     // ---- Model Exchange, a capability a model opts into (spec §3.2) -------------------
 

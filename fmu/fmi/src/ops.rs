@@ -353,14 +353,12 @@ pub fn do_step<M: Model>(inst: &mut Instance<M>, call: &str, t: f64, h: f64) -> 
             ));
         }
     }
-    if core.stale {
-        core.model
-            .update_outputs(&mut core.values, core.time, &mut inst.log)?;
-    }
+    // No output is brought up to date first: the step does not read them, and a model whose
+    // step writes them has them fresh at t + h; the others' are computed when read.
     match core.model.do_step(&mut core.values, t, h, &mut inst.log) {
         Ok(()) => {
             core.time = t + h;
-            core.stale = false;
+            core.stale &= !M::STEP_WRITES_OUTPUTS;
             Ok(())
         }
         Err(e) => {

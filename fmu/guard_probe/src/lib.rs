@@ -60,6 +60,9 @@ impl Model for Probe {
         maybe_panic(self.panic_in == 2, "fmi2DoStep");
         Ok(())
     }
+
+    // y follows u when read: the step has nothing to write.
+    const STEP_WRITES_OUTPUTS: bool = false;
 }
 
 mobman_fmi2::export_fmu!(Probe);
