@@ -67,14 +67,18 @@ def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
     list of dict
         One per study: ``workers``, ``runs``, ``seconds``, ``runs_per_minute``, the median
         ``stages`` and ``run`` seconds, ``outside_runs`` (seconds per run), and for local
-        clusters ``start`` (the cluster's start-up, paid once, not in ``seconds``).
+        clusters ``start`` (the cluster's start-up and each worker's first run, paid once by
+        a command, not in ``seconds``).
     """
     out = []
     for n in jobs:
         start = 0.0
         if n > 1:
+            # The cluster started, and each worker's FMUs unpacked and instantiated by a first
+            # run: what a command's first study pays once, and its later studies reuse.
             began = time.perf_counter()
-            local_cluster(n)  # started here, so that the study reuses it
+            local_cluster(n)
+            _study(setup, n, jobs=n)
             start = time.perf_counter() - began
         seconds, records = _study(setup, runs, jobs=n)
         out.append({**_profile(seconds, records, n), "start": start, "where": f"{n} local"})
@@ -112,7 +116,7 @@ def format_throughput(studies):
         lines.append(
             f"  {s['where']:>9} ({s['workers']} worker{'s' if s['workers'] > 1 else ''}): {s['seconds']:6.1f} s, "
             f"{s['runs_per_minute']:6.0f} runs/min{ratio}"
-            + (f" (cluster start {s['start']:.1f} s, once)" if s["start"] else "")
+            + (f" (cluster start and first runs {s['start']:.1f} s, once)" if s["start"] else "")
         )
         lines.append(
             f"      a run: {s['run'] * 1e3:5.1f} ms = setup {st['setup'] * 1e3:.1f} + loop {st['loop'] * 1e3:.1f}"

@@ -358,9 +358,11 @@ def _bar(total, progress):
     return tqdm(total=total, unit="run", file=stream, disable=not getattr(stream, "isatty", lambda: False)())
 
 
-#: This process's local clusters, by their number of workers: started once, reused by every
-#: study of the process (a command's several studies, a script's), closed when it ends.
+#: This process's local clusters and their clients, by the number of workers: started once,
+#: reused by every study of the process (a command's several studies, a script's), closed when
+#: it ends.
 _CLUSTERS = {}
+_CLIENTS = {}
 
 
 def local_cluster(jobs):
@@ -413,7 +415,9 @@ def local_cluster(jobs):
 
 
 def close_clusters():
-    """Closes this process's local clusters (:func:`local_cluster`)."""
+    """Closes this process's local clusters (:func:`local_cluster`) and their clients."""
+    while _CLIENTS:
+        _CLIENTS.popitem()[1].close()
     while _CLUSTERS:
         _, cluster = _CLUSTERS.popitem()
         cluster.close()
@@ -477,16 +481,37 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
     return {label: done[label] for label in labels}
 
 
-def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
-    from distributed import Client, as_completed
+def _client(jobs, scheduler):
+    """``(client, owned)``: a new client of the cluster at ``scheduler`` (closed after the
+    study), or the one client of this process's local cluster of ``jobs`` workers (kept with
+    it, and with the FMUs it has sent: a later study sends nothing again)."""
+    from distributed import Client
 
-    cluster = None if scheduler else local_cluster(jobs)
-    client = Client(scheduler or cluster, set_as_default=False)
+    if scheduler:
+        return Client(scheduler, set_as_default=False), True
+    cluster = local_cluster(jobs)
+    client = _CLIENTS.get(jobs)
+    if client is None or client.cluster is not cluster or client.status != "running":
+        client = _CLIENTS[jobs] = Client(cluster, set_as_default=False)
+        client.sent = {}
+    return client, False
+
+
+def _send(client, blob):
+    """``blob`` scattered to every worker once per client (by its digest)."""
+    sent = getattr(client, "sent", {})
+    if blob["digest"] not in sent:
+        sent[blob["digest"]] = client.scatter(blob, broadcast=True)
+    return sent[blob["digest"]]
+
+
+def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
+    from distributed import as_completed
+
+    client, owned = _client(jobs, scheduler)
     try:
         # The FMUs and what every task shares travel once to each worker.
-        blob = client.scatter(
-            bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")), broadcast=True
-        )
+        blob = _send(client, bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")))
         context = client.scatter({"nominal": nominal, "options": options}, broadcast=True)
         # A batch is a pure function of its arguments: dask may retry one whose worker died.
         workers = sum(client.nthreads().values()) or jobs
@@ -501,7 +526,8 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
                     out.write(record)
                     bar.update()
     finally:
-        client.close()
+        if owned:
+            client.close()
 
 
 def figures(records):
