@@ -135,6 +135,21 @@ def test_batched_runs_on_two_workers_give_the_serial_records(setup):
     assert all(set(r["stages"]) == {"setup", "loop", "summary"} for r in batched.values())
 
 
+def test_studies_of_both_platforms_share_one_local_cluster():
+    # Issue 22: the cluster, its client and what it has sent stay for the process's next study;
+    # the car's study after the differential drive's must run the car's FMUs (a dict scattered
+    # as it is was keyed by its entries' names, so the second study found the first's files).
+    for platform in ("diff", "car"):
+        nominal = sensitivity.nominal_parameters(None, platform)
+        tasks = sensitivity.tasks_monte_carlo(3, 1, None, platform)
+        options = {"step": 1e-3, "stop_time": 0.2, "platform": platform}
+        serial = studies.run_tasks(tasks, nominal, options)
+        shared = studies.run_tasks(tasks, nominal, options, jobs=2)
+        assert {r["status"] for r in shared.values()} == {"ok"}, [r.get("error") for r in shared.values()]
+        assert _figures(shared) == _figures(serial)
+    assert len(studies._CLIENTS[2].sent) == 2  # one bundle per platform, each sent once
+
+
 @pytest.fixture
 def cluster(tmp_path):
     """A dask scheduler and two workers as separate processes on loopback, each in its own

@@ -501,8 +501,15 @@ def _send(client, blob):
     """``blob`` scattered to every worker once per client (by its digest)."""
     sent = getattr(client, "sent", {})
     if blob["digest"] not in sent:
-        sent[blob["digest"]] = client.scatter(blob, broadcast=True)
+        sent[blob["digest"]] = _scatter(client, blob)
     return sent[blob["digest"]]
+
+
+def _scatter(client, value):
+    """``value`` on every worker, as one future keyed by its content: a dict scattered as it is
+    would become one future per entry, keyed by the entry's name, and the next study's values
+    of the same names would find the last study's data under them."""
+    return client.scatter([value], broadcast=True)[0]
 
 
 def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
@@ -512,7 +519,7 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
     try:
         # The FMUs and what every task shares travel once to each worker.
         blob = _send(client, bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")))
-        context = client.scatter({"nominal": nominal, "options": options}, broadcast=True)
+        context = _scatter(client, {"nominal": nominal, "options": options})
         # A batch is a pure function of its arguments: dask may retry one whose worker died.
         workers = sum(client.nthreads().values()) or jobs
         futures = [

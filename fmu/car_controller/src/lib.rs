@@ -4,7 +4,7 @@
 //! role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 
-use mobman_fmi::{variables, Deps, Error, Result, Values, Variable};
+use mobman_fmi::{variables, Deps, Result, Values, Variable};
 use mobman_fmu_common::rows;
 use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{CarController, D_LOOK_DEFAULT};
@@ -110,17 +110,15 @@ mobman_fmu_common::fmu_info! { "mobman_car_controller", "mobman car controller: 
 "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
 include_str!("../README.md") }
 
-/// The law of the table's estimates, gains and look-ahead distance, validated.
+/// The law of the table's estimates, gains and look-ahead distance.
 fn law(v: &Values) -> Result<CarController> {
     let p = car_params(v).map_err(|e| e.context("estimate"))?;
-    let c = CarController {
+    Ok(CarController {
         k_p: v.real(Vr::k_p),
         k_v: v.real(Vr::k_v),
         d_look: v.real(Vr::d_look),
         ..CarController::new(p)
-    };
-    c.validate().map_err(|e| Error::refused(e.to_string()))?;
-    Ok(c)
+    })
 }
 
 mobman_fmu_common::controller_fmu! {

@@ -33,7 +33,7 @@ pub trait ControllerTable: Debug + Clone + Default + 'static {
     const INFO: &'static ModelInfo;
     const VARIABLES: &'static [Variable];
     const LAYOUT: &'static Layout;
-    /// The law of the table's estimates and gains, validated.
+    /// The law of the table's estimates and gains (the adapter checks it: `ControlMap::check`).
     fn law(v: &Values) -> Result<Self::Law>;
 }
 
@@ -103,8 +103,10 @@ impl<C: ControllerTable> Model for ControllerFmu<C> {
     }
 
     fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result {
+        let law = C::law(v)?;
+        law.check().map_err(Error::refused)?;
         *self = ControllerFmu {
-            law: Some(C::law(v)?),
+            law: Some(law),
             warned: false,
         };
         self.compute(v, t, log)

@@ -3,7 +3,7 @@
 //! controller role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer
 //! the inputs set at the same communication point.
 
-use mobman_fmi::{variables, Deps, Error, Result, Values, Variable};
+use mobman_fmi::{variables, Deps, Result, Values, Variable};
 use mobman_fmu_common::rows;
 use mobman_fmu_common::{params, table, vr as pvr, N_PARAMS};
 use mobman_model::controller::GAIN_RANGE;
@@ -75,16 +75,14 @@ mobman_fmu_common::fmu_info! { "mobman_controller", "mobman controller: model-ba
 "tau = J1^T (M_bar x_ddot* + V_bar), x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis, Eqs. 23-24)",
 include_str!("../README.md") }
 
-/// The law of the table's estimates and gains, validated.
+/// The law of the table's estimates and gains.
 fn law(v: &Values) -> Result<Controller> {
     let p = params(v).map_err(|e| e.context("estimate"))?;
-    let c = Controller {
+    Ok(Controller {
         k_p: v.real(Vr::k_p),
         k_v: v.real(Vr::k_v),
         ..Controller::new(p)
-    };
-    c.validate().map_err(|e| Error::refused(e.to_string()))?;
-    Ok(c)
+    })
 }
 
 mobman_fmu_common::controller_fmu! {

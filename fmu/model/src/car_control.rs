@@ -301,6 +301,10 @@ impl crate::controller::ControlMap for CarController {
     const N_INPUTS: usize = 32;
     const N_OUTPUTS: usize = 11;
 
+    fn check(&self) -> Result<(), String> {
+        self.validate().map_err(|e| e.to_string())
+    }
+
     fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String> {
         let (m, r) = split_inputs(u.try_into().expect("32 inputs"));
         let theta_2 = m.q[5].value();

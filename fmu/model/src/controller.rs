@@ -270,12 +270,20 @@ pub trait ControlMap:
     fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String>;
     /// What the warning near the singularity says, at `t`, inputs `u` and outputs `out`.
     fn warning(&self, u: &[f64], out: &[f64], t: f64) -> String;
+    /// Why the law cannot be used as it is (its estimates and gains), if it cannot.
+    fn check(&self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 impl ControlMap for Controller {
     const WHAT: &'static str = "controller";
     const N_INPUTS: usize = 27;
     const N_OUTPUTS: usize = 9;
+
+    fn check(&self) -> Result<(), String> {
+        self.validate().map_err(|e| e.to_string())
+    }
 
     fn outputs<T: Real>(&self, u: &[T], out: &mut [T]) -> Result<bool, String> {
         let (m, r) = split_inputs(u.try_into().expect("27 inputs"));
