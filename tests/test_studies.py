@@ -228,6 +228,15 @@ def test_a_cluster_of_separate_processes_gives_the_serial_records(setup, serial,
     assert _figures(remote) == _figures(serial)
     workers = {r["worker"] for r in remote.values()}
     assert len(workers) == 2 and not any(w.endswith(f":{psutil.Process().pid}") for w in workers)
+    # Issue 22: the bench's study on an existing cluster (the line `mobman bench --scheduler`
+    # adds), on the same workers.
+    from mobman import scaling
+    from mobman.runs import Setup
+
+    (study,) = scaling.throughput(Setup(), runs=4, jobs=(), scheduler=address)
+    assert (study["where"], study["workers"], study["runs"]) == (address, 2, 4)
+    assert study["runs_per_minute"] > 0 and set(study["stages"]) == {"setup", "loop", "summary"}
+    assert f"{address} (2 workers)" in scaling.format_throughput([study])
 
 
 def test_output_keeps_runs_resumes_and_records_failures(setup, tmp_path):
