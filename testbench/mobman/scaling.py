@@ -19,14 +19,20 @@ from mobman.studies import local_cluster, run_tasks
 SEED = 5
 
 
-def _study(setup, runs, jobs=1, scheduler=None):
-    """One timed study: ``(seconds, records)``."""
+def _scenario(setup):
+    """What every study's tasks share: the true parameters and the options (with the exact
+    run's torques, computed once)."""
     nominal = nominal_parameters(setup.fmus, setup.platform)
     _, torques = exact_run(setup.fmus, setup.step, setup.platform)
     options = {"step": setup.step, "stop_time": 8.0, "platform": setup.platform, "reference_torques": torques}
+    return nominal, options
+
+
+def _study(setup, scenario, runs, jobs=1, scheduler=None):
+    """One timed study: ``(seconds, records)``."""
     tasks = tasks_monte_carlo(runs, SEED, setup.fmus, setup.platform)
     start = time.perf_counter()
-    records = run_tasks(tasks, nominal, options, jobs=jobs, scheduler=scheduler, fmus=setup.fmus)
+    records = run_tasks(tasks, *scenario, jobs=jobs, scheduler=scheduler, fmus=setup.fmus)
     return time.perf_counter() - start, records
 
 
@@ -70,7 +76,7 @@ def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
         clusters ``start`` (the cluster's start-up and each worker's first run, paid once by
         a command, not in ``seconds``).
     """
-    out = []
+    out, scenario = [], _scenario(setup)
     for n in jobs:
         start = 0.0
         if n > 1:
@@ -78,16 +84,16 @@ def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
             # run: what a command's first study pays once, and its later studies reuse.
             began = time.perf_counter()
             local_cluster(n)
-            _study(setup, n, jobs=n)
+            _study(setup, scenario, n, jobs=n)
             start = time.perf_counter() - began
-        seconds, records = _study(setup, runs, jobs=n)
+        seconds, records = _study(setup, scenario, runs, jobs=n)
         out.append({**_profile(seconds, records, n), "start": start, "where": f"{n} local"})
     if scheduler:
         from distributed import Client
 
         with Client(scheduler, set_as_default=False) as client:
             workers = sum(client.nthreads().values())
-        seconds, records = _study(setup, runs, scheduler=scheduler)
+        seconds, records = _study(setup, scenario, runs, scheduler=scheduler)
         out.append({**_profile(seconds, records, workers), "start": 0.0, "where": scheduler})
     return out
 
