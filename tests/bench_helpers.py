@@ -57,3 +57,129 @@ class Plant:
 
     def free(self):
         self.fmu.free()
+
+
+def controller_matches_central_differences(path, seed, points):
+    """The controller FMU's ``fmi2GetDirectionalDerivative`` of every output for every input,
+    at ``points`` random inputs (``theta_2`` away from the arm's singularity), against central
+    differences of its outputs: the best of four steps within 1e-7 relative."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    fmu = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="c",
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    rng = np.random.default_rng(seed)
+    i_vr, o_vr = [vr[n] for n in inputs], [vr[n] for n in outputs]
+
+    def f(point):
+        fmu.setReal(i_vr, list(point))
+        return np.array(fmu.getReal(o_vr))
+
+    try:
+        for _ in range(points):
+            u = rng.uniform(-1, 1, len(inputs))
+            u[inputs.index("theta_2")] = -rng.uniform(0.3, 2.8)
+            for j in range(len(inputs)):
+                f(u)
+                exact = np.array(fmu.getDirectionalDerivative(o_vr, [i_vr[j]], [1.0]))
+                best = np.inf
+                for h in (1e-3, 1e-4, 1e-5, 1e-6):
+                    hi, lo = u.copy(), u.copy()
+                    hi[j] += h
+                    lo[j] -= h
+                    fd = (f(hi) - f(lo)) / (2 * h)
+                    best = min(best, np.abs(fd - exact).max() / max(1e-3, np.abs(exact).max()))
+                assert best <= 1e-7, (inputs[j], best)
+    finally:
+        fmu.terminate()
+        fmu.freeInstance()
+
+
+class MePlant:
+    """A plant FMU as a Model Exchange instance in Continuous-Time Mode (fmpy's FMI 2.0 API):
+    its states in the order of its derivatives, its torques the inputs."""
+
+    def __init__(self, path, name="me"):
+        import ctypes
+
+        from fmpy import extract, read_model_description
+        from fmpy.fmi2 import FMU2Model
+
+        self.c = ctypes
+        self.md = read_model_description(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.states = [d.variable.derivative.name for d in self.md.derivatives]
+        self.torques = [v.name for v in self.md.modelVariables if v.causality == "input"]
+        self.n = len(self.states)
+        self.fmu = FMU2Model(
+            guid=self.md.guid,
+            unzipDirectory=extract(str(path)),
+            modelIdentifier=self.md.modelExchange.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.fmu.newDiscreteStates()
+        self.fmu.enterContinuousTimeMode()
+
+    def at(self, x, tau):
+        self.fmu.setContinuousStates((self.c.c_double * self.n)(*x), self.n)
+        self.fmu.setReal([self.vr[n] for n in self.torques], list(tau))
+
+    def values(self, x, tau, unknowns):
+        """The derivatives (``der(...)``) and outputs named in ``unknowns`` at ``x``, ``tau``."""
+        self.at(x, tau)
+        dx = (self.c.c_double * self.n)()
+        self.fmu.getDerivatives(dx, self.n)
+        ders = dict(zip([f"der({s})" for s in self.states], list(dx), strict=True))
+        outs = iter(self.fmu.getReal([self.vr[n] for n in unknowns if not n.startswith("der(")]))
+        return np.array([ders[n] if n.startswith("der(") else next(outs) for n in unknowns])
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def dependencies_are_the_exact_sparsity(path, random_state, seed, residual_limit):
+    """ModelStructure's dependencies are exact: at random states (``random_state(rng)``) and
+    torques every Jacobian entry outside them is exactly zero (the constraint residual's, which
+    vanishes identically, within ``residual_limit``), and every declared one is nonzero
+    somewhere."""
+    me = MePlant(path)
+    knowns = me.states + me.torques
+    unknowns = me.md.outputs + me.md.derivatives
+    rng = np.random.default_rng(seed)
+    seen = {u.variable.name: np.zeros(len(knowns)) for u in unknowns}
+    try:
+        for _ in range(5):
+            me.at(random_state(rng), rng.uniform(-3, 3, len(me.torques)))
+            u_vr = [u.variable.valueReference for u in unknowns]
+            for j, k in enumerate(knowns):
+                col = me.fmu.getDirectionalDerivative(u_vr, [me.vr[k]], [1.0])
+                for u, value in zip(unknowns, col, strict=True):
+                    seen[u.variable.name][j] = max(seen[u.variable.name][j], abs(value))
+    finally:
+        me.free()
+    for u in unknowns:
+        declared = {d.name for d in u.dependencies}
+        for j, k in enumerate(knowns):
+            value = seen[u.variable.name][j]
+            if k in declared:
+                assert value > 0, f"{u.variable.name} is declared to depend on {k}"
+            else:
+                limit = residual_limit if u.variable.name == "constraint_residual" else 0.0
+                assert value <= limit, f"{u.variable.name} depends on {k} ({value}) but does not declare it"

@@ -1,35 +1,27 @@
 """Issue 13: the plant as Model Exchange, and the exact directional derivatives of the plant
 and the controller, checked from outside through fmpy."""
 
-import ctypes
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
-from bench_helpers import TORQUES, Plant
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from bench_helpers import (
+    STATE,
+    TORQUES,
+    MePlant,
+    Plant,
+    controller_matches_central_differences,
+    dependencies_are_the_exact_sparsity,
+)
+from fmpy import read_model_description, simulate_fmu
 
 from conftest import DIST
 
 PLANT = DIST / "mobman_plant.fmu"
 CONTROLLER = DIST / "mobman_controller.fmu"
-STATES = (
-    "x_F",
-    "y_F",
-    "phi",
-    "theta_1",
-    "theta_2",
-    "theta_l_dot",
-    "theta_r_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-)
-
-
-def _vr(md):
-    return {v.name: v.valueReference for v in md.modelVariables}
+#: The plant's 9 continuous states (spec §3.2): its outputs without E's position.
+STATES = STATE[2:]
 
 
 def test_the_model_description_declares_both_interfaces_and_the_states():
@@ -124,51 +116,12 @@ def test_fmpy_command_line_runs_the_model_exchange_plant(tmp_path):
     assert (np.abs(end - cs) / np.maximum(1.0, np.abs(cs))).max() <= 1e-7
 
 
-class _Me:
-    """The plant as a Model Exchange instance, in Continuous-Time Mode."""
-
-    def __init__(self):
-        self.md = read_model_description(str(PLANT))
-        self.vr = _vr(self.md)
-        self.dir = extract(str(PLANT))
-        self.fmu = FMU2Model(
-            guid=self.md.guid,
-            unzipDirectory=self.dir,
-            modelIdentifier=self.md.modelExchange.modelIdentifier,
-            instanceName="me",
-        )
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        self.fmu.exitInitializationMode()
-        self.fmu.newDiscreteStates()
-        self.fmu.enterContinuousTimeMode()
-        self.x = np.zeros(9)
-
-    def at(self, x, tau):
-        self.fmu.setContinuousStates((ctypes.c_double * 9)(*x), 9)
-        self.fmu.setReal([self.vr[n] for n in TORQUES], list(tau))
-
-    def values(self, x, tau, unknowns):
-        self.at(x, tau)
-        dx = (ctypes.c_double * 9)()
-        self.fmu.getDerivatives(dx, 9)
-        outs = self.fmu.getReal([self.vr[n] for n in unknowns if not n.startswith("der(")])
-        ders = dict(zip([f"der({s})" for s in STATES], list(dx), strict=True))
-        it = iter(outs)
-        return np.array([ders[n] if n.startswith("der(") else next(it) for n in unknowns])
-
-    def free(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-
-
 def test_plant_directional_derivatives_are_the_limit_of_central_differences():
     # At random states and torques, each column of the Jacobian of the derivatives and outputs
     # with respect to the states and inputs, from fmi2GetDirectionalDerivative, against central
     # differences of the same FMU over a sweep of steps: the error falls as h^2 to the FMU's
     # value (and then rises with rounding); the best step agrees to 1e-7 relative.
-    me = _Me()
+    me = MePlant(PLANT)
     rng = np.random.default_rng(7)
     unknowns = [f"der({s})" for s in STATES] + ["x_E", "y_E", "x_E_dot", "y_E_dot", "kinetic_energy"]
     knowns = list(STATES) + list(TORQUES)
@@ -198,72 +151,15 @@ def test_plant_directional_derivatives_are_the_limit_of_central_differences():
 
 
 def test_controller_directional_derivatives_against_central_differences():
-    md = read_model_description(str(CONTROLLER))
-    vr = _vr(md)
-    inputs = [v.name for v in md.modelVariables if v.causality == "input"]
-    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    d = extract(str(CONTROLLER))
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="mobman_controller", instanceName="c")
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
-    rng = np.random.default_rng(5)
-    i_vr, o_vr = [vr[n] for n in inputs], [vr[n] for n in outputs]
-    try:
-        for _ in range(5):
-            u = rng.uniform(-1, 1, len(inputs))
-            u[inputs.index("theta_2")] = -rng.uniform(0.3, 2.8)
+    controller_matches_central_differences(CONTROLLER, seed=5, points=5)
 
-            def f(point):
-                fmu.setReal(i_vr, list(point))
-                return np.array(fmu.getReal(o_vr))
 
-            for j in range(len(inputs)):
-                f(u)
-                exact = np.array(fmu.getDirectionalDerivative(o_vr, [i_vr[j]], [1.0]))
-                best = np.inf
-                for h in (1e-3, 1e-4, 1e-5, 1e-6):
-                    hi, lo = u.copy(), u.copy()
-                    hi[j] += h
-                    lo[j] -= h
-                    fd = (f(hi) - f(lo)) / (2 * h)
-                    best = min(best, np.abs(fd - exact).max() / max(1e-3, np.abs(exact).max()))
-                assert best <= 1e-7, (inputs[j], best)
-    finally:
-        fmu.terminate()
-        fmu.freeInstance()
+def _random_state(rng):
+    elbow = rng.choice([-1, 1]) * rng.uniform(0.3, 2.8)
+    return np.concatenate([rng.uniform(-2, 2, 2), rng.uniform(-3, 3, 2), [elbow], rng.uniform(-5, 5, 4)])
 
 
 def test_declared_dependencies_are_the_sparsity_of_the_exact_jacobian():
-    # ModelStructure's dependencies (spec §3.3) are exact: at random states and torques every
-    # entry outside them is exactly zero, and every declared one is nonzero somewhere.
-    me = _Me()
-    md = me.md
-    knowns = list(STATES) + list(TORQUES)
-    unknowns = md.outputs + md.derivatives
-    rng = np.random.default_rng(11)
-    seen = {u.variable.name: np.zeros(len(knowns)) for u in unknowns}
-    try:
-        for _ in range(5):
-            elbow = rng.choice([-1, 1]) * rng.uniform(0.3, 2.8)
-            x = np.concatenate([rng.uniform(-2, 2, 2), rng.uniform(-3, 3, 2), [elbow], rng.uniform(-5, 5, 4)])
-            me.at(x, rng.uniform(-5, 5, 4))
-            u_vr = [u.variable.valueReference for u in unknowns]
-            for j, k in enumerate(knowns):
-                col = me.fmu.getDirectionalDerivative(u_vr, [me.vr[k]], [1.0])
-                for u, value in zip(unknowns, col, strict=True):
-                    seen[u.variable.name][j] = max(seen[u.variable.name][j], abs(value))
-    finally:
-        me.free()
-    for u in unknowns:
-        declared = {d.name for d in u.dependencies}
-        for j, k in enumerate(knowns):
-            value = seen[u.variable.name][j]
-            if k in declared:
-                assert value > 0, f"{u.variable.name} is declared to depend on {k}"
-            else:
-                # constraint_residual = A(q) S(q) v_dot is identically zero: its derivative is
-                # rounding (1e-17), like its value; everything else is exactly zero.
-                limit = 1e-15 if u.variable.name == "constraint_residual" else 0.0
-                assert value <= limit, f"{u.variable.name} depends on {k} ({value}) but does not declare it"
+    # ModelStructure's dependencies (spec §3.3) are exact. constraint_residual = A(q) S(q) v_dot
+    # is identically zero: its derivative is rounding (1e-17), like its value.
+    dependencies_are_the_exact_sparsity(PLANT, _random_state, seed=11, residual_limit=1e-15)

@@ -40,21 +40,31 @@ def loaded_images(page):
 
 
 def test_report_marks_every_check_and_its_images_load(tmp_path):
+    # A robustness study of a sub-box (issue 23): the page shows what `mobman robustness` wrote.
+    study = [MOBMAN, "robustness", "--vary", "m_0,r", "--samples", "4", "--out", str(tmp_path / "robustness")]
+    r = subprocess.run(study, capture_output=True, text=True, timeout=900, check=False)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    shown = ["--robustness", str(tmp_path / "robustness" / "robustness.json")]
     r = subprocess.run(
-        [MOBMAN, "report", "--out", str(tmp_path)], capture_output=True, text=True, timeout=900, check=False
+        [MOBMAN, "report", "--out", str(tmp_path), *shown],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
     )
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     page = tmp_path / "report.html"
     text = page.read_text()
-    # spec §5's 7 checks and spec §8's 10 of the car-like loop.
-    assert "(docs/specification.md, §5 and §8): 17 of 17 passed." in text
-    assert text.count('<td class="passed">passed</td>') == 17 and "FAILED" not in text
+    # spec §5's 7 checks, spec §8's 10 of the car-like loop, the robustness study's 3.
+    assert "(docs/specification.md, §5 and §8): 20 of 20 passed." in text
+    assert text.count('<td class="passed">passed</td>') == 20 and "FAILED" not in text
+    assert "Robustness (diff): the worst case over ±5 %" in text and "margin: every estimate within" in text
     assert text.count("car-like: ") >= 10 and "car-like: exact linearization at rest" in text
     tables = ("max|e| t&gt;=1.5s", "design (python-control)", "Monte Carlo (8 samples, seed 1)", "|e_F(end)|")
     for table in tables:
         assert table in text, table
     loaded, total = loaded_images(page)
-    assert total >= 26 and loaded == total, (loaded, total)
+    assert total >= 27 and loaded == total, (loaded, total)
     # The count can fail: one image's data cut short no longer loads.
     broken = tmp_path / "broken.html"
     broken.write_text(text.replace("base64,", "base64,AAAA", 1), encoding="utf-8")

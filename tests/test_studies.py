@@ -147,7 +147,20 @@ def test_studies_of_both_platforms_share_one_local_cluster():
         shared = studies.run_tasks(tasks, nominal, options, jobs=2)
         assert {r["status"] for r in shared.values()} == {"ok"}, [r.get("error") for r in shared.values()]
         assert _figures(shared) == _figures(serial)
-    assert len(studies._CLIENTS[2].sent) == 2  # one bundle per platform, each sent once
+    # One bundle and one context per platform, each sent once.
+    assert len(studies._CLIENTS[2].sent) == 4
+
+
+def test_many_short_studies_in_a_row_on_one_cluster():
+    # A search asks for a few runs at a time, hundreds of times, with the same context: each
+    # study's scatter of it gave a future of the same content key, and dropping the last
+    # study's future released the data the next study's tasks waited for ("lost dependencies").
+    nominal = sensitivity.nominal_parameters()
+    options = {"step": 1e-3, "stop_time": 0.01, "platform": "diff"}
+    for i in range(60):
+        tasks = [(f"t{i}", {"m_0": 0.001 * i})]
+        records = studies.run_tasks(tasks, nominal, options, jobs=2)
+        assert records[f"t{i}"]["status"] == "ok"
 
 
 @pytest.fixture

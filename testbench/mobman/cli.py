@@ -127,7 +127,50 @@ def _cmd_sensitivity(args):
     if bad is None:
         return 0
     print("\n".join(sensitivity.check_lines(method, bad)))
+    _write_junit(
+        args.junit,
+        f"mobman sensitivity {method} {platform}",
+        sensitivity.junit_cases(method, figs, stored, platform),
+    )
     return 1 if bad else 0
+
+
+def _write_junit(path, suite, cases):
+    from mobman import junit
+
+    if path:
+        junit.write(path, suite, cases)
+        _wrote(path)
+
+
+def _cmd_robustness(args):
+    from mobman import figures, robustness
+
+    prefix = "car_" if args.platform == "car" else ""
+    stored = robustness.load_baseline(args.baseline, args.platform)["settings"] if args.check else None
+    given = {"box": args.box, "samples": args.samples, "seed": args.seed, "max_error": args.max_error}
+    given |= {"end_error": args.end_error, "tolerance": args.tolerance, "varying": args.vary}
+    given["with_margin"] = False if args.no_margin else None
+    chosen = robustness.settings(given, stored)
+    run = {"jobs": args.jobs, "scheduler": args.scheduler, "output": args.output, "fmus": args.fmus}
+    result = robustness.study(args.platform, **chosen, **run, step=args.step)
+    print(robustness.format_study(result))
+    traces = robustness.trajectories(result, args.fmus, step=args.step)
+    _wrote(figures.fig_robustness(result, traces, Path(args.out) / f"{prefix}robustness.png"))
+    _write_json(result, Path(args.out) / f"{prefix}robustness.json", args.json)
+    if args.update_baseline:
+        robustness.write_baseline(result, args.baseline)
+        print(f"updated {args.baseline}")
+    if not args.check:
+        return 0
+    cases = robustness.checks(result, robustness.load_baseline(args.baseline, args.platform))
+    failed = [c for c in cases if c.failure]
+    print("\n".join(f"failed: {c.name}: {c.failure}" for c in failed))
+    print(
+        f"robustness check: {'passed' if not failed else f'{len(failed)} of {len(cases)} failed'} ({len(cases)} checks)"
+    )
+    _write_junit(args.junit, f"mobman robustness {args.platform}", cases)
+    return 1 if failed else 0
 
 
 def _cmd_bench(args):
@@ -149,9 +192,11 @@ def _cmd_report(args):
     from mobman import report
     from mobman.progress import Stages
 
-    stage = Stages("report", 12)
+    files = args.robustness or [f for f in _ROBUSTNESS_FILES if Path(f).exists()]
+    studies = [json.loads(Path(f).read_text()) for f in files]
+    stage = Stages("report", 12 + len(studies))
     try:
-        page, checks, tables = report.build(_setup(args), args.out, args.stop, args.jobs, stage)
+        page, checks, tables = report.build(_setup(args), args.out, args.stop, args.jobs, stage, studies)
     finally:
         stage.close()
     print("\n".join(tables))
@@ -211,6 +256,14 @@ def _positive(kind):
         return value
 
     return convert
+
+
+def _names(text):
+    """``--vary m_0,J_0``: the names, each once."""
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    if not names or len(set(names)) != len(names):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a list of distinct names (e.g. m_0,J_0)")
+    return names
 
 
 def _setting(text):
@@ -290,6 +343,32 @@ _OUT = _option("--out", help="output directory (default: out/COMMAND; made if mi
 _JSON = _option("--json", metavar="FILE", help="also write the figures as JSON to FILE")
 _SCHEDULER = _option("--scheduler", metavar="ADDRESS", help="an existing dask cluster, e.g. tcp://host:8786")
 _METHODS = ("regression", "oat", "monte-carlo", "sobol", "morris")
+
+
+def _studies(check):
+    """The options of a study's runs and of its baseline (``check``: what ``--check`` does)."""
+    return [
+        _option(
+            "--jobs", type=_positive(int), default=1, help="local dask workers; 1: this process (default)"
+        ),
+        _SCHEDULER,
+        _option("--output", metavar="FILE.jsonl", help="every run appended as it ends; a rerun resumes"),
+        _option("--check", **_FLAG, help=check),
+        _option("--update-baseline", **_FLAG, help="store the result in --baseline FILE"),
+        _option("--baseline", metavar="FILE", help="the baseline (default: the one the package ships)"),
+        _JUNIT,
+    ]
+
+
+#: The commands that take no ``--set``, and why.
+_NO_SETTINGS = {
+    "sensitivity": "a study sets the controller's estimates of each run itself",
+    "robustness": "a study sets the controller's estimates of each run itself",
+    "ssp": "the package wires the FMUs with their own defaults",
+}
+#: Where ``mobman robustness`` writes its results by default (what the report shows).
+_ROBUSTNESS_FILES = ("out/robustness/robustness.json", "out/robustness/car_robustness.json")
+_JUNIT = _option("--junit", metavar="FILE", help="with --check: the checks as JUnit XML for CI servers")
 #: Each command: its function, its help and its options.
 _COMMANDS = {
     "run": (_cmd_run, "the paper's scenario: results and figures", [_PARAM_ERROR, _OUT, _STOP, _JSON]),
@@ -312,14 +391,32 @@ _COMMANDS = {
             _option("--method", choices=_METHODS, default="regression", help="the study (regression)"),
             _option("--samples", type=_positive(int), help="Monte Carlo samples or SALib's N (method's)"),
             _option("--seed", type=int, default=1, help="sampling seed (default: 1)"),
+            *_studies("compare with the baseline (regression, sobol, morris)"),
+        ],
+    ),
+    "robustness": (
+        _cmd_robustness,
+        "worst case over the estimates' error box, the margin, the frozen-time poles",
+        [
+            _OUT,
+            _JSON,
+            _option("--box", type=_positive(float), help="half-width of the box, relative (default: 0.05)"),
             _option(
-                "--jobs", type=_positive(int), default=1, help="local dask workers; 1: this process (default)"
+                "--vary", type=_names, metavar="NAMES", help="the estimates that vary, e.g. m_0,J_0 (all)"
             ),
-            _SCHEDULER,
-            _option("--output", metavar="FILE.jsonl", help="every run appended as it ends; a rerun resumes"),
-            _option("--check", **_FLAG, help="compare with the baseline (regression, sobol, morris)"),
-            _option("--update-baseline", **_FLAG, help="store these figures in --baseline FILE"),
-            _option("--baseline", metavar="FILE", help="the baseline (default: the one the package ships)"),
+            _option(
+                "--samples",
+                type=_positive(int),
+                help="uniform points to compare (default: as many as vertices)",
+            ),
+            _option("--seed", type=int, help="their seed (default: 1)"),
+            _option(
+                "--max-error", type=_positive(float), help="bound of max |e| after 1.5 s, m (default: 0.01)"
+            ),
+            _option("--end-error", type=_positive(float), help="bound of |e(8 s)|, m (default: 1e-05)"),
+            _option("--tolerance", type=_positive(float), help="the margin's precision (default: 0.001)"),
+            _option("--no-margin", **_FLAG, help="the worst case only, no margin"),
+            *_studies("check the specification and the baseline's bands"),
         ],
     ),
     "demo": (
@@ -334,6 +431,12 @@ _COMMANDS = {
             _OUT,
             _STOP,
             _option("--jobs", type=_positive(int), default=2, help="sensitivity workers (default: 2)"),
+            _option(
+                "--robustness",
+                action="append",
+                metavar="FILE",
+                help="a `mobman robustness` JSON to show (default: those in out/robustness/)",
+            ),
         ],
     ),
     "animate": (
@@ -400,6 +503,7 @@ def _outputs(args):
     out = getattr(args, "out", None)
     folders = [("--out", Path(out).parent if args.command == "ssp" else Path(out))] if out else []
     files = {"--json": getattr(args, "json", None), "--output": getattr(args, "output", None)}
+    files["--junit"] = getattr(args, "junit", None)
     files["--baseline"] = args.baseline if getattr(args, "update_baseline", False) else None
     return folders + [(option, Path(f).parent) for option, f in files.items() if f]
 
@@ -412,6 +516,12 @@ def _check(args):
     args.fmus = str(edition_dir(args.fmus, args.fmi))
     check_settings(args.settings, args.fmus, args.fmi, args.platform)
     writable_folders(_outputs(args))
+    if args.settings and args.command in _NO_SETTINGS:
+        raise ValueError(f"--set does not apply here: {_NO_SETTINGS[args.command]}")
+    if getattr(args, "junit", None) and not args.check:
+        raise ValueError("--junit writes what --check finds: add --check")
+    if getattr(args, "update_baseline", False) and not args.baseline and args.command == "robustness":
+        raise ValueError("--update-baseline writes where you say: add --baseline FILE")
     stop = getattr(args, "stop", None)
     if stop is not None:
         steps = stop / args.step

@@ -583,3 +583,53 @@ def fig_car_steering(result, path):
         a.grid(True, alpha=0.3)
         a.legend(fontsize=8)
     return _save(fig, path)
+
+
+def fig_robustness(result, traces, path):
+    """The robustness study on one figure: left, the largest error over time of the worst
+    estimates beside the exact run, the paper's 3-5 % set and the Monte Carlo envelope; right,
+    the frozen-time error dynamics' largest real part along the motion against the design.
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`mobman.robustness.study` result.
+    traces : dict
+        Its :func:`mobman.robustness.trajectories`.
+    path : str or path-like
+        The PNG to write.
+
+    Returns
+    -------
+    path
+    """
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    t = traces["time"]
+    mc = traces["monte_carlo"]
+    left.fill_between(
+        t, mc["low"], mc["high"], color="0.8", label=f"Monte Carlo envelope ({mc['samples']} points)"
+    )
+    left.semilogy(t, traces["exact"], "k", lw=0.8, label="exact estimates")
+    left.semilogy(t, traces["paper_set"], "C0", label="paper's 3-5 % set")
+    for k, (name, trace) in enumerate(traces["worst"].items()):
+        left.semilogy(t, trace, f"C{k + 1}", lw=1.0, label=f"worst of {name}")
+    margin = result.get("margin")
+    if margin:
+        left.hlines(
+            margin["max_error"], 1.5, t[-1], color="C3", ls=":", lw=0.8, label="specification after 1.5 s"
+        )
+    left.axvline(1.5, color="0.5", ls=":", lw=0.8)
+    left.set_xlabel("t (s)")
+    left.set_ylabel("max |e_i| (m)")
+    left.set_title(f"Worst case over ±{100 * result['box']:g} % ({result['platform']})")
+    left.legend(fontsize=7)
+    ft = result["frozen_time"]
+    times = [e["t"] for e in ft]
+    right.plot(times, [e["max_real"] for e in ft], "o-C3", label="worst estimate of the largest error")
+    right.plot(times, [e["exact_max_real"] for e in ft], "s-k", ms=3, lw=0.8, label="exact estimates")
+    right.axhline(ft[0]["design_max_real"], color="C0", ls="--", label="design")
+    right.set_xlabel("t (s)")
+    right.set_ylabel("largest real part (1/s)")
+    right.set_title("Frozen-time error dynamics along the motion")
+    right.legend(fontsize=7)
+    return _save(fig, path)

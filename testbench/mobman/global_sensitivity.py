@@ -165,9 +165,9 @@ WHY = (
 )
 
 
-def compare(result, reference):
-    """Indices outside their band (``|value - baseline| > conf + baseline conf``): a list of
-    ``(output, parameter, index, value, baseline value)``.
+def checks(result, reference):
+    """Every index the baseline holds against its band (``|value - baseline| <= conf +
+    baseline conf``).
 
     Parameters
     ----------
@@ -179,15 +179,32 @@ def compare(result, reference):
     Returns
     -------
     list of tuple
+        ``(output, parameter, index, value, baseline value, band, within)``.
     """
     out = []
     for output, table in reference["indices"].items():
         for name, ref in table.items():
             cur = result["indices"][output][name]
             for key, conf in CHECKED[reference["method"]]:
-                if abs(cur[key] - ref[key]) > cur[conf] + ref[conf] + 1e-12:
-                    out.append((output, name, key, cur[key], ref[key]))
+                band = cur[conf] + ref[conf] + 1e-12
+                out.append((output, name, key, cur[key], ref[key], band, abs(cur[key] - ref[key]) <= band))
     return out
+
+
+def compare(result, reference):
+    """The indices :func:`checks` finds outside their band: ``(output, parameter, index, value,
+    baseline value)``.
+
+    Parameters
+    ----------
+    result, reference
+        As for :func:`checks`.
+
+    Returns
+    -------
+    list of tuple
+    """
+    return [c[:5] for c in checks(result, reference) if not c[6]]
 
 
 def ranking(result, output, key=None):

@@ -25,6 +25,7 @@ Example (the plant at rest in the paper's end configuration, an LQR on it)::
 """
 
 import ctypes
+from pathlib import Path
 
 import control
 import numpy as np
@@ -39,6 +40,34 @@ TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
 
 def _trajectory_parameters(platform):
     return {"platform": 2} if platform == "car" else {}
+
+
+def require_fmi2(paths):
+    """The plant's model description, if the FMUs are FMI 2.0 editions (the linearization calls
+    fmpy's FMI 2.0 Model Exchange API).
+
+    Parameters
+    ----------
+    paths : dict
+        The closed loop's FMUs (:func:`mobman.fmu.find_fmus`).
+
+    Returns
+    -------
+    fmpy.model_description.ModelDescription
+
+    Raises
+    ------
+    ValueError
+        For the FMI 3.0 editions, naming the way out (their physics is the 2.0 editions' bit for
+        bit).
+    """
+    md = read_description(paths["plant"])
+    if not md.fmiVersion.startswith("2."):
+        raise ValueError(
+            f"the exact linearization reads the FMI 2.0 editions, and {Path(paths['plant']).name} is FMI "
+            f"{md.fmiVersion}: run it without --fmi 3 (the 2.0 editions compute the same bit for bit)"
+        )
+    return md
 
 
 class Linearizer:
@@ -58,7 +87,7 @@ class Linearizer:
         paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
         self.platform, self.paths = platform, paths
         self.controller_parameters = dict(controller_parameters or {})
-        self.plant_md = read_description(paths["plant"])
+        self.plant_md = require_fmi2(paths)
         self.ctl_md = read_description(paths["controller"])
         self.states = [d.variable.derivative.name for d in self.plant_md.derivatives]
         self.derivatives = [d.variable.name for d in self.plant_md.derivatives]
@@ -555,6 +584,68 @@ def exact_report(fmus=None, platform="diff", controller_parameters=None, times=A
         "delta": delta,
         "along": along,
     }
+
+
+#: The times of :func:`frozen_time` (s): every half second of the paper's 8 s.
+FROZEN = tuple(0.5 * k for k in range(17))
+
+
+@parameters(FMUS, PLATFORM)
+def frozen_time(fmus=None, platform="diff", controller_parameters=None, times=FROZEN):
+    """Frozen-time eigenvalues of the error dynamics along the loop's own motion. At each time
+    ``t``: the exact linearization ``A_cl`` of the closed loop in the motion's state and the
+    reference of that time, and the error map ``Z`` (``dz = Z dx``, ``z = [e, e_dot]``); a
+    change ``dz`` then moves as ``(Z' + Z A_cl) Z^+ dz`` (``Z^+`` the pseudo-inverse, ``Z'``
+    the map's rate along the continuous closed loop's flow ``f``: the exact maps at
+    ``x +- eps f`` by a central difference). With exact estimates feedback linearization makes
+    this the design's ``L`` at every time (every eigenvalue at -6 for the default gains);
+    estimate errors move them.
+
+    Parameters
+    ----------
+    controller_parameters : dict, optional
+        The controller's estimates and gains by name.
+    times : sequence of float
+        Increasing times of the motion (s), each a whole number of 1 ms steps.
+
+    Returns
+    -------
+    list of dict
+        Per time: ``t``, ``eigenvalues`` (complex, sorted) and ``max_real``, their largest real
+        part.
+    """
+    from mobman.master import ClosedLoop
+
+    params = dict(controller_parameters or {})
+    lin = Linearizer(fmus, controller_parameters=params, platform=platform)
+    motion = ClosedLoop(fmus=fmus, parameters={"controller": params}, platform=platform).run(max(times))
+    clock = _Reference(lin.paths, lin.reference, platform)
+    step, out = motion.time[1] - motion.time[0], []
+    try:
+        for t in times:
+            x = np.array([motion[f"plant.{n}"][round(t / step)] for n in lin.states])
+            ref = clock.at(t)
+            flow = _stage(lin, x, ref)[0]
+            cl = lin.closed_loop(x, ref)
+            z = _error_map(lin, cl.C, x)
+            a_z = (_error_map_rate(lin, x, flow) + z @ cl.A) @ np.linalg.pinv(z)
+            eig = np.sort_complex(np.linalg.eigvals(a_z))
+            out.append({"t": float(t), "eigenvalues": eig, "max_real": float(np.max(eig.real))})
+    finally:
+        clock.free()
+        lin.free()
+    return out
+
+
+def _error_map_at(lin, x):
+    lin._at(x, np.zeros(len(lin.torques)))
+    return _error_map(lin, lin._jacobian(lin._me, lin.p_vr, lin.p_out, lin.states), x)
+
+
+def _error_map_rate(lin, x, flow, eps=1e-5):
+    """``Z'`` in state ``x`` moving along ``flow``: ``(Z(x + eps f) - Z(x - eps f)) / 2 eps``
+    (``eps`` in seconds of the flow; the error is of order ``eps**2``)."""
+    return (_error_map_at(lin, x + eps * flow) - _error_map_at(lin, x - eps * flow)) / (2 * eps)
 
 
 def transition_poles(phi_z, delta):

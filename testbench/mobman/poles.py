@@ -47,7 +47,8 @@ def default_gains(fmus=None):
     -------
     tuple of float
     """
-    md = read_description(find_fmus(fmus)["controller"])
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus)
+    md = read_description(paths["controller"])
     start = {v.name: float(v.start) for v in md.modelVariables if v.name in ("k_p", "k_v")}
     return start["k_p"], start["k_v"]
 

@@ -274,7 +274,7 @@ def _no_stage(_what):
     """A stage callback that shows nothing."""
 
 
-def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
+def build(setup, out, stop=8.0, jobs=2, stage=_no_stage, robustness=()):
     """Runs everything the page shows and writes ``out/report.html``.
 
     Parameters
@@ -289,6 +289,9 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
         Workers of the sensitivity study.
     stage : callable
         ``stage(what)`` is called as each stage starts (progress).
+    robustness : sequence of dict
+        Robustness studies to show (:func:`mobman.robustness.study` results, as their JSON
+        files give them back); none: the page says how to make them.
 
     Returns
     -------
@@ -327,6 +330,7 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
     study = sensitivity.study(samples=8, seed=1, jobs=jobs, step=setup.step, fmus=setup.fmus, progress=None)
     bad = sensitivity.compare(study, sensitivity.load_baseline())
     car_checks, car_sections, car_table = _car_part(setup.on("car"), out, stop, stage)
+    robust_checks, robust_sections = _robustness_part(setup, robustness, out, stage)
     checks = [
         *error_checks(exact, with_errors, error_fig),
         *pole_checks(reports[False], reports[True], pole_figs),
@@ -337,6 +341,7 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
             f"{len(bad)} figure(s) out of band" if bad else "all within 1e-3 relative, 1e-9 m",
         ),
         *car_checks,
+        *robust_checks,
     ]
     page = write(
         out / "report.html",
@@ -348,9 +353,43 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage):
             ("Poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
             ("Sensitivity (8 Monte Carlo samples, seed 1)", sensitivity.format_study(study), []),
             *car_sections,
+            *robust_sections,
         ],
     )
     return page, checks, (table, car_table)
+
+
+def _robustness_part(setup, studies, out, stage):
+    """The robustness studies' checks and sections: the worst case against the specification,
+    the worst-case trajectories beside the paper's set and the Monte Carlo envelope, the margin
+    and the frozen-time eigenvalues."""
+    from mobman import figures, robustness
+
+    if not studies:
+        how = (
+            "Not in this report: `mobman robustness` (and `mobman robustness --platform car`) write "
+            "out/robustness/robustness.json (car_robustness.json), which `mobman report` then shows."
+        )
+        return [], [("Robustness: the worst case over the estimates' error box", how, [])]
+    checks, sections = [], []
+    for result in studies:
+        platform = result["platform"]
+        stage(f"the robustness study's worst cases ({platform})")
+        traces = robustness.trajectories(result, setup.fmus, step=setup.step)
+        prefix = "car_" if platform == "car" else ""
+        image = figures.fig_robustness(result, traces, Path(out) / f"{prefix}robustness.png")
+        for case in robustness.checks(result):
+            checks.append(
+                Check(
+                    f"robustness ({platform}): {case.name}",
+                    case.failure is None,
+                    case.failure or "kept",
+                    image,
+                )
+            )
+        title = f"Robustness ({platform}): the worst case over ±{100 * result['box']:g} %, the margin, frozen-time poles"
+        sections.append((title, robustness.format_study(result), [image]))
+    return checks, sections
 
 
 def _case(param_error):

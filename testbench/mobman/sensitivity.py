@@ -315,8 +315,8 @@ DEFAULT_TOLERANCES = {
 }
 
 
-def compare(figures, baseline):
-    """Figures outside their band.
+def checks(figures, baseline):
+    """Every figure the baseline holds, against its band.
 
     Parameters
     ----------
@@ -328,7 +328,8 @@ def compare(figures, baseline):
     Returns
     -------
     list of tuple
-        ``(path, value, baseline value)`` of each figure outside ``relative`` or ``absolute``.
+        ``(path, value, baseline value, within)``; ``value`` is None for a figure the study
+        did not make.
     """
     tol = baseline["tolerances"]
     rel, ab = tol["relative"], tol["absolute"]
@@ -338,15 +339,29 @@ def compare(figures, baseline):
         if isinstance(ref, dict):
             for k, v in ref.items():
                 if k not in cur:
-                    out.append((f"{path}/{k}", None, v))
+                    out.append((f"{path}/{k}", None, v, False))
                 else:
                     walk(cur[k], v, f"{path}/{k}")
         elif isinstance(ref, (int, float)) and not isinstance(ref, bool):
-            if abs(cur - ref) > ab + rel * abs(ref):
-                out.append((path, cur, ref))
+            out.append((path, cur, ref, abs(cur - ref) <= ab + rel * abs(ref)))
 
     walk(figures, baseline["figures"], "")
     return out
+
+
+def compare(figures, baseline):
+    """The figures :func:`checks` finds outside their band: ``(path, value, baseline value)``.
+
+    Parameters
+    ----------
+    figures, baseline
+        As for :func:`checks`.
+
+    Returns
+    -------
+    list of tuple
+    """
+    return [(path, value, ref) for path, value, ref, within in checks(figures, baseline) if not within]
 
 
 def format_study(figures):
@@ -467,3 +482,47 @@ def check_lines(method, bad):
         ]
         what = "index(es)"
     return [*lines, "baseline check: " + ("passed" if not bad else f"{len(bad)} {what} out of band")]
+
+
+def junit_cases(method, figures, stored, platform="diff"):
+    """A baseline check as JUnit test cases (:mod:`mobman.junit`): one per figure (regression) or
+    index (Sobol, Morris), failing with its value and its band.
+
+    Parameters
+    ----------
+    method : str
+        ``"regression"``, ``"sobol"`` or ``"morris"``.
+    figures : dict
+        The study's result.
+    stored : dict
+        What :func:`baseline_study` gave for it.
+    platform : {"diff", "car"}
+
+    Returns
+    -------
+    list of mobman.junit.Case
+    """
+    from mobman import global_sensitivity as gs
+    from mobman.junit import Case
+
+    group = f"mobman.sensitivity.{method}.{platform}"
+    if method != "regression":
+        return [
+            Case(
+                f"{output}/{name}/{key}",
+                group,
+                None if within else f"{value:.6g} is outside {ref:.6g} +- {band:.3g} (the baseline's band)",
+            )
+            for output, name, key, value, ref, band, within in gs.checks(figures, stored)
+        ]
+    tol = stored["tolerances"]
+    cases = []
+    for path, value, ref, within in checks(figures, stored):
+        band = tol["absolute"] + tol["relative"] * abs(ref)
+        why = (
+            "the study made no such figure"
+            if value is None
+            else f"{value!r} is outside {ref!r} +- {band:.3g}"
+        )
+        cases.append(Case(path.lstrip("/"), group, None if within else why + " (the baseline's band)"))
+    return cases

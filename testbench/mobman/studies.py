@@ -391,8 +391,7 @@ def local_cluster(jobs):
     import dask
     from distributed import LocalCluster
 
-    if not _CLUSTERS:
-        atexit.register(close_clusters)
+    _close_at_exit()
     # What a worker would spend beside the runs: glibc trimming its heap at every free (dask's
     # MALLOC_TRIM_THRESHOLD_, which also stops large arrays reusing freed memory: each run's
     # result would come from fresh pages) and the statistical profiler sampling its threads.
@@ -414,16 +413,37 @@ def local_cluster(jobs):
     return cluster
 
 
+def _close_at_exit():
+    if not _CLOSING:
+        _CLOSING.append(atexit.register(close_clusters))
+
+
+#: Whether :func:`close_clusters` is registered to run when the process ends.
+_CLOSING = []
+
+
 def close_clusters():
-    """Closes this process's local clusters (:func:`local_cluster`) and their clients."""
+    """Closes this process's clients (of its local clusters and of existing clusters) and its
+    local clusters (:func:`local_cluster`)."""
     while _CLIENTS:
-        _CLIENTS.popitem()[1].close()
+        _CLIENTS.popitem()[1].close(timeout=10)
     while _CLUSTERS:
         _, cluster = _CLUSTERS.popitem()
         cluster.close()
 
 
-def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, progress=None, fmus=None):
+def run_tasks(
+    tasks,
+    nominal,
+    options,
+    jobs=1,
+    scheduler=None,
+    output=None,
+    progress=None,
+    fmus=None,
+    resume=True,
+    runner=None,
+):
     """Runs ``tasks``; ``{label: record}`` of every task, in task order.
 
     Parameters
@@ -446,6 +466,12 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
         Where the progress bar goes (tqdm; None: no bar).
     fmus : str, path-like or dict, optional
         The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    resume : bool
+        Read ``output`` for runs already there (False: the caller knows they are not, e.g. a
+        search that read it once and asks for new points only).
+    runner : Runner, optional
+        With ``jobs=1``, the instances to run on, left open for the caller's next call (default:
+        new ones, freed at the end).
 
     Returns
     -------
@@ -454,17 +480,15 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
     labels = [label for label, _ in tasks]
     if len(set(labels)) != len(labels):
         raise ValueError("task labels must be unique")
-    done = {r["label"]: r for r in read_output(output) if r.get("label") in set(labels)} if output else {}
+    known = read_output(output) if output and resume else []
+    done = {r["label"]: r for r in known if r.get("label") in set(labels)}
     todo = [t for t in tasks if t[0] not in done]
     out, bar = _Output(output), _bar(len(todo), progress)
     try:
         if scheduler is None and jobs <= 1:
-            runner = Runner(
-                fmus=fmus,
-                step=options.get("step", 1e-3),
-                fmi_version=options.get("fmi_version", 2),
-                platform=options.get("platform", "diff"),
-            )
+            own = runner is None
+            if own:
+                runner = local_runner(fmus, options)
             try:
                 for task in todo:
                     record = run_task(runner, task, nominal, options)
@@ -472,7 +496,8 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
                     out.write(record)
                     bar.update()
             finally:
-                runner.close()
+                if own:
+                    runner.close()
         else:
             _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar)
     finally:
@@ -481,60 +506,84 @@ def run_tasks(tasks, nominal, options, jobs=1, scheduler=None, output=None, prog
     return {label: done[label] for label in labels}
 
 
+def local_runner(fmus, options):
+    """A :class:`Runner` in this process for ``options``' step, edition and platform.
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmu.fmu_dir`).
+    options : dict
+        As for :func:`run_tasks`.
+
+    Returns
+    -------
+    Runner
+    """
+    return Runner(
+        fmus=fmus,
+        step=options.get("step", 1e-3),
+        fmi_version=options.get("fmi_version", 2),
+        platform=options.get("platform", "diff"),
+    )
+
+
 def _client(jobs, scheduler):
-    """``(client, owned)``: a new client of the cluster at ``scheduler`` (closed after the
-    study), or the one client of this process's local cluster of ``jobs`` workers (kept with
-    it, and with the FMUs it has sent: a later study sends nothing again)."""
+    """The one client of this process for ``scheduler`` (an existing cluster's address) or for
+    its local cluster of ``jobs`` workers: kept, with what it has sent (a later study sends
+    neither the FMUs nor its context again), until the process ends (:func:`close_clusters`)."""
     from distributed import Client
 
-    if scheduler:
-        return Client(scheduler, set_as_default=False), True
-    cluster = local_cluster(jobs)
-    client = _CLIENTS.get(jobs)
-    if client is None or client.cluster is not cluster or client.status != "running":
-        client = _CLIENTS[jobs] = Client(cluster, set_as_default=False)
+    key = scheduler or jobs
+    cluster = None if scheduler else local_cluster(jobs)
+    client = _CLIENTS.get(key)
+    stale = (
+        client is None
+        or client.status != "running"
+        or (cluster is not None and client.cluster is not cluster)
+    )
+    if stale:
+        client = _CLIENTS[key] = Client(scheduler or cluster, set_as_default=False)
         client.sent = {}
-    return client, False
+        _close_at_exit()
+    return client
 
 
-def _send(client, blob):
-    """``blob`` scattered to every worker once per client (by its digest)."""
-    sent = getattr(client, "sent", {})
-    if blob["digest"] not in sent:
-        sent[blob["digest"]] = _scatter(client, blob)
-    return sent[blob["digest"]]
-
-
-def _scatter(client, value):
-    """``value`` on every worker, as one future keyed by its content: a dict scattered as it is
-    would become one future per entry, keyed by the entry's name, and the next study's values
-    of the same names would find the last study's data under them."""
-    return client.scatter([value], broadcast=True)[0]
+def _send(client, value, key):
+    """``value`` on every worker once per client: the future kept under ``key``. Scattering
+    the same content again per study would give a future of the same (content) key, and
+    dropping the last study's future could release the data the next study's tasks wait for
+    ("lost dependencies")."""
+    sent = client.sent
+    if key not in sent:
+        # One future keyed by its content: a dict scattered as it is would become one future
+        # per entry, keyed by the entry's name.
+        sent[key] = client.scatter([value], broadcast=True)[0]
+    return sent[key]
 
 
 def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
+    from dask.base import tokenize
     from distributed import as_completed
 
-    client, owned = _client(jobs, scheduler)
-    try:
-        # The FMUs and what every task shares travel once to each worker.
-        blob = _send(client, bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff")))
-        context = _scatter(client, {"nominal": nominal, "options": options})
-        # A batch is a pure function of its arguments: dask may retry one whose worker died.
-        workers = sum(client.nthreads().values()) or jobs
-        futures = [
-            client.submit(remote_batch, batch, blob, context, retries=2, pure=False)
-            for batch in batches(todo, workers)
-        ]
-        with client.as_current():  # as_completed finds its client as the current one
-            for future in as_completed(futures):
-                for record in future.result():
-                    done[record["label"]] = record
-                    out.write(record)
-                    bar.update()
-    finally:
-        if owned:
-            client.close()
+    client = _client(jobs, scheduler)
+    # The FMUs and what every task shares travel once to each worker.
+    blob = bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff"))
+    blob = _send(client, blob, blob["digest"])
+    shared = {"nominal": nominal, "options": options}
+    context = _send(client, shared, tokenize(shared))
+    # A batch is a pure function of its arguments: dask may retry one whose worker died.
+    workers = sum(client.nthreads().values()) or jobs
+    futures = [
+        client.submit(remote_batch, batch, blob, context, retries=2, pure=False)
+        for batch in batches(todo, workers)
+    ]
+    with client.as_current():  # as_completed finds its client as the current one
+        for future in as_completed(futures):
+            for record in future.result():
+                done[record["label"]] = record
+                out.write(record)
+                bar.update()
 
 
 def figures(records):
