@@ -139,16 +139,20 @@ def test_studies_of_both_platforms_share_one_local_cluster():
     # Issue 22: the cluster, its client and what it has sent stay for the process's next study;
     # the car's study after the differential drive's must run the car's FMUs (a dict scattered
     # as it is was keyed by its entries' names, so the second study found the first's files).
-    for platform in ("diff", "car"):
-        nominal = sensitivity.nominal_parameters(None, platform)
-        tasks = sensitivity.tasks_monte_carlo(3, 1, None, platform)
-        options = {"step": 1e-3, "stop_time": 0.2, "platform": platform}
-        serial = studies.run_tasks(tasks, nominal, options)
-        shared = studies.run_tasks(tasks, nominal, options, jobs=2)
-        assert {r["status"] for r in shared.values()} == {"ok"}, [r.get("error") for r in shared.values()]
-        assert _figures(shared) == _figures(serial)
-    # One bundle and one context per platform, each sent once.
-    assert len(studies._CLIENTS[2].sent) == 4
+    sent = []
+    for _ in range(2):
+        for platform in ("diff", "car"):
+            nominal = sensitivity.nominal_parameters(None, platform)
+            tasks = sensitivity.tasks_monte_carlo(3, 1, None, platform)
+            options = {"step": 1e-3, "stop_time": 0.2, "platform": platform}
+            serial = studies.run_tasks(tasks, nominal, options)
+            shared = studies.run_tasks(tasks, nominal, options, jobs=2)
+            assert {r["status"] for r in shared.values()} == {"ok"}, [r.get("error") for r in shared.values()]
+            assert _figures(shared) == _figures(serial)
+        sent.append(dict(studies._CLIENTS[2].sent))
+    # Each platform's bundle is among what the client sent, and the second round sent nothing.
+    assert {studies.bundle(platform=p)["digest"] for p in ("diff", "car")} <= set(sent[0])
+    assert sent[1] == sent[0]
 
 
 def test_many_short_studies_in_a_row_on_one_cluster():

@@ -184,9 +184,9 @@ def trajectory(md):
     }
 
 
-@parameters(MD)
-def plant(md):
-    """Columns of the plant FMU's default run (no torque: at rest at its start)."""
+def _at_rest(md, steering, rates):
+    """A plant's default run: at rest at its start (no torque), ``steering`` its extra angles
+    by name and ``rates`` its velocity outputs (all zero)."""
     p = _starts(md)
     t = times(md)
     x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
@@ -199,25 +199,19 @@ def plant(md):
         "x_F": x_f,
         "y_F": y_f,
         "phi": phi,
-        "theta_1": th1,
-        "theta_2": th2,
     }
-    zero = [
-        "x_E_dot",
-        "y_E_dot",
-        "x_F_dot",
-        "y_F_dot",
-        "phi_dot",
-        "theta_l_dot",
-        "theta_r_dot",
-        "theta_1_dot",
-        "theta_2_dot",
-        "kinetic_energy",
-        "constraint_residual",
-    ]
+    constant |= {name: p[start] for name, start in steering.items()}
+    constant |= {"theta_1": th1, "theta_2": th2}
+    zero = ["x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot", "phi_dot", *rates, "theta_1_dot", "theta_2_dot"]
     out = {n: np.full_like(t, v) for n, v in constant.items()}
-    out.update({n: np.zeros_like(t) for n in zero})
+    out.update({n: np.zeros_like(t) for n in [*zero, "kinetic_energy", "constraint_residual"]})
     return out
+
+
+@parameters(MD)
+def plant(md):
+    """Columns of the plant FMU's default run (no torque: at rest at its start)."""
+    return _at_rest(md, {}, ["theta_l_dot", "theta_r_dot"])
 
 
 @parameters(MD)
@@ -235,27 +229,7 @@ def controller(md):
 @parameters(MD)
 def car_plant(md):
     """Columns of the car plant FMU's default run (no torque: at rest at its start, spec §8)."""
-    p = _starts(md)
-    t = times(md)
-    x_f, y_f, phi = p["x_F_start"], p["y_F_start"], p["phi_start"]
-    th1, th2 = p["theta_1_start"], p["theta_2_start"]
-    ax, ay = arm_tip(th1, th2, p["l_1"], p["l_2"])
-    c, s = cos(phi), sin(phi)
-    constant = {
-        "x_E": x_f + c * ax - s * ay,
-        "y_E": y_f + s * ax + c * ay,
-        "x_F": x_f,
-        "y_F": y_f,
-        "phi": phi,
-        "gamma": p["gamma_start"],
-        "theta_1": th1,
-        "theta_2": th2,
-    }
-    zero = ["x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot", "phi_dot", "omega", "gamma_dot"]
-    zero += ["theta_1_dot", "theta_2_dot", "kinetic_energy", "constraint_residual"]
-    out = {n: np.full_like(t, v) for n, v in constant.items()}
-    out.update({n: np.zeros_like(t) for n in zero})
-    return out
+    return _at_rest(md, {"gamma": "gamma_start"}, ["omega", "gamma_dot"])
 
 
 @parameters(MD)

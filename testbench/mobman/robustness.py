@@ -84,20 +84,23 @@ def uniform_points(names, box, samples, seed):
     return [dict(zip(names, map(float, row), strict=True)) for row in draws]
 
 
-def label(errors):
-    """A run's label from its content: the same error set always gets the same label.
+def label(errors, context=""):
+    """A run's label from its content: the same error set (of the same ``context``: platform
+    and step) always gets the same label, another one another label.
 
     Parameters
     ----------
     errors : dict
         ``{name: relative error}``.
+    context : str
+        What else the run depends on.
 
     Returns
     -------
     str
     """
     key = ";".join(f"{name}={float(value)!r}" for name, value in sorted(errors.items()) if value != 0.0)
-    return "point " + hashlib.sha256(key.encode()).hexdigest()[:20]
+    return "point " + hashlib.sha256(f"{context}|{key}".encode()).hexdigest()[:20]
 
 
 class Evaluator:
@@ -119,19 +122,25 @@ class Evaluator:
         self, names, nominal, options, jobs=1, scheduler=None, output=None, progress=None, fmus=None
     ):
         self.names, self.nominal, self.options = tuple(names), nominal, options
-        self.jobs, self.scheduler, self.output, self.progress, self.fmus = (
-            jobs,
-            scheduler,
-            output,
-            progress,
-            fmus,
-        )
+        self.jobs, self.scheduler, self.output = jobs, scheduler, output
+        self.progress, self.fmus = progress, fmus
+        self.context = f"{options.get('platform', 'diff')} h={options.get('step', 1e-3)!r}"
         self.records = {r["label"]: r for r in read_output(output) if "label" in r} if output else {}
         self.runner = local_runner(fmus, options) if scheduler is None and jobs <= 1 else None
         self.runs = 0
 
     def full(self, errors):
-        """``errors`` with every estimate named (0 for those that do not vary)."""
+        """``errors`` with every estimate named (0 for those that do not vary).
+
+        Parameters
+        ----------
+        errors : dict
+            Relative errors of some estimates, by name.
+
+        Returns
+        -------
+        dict
+        """
         return {name: float(errors.get(name, 0.0)) for name in self.names}
 
     def run(self, points, progress=False):
@@ -147,10 +156,10 @@ class Evaluator:
         -------
         list of dict
         """
+        keys = [label(self.full(point), self.context) for point in points]
         tasks = {}
-        for point in points:
-            errors = self.full(point)
-            tasks.setdefault(label(errors), errors)
+        for key, point in zip(keys, points, strict=True):
+            tasks.setdefault(key, self.full(point))
         todo = [(key, errors) for key, errors in tasks.items() if key not in self.records]
         if todo:
             self.runs += len(todo)
@@ -167,7 +176,7 @@ class Evaluator:
                 runner=self.runner,
             )
             self.records.update(done)
-        return [self.records[label(self.full(point))] for point in points]
+        return [self.records[key] for key in keys]
 
     def close(self):
         """Frees this process's instances."""
