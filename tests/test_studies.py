@@ -256,6 +256,18 @@ def test_a_cluster_of_separate_processes_gives_the_serial_records(setup, serial,
     assert f"{address} (2 workers)" in scaling.format_throughput([study])
 
 
+def test_a_robustness_search_on_an_existing_cluster_equals_the_serial_one(cluster):
+    # Issue 23: a search asks for a few runs at a time; on an existing cluster it keeps one
+    # client for all of them (studies.hold) and closes it at the end (studies.release).
+    from mobman import robustness
+
+    address, _ = cluster
+    kw = {"varying": ("m_0", "r"), "samples": 4, "seed": 2, "with_margin": False, "progress": None}
+    remote = robustness.study(**kw, scheduler=address)
+    assert address not in studies._CLIENTS
+    assert remote["figures"] == robustness.study(**kw)["figures"]
+
+
 def test_output_keeps_runs_resumes_and_records_failures(setup, tmp_path):
     nominal, options, tasks = setup
     out = tmp_path / "study.jsonl"

@@ -36,7 +36,7 @@ from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus
 from mobman.scenario import parameter_error_set, parameter_names
 from mobman.sensitivity import exact_run, nominal_parameters
-from mobman.studies import FIGURES, local_runner, read_output, run_tasks
+from mobman.studies import FIGURES, hold, local_runner, read_output, release, run_tasks
 
 #: The paper's specification: the largest error after 1.5 s (m) and the error at 8 s (m).
 MAX_ERROR = 0.01
@@ -127,6 +127,8 @@ class Evaluator:
         self.context = f"{options.get('platform', 'diff')} h={options.get('step', 1e-3)!r}"
         self.records = {r["label"]: r for r in read_output(output) if "label" in r} if output else {}
         self.runner = local_runner(fmus, options) if scheduler is None and jobs <= 1 else None
+        if scheduler:
+            hold(scheduler)  # one connection for the search's many small batches
         self.runs = 0
 
     def full(self, errors):
@@ -179,9 +181,11 @@ class Evaluator:
         return [self.records[key] for key in keys]
 
     def close(self):
-        """Frees this process's instances."""
+        """Frees this process's instances, or the connection to the existing cluster."""
         if self.runner is not None:
             self.runner.close()
+        if self.scheduler:
+            release(self.scheduler)
 
 
 def figure_value(record, name):

@@ -528,25 +528,57 @@ def local_runner(fmus, options):
     )
 
 
-def _client(jobs, scheduler):
-    """The one client of this process for ``scheduler`` (an existing cluster's address) or for
-    its local cluster of ``jobs`` workers: kept, with what it has sent (a later study sends
-    neither the FMUs nor its context again), until the process ends (:func:`close_clusters`)."""
+def _new_client(target):
     from distributed import Client
 
-    key = scheduler or jobs
-    cluster = None if scheduler else local_cluster(jobs)
-    client = _CLIENTS.get(key)
-    stale = (
-        client is None
-        or client.status != "running"
-        or (cluster is not None and client.cluster is not cluster)
-    )
-    if stale:
-        client = _CLIENTS[key] = Client(scheduler or cluster, set_as_default=False)
-        client.sent = {}
-        _close_at_exit()
+    client = Client(target, set_as_default=False)
+    client.sent = {}
     return client
+
+
+def _client(jobs, scheduler):
+    """``(client, owned)``: for ``scheduler`` (an existing cluster's address) the client
+    :func:`hold` keeps, else a new one (``owned``: closed after the study); for a local
+    cluster of ``jobs`` workers the one client of this process, kept with the cluster. A kept
+    client keeps what it has sent: a later study sends neither the FMUs nor its context again."""
+    if scheduler:
+        client = _CLIENTS.get(scheduler)
+        if client is not None and client.status == "running":
+            return client, False
+        return _new_client(scheduler), True
+    cluster = local_cluster(jobs)
+    client = _CLIENTS.get(jobs)
+    if client is None or client.status != "running" or client.cluster is not cluster:
+        client = _CLIENTS[jobs] = _new_client(cluster)
+    return client, False
+
+
+def hold(scheduler):
+    """Keeps one client of the cluster at ``scheduler`` for this process's studies until
+    :func:`release` (a search that runs a few runs at a time, hundreds of times, connects once).
+
+    Parameters
+    ----------
+    scheduler : str
+        The cluster's address.
+    """
+    client = _CLIENTS.get(scheduler)
+    if client is None or client.status != "running":
+        _CLIENTS[scheduler] = _new_client(scheduler)
+        _close_at_exit()
+
+
+def release(scheduler):
+    """Closes the client :func:`hold` kept for ``scheduler``.
+
+    Parameters
+    ----------
+    scheduler : str
+        The cluster's address.
+    """
+    client = _CLIENTS.pop(scheduler, None)
+    if client is not None:
+        client.close(timeout=10)
 
 
 def _send(client, value, key):
@@ -566,24 +598,28 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
     from dask.base import tokenize
     from distributed import as_completed
 
-    client = _client(jobs, scheduler)
-    # The FMUs and what every task shares travel once to each worker.
-    blob = bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff"))
-    blob = _send(client, blob, blob["digest"])
-    shared = {"nominal": nominal, "options": options}
-    context = _send(client, shared, tokenize(shared))
-    # A batch is a pure function of its arguments: dask may retry one whose worker died.
-    workers = sum(client.nthreads().values()) or jobs
-    futures = [
-        client.submit(remote_batch, batch, blob, context, retries=2, pure=False)
-        for batch in batches(todo, workers)
-    ]
-    with client.as_current():  # as_completed finds its client as the current one
-        for future in as_completed(futures):
-            for record in future.result():
-                done[record["label"]] = record
-                out.write(record)
-                bar.update()
+    client, owned = _client(jobs, scheduler)
+    try:
+        # The FMUs and what every task shares travel once to each worker.
+        blob = bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff"))
+        blob = _send(client, blob, blob["digest"])
+        shared = {"nominal": nominal, "options": options}
+        context = _send(client, shared, tokenize(shared))
+        # A batch is a pure function of its arguments: dask may retry one whose worker died.
+        workers = sum(client.nthreads().values()) or jobs
+        futures = [
+            client.submit(remote_batch, batch, blob, context, retries=2, pure=False)
+            for batch in batches(todo, workers)
+        ]
+        with client.as_current():  # as_completed finds its client as the current one
+            for future in as_completed(futures):
+                for record in future.result():
+                    done[record["label"]] = record
+                    out.write(record)
+                    bar.update()
+    finally:
+        if owned:
+            client.close()
 
 
 def figures(records):

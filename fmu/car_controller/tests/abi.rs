@@ -7,7 +7,7 @@ use mobman_model::car_dynamics::CarParams;
 use mobman_testkit::Fmu;
 
 use mobman_testkit::specs::{
-    car_controller_values as values, CAR_CONTROLLER as SPEC, CAR_MEASUREMENT, CAR_REFERENCE,
+    car_controller_input_names, car_controller_values as values, CAR_CONTROLLER as SPEC,
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_car_controller::CarControllerFmu);
@@ -19,11 +19,7 @@ const OUTPUTS: [&str; 11] = [
 ];
 
 fn names() -> Vec<&'static str> {
-    CAR_MEASUREMENT
-        .iter()
-        .chain(CAR_REFERENCE.iter())
-        .copied()
-        .collect()
+    car_controller_input_names()
 }
 
 #[test]

@@ -13,28 +13,6 @@ use mobman_testkit::specs::{car_plant_inputs, CAR_PLANT as SPEC};
 mobman_testkit::conformance_tests!(SPEC, mobman_car_plant::CarPlant);
 mobman_testkit::conformance3_tests!(SPEC, mobman_car_plant::CarPlant);
 
-const OUTPUTS: [&str; 19] = [
-    "x_E",
-    "y_E",
-    "x_F",
-    "y_F",
-    "x_E_dot",
-    "y_E_dot",
-    "x_F_dot",
-    "y_F_dot",
-    "phi",
-    "gamma",
-    "theta_1",
-    "theta_2",
-    "phi_dot",
-    "omega",
-    "gamma_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-    "kinetic_energy",
-    "constraint_residual",
-];
-
 const STARTS: [&str; 6] = [
     "x_F_start",
     "y_F_start",
@@ -51,6 +29,9 @@ fn outputs_equal_the_model_crate_bit_for_bit() {
     i.initialize(&[]);
     let p = CarParams::default();
     let mut x = CarState::at_rest(Q6::from_column_slice(&i.reals(&STARTS)));
+    // Every output, in the model description's order (the table's): `CarOutputs::to_array`'s.
+    let outputs = fmu.names("output");
+    let outputs: Vec<&str> = outputs.iter().map(String::as_str).collect();
     for k in 0..1500 {
         let u = car_plant_inputs(k, 0);
         let names: Vec<&str> = u.iter().map(|(n, _)| *n).collect();
@@ -60,7 +41,7 @@ fn outputs_equal_the_model_crate_bit_for_bit() {
         let tau = V4::from_column_slice(&vals);
         x = car_plant::advance_held(&x, 1e-3, DEFAULT_MAX_STEP, &tau, &p).unwrap();
         let want = CarOutputs::new(&x, &p).to_array();
-        assert_eq!(i.reals(&OUTPUTS), want.to_vec(), "at step {k}");
+        assert_eq!(i.reals(&outputs), want.to_vec(), "at step {k}");
     }
     // The motion is real: the platform moved and the fork turned.
     let o = CarOutputs::new(&x, &p);

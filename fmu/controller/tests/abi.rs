@@ -6,7 +6,7 @@ use mobman_model::{Controller, Measurement, Params, Reference, V4};
 use mobman_testkit::Fmu;
 
 use mobman_testkit::specs::{
-    controller_values as values, CONTROLLER as SPEC, MEASUREMENT, REFERENCE,
+    controller_input_names, controller_values as values, CONTROLLER as SPEC,
 };
 
 mobman_testkit::conformance_tests!(SPEC, mobman_controller::ControllerFmu);
@@ -37,11 +37,7 @@ fn torques_answer_the_inputs_of_the_same_point_and_equal_the_control_law() {
     let set: Vec<(&str, f64)> = Params::NAMES.iter().copied().zip(est.to_array()).collect();
     i.initialize(&set);
     let c = Controller::new(est);
-    let names: Vec<&str> = MEASUREMENT
-        .iter()
-        .chain(REFERENCE.iter())
-        .copied()
-        .collect();
+    let names = controller_input_names();
     for k in 0..100 {
         let v = values(k, 0);
         // Inputs set at t_k, outputs read at t_k: no step in between (direct feedthrough).
@@ -68,11 +64,7 @@ fn near_the_singularity_the_torques_stay_finite_and_one_warning_is_logged() {
     let i = fmu.instantiate("singular");
     i.initialize(&[]);
     i.take_messages();
-    let names: Vec<&str> = MEASUREMENT
-        .iter()
-        .chain(REFERENCE.iter())
-        .copied()
-        .collect();
+    let names = controller_input_names();
     for (k, th2) in [0.0, 1e-9, -1e-3].into_iter().enumerate() {
         let mut v = values(k, 0);
         v[10] = th2;

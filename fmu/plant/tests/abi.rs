@@ -24,26 +24,9 @@ fn outputs_equal_the_model_crate() {
         "theta_2_start",
     ]);
     let mut x = PlantState::at_rest(Q::from_column_slice(&start));
-    let names = [
-        "x_E",
-        "y_E",
-        "x_F",
-        "y_F",
-        "x_E_dot",
-        "y_E_dot",
-        "x_F_dot",
-        "y_F_dot",
-        "phi",
-        "theta_1",
-        "theta_2",
-        "phi_dot",
-        "theta_l_dot",
-        "theta_r_dot",
-        "theta_1_dot",
-        "theta_2_dot",
-        "kinetic_energy",
-        "constraint_residual",
-    ];
+    // Every output, in the model description's order (the table's): the order `want` is built in.
+    let outputs = fmu.names("output");
+    let names: Vec<&str> = outputs.iter().map(String::as_str).collect();
     let mut worst = 0.0f64;
     for k in 0..2000 {
         let u = torques(k, 0);

@@ -5,6 +5,20 @@ use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
 use std::ptr::{null, null_mut};
 
+/// `#[test] fn check() { $crate::module::check(&spec) }` for each check named: one test
+/// function per check of a module that takes the FMU's [`Spec`].
+#[macro_export]
+macro_rules! spec_tests {
+    ($module:ident, $spec:expr; $($check:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $check() {
+                $crate::$module::$check(&$spec);
+            }
+        )*
+    };
+}
+
 /// The generic checks as `#[test]` functions of the calling test crate:
 /// `conformance_tests!(SPEC, mobman_plant::Plant);`
 #[macro_export]
@@ -15,35 +29,10 @@ macro_rules! conformance_tests {
             $crate::conformance::model_description_is_checked_in::<$model>();
         }
 
-        #[test]
-        fn state_machine() {
-            $crate::conformance::state_machine(&$spec);
-        }
-
-        #[test]
-        fn bad_input() {
-            $crate::conformance::bad_input(&$spec);
-        }
-
-        #[test]
-        fn independent_instances() {
-            $crate::conformance::independent_instances(&$spec);
-        }
-
-        #[test]
-        fn state_and_reset() {
-            $crate::conformance::state_and_reset(&$spec);
-        }
-
-        #[test]
-        fn every_call_returns_in_bounded_time() {
-            $crate::conformance::every_call_returns_in_bounded_time(&$spec);
-        }
-
-        #[test]
-        fn instances_on_threads_and_a_thousand_at_once() {
-            $crate::conformance::instances_on_threads_and_a_thousand_at_once(&$spec);
-        }
+        $crate::spec_tests!(conformance, $spec; state_machine, bad_input, independent_instances,
+            state_and_reset, every_call_returns_in_bounded_time,
+            instances_on_threads_and_a_thousand_at_once, declared_ranges_are_enforced,
+            serialized_states_are_checked);
 
         /// Issue 14: `MOBMAN_FUZZ_CASES` random call sequences (default 3000).
         #[test]
@@ -58,16 +47,6 @@ macro_rules! conformance_tests {
                 Ok(c) => println!("{}: no violation in {c:?}", $spec.id),
                 Err(e) => panic!("{e}"),
             }
-        }
-
-        #[test]
-        fn declared_ranges_are_enforced() {
-            $crate::conformance::declared_ranges_are_enforced(&$spec);
-        }
-
-        #[test]
-        fn serialized_states_are_checked() {
-            $crate::conformance::serialized_states_are_checked(&$spec);
         }
     };
 }

@@ -21,30 +21,9 @@ macro_rules! conformance3_tests {
                 $crate::conformance3::model_description_is_checked_in::<$model>();
             }
 
-            #[test]
-            fn state_machine() {
-                $crate::conformance3::state_machine(&$spec);
-            }
-
-            #[test]
-            fn instantiation_and_bad_input() {
-                $crate::conformance3::instantiation_and_bad_input(&$spec);
-            }
-
-            #[test]
-            fn states_continue_bit_for_bit() {
-                $crate::conformance3::states_continue_bit_for_bit(&$spec);
-            }
-
-            #[test]
-            fn interleaved_instances_equal_the_fmi2_edition() {
-                $crate::conformance3::interleaved_instances_equal_the_fmi2_edition(&$spec);
-            }
-
-            #[test]
-            fn variable_dependencies_are_the_xml_ones() {
-                $crate::conformance3::variable_dependencies_are_the_xml_ones(&$spec);
-            }
+            $crate::spec_tests!(conformance3, $spec; state_machine, instantiation_and_bad_input,
+                states_continue_bit_for_bit, interleaved_instances_equal_the_fmi2_edition,
+                variable_dependencies_are_the_xml_ones);
         }
     };
 }

@@ -76,13 +76,13 @@ pub const REFERENCE: [&str; 12] = [
     "y_F_ddot_d",
 ];
 
-/// A measurement and a reference that change with `k` (the theta_2 entry stays off the
-/// singularity).
-pub fn controller_values(k: usize, which: usize) -> Vec<f64> {
+/// `n` inputs that change with step `k` of instance `which`; entry `elbow` (`theta_2`) stays
+/// off the arm's singularity.
+fn moving_values(k: usize, which: usize, n: usize, elbow: usize) -> Vec<f64> {
     let t = k as f64 * 1e-3 + which as f64;
-    (0..27)
+    (0..n)
         .map(|i| {
-            if i == 10 {
+            if i == elbow {
                 -0.6 + 0.1 * t.sin()
             } else {
                 0.3 * (t + i as f64).sin()
@@ -91,11 +91,30 @@ pub fn controller_values(k: usize, which: usize) -> Vec<f64> {
         .collect()
 }
 
-pub fn controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
-    MEASUREMENT
+/// The controller's inputs: [`MEASUREMENT`] then [`REFERENCE`] (the order of
+/// [`controller_values`]).
+pub fn controller_input_names() -> Vec<&'static str> {
+    MEASUREMENT.iter().chain(&REFERENCE).copied().collect()
+}
+
+/// The car controller's inputs: [`CAR_MEASUREMENT`] then [`CAR_REFERENCE`].
+pub fn car_controller_input_names() -> Vec<&'static str> {
+    CAR_MEASUREMENT
         .iter()
-        .chain(REFERENCE.iter())
+        .chain(&CAR_REFERENCE)
         .copied()
+        .collect()
+}
+
+/// A measurement and a reference that change with `k` (the theta_2 entry stays off the
+/// singularity).
+pub fn controller_values(k: usize, which: usize) -> Vec<f64> {
+    moving_values(k, which, 27, 10)
+}
+
+pub fn controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
+    controller_input_names()
+        .into_iter()
         .zip(controller_values(k, which))
         .collect()
 }
@@ -188,23 +207,12 @@ pub const CAR_REFERENCE: [&str; 15] = [
 
 /// A measurement and a reference that change with `k` (`theta_2`, entry 11, off the singularity).
 pub fn car_controller_values(k: usize, which: usize) -> Vec<f64> {
-    let t = k as f64 * 1e-3 + which as f64;
-    (0..32)
-        .map(|i| {
-            if i == 11 {
-                -0.6 + 0.1 * t.sin()
-            } else {
-                0.3 * (t + i as f64).sin()
-            }
-        })
-        .collect()
+    moving_values(k, which, 32, 11)
 }
 
 pub fn car_controller_inputs(k: usize, which: usize) -> Vec<(&'static str, f64)> {
-    CAR_MEASUREMENT
-        .iter()
-        .chain(CAR_REFERENCE.iter())
-        .copied()
+    car_controller_input_names()
+        .into_iter()
         .zip(car_controller_values(k, which))
         .collect()
 }
