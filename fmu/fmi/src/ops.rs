@@ -626,6 +626,9 @@ pub fn set_time<M: Model>(inst: &mut Instance<M>, time: f64) -> Result {
             format!("time = {time} is not finite"),
         ));
     }
+    // Not refused past a defined stop time (as the standards' words on stopTime would ask):
+    // integrators such as fmpy's CVode step past the end internally and call this there, and
+    // refusing it makes their Model Exchange runs fail just before the end.
     inst.core.time = time;
     inst.core.stale = true;
     Ok(())

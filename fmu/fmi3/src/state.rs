@@ -147,7 +147,8 @@ const fn allowed_states(call: Call) -> u16 {
         CompletedIntegratorStep | SetContinuousStates => mask(&[ContinuousTimeMode]),
         SetTime => mask(&[EventMode, ContinuousTimeMode]),
         GetContinuousStateDerivatives | GetEventIndicators | GetContinuousStates => ME_READABLE,
-        GetNominalsOfContinuousStates => ME_READABLE | Instantiated.bit(),
+        // FMI 3.0 allows it from Initialization Mode on (FMI 2.0 also in Instantiated).
+        GetNominalsOfContinuousStates => ME_READABLE,
         GetNumberOfEventIndicators | GetNumberOfContinuousStates => ANY_BUT_FATAL,
         // Only after Event Mode, which Co-Simulation never enters here.
         EnterStepMode => mask(&[EventMode]),

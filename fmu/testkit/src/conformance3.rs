@@ -581,7 +581,21 @@ pub fn model_exchange_equals_the_fmi2_edition(spec: &Spec, n_states: usize) {
     let mut n = 0;
     let count = unsafe { (fmu.api.get_number_of_continuous_states)(i.c, &mut n) };
     assert_eq!((count, n), (fmi3OK, n_states));
-    assert_eq!(i.enter_init(None), fmi3OK);
+    // Issue 24: FMI 3.0 allows the nominals from Initialization Mode on, not in Instantiated.
+    let mut nominals = vec![f64::NAN; n];
+    let nominals_now = |nominals: &mut Vec<f64>| unsafe {
+        (fmu.api.get_nominals_of_continuous_states)(i.c, nominals.as_mut_ptr(), n)
+    };
+    assert_eq!(nominals_now(&mut nominals), fmi3Error);
+    assert!(
+        i.log_text().contains("is not allowed in state"),
+        "{}",
+        i.log_text()
+    );
+    const STOP: f64 = 1.0;
+    assert_eq!(i.enter_init(Some(STOP)), fmi3OK);
+    assert_eq!(nominals_now(&mut nominals), fmi3OK);
+    assert!(nominals.iter().all(|&x| x > 0.0), "{nominals:?}");
     assert_eq!(i.exit_init(), fmi3OK, "{}", i.log_text());
     // Event Mode: the event iteration ends at once (no discrete states, no time events).
     let (mut b, mut t) = ([true; 5], 1.0);
@@ -596,6 +610,9 @@ pub fn model_exchange_equals_the_fmi2_edition(spec: &Spec, n_states: usize) {
     );
     assert!(i.log_text().contains("fmi3DoStep"));
     assert_eq!(unsafe { (fmu.api.enter_continuous_time_mode)(i.c) }, fmi3OK);
+    // With a stop time, time may pass it: integrators evaluate past the end (see ops::set_time).
+    assert_eq!(unsafe { (fmu.api.set_time)(i.c, STOP + 1e-3) }, fmi3OK);
+    assert_eq!(unsafe { (fmu.api.set_time)(i.c, 0.0) }, fmi3OK);
 
     let mut x = vec![0.0; n];
     let s = unsafe { (fmu.api.get_continuous_states)(i.c, x.as_mut_ptr(), n) };

@@ -84,6 +84,8 @@ api3! {
     get_continuous_states: b"fmi3GetContinuousStates" => fn(Inst, *mut f64, usize) -> fmi3Status;
     get_continuous_state_derivatives: b"fmi3GetContinuousStateDerivatives" => fn(Inst, *mut f64, usize) -> fmi3Status;
     get_number_of_continuous_states: b"fmi3GetNumberOfContinuousStates" => fn(Inst, *mut usize) -> fmi3Status;
+    get_nominals_of_continuous_states: b"fmi3GetNominalsOfContinuousStates" => fn(Inst, *mut f64, usize) -> fmi3Status;
+    set_time: b"fmi3SetTime" => fn(Inst, f64) -> fmi3Status;
     enter_step_mode: b"fmi3EnterStepMode" => fn(Inst) -> fmi3Status;
     get_output_derivatives: b"fmi3GetOutputDerivatives" => fn(Inst, Vr, usize, *const i32, *mut f64, usize) -> fmi3Status;
     do_step: b"fmi3DoStep" => fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> fmi3Status;
