@@ -41,6 +41,15 @@ from mobman.studies import FIGURES, hold, local_runner, read_output, release, ru
 #: The paper's specification: the largest error after 1.5 s (m) and the error at 8 s (m).
 MAX_ERROR = 0.01
 END_ERROR = 1e-5
+#: The arguments every search takes (appended to each one's Parameters).
+SEARCH = """\
+evaluator : Evaluator
+    The runs.
+names : sequence of str
+    The estimates that vary.
+box : float
+    The half-width of the box (relative: 0.05 is ±5 %).
+"""
 #: The criteria, by the figure each bounds.
 CRITERIA = {"max_error_after_1_5_s": "max_error", "error_at_end": "end_error"}
 
@@ -272,16 +281,13 @@ def _top(points, values, count):
     return [points[i] for i in order[:count]]
 
 
+@parameters(SEARCH)
 def search(evaluator, names, box, objective, starts=3, extra=(), progress=False):
     """The largest ``objective`` over the box: every vertex, then :func:`_ascend` from the
     ``starts`` worst vertices and from each error set of ``extra``.
 
     Parameters
     ----------
-    evaluator : Evaluator
-    names : sequence of str
-        The estimates that vary.
-    box : float
     objective : callable
         ``record -> float``, to be made as large as possible.
     starts : int
@@ -324,15 +330,12 @@ def _json_number(value):
     return float(value) if np.isfinite(value) else None
 
 
+@parameters(SEARCH)
 def worst_case(evaluator, names, box, samples, seed, starts=3, seconds=None):
     """Each figure's worst case over the box and the largest of ``samples`` uniform points.
 
     Parameters
     ----------
-    evaluator : Evaluator
-    names : sequence of str
-        The estimates that vary.
-    box : float
     samples : int
         Uniform random points (the Monte Carlo comparison).
     seed : int
