@@ -144,26 +144,25 @@ def _write_junit(path, suite, cases):
 
 
 def _cmd_robustness(args):
-    from mobman import figures, robustness
+    from mobman import robustness
 
     prefix = "car_" if args.platform == "car" else ""
-    stored = robustness.load_baseline(args.baseline, args.platform)["settings"] if args.check else None
+    stored = robustness.load_baseline(args.baseline, args.platform) if args.check else None
     given = {"box": args.box, "samples": args.samples, "seed": args.seed, "max_error": args.max_error}
     given |= {"end_error": args.end_error, "tolerance": args.tolerance, "varying": args.vary}
     given["with_margin"] = False if args.no_margin else None
-    chosen = robustness.settings(given, stored)
+    chosen = robustness.settings(given, stored and stored["settings"])
     run = {"jobs": args.jobs, "scheduler": args.scheduler, "output": args.output, "fmus": args.fmus}
     result = robustness.study(args.platform, **chosen, **run, step=args.step)
     print(robustness.format_study(result))
-    traces = robustness.trajectories(result, args.fmus, step=args.step)
-    _wrote(figures.fig_robustness(result, traces, Path(args.out) / f"{prefix}robustness.png"))
+    _wrote(robustness.plot(result, args.out, args.fmus, args.step))
     _write_json(result, Path(args.out) / f"{prefix}robustness.json", args.json)
     if args.update_baseline:
         robustness.write_baseline(result, args.baseline)
         print(f"updated {args.baseline}")
     if not args.check:
         return 0
-    cases = robustness.checks(result, robustness.load_baseline(args.baseline, args.platform))
+    cases = robustness.checks(result, stored)
     failed = [c for c in cases if c.failure]
     print("\n".join(f"failed: {c.name}: {c.failure}" for c in failed))
     print(

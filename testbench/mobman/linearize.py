@@ -621,14 +621,14 @@ def frozen_time(fmus=None, platform="diff", controller_parameters=None, times=FR
     motion = ClosedLoop(fmus=fmus, parameters={"controller": params}, platform=platform).run(max(times))
     clock = _Reference(lin.paths, lin.reference, platform)
     step, out = motion.time[1] - motion.time[0], []
+    rows_m = [lin.p_out.index(n) for n in lin.measurement]
     try:
         for t in times:
             x = np.array([motion[f"plant.{n}"][round(t / step)] for n in lin.states])
-            ref = clock.at(t)
-            flow = _stage(lin, x, ref)[0]
-            cl = lin.closed_loop(x, ref)
-            z = _error_map(lin, cl.C, x)
-            a_z = (_error_map_rate(lin, x, flow) + z @ cl.A) @ np.linalg.pinv(z)
+            flow, a, b, c, _, k_m = _stage(lin, x, clock.at(t))
+            z = _error_map(lin, c, x)
+            a_cl = a + b @ k_m @ c[rows_m, :]  # as Linearizer.closed_loop
+            a_z = (_error_map_rate(lin, x, flow) + z @ a_cl) @ np.linalg.pinv(z)
             eig = np.sort_complex(np.linalg.eigvals(a_z))
             out.append({"t": float(t), "eigenvalues": eig, "max_real": float(np.max(eig.real))})
     finally:

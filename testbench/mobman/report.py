@@ -363,7 +363,7 @@ def _robustness_part(setup, studies, out, stage):
     """The robustness studies' checks and sections: the worst case against the specification,
     the worst-case trajectories beside the paper's set and the Monte Carlo envelope, the margin
     and the frozen-time eigenvalues."""
-    from mobman import figures, robustness
+    from mobman import robustness
 
     if not studies:
         how = (
@@ -375,9 +375,7 @@ def _robustness_part(setup, studies, out, stage):
     for result in studies:
         platform = result["platform"]
         stage(f"the robustness study's worst cases ({platform})")
-        traces = robustness.trajectories(result, setup.fmus, step=setup.step)
-        prefix = "car_" if platform == "car" else ""
-        image = figures.fig_robustness(result, traces, Path(out) / f"{prefix}robustness.png")
+        image = robustness.plot(result, out, setup.fmus, setup.step)
         for case in robustness.checks(result):
             checks.append(
                 Check(

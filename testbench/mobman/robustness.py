@@ -24,6 +24,7 @@ again.
 """
 
 import hashlib
+import inspect
 import itertools
 import json
 import sys
@@ -35,7 +36,7 @@ import numpy as np
 from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus
 from mobman.scenario import parameter_error_set, parameter_names
-from mobman.sensitivity import exact_run, nominal_parameters
+from mobman.sensitivity import BASELINE, band, exact_run, nominal_parameters
 from mobman.studies import FIGURES, hold, local_runner, read_output, release, run_tasks
 
 #: The paper's specification: the largest error after 1.5 s (m) and the error at 8 s (m).
@@ -252,7 +253,7 @@ def _ascend(evaluator, objective, start, names, box, maxiter=8):
     def fun(x):
         x = np.clip(x, -box, box)
         steps = np.where(x + h <= box, h, -h)
-        points = [x] + [x + np.eye(len(x))[i] * steps[i] for i in range(len(x))]
+        points = [x, *(x + np.diag(steps))]  # the point, then one step along each axis
         values = [objective(r) for r in evaluator.run([dict(zip(names, p, strict=True)) for p in points])]
         for p, v in zip(points, values, strict=True):
             if v > best[0]:
@@ -535,8 +536,8 @@ def study(
     Returns
     -------
     dict
-        ``platform``, ``box``, ``figures`` (:func:`worst_case`), ``margin`` (:func:`margin`,
-        without ``searches`` when not asked: None), ``frozen_time`` (per time ``t``,
+        ``platform``, ``box``, ``figures`` (:func:`worst_case`), ``margin`` (:func:`margin`;
+        None without ``with_margin``), ``frozen_time`` (per time ``t``,
         ``max_real`` with the worst estimate of the largest error, ``exact_max_real`` with the
         exact estimates, ``design_max_real``), ``exact``, ``varying``, ``runs`` and ``seconds``
         of each part.
@@ -552,9 +553,8 @@ def study(
             f"no estimate named {', '.join(unknown)} on the {platform} platform (it has {', '.join(names)})"
         )
     samples = 2 ** len(varying) if samples is None else samples
-    require_fmi2(
-        fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
-    )  # the frozen-time part
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
+    require_fmi2(paths)  # the frozen-time part linearizes the FMI 2.0 editions
     exact_figs, torques = exact_run(fmus, step, platform)
     nominal = nominal_parameters(fmus, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
@@ -584,7 +584,7 @@ def study(
     worst = figures[FIGURES[0]]["worst"]["errors"]
     along = frozen_time(fmus, platform, parameter_error_set(nominal, worst))
     exact_along = frozen_time(fmus, platform, {})
-    k_p, k_v = default_gains(fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform))
+    k_p, k_v = default_gains(paths)
     design = float(np.max(np.roots([1.0, k_v, k_p]).real))
     seconds["frozen_time"] = time.perf_counter() - clock
     return {
@@ -617,18 +617,9 @@ def study(
 
 #: What a study's result depends on besides the FMUs: a check compares only like with like.
 SETTINGS = ("box", "varying", "samples", "seed", "max_error", "end_error", "tolerance", "with_margin")
-#: The defaults of :func:`study` (``varying`` None: every estimate; ``samples`` None: as many as
-#: the vertices).
-DEFAULTS = {
-    "box": 0.05,
-    "varying": None,
-    "samples": None,
-    "seed": 1,
-    "max_error": MAX_ERROR,
-    "end_error": END_ERROR,
-    "tolerance": 1e-3,
-    "with_margin": True,
-}
+#: The defaults of :func:`study`'s settings (``varying`` None: every estimate; ``samples`` None:
+#: as many as the vertices).
+DEFAULTS = {key: inspect.signature(study).parameters[key].default for key in SETTINGS}
 #: The bands of ``--check``, with why they are this wide.
 BANDS = {
     "relative": 1e-3,
@@ -709,8 +700,6 @@ def load_baseline(path=None, platform="diff"):
     -------
     dict
     """
-    from mobman.sensitivity import BASELINE
-
     doc = json.loads(Path(path or BASELINE).read_text())
     stored = doc.get("robustness", {}).get(platform)
     if stored is None:
@@ -791,14 +780,15 @@ def checks(result, stored=None):
         values["margin/rho"] = result["margin"]["rho"] if result["margin"] else None
         refs["margin/rho"] = stored["rho"]
     for key, ref in refs.items():
-        value, band = values.get(key), bands["absolute"] + bands["relative"] * abs(ref or 0.0)
+        value = values.get(key)
         if value is None or ref is None:
             why = None if value == ref else f"{value!r} where the baseline has {ref!r}"
         else:
+            width = band(ref, bands)
             why = (
                 None
-                if abs(value - ref) <= band
-                else f"{value!r} is outside {ref!r} +- {band:.3g} (the baseline's band)"
+                if abs(value - ref) <= width
+                else f"{value!r} is outside {ref!r} +- {width:.3g} (the baseline's band)"
             )
         cases.append(Case(key, group, why))
     return cases
@@ -918,3 +908,28 @@ def trajectories(result, fmus=None, samples=30, step=1e-3):
     finally:
         runner.close()
     return out
+
+
+@parameters(FMUS)
+def plot(result, out, fmus=None, step=1e-3):
+    """:func:`trajectories` of ``result`` drawn with the frozen-time real parts
+    (:func:`mobman.figures.fig_robustness`) into ``out/robustness.png`` (``car_robustness.png``
+    for the car).
+
+    Parameters
+    ----------
+    result : dict
+        A :func:`study` result.
+    out : path-like
+        The folder.
+    step : float
+        Communication step (s).
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    from mobman.figures import fig_robustness
+
+    name = "car_robustness.png" if result["platform"] == "car" else "robustness.png"
+    return fig_robustness(result, trajectories(result, fmus, step=step), Path(out) / name)

@@ -315,8 +315,25 @@ DEFAULT_TOLERANCES = {
 }
 
 
+def band(ref, tolerances):
+    """The half-width of a figure's band around its baseline value ``ref``.
+
+    Parameters
+    ----------
+    ref : float
+        The baseline value.
+    tolerances : dict
+        ``relative`` and ``absolute`` (as :data:`DEFAULT_TOLERANCES`).
+
+    Returns
+    -------
+    float
+    """
+    return tolerances["absolute"] + tolerances["relative"] * abs(ref)
+
+
 def checks(figures, baseline):
-    """Every figure the baseline holds, against its band.
+    """Every figure the baseline holds, against its band (:func:`band`).
 
     Parameters
     ----------
@@ -328,22 +345,22 @@ def checks(figures, baseline):
     Returns
     -------
     list of tuple
-        ``(path, value, baseline value, within)``; ``value`` is None for a figure the study
-        did not make.
+        ``(path, value, baseline value, band, within)``; ``value`` is None for a figure the
+        study did not make.
     """
     tol = baseline["tolerances"]
-    rel, ab = tol["relative"], tol["absolute"]
     out = []
 
     def walk(cur, ref, path):
         if isinstance(ref, dict):
             for k, v in ref.items():
                 if k not in cur:
-                    out.append((f"{path}/{k}", None, v, False))
+                    out.append((f"{path}/{k}", None, v, None, False))
                 else:
                     walk(cur[k], v, f"{path}/{k}")
         elif isinstance(ref, (int, float)) and not isinstance(ref, bool):
-            out.append((path, cur, ref, abs(cur - ref) <= ab + rel * abs(ref)))
+            width = band(ref, tol)
+            out.append((path, cur, ref, width, abs(cur - ref) <= width))
 
     walk(figures, baseline["figures"], "")
     return out
@@ -361,7 +378,7 @@ def compare(figures, baseline):
     -------
     list of tuple
     """
-    return [(path, value, ref) for path, value, ref, within in checks(figures, baseline) if not within]
+    return [(path, value, ref) for path, value, ref, _, within in checks(figures, baseline) if not within]
 
 
 def format_study(figures):
@@ -515,14 +532,12 @@ def junit_cases(method, figures, stored, platform="diff"):
             )
             for output, name, key, value, ref, band, within in gs.checks(figures, stored)
         ]
-    tol = stored["tolerances"]
     cases = []
-    for path, value, ref, within in checks(figures, stored):
-        band = tol["absolute"] + tol["relative"] * abs(ref)
+    for path, value, ref, width, within in checks(figures, stored):
         why = (
             "the study made no such figure"
             if value is None
-            else f"{value!r} is outside {ref!r} +- {band:.3g}"
+            else f"{value!r} is outside {ref!r} +- {width:.3g}"
         )
         cases.append(Case(path.lstrip("/"), group, None if within else why + " (the baseline's band)"))
     return cases

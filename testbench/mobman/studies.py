@@ -18,6 +18,7 @@ figures bit for bit, because a run depends only on its task: the instances are r
 """
 
 import atexit
+import functools
 import hashlib
 import json
 import logging
@@ -218,6 +219,23 @@ def bundle(fmus=None, fmi_version=2, platform="diff"):
     return {"digest": digest.hexdigest(), "files": files, "platform": platform}
 
 
+#: Bundles this process has read, by their files' paths, sizes and modification times (a few
+#: at most): a search's hundreds of small studies read and hash the FMUs once.
+_BUNDLES = {}
+
+
+def _bundle_once(fmus, fmi_version, platform):
+    """:func:`bundle`, read again only when one of its files changed."""
+    paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version, platform)
+    files = [Path(paths[role]) for role in ROLES] + [Path(paths["plant"]).with_name(SCENARIO_FILE)]
+    key = (platform, *((str(f.resolve()), f.stat().st_mtime_ns, f.stat().st_size) for f in files))
+    if key not in _BUNDLES:
+        if len(_BUNDLES) >= 4:
+            _BUNDLES.clear()
+        _BUNDLES[key] = bundle(paths, fmi_version, platform)
+    return _BUNDLES[key]
+
+
 #: This process's runners, by (bundle digest, step): a dask worker keeps them between tasks.
 _RUNNERS = {}
 
@@ -413,13 +431,10 @@ def local_cluster(jobs):
     return cluster
 
 
+@functools.cache
 def _close_at_exit():
-    if not _CLOSING:
-        _CLOSING.append(atexit.register(close_clusters))
-
-
-#: Whether :func:`close_clusters` is registered to run when the process ends.
-_CLOSING = []
+    """Registers :func:`close_clusters` to run when the process ends (once)."""
+    atexit.register(close_clusters)
 
 
 def close_clusters():
@@ -601,7 +616,7 @@ def _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar):
     client, owned = _client(jobs, scheduler)
     try:
         # The FMUs and what every task shares travel once to each worker.
-        blob = bundle(fmus, options.get("fmi_version", 2), options.get("platform", "diff"))
+        blob = _bundle_once(fmus, options.get("fmi_version", 2), options.get("platform", "diff"))
         blob = _send(client, blob, blob["digest"])
         shared = {"nominal": nominal, "options": options}
         context = _send(client, shared, tokenize(shared))
