@@ -4,11 +4,10 @@
 //! role of `mobman_fmu_common::controller`. Direct feedthrough: the torques answer the inputs set
 //! at the same communication point.
 
-use mobman_fmi::{variables, Deps, Result, Values, Variable};
+use mobman_fmi::Deps;
 use mobman_fmu_common::rows;
-use mobman_fmu_common::{car_params, car_table, N_CAR_PARAMS};
+use mobman_fmu_common::{car_table, N_CAR_PARAMS};
 use mobman_model::car_control::{CarController, D_LOOK_DEFAULT};
-use mobman_model::controller::GAIN_RANGE;
 use mobman_model::params::LENGTH_RANGE;
 
 /// Number of inputs: the car plant's 17 measured outputs, 12 reference rows, 3 of `beta_d`.
@@ -53,47 +52,33 @@ const P_INITIAL: &[u32] = &[
     BETA[2],
 ];
 
-variables! {
-    pub enum Vr = N_CAR_PARAMS, pub const ROWS {
-        k_p = bounded_parameter(36.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s2", "Position gain, K_p = k_p I"),
-        k_v = bounded_parameter(12.0, GAIN_RANGE.0, GAIN_RANGE.1, "1/s", "Velocity gain, K_v = k_v I"),
+mobman_fmu_common::arm_controller! {
+    CarControllerFmu over CarController { d_look }, table N_CAR_PARAMS => car_table,
+    info "mobman_car_controller", "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
+    "tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
+    readme include_str!("../README.md");
+    parameters {
         d_look = bounded_parameter(D_LOOK_DEFAULT, LENGTH_RANGE.0, LENGTH_RANGE.1, "m", "Look-ahead distance: P = F + d_look (cos beta, sin beta), ahead of the front wheel (> 0)"),
-        x_E = input(0.0, "m", "Measured end effector x"),
-        y_E = input(0.0, "m", "Measured end effector y"),
-        x_F = input(0.0, "m", "Measured arm base (front wheel) x"),
-        y_F = input(0.0, "m", "Measured arm base (front wheel) y"),
-        x_E_dot = input(0.0, "m/s", "Measured end effector x velocity"),
-        y_E_dot = input(0.0, "m/s", "Measured end effector y velocity"),
-        x_F_dot = input(0.0, "m/s", "Measured arm base x velocity"),
-        y_F_dot = input(0.0, "m/s", "Measured arm base y velocity"),
-        phi = input(0.0, "rad", "Measured platform heading"),
+    }
+    base { "Measured arm base (front wheel) x", "Measured arm base (front wheel) y" }
+    pose {
         gamma = input(0.0, "rad", "Measured steering angle"),
-        theta_1 = input(0.0, "rad", "Measured shoulder angle"),
-        theta_2 = input(-0.5, "rad", "Measured elbow angle"),
+    }
+    rates {
         phi_dot = input(0.0, "rad/s", "Measured platform rotation rate"),
         omega = input(0.0, "rad/s", "Measured front-wheel rate"),
         gamma_dot = input(0.0, "rad/s", "Measured steering rate"),
-        theta_1_dot = input(0.0, "rad/s", "Measured shoulder rate"),
-        theta_2_dot = input(0.0, "rad/s", "Measured elbow rate"),
-        x_E_d = input(0.0, "m", "Desired end effector x"),
-        y_E_d = input(0.0, "m", "Desired end effector y"),
-        x_F_d = input(0.0, "m", "Desired arm base x"),
-        y_F_d = input(0.0, "m", "Desired arm base y"),
-        x_E_dot_d = input(0.0, "m/s", "Desired end effector x velocity"),
-        y_E_dot_d = input(0.0, "m/s", "Desired end effector y velocity"),
-        x_F_dot_d = input(0.0, "m/s", "Desired arm base x velocity"),
-        y_F_dot_d = input(0.0, "m/s", "Desired arm base y velocity"),
-        x_E_ddot_d = input(0.0, "m/s2", "Desired end effector x acceleration"),
-        y_E_ddot_d = input(0.0, "m/s2", "Desired end effector y acceleration"),
-        x_F_ddot_d = input(0.0, "m/s2", "Desired arm base x acceleration"),
-        y_F_ddot_d = input(0.0, "m/s2", "Desired arm base y acceleration"),
+    }
+    reference {
         beta_d = input(0.0, "rad", "Desired direction of travel of F"),
         beta_dot_d = input(0.0, "rad/s", "Time derivative of beta_d"),
         beta_ddot_d = input(0.0, "rad/s2", "Second time derivative of beta_d"),
+    }
+    torques {
         tau_w = output("N.m", "Front-wheel drive torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
         tau_g = output("N.m", "Steering torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
-        tau_1 = output("N.m", "Shoulder torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
-        tau_2 = output("N.m", "Elbow torque", Deps::On(ALL_INPUTS), Deps::On(ALL_KNOWNS)),
+    }
+    outputs {
         e_x_E = output("m", "Error x_E_d - x_E (designed)", pair(Vr::x_E, Vr::x_E_d), pair(Vr::x_E, Vr::x_E_d)),
         e_y_E = output("m", "Error y_E_d - y_E (designed)", pair(Vr::y_E, Vr::y_E_d), pair(Vr::y_E, Vr::y_E_d)),
         e_x_P = output("m", "Error x_P_d - x_P of the look-ahead point (designed)", Deps::On(P_DEPS), Deps::On(P_INITIAL)),
@@ -102,26 +87,4 @@ variables! {
         e_y_F = output("m", "Error y_F_d - y_F (monitor: internal dynamics, not designed)", pair(Vr::y_F, Vr::y_F_d), pair(Vr::y_F, Vr::y_F_d)),
         det_J = output("m4", "det J = d_look r l_1 l_2 sin(theta_2) of the estimated model, singularity monitor", Deps::On(&[Vr::theta_2 as u32]), Deps::On(DET_DEPS)),
     }
-}
-
-const TABLE: [Variable; N_CAR_PARAMS as usize + ROWS.len()] = car_table(ROWS);
-
-mobman_fmu_common::fmu_info! { "mobman_car_controller", "mobman car controller: look-ahead model-based control of the car-like platform (parameters m_0 ... l_c2 are its estimates)",
-"tau = M* J^-1 (x_ddot* - J_dot v) + V*, x = [x_E, y_E, x_P, y_P], x_ddot* = x_ddot_d + K_v e_dot + K_p e (Papadopoulos & Poulakakis Eqs. 22-24 on a look-ahead output)",
-include_str!("../README.md") }
-
-/// The law of the table's estimates, gains and look-ahead distance.
-fn law(v: &Values) -> Result<CarController> {
-    let p = car_params(v).map_err(|e| e.context("estimate"))?;
-    Ok(CarController {
-        k_p: v.real(Vr::k_p),
-        k_v: v.real(Vr::k_v),
-        d_look: v.real(Vr::d_look),
-        ..CarController::new(p)
-    })
-}
-
-mobman_fmu_common::controller_fmu! {
-    CarControllerFmu over CarController, info INFO, table TABLE, inputs x_E..=beta_ddot_d,
-    outputs tau_w..=det_J, torques 4, law law
 }

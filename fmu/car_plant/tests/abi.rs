@@ -12,6 +12,7 @@ use mobman_testkit::specs::{car_plant_inputs, CAR_PLANT as SPEC};
 
 mobman_testkit::conformance_tests!(SPEC, mobman_car_plant::CarPlant);
 mobman_testkit::conformance3_tests!(SPEC, mobman_car_plant::CarPlant);
+mobman_testkit::model_exchange_tests!(SPEC, 10);
 
 const STARTS: [&str; 6] = [
     "x_F_start",
@@ -102,15 +103,4 @@ fn fork_inertia_and_wheelbase_must_be_positive() {
             "{name} = {value}: {msgs:?}"
         );
     }
-}
-
-#[test]
-fn model_exchange_follows_its_state_machine() {
-    mobman_testkit::conformance::model_exchange_state_machine(&Fmu::load("mobman_car_plant"), 10);
-}
-
-/// The FMI 3.0 Model Exchange door gives the 2.0 one's derivatives.
-#[test]
-fn fmi3_model_exchange_equals_fmi2() {
-    mobman_testkit::conformance3::model_exchange_equals_the_fmi2_edition(&SPEC, 10);
 }

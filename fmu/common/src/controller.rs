@@ -161,18 +161,19 @@ fn index(range: &Range<u32>, vr: u32, what: &str) -> Result<usize> {
 }
 
 /// A controller FMU from its table: `controller_fmu! { Name over Law, info INFO, table TABLE,
-/// inputs first..=last, outputs first..=last, torques N, law make }` (with `make(&Values) ->
-/// Result<Law>`, the law of the table's estimates and gains) gives the layout, the
-/// [`ControllerTable`], the FMU type and both editions' exports.
+/// torques [first, ...], law make }` (with `make(&Values) -> Result<Law>`, the law of the
+/// table's estimates and gains) gives the layout (the inputs are the rows from `x_E` to the first
+/// torque, the outputs the rows from it to the table's end), the [`ControllerTable`], the FMU
+/// type and both editions' exports.
 #[macro_export]
 macro_rules! controller_fmu {
-    ($fmu:ident over $law:ty, info $info:ident, table $table:ident, inputs $i0:ident..=$i1:ident,
-     outputs $o0:ident..=$o1:ident, torques $n:literal, law $make:path $(,)?) => {
+    ($fmu:ident over $law:ty, info $info:ident, table $table:ident,
+     torques [$t0:ident $(, $t:ident)*], law $make:path $(,)?) => {
         /// Where the controller role's variables sit in the table.
         const LAYOUT: $crate::controller::Layout = $crate::controller::Layout {
-            inputs: Vr::$i0 as u32..Vr::$i1 as u32 + 1,
-            outputs: Vr::$o0 as u32..Vr::$o1 as u32 + 1,
-            torques: $n,
+            inputs: Vr::x_E as u32..Vr::$t0 as u32,
+            outputs: Vr::$t0 as u32..$table.len() as u32,
+            torques: [Vr::$t0 $(, Vr::$t)*].len(),
         };
 
         /// The FMU's table over the platform's control law.

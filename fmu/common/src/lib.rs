@@ -9,6 +9,7 @@ pub mod plant;
 pub mod plant_map;
 pub mod source;
 pub mod step;
+pub mod tables;
 
 use mobman_fmi::{Error, Values, Variable};
 use mobman_model::car_dynamics::CarParams;
@@ -45,6 +46,27 @@ pub const fn rows<const N: usize>(first: u32) -> [u32; N] {
         a[i] = first + i as u32;
         i += 1;
     }
+    a
+}
+
+/// The value references of `parts`, one after the other (a state vector, what an acceleration
+/// depends on), at compile time.
+pub const fn cat<const N: usize>(parts: &[&[u32]]) -> [u32; N] {
+    let mut a = [0u32; N];
+    let (mut n, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            a[n] = parts[p][i];
+            n += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(
+        n == N,
+        "N must be the number of value references in the parts"
+    );
     a
 }
 
@@ -131,7 +153,6 @@ pub const fn car_table<const N: usize>(tail: &[Variable]) -> [Variable; N] {
 /// Number of car-like parameter rows at the head of a car table.
 pub const N_CAR_PARAMS: u32 = 14;
 
-/// The car-like parameters as currently set, validated (refused naming the parameter at fault).
 /// A parameter set read from the first rows of a table and validated.
 pub trait TableParams: Sized {
     fn read(v: &Values) -> Result<Self, Error>;
@@ -149,6 +170,7 @@ impl TableParams for CarParams {
     }
 }
 
+/// The car-like parameters as currently set, validated (refused naming the parameter at fault).
 pub fn car_params(v: &Values) -> Result<CarParams, Error> {
     let p = CarParams::from_array(v.reals::<14>(0u32));
     p.validate()

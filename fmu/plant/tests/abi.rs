@@ -9,6 +9,7 @@ use mobman_testkit::specs::{plant_torques as torques, PLANT as SPEC};
 
 mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);
 mobman_testkit::conformance3_tests!(SPEC, mobman_plant::Plant);
+mobman_testkit::model_exchange_tests!(SPEC, 9);
 
 #[test]
 fn outputs_equal_the_model_crate() {
@@ -72,15 +73,4 @@ fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
         fmi2Error,
         "no step in the Error state"
     );
-}
-
-#[test]
-fn model_exchange_follows_its_state_machine() {
-    mobman_testkit::conformance::model_exchange_state_machine(&Fmu::load("mobman_plant"), 9);
-}
-
-/// Issue 15: the FMI 3.0 Model Exchange door gives the 2.0 one's derivatives.
-#[test]
-fn fmi3_model_exchange_equals_fmi2() {
-    mobman_testkit::conformance3::model_exchange_equals_the_fmi2_edition(&SPEC, 9);
 }

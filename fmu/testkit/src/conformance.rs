@@ -51,6 +51,25 @@ macro_rules! conformance_tests {
     };
 }
 
+/// A plant's Model Exchange checks, with `n` continuous states, as `#[test]` functions: the
+/// FMI 2.0 state machine and the FMI 3.0 door's derivatives equal to the 2.0 door's:
+/// `model_exchange_tests!(SPEC, 9);`
+#[macro_export]
+macro_rules! model_exchange_tests {
+    ($spec:expr, $n:expr) => {
+        #[test]
+        fn model_exchange_follows_its_state_machine() {
+            let fmu = $crate::Fmu::load($spec.id);
+            $crate::conformance::model_exchange_state_machine(&fmu, $n);
+        }
+
+        #[test]
+        fn fmi3_model_exchange_equals_fmi2() {
+            $crate::conformance3::model_exchange_equals_the_fmi2_edition(&$spec, $n);
+        }
+    };
+}
+
 /// What the generic checks need to know of one FMU.
 pub struct Spec {
     pub id: &'static str,
