@@ -104,3 +104,17 @@ macro_rules! export_shared {
         )+
     };
 }
+
+/// The body of a typed getter or setter (`[] call` for a type the FMUs have, `["Type"] call`
+/// for one none has): the core's value access, or the refusal of every value reference.
+/// `$f` is `get_values` or `set_values`; the arguments follow the core's functions.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! typed_call {
+    ([] $m:ty, $call:ident, $f:ident, $c:ident, $($a:ident),*) => {
+        $crate::api::$f::<$m, _, _>($c, Call::$call, $($a),*)
+    };
+    ([$name:literal] $m:ty, $call:ident, $f:ident, $c:ident, $($a:ident),*) => {
+        $crate::api::none_of_type::<$m, _, _>($c, Call::$call, $($a),*, $name)
+    };
+}

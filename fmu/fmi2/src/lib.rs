@@ -84,85 +84,12 @@ macro_rules! export_fmu {
                     api::setup_experiment::<$m>(c, tol_defined, tol, start, stop_defined, stop)
                 }
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { shared::get_values::<$m, _, _>(c, Call::GetReal, vr, n, v, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { shared::get_values::<$m, _, _>(c, Call::GetInteger, vr, n, v, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::GetBoolean, vr, n, v, n, "Boolean")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::GetString, vr, n, v, n, "String")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { shared::set_values::<$m, _, _>(c, Call::SetReal, vr, n, v, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { shared::set_values::<$m, _, _>(c, Call::SetInteger, vr, n, v, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::SetBoolean, vr, n, v, n, "Boolean")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                v: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::SetString, vr, n, v, n, "String")
-                }
+            $crate::typed_values! { $m;
+                fmi2GetReal / fmi2SetReal: fmi2Real = GetReal / SetReal;
+                fmi2GetInteger / fmi2SetInteger: fmi2Integer = GetInteger / SetInteger;
+                // The types no variable of these FMUs has: every value reference is unknown.
+                fmi2GetBoolean / fmi2SetBoolean: fmi2Boolean = GetBoolean / SetBoolean, none "Boolean";
+                fmi2GetString / fmi2SetString: fmi2String = GetString / SetString, none "String";
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -274,4 +201,33 @@ macro_rules! export_fmu {
             }
         }
     };
+}
+
+/// The getters and setters of the variable types (`get / set: type = Call / Call`): those of
+/// the types the FMUs have go through the core's value access; with `none "Type"`, a type no FMU
+/// of this project has answers `fmi2Error` for any value reference.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! typed_values {
+    ($m:ty; $($get:ident / $set:ident : $t:ty = $cget:ident / $cset:ident
+       $(, none $name:literal)?;)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            v: *mut $t,
+        ) -> fmi2Status {
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $cget, get_values, c, vr, n, v, n) }
+        }
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            v: *const $t,
+        ) -> fmi2Status {
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $cset, set_values, c, vr, n, v, n) }
+        }
+    )* };
 }

@@ -151,107 +151,21 @@ macro_rules! export_fmu {
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
                 unsafe { api::evaluate_discrete_states::<$m>(c) }
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Float64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { shared::get_values::<$m, _, _>(c, Call::GetFloat64, vr, n_vr, v, n_v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Float64,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { shared::set_values::<$m, _, _>(c, Call::SetFloat64, vr, n_vr, v, n_v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3Int32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { shared::get_values::<$m, _, _>(c, Call::GetInt32, vr, n_vr, v, n_v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3Int32,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe { shared::set_values::<$m, _, _>(c, Call::SetInt32, vr, n_vr, v, n_v) }
-            }
-            // The types no variable of these FMUs has: every value reference is unknown.
-            $crate::none_of_type! { $m;
-                fmi3GetFloat32 / fmi3SetFloat32: fmi3Float32 = GetFloat32 / SetFloat32, "Float32";
-                fmi3GetInt8 / fmi3SetInt8: fmi3Int8 = GetInt8 / SetInt8, "Int8";
-                fmi3GetUInt8 / fmi3SetUInt8: fmi3UInt8 = GetUInt8 / SetUInt8, "UInt8";
-                fmi3GetInt16 / fmi3SetInt16: fmi3Int16 = GetInt16 / SetInt16, "Int16";
-                fmi3GetUInt16 / fmi3SetUInt16: fmi3UInt16 = GetUInt16 / SetUInt16, "UInt16";
-                fmi3GetUInt32 / fmi3SetUInt32: fmi3UInt32 = GetUInt32 / SetUInt32, "UInt32";
-                fmi3GetInt64 / fmi3SetInt64: fmi3Int64 = GetInt64 / SetInt64, "Int64";
-                fmi3GetUInt64 / fmi3SetUInt64: fmi3UInt64 = GetUInt64 / SetUInt64, "UInt64";
-                fmi3GetBoolean / fmi3SetBoolean: fmi3Boolean = GetBoolean / SetBoolean, "Boolean";
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *mut fmi3String,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::GetString, vr, n_vr, v, n_v, "String")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetString(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                v: *const fmi3String,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::SetString, vr, n_vr, v, n_v, "String")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetBinary(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _sizes: *mut usize,
-                v: *mut fmi3Binary,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::GetBinary, vr, n_vr, v, n_v, "Binary")
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3SetBinary(
-                c: fmi3Instance,
-                vr: *const fmi3ValueReference,
-                n_vr: usize,
-                _sizes: *const usize,
-                v: *const fmi3Binary,
-                n_v: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    shared::none_of_type::<$m, _, _>(c, Call::SetBinary, vr, n_vr, v, n_v, "Binary")
-                }
+            $crate::typed_values! { $m;
+                fmi3GetFloat64 / fmi3SetFloat64: fmi3Float64 = GetFloat64 / SetFloat64;
+                fmi3GetInt32 / fmi3SetInt32: fmi3Int32 = GetInt32 / SetInt32;
+                // The types no variable of these FMUs has: every value reference is unknown.
+                fmi3GetFloat32 / fmi3SetFloat32: fmi3Float32 = GetFloat32 / SetFloat32, none "Float32";
+                fmi3GetInt8 / fmi3SetInt8: fmi3Int8 = GetInt8 / SetInt8, none "Int8";
+                fmi3GetUInt8 / fmi3SetUInt8: fmi3UInt8 = GetUInt8 / SetUInt8, none "UInt8";
+                fmi3GetInt16 / fmi3SetInt16: fmi3Int16 = GetInt16 / SetInt16, none "Int16";
+                fmi3GetUInt16 / fmi3SetUInt16: fmi3UInt16 = GetUInt16 / SetUInt16, none "UInt16";
+                fmi3GetUInt32 / fmi3SetUInt32: fmi3UInt32 = GetUInt32 / SetUInt32, none "UInt32";
+                fmi3GetInt64 / fmi3SetInt64: fmi3Int64 = GetInt64 / SetInt64, none "Int64";
+                fmi3GetUInt64 / fmi3SetUInt64: fmi3UInt64 = GetUInt64 / SetUInt64, none "UInt64";
+                fmi3GetBoolean / fmi3SetBoolean: fmi3Boolean = GetBoolean / SetBoolean, none "Boolean";
+                fmi3GetString / fmi3SetString: fmi3String = GetString / SetString, none "String";
+                fmi3GetBinary / fmi3SetBinary: fmi3Binary [_sizes] = GetBinary / SetBinary, none "Binary";
             }
             // The FMUs have no clocks: only an empty request succeeds.
             $crate::no_clocks! { $m;
@@ -385,31 +299,36 @@ macro_rules! export_fmu {
     };
 }
 
-/// The getter and setter of each variable type no FMU of this project has (FMI 3.0 defines
-/// them all): each answers with `fmi3Error` for any value reference, through one core call.
+/// The getters and setters of the variable types (`get / set: type = Call / Call`): those of
+/// the types the FMUs have go through the core's value access; with `none "Type"`, a type no FMU
+/// of this project has (FMI 3.0 defines them all), each answers `fmi3Error` for any value
+/// reference. `[sizes]` names the value sizes argument of `fmi3Binary`.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! none_of_type {
-    ($m:ty; $($get:ident / $set:ident : $t:ty = $cget:ident / $cset:ident, $name:literal;)*) => { $(
+macro_rules! typed_values {
+    ($m:ty; $($get:ident / $set:ident : $t:ty $([$sizes:ident])? = $cget:ident / $cset:ident
+       $(, none $name:literal)?;)*) => { $(
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
             n_vr: usize,
+            $($sizes: *mut usize,)?
             v: *mut $t,
             n_v: usize,
         ) -> fmi3Status {
-            unsafe { shared::none_of_type::<$m, _, _>(c, Call::$cget, vr, n_vr, v, n_v, $name) }
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $cget, get_values, c, vr, n_vr, v, n_v) }
         }
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(
             c: fmi3Instance,
             vr: *const fmi3ValueReference,
             n_vr: usize,
+            $($sizes: *const usize,)?
             v: *const $t,
             n_v: usize,
         ) -> fmi3Status {
-            unsafe { shared::none_of_type::<$m, _, _>(c, Call::$cset, vr, n_vr, v, n_v, $name) }
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $cset, set_values, c, vr, n_vr, v, n_v) }
         }
     )* };
 }
