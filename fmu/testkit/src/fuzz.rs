@@ -17,6 +17,7 @@
 //! - every value `fmi2GetReal` gives with `fmi2OK` is finite (non-finite inputs are refused);
 //! - a serialized state that was altered is never accepted.
 
+use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
 use crate::watchdog::bounded;
 use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
@@ -159,19 +160,8 @@ pub enum Op {
         offset: f64,
         h: f64,
     },
-    GetState {
-        slot: usize,
-    },
-    SetState {
-        slot: usize,
-    },
-    FreeState {
-        slot: usize,
-    },
-    Roundtrip {
-        slot: usize,
-        mutation: Mutation,
-    },
+    /// An operation on the pool of FMU states.
+    State(StateOp),
     Status {
         kind: i32,
         which: u8,
@@ -185,8 +175,6 @@ pub enum Op {
         n: usize,
     },
 }
-
-const SLOTS: usize = 3;
 
 pub(crate) fn odd_real() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -252,7 +240,6 @@ impl Mutation {
 }
 
 fn op() -> impl Strategy<Value = Op> {
-    let mutation = mutation();
     prop_oneof![
         6 => Just(Op::Ready),
         2 => odd_real().prop_map(|value| Op::AllInputs { value }),
@@ -274,10 +261,7 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (vr(), 0usize..3).prop_map(|(vr, n)| Op::OtherTypes { vr, n }),
         12 => (prop_oneof![9 => Just(0.0), 1 => odd_real()], odd_step())
             .prop_map(|(offset, h)| Op::DoStep { offset, h }),
-        2 => (0..SLOTS).prop_map(|slot| Op::GetState { slot }),
-        2 => (0..SLOTS).prop_map(|slot| Op::SetState { slot }),
-        1 => (0..SLOTS).prop_map(|slot| Op::FreeState { slot }),
-        2 => (0..SLOTS, mutation).prop_map(|(slot, mutation)| Op::Roundtrip { slot, mutation }),
+        8 => state_op().prop_map(Op::State),
         1 => (0i32..5, 0u8..5).prop_map(|(kind, which)| Op::Status { kind, which }),
         1 => (any::<bool>(), proptest::collection::vec(0u8..9, 0..3))
             .prop_map(|(on, categories)| Op::DebugLogging { on, categories }),
@@ -288,13 +272,6 @@ fn op() -> impl Strategy<Value = Op> {
 /// Sequences of 1 to 60 calls.
 pub fn sequence() -> impl Strategy<Value = Vec<Op>> {
     proptest::collection::vec(op(), 1..60)
-}
-
-/// A saved FMU state and what the reference knows of it.
-struct Slot {
-    state: fmi2FMUstate,
-    possible: Possible,
-    time: f64,
 }
 
 /// What a fuzz run reached, to show it went deep (printed by the test and `make fuzz`).
@@ -322,7 +299,8 @@ struct Run<'a> {
     possible: Possible,
     /// The FMU's time, as the reference predicts it (exact: the FMU computes `t + h`).
     time: f64,
-    slots: Vec<Option<Slot>>,
+    /// The FMU states taken, with the possible states and the time when each was.
+    slots: Vec<Option<Slot<(Possible, f64)>>>,
     n_vars: u32,
     /// Whether `logStatusWarning` and `logStatusDiscard` are on (the importer may turn them
     /// off; errors are always logged).
@@ -458,42 +436,7 @@ impl Run<'_> {
                 let t = self.time + offset;
                 ("fmi2DoStep", unsafe { (a.do_step)(c, t, *h, 1) })
             }
-            Op::GetState { slot } => {
-                let mut s = self.slots[*slot].as_ref().map_or(null_mut(), |s| s.state);
-                let st = unsafe { (a.get_fmu_state)(c, &mut s) };
-                if st == fmi2Status::fmi2OK {
-                    self.slots[*slot] = Some(Slot {
-                        state: s,
-                        possible: self.possible,
-                        time: self.time,
-                    });
-                }
-                ("fmi2GetFMUstate", st)
-            }
-            Op::SetState { slot } => {
-                let Some(s) = &self.slots[*slot] else {
-                    return Ok(());
-                };
-                let (state, possible, time) = (s.state, s.possible, s.time);
-                let st = unsafe { (a.set_fmu_state)(c, state) };
-                let illegal = self.check_outcome("fmi2SetFMUstate", st)?;
-                if st == fmi2Status::fmi2OK && !illegal {
-                    self.possible = possible;
-                    self.time = time;
-                }
-                return Ok(());
-            }
-            Op::FreeState { slot } => {
-                let Some(mut s) = self.slots[*slot].take() else {
-                    return Ok(());
-                };
-                let st = unsafe { (a.free_fmu_state)(c, &mut s.state) };
-                if st != fmi2Status::fmi2OK {
-                    self.slots[*slot] = Some(s);
-                }
-                ("fmi2FreeFMUstate", st)
-            }
-            Op::Roundtrip { slot, mutation } => return self.roundtrip(*slot, mutation),
+            Op::State(op) => return fuzz_states::apply(self, op),
             Op::Status { kind, which } => {
                 let mut st_out = fmi2Status::fmi2OK;
                 let mut b = 0i32;
@@ -566,51 +509,6 @@ impl Run<'_> {
         };
         if !self.check_outcome(name, status)? {
             self.transition(op, status);
-        }
-        Ok(())
-    }
-
-    /// Serializes a saved state, alters it, and gives it back.
-    fn roundtrip(&mut self, slot: usize, mutation: &Mutation) -> Result<(), String> {
-        let Some(s) = &self.slots[slot] else {
-            return Ok(());
-        };
-        let (state, possible, time) = (s.state, s.possible, s.time);
-        let (a, c) = (&self.fmu.api, self.i.c);
-        let mut n = 0usize;
-        let st = unsafe { (a.serialized_fmu_state_size)(c, state, &mut n) };
-        self.check_outcome("fmi2SerializedFMUstateSize", st)?;
-        if st != fmi2Status::fmi2OK {
-            return Ok(());
-        }
-        let mut bytes = vec![0u8; n];
-        let st =
-            unsafe { (a.serialize_fmu_state)(c, state, bytes.as_mut_ptr() as *mut fmi2Byte, n) };
-        self.check_outcome("fmi2SerializeFMUstate", st)?;
-        let original = bytes.clone();
-        let bytes = mutation.apply(bytes);
-        let mut out: fmi2FMUstate = null_mut();
-        let st = unsafe {
-            (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut out)
-        };
-        self.check_outcome("fmi2DeSerializeFMUstate", st)?;
-        if st == fmi2Status::fmi2OK {
-            self.seen.states_restored += 1;
-        } else {
-            self.seen.states_refused += 1;
-        }
-        if st == fmi2Status::fmi2OK {
-            if bytes != original {
-                return Err(format!("an altered state ({mutation:?}) was accepted"));
-            }
-            // The deserialized state replaces slot `slot`'s (freed first).
-            let mut old = self.slots[slot].take().expect("checked").state;
-            unsafe { (a.free_fmu_state)(c, &mut old) };
-            self.slots[slot] = Some(Slot {
-                state: out,
-                possible,
-                time,
-            });
         }
         Ok(())
     }
@@ -720,6 +618,54 @@ impl Run<'_> {
     }
 }
 
+impl States for Run<'_> {
+    type Snapshot = (Possible, f64);
+
+    fn slots(&mut self) -> &mut Vec<Option<Slot<(Possible, f64)>>> {
+        &mut self.slots
+    }
+
+    fn snapshot(&self) -> (Possible, f64) {
+        (self.possible, self.time)
+    }
+
+    fn restore(&mut self, (possible, time): (Possible, f64)) {
+        (self.possible, self.time) = (possible, time);
+    }
+
+    fn deserialized(&mut self, accepted: bool) {
+        if accepted {
+            self.seen.states_restored += 1;
+        } else {
+            self.seen.states_refused += 1;
+        }
+    }
+
+    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
+        let (a, c) = (&self.fmu.api, self.i.c);
+        let (name, status) = match call {
+            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
+                (a.serialized_fmu_state_size)(c, s, n)
+            }),
+            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
+                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
+            }),
+            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
+            }),
+        };
+        let illegal = self.check_outcome(name, status)?;
+        Ok(status == fmi2Status::fmi2OK && !illegal)
+    }
+
+    fn release(&mut self, state: &mut Ptr) {
+        unsafe { (self.fmu.api.free_fmu_state)(self.i.c, state) };
+    }
+}
+
 /// Runs one sequence on a fresh instance; `Err` describes the first violation.
 pub fn run_sequence(fmu: &Fmu, ops: &[Op]) -> Result<Coverage, String> {
     let i = fmu.instantiate("fuzz");
@@ -728,7 +674,7 @@ pub fn run_sequence(fmu: &Fmu, ops: &[Op]) -> Result<Coverage, String> {
         i,
         possible: Possible::one(St::Instantiated),
         time: 0.0,
-        slots: (0..SLOTS).map(|_| None).collect(),
+        slots: fuzz_states::pool(),
         n_vars: fmu.variables.len() as u32,
         warnings_on: true,
         discards_on: true,
@@ -749,9 +695,7 @@ pub fn run_sequence(fmu: &Fmu, ops: &[Op]) -> Result<Coverage, String> {
             break;
         }
     }
-    for slot in run.slots.iter_mut().flatten() {
-        unsafe { (fmu.api.free_fmu_state)(run.i.c, &mut slot.state) };
-    }
+    fuzz_states::release_all(&mut run);
     run.seen.reached_error_state = run.in_error as usize;
     outcome.map(|_| run.seen)
 }

@@ -14,12 +14,11 @@
 //! - an altered serialized state is never accepted.
 
 use crate::fmi3::{Fmu3, Instance3};
-use crate::fuzz::{mutation, odd_real, odd_step, vr, Mutation};
+use crate::fuzz::{odd_real, odd_step, vr};
+use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
 use crate::watchdog::bounded;
-use mobman_fmi3::sys::fmi3FMUState;
 use mobman_fmi3::sys::fmi3Status::{self, *};
 use proptest::prelude::*;
-use std::ptr::null_mut;
 
 /// The states of either interface a test instance can reach (no Configuration, Clock
 /// Activation or Intermediate Update Mode: the FMUs have none).
@@ -110,19 +109,8 @@ pub enum Op3 {
         offset: f64,
         h: f64,
     },
-    GetState {
-        slot: usize,
-    },
-    SetState {
-        slot: usize,
-    },
-    FreeState {
-        slot: usize,
-    },
-    Roundtrip {
-        slot: usize,
-        mutation: Mutation,
-    },
+    /// An operation on the pool of FMU states.
+    State(StateOp),
     EnterEventMode,
     EnterContinuousTimeMode,
     UpdateDiscreteStates,
@@ -139,8 +127,6 @@ pub enum Op3 {
     States,
     Nominals,
 }
-
-const SLOTS: usize = 3;
 
 /// The calls of both interfaces, weighted for interface `me` so that sequences go deep: the
 /// other interface's calls are rare (each is an error), resets frequent (the only way out of
@@ -163,10 +149,7 @@ fn op3(me: bool) -> impl Strategy<Value = Op3> {
         5 => proptest::collection::vec(vr(), 0..6).prop_map(|vrs| Op3::GetFloat64 { vrs }),
         2 * cs => (prop_oneof![9 => Just(0.0), 1 => odd_real()], odd_step())
             .prop_map(|(offset, h)| Op3::DoStep { offset, h }),
-        2 => (0..SLOTS).prop_map(|slot| Op3::GetState { slot }),
-        3 => (0..SLOTS).prop_map(|slot| Op3::SetState { slot }),
-        1 => (0..SLOTS).prop_map(|slot| Op3::FreeState { slot }),
-        2 => (0..SLOTS, mutation()).prop_map(|(slot, mutation)| Op3::Roundtrip { slot, mutation }),
+        8 => state_op().prop_map(Op3::State),
         mex => Just(Op3::EnterEventMode),
         mex => Just(Op3::EnterContinuousTimeMode),
         mex => Just(Op3::UpdateDiscreteStates),
@@ -192,12 +175,6 @@ pub struct Coverage3 {
     pub states_restored: usize,
 }
 
-struct Slot {
-    state: fmi3FMUState,
-    st: St,
-    time: f64,
-}
-
 struct Run<'a> {
     i: Instance3<'a>,
     me: bool,
@@ -206,7 +183,8 @@ struct Run<'a> {
     /// Exchange: the last time set).
     time: f64,
     n_states: usize,
-    slots: Vec<Option<Slot>>,
+    /// The FMU states taken, with the state and the time when each was.
+    slots: Vec<Option<Slot<(St, f64)>>>,
     n_vars: u32,
     seen: Coverage3,
 }
@@ -276,38 +254,7 @@ impl Run<'_> {
                     (a.do_step)(c, at, *h, true, &mut e, &mut t, &mut r, &mut last)
                 })
             }
-            Op3::GetState { slot } => {
-                let mut s = self.slots[*slot].as_ref().map_or(null_mut(), |s| s.state);
-                let status = unsafe { (a.get_fmu_state)(c, &mut s) };
-                if status == fmi3OK {
-                    let (st, time) = (self.st, self.time);
-                    self.slots[*slot] = Some(Slot { state: s, st, time });
-                }
-                ("fmi3GetFMUState", status)
-            }
-            Op3::SetState { slot } => {
-                let Some(s) = &self.slots[*slot] else {
-                    return Ok(());
-                };
-                let (state, st, time) = (s.state, s.st, s.time);
-                let status = unsafe { (a.set_fmu_state)(c, state) };
-                self.check("fmi3SetFMUState", status)?;
-                if status == fmi3OK {
-                    (self.st, self.time) = (st, time);
-                }
-                return Ok(());
-            }
-            Op3::FreeState { slot } => {
-                let Some(mut s) = self.slots[*slot].take() else {
-                    return Ok(());
-                };
-                let status = unsafe { (a.free_fmu_state)(c, &mut s.state) };
-                if status != fmi3OK {
-                    self.slots[*slot] = Some(s);
-                }
-                ("fmi3FreeFMUState", status)
-            }
-            Op3::Roundtrip { slot, mutation } => return self.roundtrip(*slot, mutation),
+            Op3::State(op) => return fuzz_states::apply(self, op),
             Op3::EnterEventMode => ("fmi3EnterEventMode", unsafe { (a.enter_event_mode)(c) }),
             Op3::EnterContinuousTimeMode => ("fmi3EnterContinuousTimeMode", unsafe {
                 (a.enter_continuous_time_mode)(c)
@@ -372,45 +319,6 @@ impl Run<'_> {
         Ok(())
     }
 
-    fn roundtrip(&mut self, slot: usize, mutation: &Mutation) -> Result<(), String> {
-        let Some(s) = &self.slots[slot] else {
-            return Ok(());
-        };
-        let (state, st, time) = (s.state, s.st, s.time);
-        let (a, c) = (&self.i.fmu.api, self.i.c);
-        let mut n = 0usize;
-        let status = unsafe { (a.serialized_fmu_state_size)(c, state, &mut n) };
-        self.check("fmi3SerializedFMUStateSize", status)?;
-        if status != fmi3OK {
-            return Ok(());
-        }
-        let mut bytes = vec![0u8; n];
-        let status = unsafe { (a.serialize_fmu_state)(c, state, bytes.as_mut_ptr(), n) };
-        self.check("fmi3SerializeFMUState", status)?;
-        if status != fmi3OK {
-            return Ok(());
-        }
-        let altered = mutation.apply(bytes.clone());
-        let mut out: fmi3FMUState = null_mut();
-        let status =
-            unsafe { (a.deserialize_fmu_state)(c, altered.as_ptr(), altered.len(), &mut out) };
-        self.check("fmi3DeserializeFMUState", status)?;
-        if status == fmi3OK {
-            if altered != bytes {
-                return Err(format!("an altered state ({mutation:?}) was accepted"));
-            }
-            self.seen.states_restored += 1;
-            let mut old = self.slots[slot].take().expect("checked").state;
-            unsafe { (a.free_fmu_state)(c, &mut old) };
-            self.slots[slot] = Some(Slot {
-                state: out,
-                st,
-                time,
-            });
-        }
-        Ok(())
-    }
-
     /// Judges one call's status and messages against the reference state; every fmi3Error
     /// moves the reference to Error.
     fn check(&mut self, name: &str, status: fmi3Status) -> Result<(), String> {
@@ -464,6 +372,50 @@ impl Run<'_> {
     }
 }
 
+impl States for Run<'_> {
+    type Snapshot = (St, f64);
+
+    fn slots(&mut self) -> &mut Vec<Option<Slot<(St, f64)>>> {
+        &mut self.slots
+    }
+
+    fn snapshot(&self) -> (St, f64) {
+        (self.st, self.time)
+    }
+
+    fn restore(&mut self, (st, time): (St, f64)) {
+        (self.st, self.time) = (st, time);
+    }
+
+    fn deserialized(&mut self, accepted: bool) {
+        self.seen.states_restored += accepted as usize;
+    }
+
+    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
+        let (a, c) = (&self.i.fmu.api, self.i.c);
+        let (name, status) = match call {
+            StateCall::Get(s) => ("fmi3GetFMUState", unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => ("fmi3SetFMUState", unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => ("fmi3FreeFMUState", unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, n) => ("fmi3SerializedFMUStateSize", unsafe {
+                (a.serialized_fmu_state_size)(c, s, n)
+            }),
+            StateCall::Serialize(s, bytes) => ("fmi3SerializeFMUState", unsafe {
+                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr(), bytes.len())
+            }),
+            StateCall::Deserialize(bytes, out) => ("fmi3DeserializeFMUState", unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), out)
+            }),
+        };
+        self.check(name, status)?;
+        Ok(status == fmi3OK)
+    }
+
+    fn release(&mut self, state: &mut Ptr) {
+        unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
+    }
+}
+
 /// Runs one sequence on a fresh instance of the interface (`me`); the first violation.
 pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, String> {
     let i = if me {
@@ -483,7 +435,7 @@ pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, Stri
         st: St::Instantiated,
         time: 0.0,
         n_states,
-        slots: (0..SLOTS).map(|_| None).collect(),
+        slots: fuzz_states::pool(),
         n_vars: fmu.variables.len() as u32,
         seen: Coverage3 {
             sequences: 1,
@@ -501,9 +453,7 @@ pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, Stri
             break;
         }
     }
-    for slot in run.slots.iter_mut().flatten() {
-        unsafe { (fmu.api.free_fmu_state)(run.i.c, &mut slot.state) };
-    }
+    fuzz_states::release_all(&mut run);
     outcome.map(|_| run.seen)
 }
 

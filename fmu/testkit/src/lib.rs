@@ -9,6 +9,7 @@ pub mod conformance3;
 pub mod fmi3;
 pub mod fuzz;
 pub mod fuzz3;
+pub mod fuzz_states;
 pub mod master;
 pub mod specs;
 pub mod watchdog;

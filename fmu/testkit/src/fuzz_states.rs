@@ -1,0 +1,154 @@
+//! What the two fuzzers do alike with FMU states: a pool of slots, each an FMU state and what
+//! the reference knew when it was taken, and the four operations on it (take, restore, free,
+//! give back serialized and perhaps altered). An edition supplies its C calls, each judged
+//! against its own reference ([`States::call`]).
+
+use crate::fuzz::{mutation, Mutation};
+use proptest::prelude::*;
+use std::ffi::c_void;
+use std::ptr::null_mut;
+
+/// An FMU state of either edition (both are `void*`).
+pub type Ptr = *mut c_void;
+
+/// How many FMU states a sequence juggles.
+pub const SLOTS: usize = 3;
+
+/// One operation on the pool (`slot` in `0..SLOTS`).
+#[derive(Debug, Clone)]
+pub enum StateOp {
+    Get {
+        slot: usize,
+    },
+    Set {
+        slot: usize,
+    },
+    Free {
+        slot: usize,
+    },
+    /// Serialize the slot's state, apply `mutation`, deserialize it into the slot.
+    Roundtrip {
+        slot: usize,
+        mutation: Mutation,
+    },
+}
+
+/// The pool's operations, restoring a state the most often (it is a way out of Error).
+pub fn state_op() -> impl Strategy<Value = StateOp> {
+    prop_oneof![
+        2 => (0..SLOTS).prop_map(|slot| StateOp::Get { slot }),
+        3 => (0..SLOTS).prop_map(|slot| StateOp::Set { slot }),
+        1 => (0..SLOTS).prop_map(|slot| StateOp::Free { slot }),
+        2 => (0..SLOTS, mutation()).prop_map(|(slot, mutation)| StateOp::Roundtrip { slot, mutation }),
+    ]
+}
+
+/// A taken FMU state and the reference's snapshot at that time.
+pub struct Slot<S> {
+    pub state: Ptr,
+    pub snapshot: S,
+}
+
+/// An empty pool.
+pub fn pool<S>() -> Vec<Option<Slot<S>>> {
+    (0..SLOTS).map(|_| None).collect()
+}
+
+/// One FMU-state call of the edition's C API.
+pub enum StateCall<'a> {
+    Get(&'a mut Ptr),
+    Set(Ptr),
+    Free(&'a mut Ptr),
+    Size(Ptr, &'a mut usize),
+    Serialize(Ptr, &'a mut [u8]),
+    Deserialize(&'a [u8], &'a mut Ptr),
+}
+
+/// A fuzz run of one edition, as the pool sees it.
+pub trait States {
+    /// What the reference knows of the instance (its state, its time).
+    type Snapshot: Copy;
+    fn slots(&mut self) -> &mut Vec<Option<Slot<Self::Snapshot>>>;
+    fn snapshot(&self) -> Self::Snapshot;
+    fn restore(&mut self, snapshot: Self::Snapshot);
+    /// Counts a serialized state given back: accepted or refused.
+    fn deserialized(&mut self, accepted: bool);
+    /// Makes the call, judges its status and messages against the reference (`Err`: a
+    /// violation) and says whether the FMU answered OK to it.
+    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String>;
+    /// Frees a state outside the sequence (unjudged): a replaced slot's, the pool at the end.
+    fn release(&mut self, state: &mut Ptr);
+}
+
+/// Applies `op` to the run's pool.
+pub fn apply<R: States>(run: &mut R, op: &StateOp) -> Result<(), String> {
+    match op {
+        StateOp::Get { slot } => {
+            let mut s = run.slots()[*slot].as_ref().map_or(null_mut(), |s| s.state);
+            if run.call(StateCall::Get(&mut s))? {
+                let snapshot = run.snapshot();
+                run.slots()[*slot] = Some(Slot { state: s, snapshot });
+            }
+        }
+        StateOp::Set { slot } => {
+            let Some((state, snapshot)) =
+                run.slots()[*slot].as_ref().map(|s| (s.state, s.snapshot))
+            else {
+                return Ok(());
+            };
+            if run.call(StateCall::Set(state))? {
+                run.restore(snapshot);
+            }
+        }
+        StateOp::Free { slot } => {
+            let Some(mut s) = run.slots()[*slot].take() else {
+                return Ok(());
+            };
+            if !run.call(StateCall::Free(&mut s.state))? {
+                run.slots()[*slot] = Some(s);
+            }
+        }
+        StateOp::Roundtrip { slot, mutation } => return roundtrip(run, *slot, mutation),
+    }
+    Ok(())
+}
+
+/// Serializes a saved state, alters it, and gives it back: an altered state must be refused.
+fn roundtrip<R: States>(run: &mut R, slot: usize, mutation: &Mutation) -> Result<(), String> {
+    let Some((state, snapshot)) = run.slots()[slot].as_ref().map(|s| (s.state, s.snapshot)) else {
+        return Ok(());
+    };
+    let mut n = 0usize;
+    if !run.call(StateCall::Size(state, &mut n))? {
+        return Ok(());
+    }
+    let mut bytes = vec![0u8; n];
+    if !run.call(StateCall::Serialize(state, &mut bytes))? {
+        return Ok(());
+    }
+    let altered = mutation.apply(bytes.clone());
+    let mut out: Ptr = null_mut();
+    let accepted = run.call(StateCall::Deserialize(&altered, &mut out))?;
+    run.deserialized(accepted);
+    if accepted {
+        if altered != bytes {
+            return Err(format!("an altered state ({mutation:?}) was accepted"));
+        }
+        // The deserialized state replaces the slot's (freed first).
+        let mut old = run.slots()[slot].take().expect("checked").state;
+        run.release(&mut old);
+        run.slots()[slot] = Some(Slot {
+            state: out,
+            snapshot,
+        });
+    }
+    Ok(())
+}
+
+/// Frees every state left in the pool.
+pub fn release_all<R: States>(run: &mut R) {
+    let left: Vec<Slot<R::Snapshot>> = run.slots().iter_mut().filter_map(Option::take).collect();
+    for mut s in left {
+        run.release(&mut s.state);
+    }
+}
