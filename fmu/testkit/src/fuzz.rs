@@ -274,22 +274,81 @@ pub fn sequence() -> impl Strategy<Value = Vec<Op>> {
     proptest::collection::vec(op(), 1..60)
 }
 
-/// What a fuzz run reached, to show it went deep (printed by the test and `make fuzz`).
-#[derive(Debug, Default, Clone, Copy)]
-pub struct Coverage {
-    pub sequences: usize,
-    pub calls: usize,
-    /// Calls refused as illegal in the state.
-    pub illegal: usize,
-    /// Other calls answered with fmi2Error (bad arguments, refused parameters, failures).
-    pub errors: usize,
-    pub warnings: usize,
-    pub steps_done: usize,
-    /// Sequences that saw the instance certainly in the Error state.
-    pub reached_error_state: usize,
-    /// Serialized states given back and accepted (unaltered) or refused (altered).
-    pub states_restored: usize,
-    pub states_refused: usize,
+/// A struct of counters (`usize` fields) that add up over the sequences of a run.
+macro_rules! counters {
+    ($(#[$doc:meta])* pub struct $name:ident { $($(#[$fdoc:meta])* $field:ident,)* }) => {
+        $(#[$doc])*
+        #[derive(Debug, Default, Clone, Copy)]
+        pub struct $name {
+            $($(#[$fdoc])* pub $field: usize,)*
+        }
+
+        impl std::ops::AddAssign for $name {
+            fn add_assign(&mut self, other: $name) {
+                $(self.$field += other.$field;)*
+            }
+        }
+    };
+}
+pub(crate) use counters;
+
+counters! {
+    /// What a fuzz run reached, to show it went deep (printed by the test and `make fuzz`).
+    pub struct Coverage {
+        sequences,
+        calls,
+        /// Calls refused as illegal in the state.
+        illegal,
+        /// Other calls answered with fmi2Error (bad arguments, refused parameters, failures).
+        errors,
+        warnings,
+        steps_done,
+        /// Sequences that saw the instance certainly in the Error state.
+        reached_error_state,
+        /// Serialized states given back and accepted (unaltered) or refused (altered).
+        states_restored,
+        states_refused,
+    }
+}
+
+/// Runs `cases` sequences of `strategy` (proptest, seeded by `seed`), each through `run`, and
+/// sums what they reached; on a violation, the shrunk sequence and what went wrong.
+pub(crate) fn run_cases<S, C>(
+    strategy: &S,
+    cases: u32,
+    seed: [u8; 32],
+    run: impl Fn(&S::Value) -> Result<C, String>,
+) -> Result<C, String>
+where
+    S: Strategy,
+    C: std::ops::AddAssign + Default + Copy,
+{
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let config = Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &seed);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let total = std::cell::Cell::new(C::default());
+    runner
+        .run(strategy, |ops| {
+            let mut t = total.get();
+            t += run(&ops).map_err(TestCaseError::fail)?;
+            total.set(t);
+            Ok(())
+        })
+        .map_err(|e| e.to_string())?;
+    Ok(total.get())
+}
+
+/// A proptest seed from a number (and further bytes, e.g. which interface).
+pub(crate) fn seed_bytes(seed: u64, more: &[u8]) -> [u8; 32] {
+    let mut bytes = [0u8; 32];
+    bytes[..8].copy_from_slice(&seed.to_le_bytes());
+    bytes[8..8 + more.len()].copy_from_slice(more);
+    bytes
 }
 
 /// The system under test and its reference.
@@ -703,35 +762,9 @@ pub fn run_sequence(fmu: &Fmu, ops: &[Op]) -> Result<Coverage, String> {
 /// Runs `cases` random sequences on FMU `id` (proptest, seeded by `seed`); on a violation,
 /// the shrunk sequence and what went wrong. Returns what the run reached.
 pub fn fuzz(id: &str, cases: u32, seed: u64) -> Result<Coverage, String> {
-    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let fmu = Fmu::load(id);
-    let config = Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    };
-    let mut seed_bytes = [0u8; 32];
-    seed_bytes[..8].copy_from_slice(&seed.to_le_bytes());
-    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &seed_bytes);
-    let mut runner = TestRunner::new_with_rng(config, rng);
-    let total = std::cell::Cell::new(Coverage::default());
-    runner
-        .run(&sequence(), |ops| {
-            let c = run_sequence(&fmu, &ops).map_err(TestCaseError::fail)?;
-            let t = total.get();
-            total.set(Coverage {
-                sequences: t.sequences + c.sequences,
-                calls: t.calls + c.calls,
-                illegal: t.illegal + c.illegal,
-                errors: t.errors + c.errors,
-                warnings: t.warnings + c.warnings,
-                steps_done: t.steps_done + c.steps_done,
-                reached_error_state: t.reached_error_state + c.reached_error_state,
-                states_restored: t.states_restored + c.states_restored,
-                states_refused: t.states_refused + c.states_refused,
-            });
-            Ok(())
-        })
-        .map_err(|e| format!("{id}: {e}"))?;
-    Ok(total.get())
+    run_cases(&sequence(), cases, seed_bytes(seed, &[]), |ops| {
+        run_sequence(&fmu, ops)
+    })
+    .map_err(|e| format!("{id}: {e}"))
 }

@@ -14,7 +14,7 @@
 //! - an altered serialized state is never accepted.
 
 use crate::fmi3::{Fmu3, Instance3};
-use crate::fuzz::{odd_real, odd_step, vr};
+use crate::fuzz::{counters, odd_real, odd_step, run_cases, seed_bytes, vr};
 use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
 use crate::watchdog::bounded;
 use mobman_fmi3::sys::fmi3Status::{self, *};
@@ -162,17 +162,18 @@ fn op3(me: bool) -> impl Strategy<Value = Op3> {
     ]
 }
 
-/// What a run reached (summed over sequences).
-#[derive(Debug, Default, Clone, Copy)]
-pub struct Coverage3 {
-    pub sequences: usize,
-    pub calls: usize,
-    pub illegal: usize,
-    pub errors: usize,
-    pub steps_done: usize,
-    pub derivatives: usize,
-    pub reached_error_state: usize,
-    pub states_restored: usize,
+counters! {
+    /// What a run reached (summed over sequences).
+    pub struct Coverage3 {
+        sequences,
+        calls,
+        illegal,
+        errors,
+        steps_done,
+        derivatives,
+        reached_error_state,
+        states_restored,
+    }
 }
 
 struct Run<'a> {
@@ -460,46 +461,17 @@ pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, Stri
 /// Runs `cases` random sequences on FMU `id`'s FMI 3.0 edition, Co-Simulation or Model
 /// Exchange (`me`), seeded by `seed`; the shrunk failing sequence, or what the run reached.
 pub fn fuzz3(id: &str, me: bool, cases: u32, seed: u64) -> Result<Coverage3, String> {
-    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
     let fmu = Fmu3::load(id);
-    let config = Config {
-        cases,
-        failure_persistence: None,
-        ..Config::default()
-    };
-    let mut seed_bytes = [0u8; 32];
-    seed_bytes[..8].copy_from_slice(&seed.to_le_bytes());
-    seed_bytes[8] = me as u8;
-    let mut runner = TestRunner::new_with_rng(
-        config,
-        TestRng::from_seed(RngAlgorithm::ChaCha, &seed_bytes),
-    );
-    let total = std::cell::Cell::new(Coverage3::default());
-    runner
-        .run(&proptest::collection::vec(op3(me), 1..60), |ops| {
-            let c = run_sequence(&fmu, me, &ops).map_err(TestCaseError::fail)?;
-            let t = total.get();
-            total.set(Coverage3 {
-                sequences: t.sequences + c.sequences,
-                calls: t.calls + c.calls,
-                illegal: t.illegal + c.illegal,
-                errors: t.errors + c.errors,
-                steps_done: t.steps_done + c.steps_done,
-                derivatives: t.derivatives + c.derivatives,
-                reached_error_state: t.reached_error_state + c.reached_error_state,
-                states_restored: t.states_restored + c.states_restored,
-            });
-            Ok(())
-        })
-        .map_err(|e| {
-            format!(
-                "{id} (FMI 3.0, {}): {e}",
-                if me {
-                    "Model Exchange"
-                } else {
-                    "Co-Simulation"
-                }
-            )
-        })?;
-    Ok(total.get())
+    let sequences = proptest::collection::vec(op3(me), 1..60);
+    run_cases(&sequences, cases, seed_bytes(seed, &[me as u8]), |ops| {
+        run_sequence(&fmu, me, ops)
+    })
+    .map_err(|e| {
+        let interface = if me {
+            "Model Exchange"
+        } else {
+            "Co-Simulation"
+        };
+        format!("{id} (FMI 3.0, {interface}): {e}")
+    })
 }
