@@ -157,3 +157,21 @@ def test_shared_parameter_descriptions_join_the_functions_own():
 
     assert f.__doc__.split("Returns")[0].endswith("a : int\n    First.\nb : int\n    Second.\n\n")
     assert g.__doc__.startswith("Summary.\n\nParameters\n----------\nx : float\n    Only.\n\nReturns")
+
+
+def test_shared_parameter_descriptions_take_the_signatures_place():
+    from mobman._docstrings import parameters
+
+    @parameters("p : dict\n    A plan.\n")
+    def h(p, i, *rest):
+        """Summary.
+
+        Parameters
+        ----------
+        i : int
+            The sample.
+        *rest : float
+            More.
+        """
+
+    assert h.__doc__.endswith("p : dict\n    A plan.\ni : int\n    The sample.\n*rest : float\n    More.")

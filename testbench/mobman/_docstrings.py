@@ -16,9 +16,21 @@ platform : {"diff", "car"}
 """
 
 
+def _entries(lines):
+    """The numpydoc entries of a section body: each its ``name : type`` line and the indented
+    (or blank) lines after it."""
+    out = []
+    for line in lines:
+        if line and not line[0].isspace():
+            out.append([line])
+        elif out:
+            out[-1].append(line)
+    return out
+
+
 def parameters(*entries):
-    """A decorator appending ``entries`` (numpydoc parameter entries) to the function's
-    ``Parameters`` section.
+    """A decorator joining ``entries`` (numpydoc parameter entries) to the function's
+    ``Parameters`` section, every entry in the order of the function's signature.
 
     Parameters
     ----------
@@ -40,7 +52,19 @@ def parameters(*entries):
         end = next((i for i in headers if i > start), len(lines))
         while end > start + 2 and not lines[end - 1].strip():
             end -= 1
-        lines[end:end] = text.rstrip("\n").split("\n")
+        order = [n.lstrip("*") for n in inspect.signature(f).parameters]
+
+        def position(entry):
+            name = entry[0].split(":")[0].split(",")[0].strip().lstrip("*")
+            return order.index(name) if name in order else len(order)
+
+        joined = sorted(
+            _entries(lines[start + 2 : end]) + _entries(text.rstrip("\n").split("\n")), key=position
+        )
+        body = [line for entry in joined for line in entry]
+        while body and not body[-1].strip():
+            body.pop()
+        lines[start + 2 : end] = body
         doc = "\n".join(lines)
         f.__doc__ = doc.replace("\n\n\n", "\n\n")
         return f

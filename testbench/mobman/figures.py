@@ -12,6 +12,12 @@ from fmpy import simulate_fmu
 from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus
 
+#: A plan, as most figures take it.
+PLAN = """\
+p : dict
+    A :func:`plan`.
+"""
+
 # Drawing sizes (m): the platform as spec §1's 0.5 m x 0.3 m plate (J_0), wheels of radius r.
 PLATE = (0.5, 0.3)
 WHEEL = 0.10
@@ -52,13 +58,12 @@ def _save(fig, path):
     return path
 
 
+@parameters(PLAN)
 def fig4_paths(p, path):
     """Fig. 4: the desired paths of the end effector E (the crack) and of the platform point F.
 
     Parameters
     ----------
-    p : dict
-        A :func:`plan`.
     path : str or path-like
         The image written.
     """
@@ -79,14 +84,14 @@ def _rot(phi):
     return np.array([[c, -s], [s, c]])
 
 
+@parameters(PLAN)
 def planned_pose(p, i):
     """The planned pose at sample ``i`` of a plan: ``(x_F, y_F, phi, theta_1, theta_2, gamma)``.
 
     Parameters
     ----------
-    p : dict
-        A :func:`plan`.
     i : int
+        The sample's index.
 
     Returns
     -------
@@ -157,6 +162,7 @@ def _draw_pose(ax, pose, platform, geometry, alpha, color="C3", body="0.35", lw=
     return f
 
 
+@parameters(PLAN)
 def snapshot_indices(p, count):
     """Indices of ``count`` samples of the plan ``p`` evenly spaced along the path of F, from
     start to goal: the rest-to-rest time law crowds poses equally spaced in time at both ends,
@@ -164,9 +170,8 @@ def snapshot_indices(p, count):
 
     Parameters
     ----------
-    p : dict
-        A :func:`plan`.
     count : int
+        How many samples, the start and the goal among them.
 
     Returns
     -------
@@ -176,6 +181,7 @@ def snapshot_indices(p, count):
     return [int(np.searchsorted(arc, a)) for a in np.linspace(0.0, arc[-1], count)]
 
 
+@parameters(PLAN)
 def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
     """Figs. 5-6: ``count`` snapshots drawn to scale, evenly spaced along the path of F (so they
     do not pile up where the motion starts and stops), each labelled with its time, over both
@@ -185,8 +191,6 @@ def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
 
     Parameters
     ----------
-    p : dict
-        A :func:`plan`.
     platform : {"diff", "car"}
     geometry : dict
         The trajectory's geometry parameters (:func:`mobman.runs.geometry`).

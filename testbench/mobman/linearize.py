@@ -35,6 +35,12 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave
 from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus, read_description
 
+#: The report the formatting functions take.
+EXACT_REPORT = """\
+report : dict
+    An :func:`exact_report`.
+"""
+
 TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
 
 
@@ -667,13 +673,9 @@ def _pairs(values):
     return [[float(np.real(p)), float(np.imag(p))] for p in np.ravel(values)]
 
 
+@parameters(EXACT_REPORT)
 def exact_report_json(report):
     """:func:`exact_report` as JSON-ready data (poles as ``[re, im]`` pairs).
-
-    Parameters
-    ----------
-    report : dict
-        An :func:`exact_report`.
 
     Returns
     -------
@@ -696,13 +698,9 @@ def exact_report_json(report):
     }
 
 
+@parameters(EXACT_REPORT)
 def format_exact_report(report):
     """:func:`exact_report` as text.
-
-    Parameters
-    ----------
-    report : dict
-        An :func:`exact_report`.
 
     Returns
     -------

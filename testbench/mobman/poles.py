@@ -24,7 +24,14 @@ import math
 import control
 import numpy as np
 
+from mobman._docstrings import parameters
 from mobman.fmu import find_fmus, read_description
+
+#: The report the formatting functions take.
+REPORT = """\
+report : dict
+    A :func:`pole_report`.
+"""
 
 AXES = ("x_E", "y_E", "x_F", "y_F")
 #: The designed axes, per platform (spec §3, §8).
@@ -363,13 +370,9 @@ def _fmt(p):
     return f"{p.real:+.3f}" + (f"{p.imag:+.3f}j" if abs(p.imag) > 5e-4 else "")
 
 
+@parameters(REPORT)
 def format_report(report):
     """The table ``mobman poles`` prints.
-
-    Parameters
-    ----------
-    report : dict
-        A :func:`pole_report`.
 
     Returns
     -------
@@ -397,13 +400,9 @@ def format_report(report):
     return "\n".join(lines)
 
 
+@parameters(REPORT)
 def stable(report):
     """Whether every measured pole lies in the open left half-plane.
-
-    Parameters
-    ----------
-    report : dict
-        A :func:`pole_report`.
 
     Returns
     -------
@@ -415,13 +414,9 @@ def stable(report):
     )
 
 
+@parameters(REPORT)
 def report_json(report):
     """:func:`pole_report`'s measured poles as JSON-ready data (``[re, im]`` pairs).
-
-    Parameters
-    ----------
-    report : dict
-        A :func:`pole_report`.
 
     Returns
     -------

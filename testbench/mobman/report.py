@@ -13,7 +13,16 @@ from pathlib import Path
 
 import numpy as np
 
+from mobman._docstrings import parameters
 from mobman.poles import design_response, pair_gap, stable
+
+#: The two runs the checks judge.
+RUNS = """\
+exact : mobman.master.Result
+    The run with exact estimates.
+with_errors : mobman.master.Result
+    The run with the 3-5 % set.
+"""
 
 
 class Check:
@@ -23,16 +32,13 @@ class Check:
         self.name, self.passed, self.detail, self.figure = name, bool(passed), detail, figure
 
 
+@parameters(RUNS)
 def error_checks(exact, with_errors, figure, prefix=""):
     """Error dynamics (exact parameters: within 1e-4 m of the design, ``|e(8 s)| <= 1e-8 m``) and
     convergence with the 3-5 % set (``|e(8 s)| <= 1e-5 m``); ``prefix`` starts each name.
 
     Parameters
     ----------
-    exact : mobman.master.Result
-        The run with exact estimates.
-    with_errors : mobman.master.Result
-        The run with the 3-5 % set.
     figure : str
         The image the checks show.
     prefix : str
@@ -107,15 +113,12 @@ def pole_checks(exact_report, error_report, figures, prefix=""):
     ]
 
 
+@parameters(RUNS)
 def invariant_checks(exact, with_errors, figure):
     """The nonholonomic constraint ``|A(q) q_dot| <= 1e-12 m/s`` throughout both runs.
 
     Parameters
     ----------
-    exact : mobman.master.Result
-        The run with exact estimates.
-    with_errors : mobman.master.Result
-        The run with the 3-5 % set.
     figure : str
 
     Returns
@@ -126,6 +129,7 @@ def invariant_checks(exact, with_errors, figure):
     return [Check("|A(q) q_dot| <= 1e-12 m/s throughout", worst <= 1e-12, f"largest {worst:.1e} m/s", figure)]
 
 
+@parameters(RUNS)
 def car_checks(exact, with_errors, figures):
     """spec §8's figures of the car-like loop besides its error and pole checks: F's error
     below 2e-5 m from 2 s on (exact), the steering angle passing -90 deg near the cusp with
@@ -133,10 +137,6 @@ def car_checks(exact, with_errors, figures):
 
     Parameters
     ----------
-    exact : mobman.master.Result
-        The run with exact estimates.
-    with_errors : mobman.master.Result
-        The run with the 3-5 % set.
     figures : dict
         The images by name.
 

@@ -3,7 +3,7 @@
 //! the instantiation token and the value references (by name), and calls the `fmi3*`
 //! functions through the C ABI, capturing every message.
 
-use crate::{attr, Message3};
+use crate::{api, attr, Message3, ScalarVariable};
 use mobman_fmi3::sys::*;
 use std::collections::HashMap;
 use std::ffi::{c_char, CString};
@@ -32,24 +32,12 @@ unsafe extern "C" fn capture(
     });
 }
 
-macro_rules! api3 {
-    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)*) => {
-        /// The FMI 3.0 C API of one loaded FMU (what the tests call).
-        pub struct Api3 { $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )* }
-
-        impl Api3 {
-            unsafe fn load(lib: &libloading::Library) -> Result<Self, String> {
-                Ok(Api3 { $( $field: *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym) }
-                    .map_err(|e| format!("{}: {e}", String::from_utf8_lossy($sym)))?, )* })
-            }
-        }
-    };
-}
-
 type Vr = *const fmi3ValueReference;
 type Inst = fmi3Instance;
 
-api3! {
+api! {
+    /// The FMI 3.0 C API of one loaded FMU (what the tests call).
+    Api3;
     get_version: b"fmi3GetVersion" => fn() -> fmi3String;
     set_debug_logging: b"fmi3SetDebugLogging" => fn(Inst, fmi3Boolean, usize, *const fmi3String) -> fmi3Status;
     instantiate_cs: b"fmi3InstantiateCoSimulation" => fn(fmi3String, fmi3String, fmi3String, fmi3Boolean, fmi3Boolean, fmi3Boolean, fmi3Boolean, Vr, usize, fmi3InstanceEnvironment, Option<fmi3LogMessageCallback>, Option<fmi3IntermediateUpdateCallback>) -> Inst;
@@ -91,30 +79,21 @@ api3! {
     do_step: b"fmi3DoStep" => fn(Inst, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> fmi3Status;
 }
 
-/// A variable of the FMI 3.0 model description.
-#[derive(Debug, Clone)]
-pub struct Variable3 {
-    pub name: String,
-    pub vr: u32,
-    pub causality: String,
-    /// `Float64` (else `Int32`).
-    pub float: bool,
-    pub start: Option<f64>,
-}
+crate::lookups!(Fmu3);
 
 /// A loaded FMU, FMI 3.0 edition.
 pub struct Fmu3 {
     pub id: String,
     pub api: Api3,
     pub token: String,
-    pub variables: Vec<Variable3>,
+    pub variables: Vec<ScalarVariable>,
     by_name: HashMap<String, usize>,
     /// The model description it was loaded with.
     pub xml: String,
     _lib: libloading::Library,
 }
 
-fn parse(xml: &str) -> (String, Vec<Variable3>) {
+fn parse(xml: &str) -> (String, Vec<ScalarVariable>) {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(xml);
     let (mut token, mut vars) = (String::new(), Vec::new());
@@ -127,15 +106,20 @@ fn parse(xml: &str) -> (String, Vec<Variable3>) {
                 b"fmiModelDescription" => {
                     token = attr(&e, "instantiationToken").unwrap_or_default()
                 }
-                t @ (b"Float64" | b"Int32") if in_variables => vars.push(Variable3 {
-                    name: attr(&e, "name").unwrap_or_default(),
-                    vr: attr(&e, "valueReference")
-                        .and_then(|v| v.parse().ok())
-                        .unwrap_or(u32::MAX),
-                    causality: attr(&e, "causality").unwrap_or_else(|| "local".into()),
-                    float: t == b"Float64",
-                    start: attr(&e, "start").and_then(|x| x.parse().ok()),
-                }),
+                t @ (b"Float64" | b"Int32") if in_variables => {
+                    let num = |a| attr(&e, a).and_then(|x| x.parse().ok());
+                    vars.push(ScalarVariable {
+                        name: attr(&e, "name").unwrap_or_default(),
+                        vr: attr(&e, "valueReference")
+                            .and_then(|v| v.parse().ok())
+                            .unwrap_or(u32::MAX),
+                        causality: attr(&e, "causality").unwrap_or_else(|| "local".into()),
+                        real: t == b"Float64",
+                        start: num("start"),
+                        min: num("min"),
+                        max: num("max"),
+                    })
+                }
                 _ => {}
             },
             Event::Eof => break,
@@ -158,24 +142,7 @@ impl Fmu3 {
     /// an importer finds it), else `lib<id>.so` of the current cargo profile (checked fresh)
     /// with `modelDescription/fmi3/<id>.xml`.
     pub fn load(id: &str) -> Self {
-        if let Some(dir) = std::env::var_os("MOBMAN_FMU3_DIR") {
-            let root = std::path::PathBuf::from(dir).join(id);
-            let (platform, ext) = PLATFORM3;
-            let lib = root
-                .join("binaries")
-                .join(platform)
-                .join(format!("{id}.{ext}"));
-            let xml_path = root.join("modelDescription.xml");
-            let xml = std::fs::read_to_string(&xml_path)
-                .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
-            return Self::from_files(id, &lib, &xml);
-        }
-        let lib = crate::library_path(id);
-        let xml_path = crate::repo_root()
-            .join("modelDescription/fmi3")
-            .join(format!("{id}.xml"));
-        let xml = std::fs::read_to_string(&xml_path)
-            .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
+        let (lib, xml, _) = crate::locate(id, "MOBMAN_FMU3_DIR", PLATFORM3, "fmi3");
         Self::from_files(id, &lib, &xml)
     }
 
@@ -185,11 +152,7 @@ impl Fmu3 {
         let library = unsafe { libloading::Library::new(lib) }
             .unwrap_or_else(|e| panic!("{}: {e}", lib.display()));
         let api = unsafe { Api3::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
-        let by_name = variables
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (v.name.clone(), i))
-            .collect();
+        let by_name = crate::by_name(&variables);
         Fmu3 {
             id: id.to_string(),
             api,
@@ -199,30 +162,6 @@ impl Fmu3 {
             xml: xml.to_string(),
             _lib: library,
         }
-    }
-
-    pub fn variable(&self, name: &str) -> &Variable3 {
-        &self.variables[*self
-            .by_name
-            .get(name)
-            .unwrap_or_else(|| panic!("{} has no variable {name}", self.id))]
-    }
-
-    pub fn vr(&self, name: &str) -> u32 {
-        self.variable(name).vr
-    }
-
-    pub fn vrs(&self, names: &[&str]) -> Vec<u32> {
-        names.iter().map(|n| self.vr(n)).collect()
-    }
-
-    /// Names of the variables of a causality.
-    pub fn names(&self, causality: &str) -> Vec<String> {
-        self.variables
-            .iter()
-            .filter(|v| v.causality == causality)
-            .map(|v| v.name.clone())
-            .collect()
     }
 
     /// A Co-Simulation instance with these arguments, or `None` with the messages.

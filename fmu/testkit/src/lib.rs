@@ -132,22 +132,98 @@ fn logger() -> fmi2CallbackLogger {
     unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(capture) }
 }
 
+/// A struct `$api` of the C functions an importer calls (`field: b"symbol" => fn(...)`), loaded
+/// from a library by symbol (both editions' importers).
 macro_rules! api {
-    ($( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)*) => {
-        /// The C API of one loaded FMU.
-        #[allow(non_snake_case)]
-        pub struct Api { $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )* }
+    ($(#[$doc:meta])* $api:ident; $( $field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)? ;)*) => {
+        $(#[$doc])*
+        pub struct $api { $( pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?, )* }
 
-        impl Api {
+        impl $api {
             unsafe fn load(lib: &libloading::Library) -> Result<Self, String> {
-                Ok(Api { $( $field: *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym) }
+                Ok($api { $( $field: *unsafe { lib.get::<unsafe extern "C" fn($($arg),*) $(-> $ret)?>($sym) }
                     .map_err(|e| format!("{}: {e}", String::from_utf8_lossy($sym)))?, )* })
             }
         }
     };
 }
+pub(crate) use api;
+
+/// The lookups by name both importers give, over their `id`, `variables` and `by_name`.
+macro_rules! lookups {
+    ($fmu:ident) => {
+        impl $fmu {
+            /// The variable `name` (panics naming the FMU if it has none).
+            pub fn variable(&self, name: &str) -> &$crate::ScalarVariable {
+                &self.variables[*self
+                    .by_name
+                    .get(name)
+                    .unwrap_or_else(|| panic!("{} has no variable {name}", self.id))]
+            }
+
+            /// The value reference of `name`.
+            pub fn vr(&self, name: &str) -> u32 {
+                self.variable(name).vr
+            }
+
+            pub fn vrs(&self, names: &[&str]) -> Vec<u32> {
+                names.iter().map(|n| self.vr(n)).collect()
+            }
+
+            /// Names of the variables of a causality.
+            pub fn names(&self, causality: &str) -> Vec<String> {
+                self.variables
+                    .iter()
+                    .filter(|v| v.causality == causality)
+                    .map(|v| v.name.clone())
+                    .collect()
+            }
+        }
+    };
+}
+pub(crate) use lookups;
+
+/// Each variable's index by name.
+pub(crate) fn by_name(variables: &[ScalarVariable]) -> HashMap<String, usize> {
+    variables
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.name.clone(), i))
+        .collect()
+}
+
+/// Where an FMU's library and model description are: in `$env/<id>/` when that variable is set
+/// (an unpacked `.fmu`: `binaries/<platform>/<id>.<ext>` and `modelDescription.xml`, as an
+/// importer finds them), else `lib<id>.so` of the current cargo profile (checked fresh) with
+/// `modelDescription/<dialect>/<id>.xml`. Returns the library, the XML and the unpacked root.
+pub(crate) fn locate(
+    id: &str,
+    env: &str,
+    (platform, ext): (&str, &str),
+    dialect: &str,
+) -> (PathBuf, String, Option<PathBuf>) {
+    let read =
+        |p: &Path| std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    if let Some(dir) = std::env::var_os(env) {
+        let root = PathBuf::from(dir).join(id);
+        let lib = root
+            .join("binaries")
+            .join(platform)
+            .join(format!("{id}.{ext}"));
+        let xml = read(&root.join("modelDescription.xml"));
+        return (lib, xml, Some(root));
+    }
+    let xml_path = repo_root()
+        .join("modelDescription")
+        .join(dialect)
+        .join(format!("{id}.xml"));
+    (library_path(id), read(&xml_path), None)
+}
 
 api! {
+    /// The C API of one loaded FMU.
+    #[allow(non_snake_case)]
+    Api;
     get_types_platform: b"fmi2GetTypesPlatform" => fn() -> fmi2String;
     get_version: b"fmi2GetVersion" => fn() -> fmi2String;
     set_debug_logging: b"fmi2SetDebugLogging" => fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
@@ -207,6 +283,8 @@ pub struct ScalarVariable {
     pub max: Option<f64>,
 }
 
+lookups!(Fmu);
+
 /// A loaded FMU: the library, its API and what its model description says.
 pub struct Fmu {
     pub id: String,
@@ -245,25 +323,9 @@ impl Fmu {
     /// `cargo test` builds only the rlib of the package under test, so the cdylib must come
     /// from `cargo build` (the Makefile does both); a library older than the sources is refused.
     pub fn load(id: &str) -> Self {
-        if let Some(dir) = std::env::var_os("MOBMAN_FMU_DIR") {
-            let root = PathBuf::from(dir).join(id);
-            let (platform, ext) = PLATFORM;
-            let lib = root
-                .join("binaries")
-                .join(platform)
-                .join(format!("{id}.{ext}"));
-            let xml_path = root.join("modelDescription.xml");
-            let xml = std::fs::read_to_string(&xml_path)
-                .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
-            return Self::from_files(id, &lib, &xml, &root.join("resources"));
-        }
-        let path = library_path(id);
-        let xml_path = repo_root()
-            .join("modelDescription")
-            .join(format!("{id}.xml"));
-        let xml = std::fs::read_to_string(&xml_path)
-            .unwrap_or_else(|e| panic!("{}: {e}", xml_path.display()));
-        Self::from_files(id, &path, &xml, &repo_root().join("resources"))
+        let (lib, xml, root) = locate(id, "MOBMAN_FMU_DIR", PLATFORM, "");
+        let resources = root.unwrap_or_else(repo_root).join("resources");
+        Self::from_files(id, &lib, &xml, &resources)
     }
 
     /// Loads the library `lib` with the model description `xml`; instances get `resources` as
@@ -274,11 +336,7 @@ impl Fmu {
         let library = unsafe { libloading::Library::new(lib) }
             .unwrap_or_else(|e| panic!("{}: {e}", lib.display()));
         let api = unsafe { Api::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
-        let by_name = variables
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (v.name.clone(), i))
-            .collect();
+        let by_name = by_name(&variables);
         let absolute = std::path::absolute(resources).unwrap_or_else(|_| resources.to_path_buf());
         let resource_uri = url::Url::from_directory_path(&absolute)
             .map(String::from)
@@ -292,28 +350,6 @@ impl Fmu {
             resource_uri,
             _lib: library,
         }
-    }
-
-    /// The value reference of `name`.
-    pub fn vr(&self, name: &str) -> u32 {
-        self.variables[*self
-            .by_name
-            .get(name)
-            .unwrap_or_else(|| panic!("{} has no variable {name}", self.id))]
-        .vr
-    }
-
-    pub fn vrs(&self, names: &[&str]) -> Vec<u32> {
-        names.iter().map(|n| self.vr(n)).collect()
-    }
-
-    /// Names of the variables of a causality.
-    pub fn names(&self, causality: &str) -> Vec<String> {
-        self.variables
-            .iter()
-            .filter(|v| v.causality == causality)
-            .map(|v| v.name.clone())
-            .collect()
     }
 
     /// A new instance named `name` with the right GUID, or `None` with the messages.
