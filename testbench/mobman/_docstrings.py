@@ -46,8 +46,14 @@ def parameters(*entries):
         if start is None:
             # A new section before the first one (or at the end).
             at = headers[0] if headers else len(lines)
-            lines[at:at] = ["Parameters", "----------", ""]
-            start = at
+            section = ["Parameters", "----------", ""]
+            if at and lines[at - 1].strip():
+                section.insert(0, "")
+                at_header = at + 1
+            else:
+                at_header = at
+            lines[at:at] = section
+            start = at_header
             headers = [i for i in range(len(lines) - 1) if lines[i].strip() and set(lines[i + 1]) == {"-"}]
         end = next((i for i in headers if i > start), len(lines))
         while end > start + 2 and not lines[end - 1].strip():
@@ -66,7 +72,7 @@ def parameters(*entries):
             body.pop()
         lines[start + 2 : end] = body
         doc = "\n".join(lines)
-        f.__doc__ = doc.replace("\n\n\n", "\n\n")
+        f.__doc__ = doc.replace("\n\n\n", "\n\n").rstrip()
         return f
 
     return apply

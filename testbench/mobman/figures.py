@@ -12,6 +12,24 @@ from fmpy import simulate_fmu
 from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus
 
+#: The exact run beside a run with errors.
+EXACT = """\
+exact : mobman.master.Result, optional
+    The run with exact estimates, drawn dashed beside it.
+"""
+
+#: Where a figure goes.
+IMAGE = """\
+path : str or path-like
+    The image written.
+"""
+
+#: A run, as the figures of one take it.
+RESULT = """\
+result : mobman.master.Result
+    A closed-loop run.
+"""
+
 #: A plan, as most figures take it.
 PLAN = """\
 p : dict
@@ -58,15 +76,9 @@ def _save(fig, path):
     return path
 
 
-@parameters(PLAN)
+@parameters(PLAN, IMAGE)
 def fig4_paths(p, path):
-    """Fig. 4: the desired paths of the end effector E (the crack) and of the platform point F.
-
-    Parameters
-    ----------
-    path : str or path-like
-        The image written.
-    """
+    """Fig. 4: the desired paths of the end effector E (the crack) and of the platform point F."""
     fig, ax = plt.subplots(figsize=(6, 6))
     ax.plot(p["x_E_d"], p["y_E_d"], label="end effector E (crack)")
     ax.plot(p["x_F_d"], p["y_F_d"], "--", label="platform point F")
@@ -101,14 +113,13 @@ def planned_pose(p, i):
     return (p["x_F_d"][i], p["y_F_d"][i], p["phi_d"][i], p["theta_1_d"][i], p["theta_2_d"][i], gamma)
 
 
+@parameters(RESULT)
 def simulated_pose(result, i):
     """The plant's pose at communication point ``i`` of a closed-loop result (the car's steering
     angle last; 0 for the differential drive).
 
     Parameters
     ----------
-    result : mobman.master.Result
-        A closed-loop run.
     i : int
 
     Returns
@@ -181,7 +192,7 @@ def snapshot_indices(p, count):
     return [int(np.searchsorted(arc, a)) for a in np.linspace(0.0, arc[-1], count)]
 
 
-@parameters(PLAN)
+@parameters(PLAN, IMAGE)
 def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
     """Figs. 5-6: ``count`` snapshots drawn to scale, evenly spaced along the path of F (so they
     do not pile up where the motion starts and stops), each labelled with its time, over both
@@ -194,8 +205,6 @@ def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
     platform : {"diff", "car"}
     geometry : dict
         The trajectory's geometry parameters (:func:`mobman.runs.geometry`).
-    path : str or path-like
-        The image written.
     count : int
     simulated : mobman.master.Result, optional
     """
@@ -238,6 +247,7 @@ def fig_snapshots(p, platform, geometry, path, count=7, simulated=None):
     return _save(fig, path)
 
 
+@parameters(RESULT, IMAGE, EXACT)
 def fig_torques(result, joints, title, path, exact=None):
     """Figs. 7-8, 10-11: wheel or joint torques; with ``exact`` (the exact-parameter run) also
     its torques, dashed, so that the change the parameter errors make can be seen. On the car
@@ -245,14 +255,9 @@ def fig_torques(result, joints, title, path, exact=None):
 
     Parameters
     ----------
-    result : mobman.master.Result
-        A closed-loop run.
     joints : bool
         The joints' torques (else the platform's).
     title : str
-    path : str or path-like
-        The image written.
-    exact : mobman.master.Result, optional
     """
     car = getattr(result, "platform", "diff") == "car"
     if joints:
@@ -280,17 +285,10 @@ def fig_torques(result, joints, title, path, exact=None):
     return _save(fig, path)
 
 
+@parameters(RESULT, IMAGE, EXACT)
 def fig9_errors(result, path, exact=None):
     """Fig. 9: position errors of E and F with parameter errors; with ``exact`` (the
     exact-parameter run) its errors dashed beside them (they vanish as the design says).
-
-    Parameters
-    ----------
-    result : mobman.master.Result
-        A closed-loop run.
-    path : str or path-like
-        The image written.
-    exact : mobman.master.Result, optional
     """
     fig, ax = plt.subplots(figsize=(7, 4))
     for k, (n, label) in enumerate(
@@ -311,6 +309,7 @@ def fig9_errors(result, path, exact=None):
     return _save(fig, path)
 
 
+@parameters(IMAGE)
 def pole_zero(report, path, title="Closed-loop error poles"):
     """Pole-zero map: the design, the sample-and-hold prediction and the measured poles; the
     legend below the axes, clear of the poles.
@@ -319,8 +318,6 @@ def pole_zero(report, path, title="Closed-loop error poles"):
     ----------
     report : dict
         A :func:`mobman.poles.pole_report`.
-    path : str or path-like
-        The image written.
     title : str
     """
     fig, ax = plt.subplots(figsize=(6.5, 5.5))
@@ -344,19 +341,16 @@ def pole_zero(report, path, title="Closed-loop error poles"):
 ANIMATION_PIXELS, ANIMATION_DPI = 840, 120
 
 
+@parameters(RESULT, IMAGE)
 def animate(result, plan_p, geometry, path, fps=10, every=0.1):
     """A GIF of the simulated robot (a closed-loop result, either platform) over its plan:
     one frame every ``every`` s of simulated time, played at ``fps`` frames per second.
 
     Parameters
     ----------
-    result : mobman.master.Result
-        A closed-loop run.
     plan_p : dict
         Its :func:`plan`.
     geometry : dict
-    path : str or path-like
-        The image written.
     fps : int
     every : float
         Simulated seconds per frame.
@@ -390,6 +384,7 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
     return path
 
 
+@parameters(IMAGE)
 def fig_error_vs_design(result, path):
     """Each axis of e(t) with exact parameters and python-control's designed response from the
     same e(0), e_dot(0): the curves lie on each other; the gap (right axis) is the sample and hold.
@@ -398,8 +393,6 @@ def fig_error_vs_design(result, path):
     ----------
     result : mobman.master.Result
         The run with exact estimates.
-    path : str or path-like
-        The image written.
     """
     from mobman.poles import PLATFORM_AXES, design_response
 
@@ -448,6 +441,7 @@ def window_maxima(t, values, window):
     return t[::n], padded.reshape(count, n).max(axis=1)
 
 
+@parameters(IMAGE)
 def fig_constraint(exact, with_errors, path):
     """The nonholonomic constraint's residual |A(q) q_dot| in both runs, against 1e-12 m/s.
 
@@ -455,8 +449,6 @@ def fig_constraint(exact, with_errors, path):
     ----------
     exact, with_errors : mobman.master.Result
         The two runs.
-    path : str or path-like
-        The image written.
     """
     fig, ax = plt.subplots(figsize=(7, 3.5))
     for r, label, style in ((exact, "exact parameters", "-"), (with_errors, "3-5 % errors", "--")):
@@ -483,17 +475,14 @@ def _look_ahead_points(x, y, beta, d):
     return x + d * np.cos(beta), y + d * np.sin(beta)
 
 
+@parameters(RESULT, IMAGE)
 def fig_car_paths(result, d_look, path):
     """The car-like loop's paths: E, the look-ahead point P and F, planned and simulated.
 
     Parameters
     ----------
-    result : mobman.master.Result
-        A closed-loop run.
     d_look : float
         The look-ahead distance (m).
-    path : str or path-like
-        The image written.
     """
     fig, ax = plt.subplots(figsize=(7, 7))
     r = result
@@ -517,17 +506,10 @@ def fig_car_paths(result, d_look, path):
     return _save(fig, path)
 
 
+@parameters(RESULT, IMAGE, EXACT)
 def fig_car_errors(result, path, exact=None):
     """The car-like loop's errors: ``e_E`` and ``e_P`` (designed) and ``e_F`` (reported, the
     fork's internal dynamics); with ``exact`` its designed errors dashed beside them.
-
-    Parameters
-    ----------
-    result : mobman.master.Result
-        A closed-loop run.
-    path : str or path-like
-        The image written.
-    exact : mobman.master.Result, optional
     """
     fig, (ax, base) = plt.subplots(1, 2, figsize=(11, 4))
     for k, n in enumerate(("e_x_E", "e_y_E", "e_x_P", "e_y_P")):
@@ -554,16 +536,10 @@ def fig_car_errors(result, path, exact=None):
     return _save(fig, path)
 
 
+@parameters(RESULT, IMAGE)
 def fig_car_steering(result, path):
     """The steering angle through the cusp and ``det J`` (spec §8: gamma passes -90 deg while
     det J, which does not depend on it, stays away from 0).
-
-    Parameters
-    ----------
-    result : mobman.master.Result
-        A closed-loop run.
-    path : str or path-like
-        The image written.
     """
     fig, (ax, det) = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
     ax.plot(result.time, np.degrees(result["plant.gamma"]), label="gamma (plant)")
