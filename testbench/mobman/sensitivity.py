@@ -167,30 +167,42 @@ def study(
         Shaped like ``baseline.json``'s ``figures``: ``exact``, ``paper_set``,
         ``one_at_a_time``, ``monte_carlo``.
     """
-    exact_figs, torques = exact_run(fmus, step, platform)
-    options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
-    nominal = nominal_parameters(fmus, platform)
-    oat, mc = tasks_one_at_a_time(fmus, platform), tasks_monte_carlo(samples, seed, fmus, platform)
-    tasks = [("paper", paper_relative_errors(fmus, platform)), *oat, *mc]
-    if progress:
-        progress.write(
-            f"{len(tasks)} runs: the paper's set, one at a time, Monte Carlo ({samples}, seed {seed})\n"
-        )
-    done = figures(run_tasks(tasks, nominal, options, jobs, scheduler, output, progress, fmus))
-    return {
-        "exact": exact_figs,
-        "paper_set": done["paper"],
-        "one_at_a_time": {label: done[label] for label, _ in oat},
-        "monte_carlo": {
-            "samples": samples,
-            "seed": seed,
-            "distribution": distribution({label: done[label] for label, _ in mc}),
-        },
-    }
+    return _study(
+        ("paper", "oat", "monte-carlo"),
+        samples,
+        seed,
+        jobs,
+        step,
+        fmus,
+        progress,
+        scheduler,
+        output,
+        platform,
+    )
 
 
-def part(
-    method,
+def part(method, **options):
+    """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run.
+
+    Parameters
+    ----------
+    method : {"oat", "monte-carlo"}
+        Study (b) or study (c).
+    **options
+        The other arguments of :func:`study`.
+
+    Returns
+    -------
+    dict
+        ``exact`` and ``one_at_a_time`` or ``monte_carlo``, as in :func:`study`.
+    """
+    if method not in ("oat", "monte-carlo"):
+        raise ValueError(f"method {method!r}: 'oat' or 'monte-carlo'")
+    return _study((method,), **options)
+
+
+def _study(
+    parts,
     samples=20,
     seed=1,
     jobs=1,
@@ -201,35 +213,37 @@ def part(
     output=None,
     platform="diff",
 ):
-    """Only (b) (``method="oat"``) or only (c) (``"monte-carlo"``), with the exact run; the
-    other parameters as for :func:`study`.
-
-    Parameters
-    ----------
-    method : {"oat", "monte-carlo"}
-        Study (b) or study (c).
-    samples, seed, jobs, step, fmus, progress, scheduler, output, platform
-        As for :func:`study`.
-
-    Returns
-    -------
-    dict
-        ``exact`` and ``one_at_a_time`` or ``monte_carlo``, as in :func:`study`.
-    """
     exact_figs, torques = exact_run(fmus, step, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
-    if method == "oat":
-        tasks = tasks_one_at_a_time(fmus, platform)
-    else:
-        tasks = tasks_monte_carlo(samples, seed, fmus, platform)
     nominal = nominal_parameters(fmus, platform)
-    done = figures(run_tasks(tasks, nominal, options, jobs, scheduler, output, progress, fmus))
-    if method == "oat":
-        return {"exact": exact_figs, "one_at_a_time": done}
-    return {
-        "exact": exact_figs,
-        "monte_carlo": {"samples": samples, "seed": seed, "distribution": distribution(done)},
+    makers = {
+        "paper": lambda: [("paper", paper_relative_errors(fmus, platform))],
+        "oat": lambda: tasks_one_at_a_time(fmus, platform),
+        "monte-carlo": lambda: tasks_monte_carlo(samples, seed, fmus, platform),
     }
+    groups = {name: makers[name]() for name in parts}
+    tasks = [task for name in parts for task in groups[name]]
+    if progress and len(parts) == len(makers):
+        progress.write(
+            f"{len(tasks)} runs: the paper's set, one at a time, Monte Carlo ({samples}, seed {seed})\n"
+        )
+    done = figures(run_tasks(tasks, nominal, options, jobs, scheduler, output, progress, fmus))
+
+    def of(name):
+        return {label: done[label] for label, _ in groups[name]}
+
+    result = {"exact": exact_figs}
+    if "paper" in groups:
+        result["paper_set"] = done["paper"]
+    if "oat" in groups:
+        result["one_at_a_time"] = of("oat")
+    if "monte-carlo" in groups:
+        result["monte_carlo"] = {
+            "samples": samples,
+            "seed": seed,
+            "distribution": distribution(of("monte-carlo")),
+        }
+    return result
 
 
 def load_baseline(path=BASELINE, platform="diff"):
