@@ -15,6 +15,12 @@ platform : {"diff", "car"}
     The differential drive or the car-like platform.
 """
 
+#: A study's result, as the functions that format or check one take it.
+STUDY_RESULT = """\
+result : dict
+    A :func:`study` result.
+"""
+
 
 def _entries(lines):
     """The numpydoc entries of a section body: each its ``name : type`` line and the indented

@@ -13,6 +13,7 @@ on an existing one, with results kept as they arrive.
 
 import numpy as np
 
+from mobman._docstrings import STUDY_RESULT, parameters
 from mobman.scenario import parameter_names
 from mobman.sensitivity import exact_run, nominal_parameters
 from mobman.studies import figures, run_tasks
@@ -165,14 +166,13 @@ WHY = (
 )
 
 
+@parameters(STUDY_RESULT)
 def checks(result, reference):
     """Every index the baseline holds against its band (``|value - baseline| <= conf +
     baseline conf``).
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     reference : dict
         The baseline's result of the same study.
 
@@ -207,13 +207,12 @@ def compare(result, reference):
     return [c[:5] for c in checks(result, reference) if not c[6]]
 
 
+@parameters(STUDY_RESULT)
 def ranking(result, output, key=None):
     """Parameter names by decreasing index (total ``ST`` for Sobol, ``mu_star`` for Morris).
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     output : str
         The figure.
     key : str, optional
@@ -228,13 +227,10 @@ def ranking(result, output, key=None):
     return sorted(table, key=lambda n: -table[n][key])
 
 
+@parameters(STUDY_RESULT)
 def format_study(result):
     """The table ``mobman sensitivity --method sobol|morris`` prints.
 
-    Parameters
-    ----------
-    result : dict
-        A :func:`study` result.
 
     Returns
     -------
@@ -257,13 +253,12 @@ def format_study(result):
     return "\n".join(lines)
 
 
+@parameters(STUDY_RESULT)
 def bar_chart(result, path):
     """The indices as bars with their confidence intervals, one panel per output.
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     path : str or path-like
         The PNG to write.
     """

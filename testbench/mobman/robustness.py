@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman._docstrings import FMUS, PLATFORM, parameters
+from mobman._docstrings import FMUS, PLATFORM, STUDY_RESULT, parameters
 from mobman.fmu import find_fmus
 from mobman.scenario import parameter_error_set, parameter_names
 from mobman.sensitivity import BASELINE, band, exact_run, nominal_parameters
@@ -709,15 +709,15 @@ def load_baseline(path=None, platform="diff"):
     return stored
 
 
+@parameters(STUDY_RESULT)
 def write_baseline(result, path):
     """Stores ``result`` as its platform's robustness baseline in ``path`` (the rest of the file
     stays).
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     path : str or path-like
+        The baseline file (its other platform's section and its bands stay).
     """
     path = Path(path)
     doc = json.loads(path.read_text()) if path.exists() else {}
@@ -740,6 +740,7 @@ def write_baseline(result, path):
     path.write_text(json.dumps(doc, indent=2) + "\n")
 
 
+@parameters(STUDY_RESULT)
 def checks(result, stored=None):
     """The robustness check as JUnit cases: the specification over the box (each criterion's
     worst value within its bound, the margin at least the box) and, with ``stored``, every
@@ -747,8 +748,6 @@ def checks(result, stored=None):
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     stored : dict, optional
         Its baseline (:func:`load_baseline`).
 
@@ -802,13 +801,10 @@ def _show(name, value):
     return f"{value * 1e3:.4f} mm" if name.startswith("max_error") else f"{value:.4e} m"
 
 
+@parameters(STUDY_RESULT)
 def format_study(result):
     """The tables ``mobman robustness`` prints.
 
-    Parameters
-    ----------
-    result : dict
-        A :func:`study` result.
 
     Returns
     -------
@@ -910,7 +906,7 @@ def trajectories(result, fmus=None, samples=30, step=1e-3):
     return out
 
 
-@parameters(FMUS)
+@parameters(FMUS, STUDY_RESULT)
 def plot(result, out, fmus=None, step=1e-3):
     """:func:`trajectories` of ``result`` drawn with the frozen-time real parts
     (:func:`mobman.figures.fig_robustness`) into ``out/robustness.png`` (``car_robustness.png``
@@ -918,8 +914,6 @@ def plot(result, out, fmus=None, step=1e-3):
 
     Parameters
     ----------
-    result : dict
-        A :func:`study` result.
     out : path-like
         The folder.
     step : float
