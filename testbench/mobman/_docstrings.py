@@ -21,6 +21,12 @@ result : dict
     A :func:`study` result.
 """
 
+#: An SSP package, as the functions that read or run one take it.
+SSP = """\
+ssp : str or path-like
+    The ``.ssp`` file.
+"""
+
 
 def _entries(lines):
     """The numpydoc entries of a section body: each its ``name : type`` line and the indented

@@ -8,12 +8,12 @@ Both engines step every FMU from the values exchanged at the previous communicat
 ``t_k-1``, one step of delay the fmpy bench does not have.
 """
 
-import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from mobman._docstrings import SSP, parameters
 from mobman.ssp import NS, SSDS, temporary_unpacked
 
 #: What the comparisons record.
@@ -37,12 +37,10 @@ CAR_SIGNALS = (
 )
 
 
+@parameters(SSP)
 def signals(ssp):
     """What to record of an ``.ssp``: the car loop's signals if it carries the car plant.
 
-    Parameters
-    ----------
-    ssp : str or path-like
 
     Returns
     -------
@@ -54,6 +52,7 @@ def signals(ssp):
     return CAR_SIGNALS if car else SIGNALS
 
 
+@parameters(SSP)
 def read_ssd(ssp, ssd="SystemStructure.ssd"):
     """Components, connections and parameter values of one system description of an ``.ssp``,
     read as the SSP standard says an engine applies them: every ``ParameterBinding`` of a
@@ -61,7 +60,6 @@ def read_ssd(ssp, ssd="SystemStructure.ssd"):
 
     Parameters
     ----------
-    ssp : str or path-like
     ssd : str
         The system description inside the package.
 
@@ -98,6 +96,7 @@ def _record(n_points, recorded=SIGNALS):
     return {"time": np.zeros(n_points), **{f"{r}.{v}": np.zeros(n_points) for r, v in recorded}}
 
 
+@parameters(SSP)
 def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
     """ecos. It reads only an SSP's default system, ``SystemStructure.ssd``, and applies a
     parameter set named at initialization: the ``paper`` case is that. For a variant, the same
@@ -106,7 +105,6 @@ def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
 
     Parameters
     ----------
-    ssp : str or path-like
     case : str
         The case (``"paper"``, or a variant's set name).
     step : float
@@ -156,13 +154,13 @@ def run_ecos(ssp, case="paper", step=1e-3, stop_time=8.0):
     return rec
 
 
+@parameters(SSP)
 def run_libcosim(ssp, case="paper", step=1e-3, stop_time=8.0):
     """libcosim: its own SSP reader on the unpacked package, given the case's system description
     (libcosim loads a ``.ssd`` file as well as a folder holding ``SystemStructure.ssd``).
 
     Parameters
     ----------
-    ssp : str or path-like
     case : str
     step : float
     stop_time : float

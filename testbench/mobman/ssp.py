@@ -30,7 +30,7 @@ import zipfile
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from mobman._docstrings import FMUS, PLATFORM, parameters
+from mobman._docstrings import FMUS, PLATFORM, SSP, parameters
 from mobman.fmu import FmuInstance, find_fmus, read_description
 from mobman.master import ROLES, ClosedLoop, connections
 from mobman.scenario import paper_relative_errors, parameter_error_set, plant_start_names
@@ -305,12 +305,12 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     return out
 
 
+@parameters(SSP)
 def unpack(ssp, directory):
     """Unzips an ``.ssp`` into ``directory`` (replaced).
 
     Parameters
     ----------
-    ssp : str or path-like
     directory : str or path-like
     """
     directory = Path(directory)
@@ -320,12 +320,10 @@ def unpack(ssp, directory):
     return directory
 
 
+@parameters(SSP)
 def validate(ssp):
     """Problems fmpy's SSP 1.0 schemas find in every SSD and SSV of the package (empty if none).
 
-    Parameters
-    ----------
-    ssp : str or path-like
 
     Returns
     -------
@@ -348,12 +346,10 @@ def validate(ssp):
     return problems
 
 
+@parameters(SSP)
 def temporary_unpacked(ssp):
     """An unpacked copy of ``ssp`` in a new temporary directory.
 
-    Parameters
-    ----------
-    ssp : str or path-like
 
     Returns
     -------
