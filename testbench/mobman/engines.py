@@ -8,6 +8,7 @@ Both engines step every FMU from the values exchanged at the previous communicat
 ``t_k-1``, one step of delay the fmpy bench does not have.
 """
 
+import xml.etree.ElementTree as ET
 import zipfile
 from pathlib import Path
 
