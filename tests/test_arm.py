@@ -16,17 +16,8 @@ import zipfile
 
 import pytest
 
+import platforms
 from conftest import DIST, DIST3, FMU_IDS, ROOT
-from platforms import (
-    FMI2,
-    FMI3,
-    assert_the_linux_closed_loop,
-    check_report,
-    run_platform,
-    tool,
-    unpack,
-    unpacked,
-)
 
 # Whole runs under an emulator: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
@@ -40,13 +31,13 @@ EM_AARCH64 = 183
 
 
 def _tool(name):
-    return tool(name, "arm-toolchain")
+    return platforms.tool(name, "arm-toolchain")
 
 
 @pytest.fixture(scope="module")
 def libraries(tmp_path_factory):
     """``{id: path}`` of the aarch64-linux library unpacked from each FMI 3.0 .fmu."""
-    folders = unpacked(tmp_path_factory, DIST3)
+    folders = platforms.unpacked(tmp_path_factory, DIST3)
     return {i: d / "binaries" / "aarch64-linux" / f"{i}.so" for i, d in folders.items()}
 
 
@@ -69,7 +60,7 @@ def test_the_arm_library_needs_only_glibc_exports_exactly_fmi_and_is_stripped(li
     needed = {line.split()[1] for line in private.splitlines() if line.strip().startswith("NEEDED")}
     assert needed <= LINUX_LIBS, needed - LINUX_LIBS
     dynsym = subprocess.run([objdump, "-T", lib], capture_output=True, text=True, check=True).stdout.split()
-    assert {s for s in dynsym if s.startswith(("fmi2", "fmi3"))} == FMI2 | FMI3
+    assert {s for s in dynsym if s.startswith(("fmi2", "fmi3"))} == platforms.FMI2 | platforms.FMI3
     sections = subprocess.run([objdump, "-h", lib], capture_output=True, text=True, check=True).stdout
     assert ".debug_" not in sections
 
@@ -86,21 +77,21 @@ def qemu_run(tmp_path_factory):
     if not os.path.isdir(SYSROOT):
         pytest.fail(f"{SYSROOT} is missing: `make arm-toolchain` installs Debian's ARM C library")
     root = tmp_path_factory.mktemp("arm") / "mobman arm"
-    fmus, fmus3 = unpack(root, arm_library=True)
+    fmus, fmus3 = platforms.unpack(root, arm_library=True)
     shutil.copy(probe, fmus / "mobman_guard_probe.so")
     out = root / "out"
     out.mkdir()
     # Emulation is 20-50 times slower than the host: the watchdog's per-call limit scales with it
     # (a call must return; how fast is not the question here).
     env = dict(os.environ, RUST_BACKTRACE="0", MOBMAN_WATCHDOG_SCALE="10")
-    return run_platform([qemu, "-L", SYSROOT, str(exe), str(fmus), str(fmus3), str(out)], env), out
+    return platforms.run_platform([qemu, "-L", SYSROOT, str(exe), str(fmus), str(fmus3), str(out)], env), out
 
 
 def test_the_arm_binaries_pass_the_conformance_checks_under_qemu(qemu_run):
-    check_report(qemu_run[0])
+    platforms.check_report(qemu_run[0])
 
 
 def test_the_arm_closed_loop_is_the_linux_one_bit_for_bit(qemu_run):
     proc, out = qemu_run
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert_the_linux_closed_loop(out)
+    platforms.assert_the_linux_closed_loop(out)

@@ -14,17 +14,8 @@ import zipfile
 
 import pytest
 
+import platforms
 from conftest import DIST, FMU_IDS, ROOT
-from platforms import (
-    FMI2,
-    FMI3,
-    assert_the_linux_closed_loop,
-    check_report,
-    run_platform,
-    tool,
-    unpack,
-    unpacked,
-)
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
@@ -45,13 +36,13 @@ WINDOWS_DLLS = {
 
 
 def _tool(name):
-    return tool(name, "windows-toolchain")
+    return platforms.tool(name, "windows-toolchain")
 
 
 @pytest.fixture(scope="module")
 def binaries(tmp_path_factory):
     """``{id: (so path, dll path)}`` unpacked from the built .fmu files."""
-    folders = unpacked(tmp_path_factory, DIST)
+    folders = platforms.unpacked(tmp_path_factory, DIST)
     return {
         i: (d / "binaries/linux64" / f"{i}.so", d / "binaries/win64" / f"{i}.dll") for i, d in folders.items()
     }
@@ -73,12 +64,12 @@ def test_the_dll_needs_only_what_windows_ships_and_exports_exactly_fmi(binaries,
     imports, exports, _ = _pe(dll)
     assert imports <= WINDOWS_DLLS, imports - WINDOWS_DLLS
     assert not any(i.startswith(("libgcc", "libwinpthread", "libstdc++")) for i in imports)
-    assert len(FMI3) == 75
-    assert exports == FMI2 | FMI3, exports ^ (FMI2 | FMI3)
+    assert len(platforms.FMI3) == 75
+    assert exports == platforms.FMI2 | platforms.FMI3, exports ^ (platforms.FMI2 | platforms.FMI3)
     dynsym = subprocess.run(
         ["objdump", "-T", str(so)], capture_output=True, text=True, check=True
     ).stdout.split()
-    assert {s for s in dynsym if s.startswith(("fmi2", "fmi3"))} == FMI2 | FMI3
+    assert {s for s in dynsym if s.startswith(("fmi2", "fmi3"))} == platforms.FMI2 | platforms.FMI3
     # The FMI 3.0 edition ships the same two libraries, in its folder names.
     with zipfile.ZipFile(DIST / "fmi3" / f"{fmu_id}.fmu") as z:
         for inside, lib in (
@@ -122,7 +113,7 @@ def wine_run(tmp_path_factory):
         if not f.exists():
             pytest.fail(f"{f} is missing: run `make wine-tools`")
     root = tmp_path_factory.mktemp("wine") / "mobman wine"
-    fmus, fmus3 = unpack(root)
+    fmus, fmus3 = platforms.unpack(root)
     bin_dir, out = root / "bin", root / "out"
     shutil.copy(probe, fmus)
     bin_dir.mkdir()
@@ -132,14 +123,14 @@ def wine_run(tmp_path_factory):
         shutil.copy(f, bin_dir)
     env = dict(os.environ, WINEDEBUG="-all", WINEPREFIX=str(root.parent / "prefix"), RUST_BACKTRACE="0")
     command = [wine, str(bin_dir / "fmu-platform.exe"), *map(_windows_path, (fmus, fmus3, out))]
-    return run_platform(command, env=env), out
+    return platforms.run_platform(command, env=env), out
 
 
 def test_the_windows_binaries_pass_the_conformance_checks_under_wine(wine_run):
-    check_report(wine_run[0])
+    platforms.check_report(wine_run[0])
 
 
 def test_the_windows_closed_loop_is_the_linux_one_bit_for_bit(wine_run):
     proc, out = wine_run
     assert proc.returncode == 0, proc.stderr[-3000:]
-    assert_the_linux_closed_loop(out)
+    platforms.assert_the_linux_closed_loop(out)
