@@ -59,6 +59,59 @@ class Plant:
         self.fmu.free()
 
 
+def torque_signal(platform, seed, scale, stop=2.0, grid=0.1):
+    """Random torques of ``platform``'s plant, ``scale`` each, piecewise constant on a 0.1 s grid
+    (each switch listed twice: an input event), as fmpy's input and as the levels."""
+    rng = np.random.default_rng(seed)
+    levels = rng.uniform(-1.0, 1.0, size=(round(stop / grid), 4)) * np.asarray(scale)
+    rows = []
+    for k, level in enumerate(levels):
+        rows.append((k * grid, *level))
+        rows.append(((k + 1) * grid, *level))
+    names = CAR_TORQUES if platform == "car" else TORQUES
+    return np.array(rows, dtype=[("time", "f8")] + [(n, "f8") for n in names]), levels
+
+
+def cosim_reference(platform, levels, states, grid=0.1, h=0.01):
+    """The co-simulation plant under ``levels``: ``states`` at every ``h``."""
+    plant = Plant("cs", platform=platform)
+    try:
+        out = [plant.read(states)]
+        for level in levels:
+            for _ in range(round(grid / h)):
+                plant.step(level, h)
+                out.append(plant.read(states))
+    finally:
+        plant.free()
+    return np.array(out)
+
+
+def cvode_reproduces_the_co_simulation_plant(path, platform, states, seed, scale):
+    """fmpy's CVode on the Model Exchange plant at ``path`` against the co-simulation plant
+    under the same random torques (2 s); returns the co-simulation run."""
+    from fmpy import simulate_fmu
+
+    signal, levels = torque_signal(platform, seed, scale)
+    me = simulate_fmu(
+        str(path),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        input=signal,
+        output_interval=0.01,
+        stop_time=2.0,
+    )
+    cs = cosim_reference(platform, levels, states)
+    # fmpy records the input events twice (before and after); the states are continuous there.
+    rows = [np.nonzero(np.abs(me["time"] - t) < 1e-9)[0][-1] for t in np.arange(len(cs)) * 0.01]
+    got = np.column_stack([me[n][rows] for n in states])
+    # To 1e-7 of each signal's range (CVode at rtol 1e-10 over 2 s of a plant spun up to
+    # 10 rad/s; measured 1.6e-8 relative, 1.7e-7 rad/s absolute on theta_2_dot).
+    range_ = np.maximum(1.0, np.ptp(cs, axis=0))
+    assert (np.abs(got - cs).max(axis=0) / range_).max() <= 1e-7, np.abs(got - cs).max(axis=0)
+    return cs
+
+
 def controller_matches_central_differences(path, seed, points):
     """The controller FMU's ``fmi2GetDirectionalDerivative`` of every output for every input,
     at ``points`` random inputs (``theta_2`` away from the arm's singularity), against central

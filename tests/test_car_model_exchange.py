@@ -6,11 +6,11 @@ from bench_helpers import (
     CAR_STATE,
     CAR_TORQUES,
     MePlant,
-    Plant,
     controller_matches_central_differences,
+    cvode_reproduces_the_co_simulation_plant,
     dependencies_are_the_exact_sparsity,
 )
-from fmpy import read_model_description, simulate_fmu
+from fmpy import read_model_description
 
 from conftest import DIST
 
@@ -28,42 +28,8 @@ def test_the_car_plant_declares_both_interfaces_and_its_10_states():
     assert read_model_description(str(CONTROLLER)).coSimulation.providesDirectionalDerivative
 
 
-def _torques(stop=2.0, grid=0.1):
-    """Torques piecewise constant on a 0.1 s grid (each switch listed twice: an input event)."""
-    rng = np.random.default_rng(21)
-    levels = rng.uniform(-1.0, 1.0, size=(round(stop / grid), 4)) * [2.0, 0.2, 1.5, 0.5]
-    rows = []
-    for k, level in enumerate(levels):
-        rows.append((k * grid, *level))
-        rows.append(((k + 1) * grid, *level))
-    return np.array(rows, dtype=[("time", "f8")] + [(n, "f8") for n in CAR_TORQUES]), levels
-
-
 def test_cvode_on_the_model_exchange_car_plant_reproduces_the_co_simulation_plant():
-    signal, levels = _torques()
-    me = simulate_fmu(
-        str(PLANT),
-        fmi_type="ModelExchange",
-        solver="CVode",
-        relative_tolerance=1e-10,
-        input=signal,
-        output_interval=0.01,
-        stop_time=2.0,
-    )
-    plant = Plant("car cs", platform="car")
-    try:
-        cs = [plant.read(CAR_STATE)]
-        for level in levels:
-            for _ in range(10):
-                plant.step(level, 0.01)
-                cs.append(plant.read(CAR_STATE))
-    finally:
-        plant.free()
-    cs = np.array(cs)
-    rows = [np.nonzero(np.abs(me["time"] - t) < 1e-9)[0][-1] for t in np.arange(len(cs)) * 0.01]
-    got = np.column_stack([me[n][rows] for n in CAR_STATE])
-    scale = np.maximum(1.0, np.ptp(cs, axis=0))
-    assert (np.abs(got - cs).max(axis=0) / scale).max() <= 1e-7, np.abs(got - cs).max(axis=0)
+    cs = cvode_reproduces_the_co_simulation_plant(PLANT, "car", CAR_STATE, 21, [2.0, 0.2, 1.5, 0.5])
     assert np.abs(cs[-1, 6:]).max() > 0.5  # the plant did move
 
 

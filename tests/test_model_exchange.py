@@ -10,11 +10,13 @@ from bench_helpers import (
     STATE,
     TORQUES,
     MePlant,
-    Plant,
     controller_matches_central_differences,
+    cosim_reference,
+    cvode_reproduces_the_co_simulation_plant,
     dependencies_are_the_exact_sparsity,
+    torque_signal,
 )
-from fmpy import read_model_description, simulate_fmu
+from fmpy import read_model_description
 
 from conftest import DIST
 
@@ -36,55 +38,13 @@ def test_the_model_description_declares_both_interfaces_and_the_states():
     assert read_model_description(str(CONTROLLER)).coSimulation.providesDirectionalDerivative
 
 
-def torque_signal(stop=2.0, grid=0.1):
-    """Torques piecewise constant on a 0.1 s grid (each switch listed twice: an input event)."""
-    rng = np.random.default_rng(13)
-    levels = rng.uniform(-3.0, 3.0, size=(round(stop / grid), 4))
-    rows = []
-    for k, level in enumerate(levels):
-        rows.append((k * grid, *level))
-        rows.append(((k + 1) * grid, *level))
-    return np.array(rows, dtype=[("time", "f8")] + [(n, "f8") for n in TORQUES]), levels
-
-
-def cosim_reference(levels, grid=0.1, h=0.01):
-    plant = Plant("cs")
-    try:
-        out = [plant.read(STATES)]
-        for level in levels:
-            for _ in range(round(grid / h)):
-                plant.step(level, h)
-                out.append(plant.read(STATES))
-    finally:
-        plant.free()
-    return np.array(out)
-
-
 def test_cvode_on_the_model_exchange_plant_reproduces_the_co_simulation_plant():
-    signal, levels = torque_signal()
-    me = simulate_fmu(
-        str(PLANT),
-        fmi_type="ModelExchange",
-        solver="CVode",
-        relative_tolerance=1e-10,
-        input=signal,
-        output_interval=0.01,
-        stop_time=2.0,
-    )
-    cs = cosim_reference(levels)
-    # fmpy records the input events twice (before and after); the states are continuous there.
-    times = np.arange(len(cs)) * 0.01
-    rows = [np.nonzero(np.abs(me["time"] - t) < 1e-9)[0][-1] for t in times]
-    got = np.column_stack([me[n][rows] for n in STATES])
-    # To 1e-7 of each signal's range (CVode at rtol 1e-10 over 2 s of a plant spun up to
-    # 10 rad/s; measured 1.6e-8 relative, 1.7e-7 rad/s absolute on theta_2_dot).
-    scale = np.maximum(1.0, np.ptp(cs, axis=0))
-    assert (np.abs(got - cs).max(axis=0) / scale).max() <= 1e-7, np.abs(got - cs).max(axis=0)
+    cs = cvode_reproduces_the_co_simulation_plant(PLANT, "diff", STATES, 13, 3.0)
     assert np.abs(cs[-1, 5:]).max() > 1.0  # the plant did move
 
 
 def test_fmpy_command_line_runs_the_model_exchange_plant(tmp_path):
-    signal, levels = torque_signal(stop=1.0)
+    signal, levels = torque_signal("diff", 13, 3.0, stop=1.0)
     inp = tmp_path / "torques.csv"
     np.savetxt(inp, signal.view((float, 5)), delimiter=",", header=",".join(signal.dtype.names), comments="")
     out = tmp_path / "me.csv"
@@ -112,7 +72,7 @@ def test_fmpy_command_line_runs_the_model_exchange_plant(tmp_path):
     data = np.genfromtxt(out, delimiter=",", names=True)
     assert data["time"][-1] == 1.0
     end = np.array([data[n][-1] for n in STATES])
-    cs = cosim_reference(levels)[-1]
+    cs = cosim_reference("diff", levels, STATES)[-1]
     assert (np.abs(end - cs) / np.maximum(1.0, np.abs(cs))).max() <= 1e-7
 
 
