@@ -54,37 +54,27 @@ def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("MOBMAN_FMUS", "PYTHONPATH")}
     work = tmp_path / "elsewhere"
     work.mkdir()
-    demo = subprocess.run(
-        [str(venv / "bin" / "mobman"), "demo", "--out", "out"],
-        cwd=work,
-        env=env,
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=600,
-    )
-    assert demo.returncode == 0, demo.stderr[-3000:]
+
+    def installed(*args):
+        """One command of the installed package, from ``work``, without this checkout."""
+        r = subprocess.run(
+            [str(venv / "bin" / args[0]), *args[1:]],
+            cwd=work,
+            env=env,
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=600,
+        )
+        assert r.returncode == 0, r.stderr[-3000:]
+        return r
+
+    demo = installed("mobman", "demo", "--out", "out")
     assert "exact" in demo.stdout and "param_error" in demo.stdout
     assert (work / "out" / "fig7_wheel_torques.png").stat().st_size > 10_000
     # The FMUs came from the wheel, not from this checkout.
-    where = subprocess.run(
-        [str(venv / "bin" / "python"), "-c", "from mobman.fmu import fmu_dir; print(fmu_dir())"],
-        cwd=work,
-        env=env,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.strip()
+    where = installed("python", "-c", "from mobman.fmu import fmu_dir; print(fmu_dir())").stdout.strip()
     assert str(ROOT) not in where and where.endswith("mobman/fmus")
     # Issue 15: the FMI 3.0 editions travel in the wheel too.
-    run3 = subprocess.run(
-        [str(venv / "bin" / "mobman"), "run", "--fmi", "3", "--stop", "1", "--out", "out3"],
-        cwd=work,
-        env=env,
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=600,
-    )
-    assert run3.returncode == 0, run3.stderr[-3000:]
+    installed("mobman", "run", "--fmi", "3", "--stop", "1", "--out", "out3")
     assert (work / "out3" / "fig7_wheel_torques.png").exists()
