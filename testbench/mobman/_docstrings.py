@@ -27,6 +27,14 @@ ssp : str or path-like
     The ``.ssp`` file.
 """
 
+#: A run's stop time and where its files go, as the commands' functions take them.
+STOP_AND_OUT = """\
+stop : float
+    Stop time (s).
+out : path-like
+    The folder of the files.
+"""
+
 
 def _entries(lines):
     """The numpydoc entries of a section body: each its ``name : type`` line and the indented

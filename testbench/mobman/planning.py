@@ -7,12 +7,14 @@ from pathlib import Path
 import numpy as np
 
 from mobman import figures
+from mobman._docstrings import STOP_AND_OUT, parameters
 from mobman.runs import geometry
 
 #: The trajectory's ``platform`` parameter of each platform.
 CODES = {"diff": 1, "car": 2}
 
 
+@parameters(STOP_AND_OUT)
 def plan_report(setup, stop, out):
     """The plan of ``setup.platform`` sampled every ``setup.step`` s to ``stop``.
 
@@ -20,10 +22,6 @@ def plan_report(setup, stop, out):
     ----------
     setup : mobman.runs.Setup
         Its settings may only name the trajectory (the planner runs alone).
-    stop : float
-        Stop time (s).
-    out : path-like
-        The folder of the files.
 
     Returns
     -------

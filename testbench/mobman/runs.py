@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from mobman import figures
+from mobman._docstrings import STOP_AND_OUT, parameters
 from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
 from mobman.scenario import paper_relative_errors, parameter_error_set
@@ -227,6 +228,7 @@ def report_messages(result, verbose=False, stream=None):
             print(f"{fmu} at t = {t:g} s: {m.level}: {m.text}", file=stream)
 
 
+@parameters(STOP_AND_OUT)
 def run_case(setup, param_error, stop, out):
     """One run of the scenario, exact or with the 3-5 % set; writes its CSV and figures into
     ``out`` (the car's files named ``car_*``).
@@ -237,10 +239,6 @@ def run_case(setup, param_error, stop, out):
         What to run it on.
     param_error : bool
         The controller with the 3-5 % estimates (the exact run is made too, for the figures).
-    stop : float
-        Stop time (s).
-    out : path-like
-        The folder of the files.
 
     Returns
     -------

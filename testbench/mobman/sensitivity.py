@@ -13,6 +13,7 @@ the end, and the largest change of any torque against the exact-parameter run. A
 (Sobol indices, Morris screening) is in :mod:`mobman.global_sensitivity`.
 """
 
+import inspect
 import json
 import sys
 from pathlib import Path
@@ -198,21 +199,12 @@ def part(method, **options):
     """
     if method not in ("oat", "monte-carlo"):
         raise ValueError(f"method {method!r}: 'oat' or 'monte-carlo'")
-    return _study((method,), **options)
+    chosen = inspect.signature(study).bind(**options)
+    chosen.apply_defaults()
+    return _study((method,), **chosen.arguments)
 
 
-def _study(
-    parts,
-    samples=20,
-    seed=1,
-    jobs=1,
-    step=1e-3,
-    fmus=None,
-    progress=sys.stderr,
-    scheduler=None,
-    output=None,
-    platform="diff",
-):
+def _study(parts, samples, seed, jobs, step, fmus, progress, scheduler, output, platform):
     exact_figs, torques = exact_run(fmus, step, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     nominal = nominal_parameters(fmus, platform)

@@ -35,6 +35,16 @@ from mobman.fmu import FmuInstance, find_fmus, read_description
 from mobman.master import ROLES, ClosedLoop, connections
 from mobman.scenario import paper_relative_errors, parameter_error_set, plant_start_names
 
+#: One case of the package: the model descriptions and the values it binds.
+CASE = """\
+mds : dict
+    The model descriptions by role.
+values : dict
+    ``{role: {name: value}}``.
+set_name : str
+    The case.
+"""
+
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
@@ -159,18 +169,13 @@ def system_name(car, set_name):
     return base if SSDS[set_name] == "SystemStructure.ssd" else f"{base}_{set_name}"
 
 
+@parameters(CASE)
 def ssd_text(mds, values, set_name, stop_time=8.0):
     """The system description of one case: ``values`` is ``{role: {name: value}}`` of the set
     ``set_name``, bound inline, one binding per component.
 
     Parameters
     ----------
-    mds : dict
-        The model descriptions by role.
-    values : dict
-        ``{role: {name: value}}``.
-    set_name : str
-        The case.
     stop_time : float
         The default experiment's stop time (s).
 
@@ -240,17 +245,10 @@ def ssd_text(mds, values, set_name, stop_time=8.0):
     return "\n".join(lines) + "\n"
 
 
+@parameters(CASE)
 def ssv_text(mds, values, set_name):
     """One case as a standalone SSV file, parameters named ``<component>.<parameter>``.
 
-    Parameters
-    ----------
-    mds : dict
-        The model descriptions by role.
-    values : dict
-        ``{role: {name: value}}``.
-    set_name : str
-        The case.
 
     Returns
     -------
