@@ -41,27 +41,14 @@ pub const PLANT: Spec = Spec {
     ],
 };
 
-/// The controller's measurement inputs, in the order of [`controller_values`].
-pub const MEASUREMENT: [&str; 15] = [
-    "x_E",
-    "y_E",
-    "x_F",
-    "y_F",
-    "x_E_dot",
-    "y_E_dot",
-    "x_F_dot",
-    "y_F_dot",
-    "phi",
-    "theta_1",
-    "theta_2",
-    "theta_l_dot",
-    "theta_r_dot",
-    "theta_1_dot",
-    "theta_2_dot",
+/// What both controllers measure first: the end effector's and the base's positions and
+/// velocities, the heading (the plants' first outputs).
+const BASE_MEASUREMENT: [&str; 9] = [
+    "x_E", "y_E", "x_F", "y_F", "x_E_dot", "y_E_dot", "x_F_dot", "y_F_dot", "phi",
 ];
 
-/// The controller's reference inputs, after the measurement in [`controller_values`].
-pub const REFERENCE: [&str; 12] = [
+/// The reference both controllers read after the measurement (the trajectory's outputs).
+const REFERENCE: [&str; 12] = [
     "x_E_d",
     "y_E_d",
     "x_F_d",
@@ -91,19 +78,34 @@ fn moving_values(k: usize, which: usize, n: usize, elbow: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The controller's inputs: [`MEASUREMENT`] then [`REFERENCE`] (the order of
-/// [`controller_values`]).
+/// The controller's inputs, in the order of [`controller_values`]: the measurement (the
+/// plant's outputs but E's, F's and the heading's rates), then the reference.
 pub fn controller_input_names() -> Vec<&'static str> {
-    MEASUREMENT.iter().chain(&REFERENCE).copied().collect()
+    let arm = [
+        "theta_1",
+        "theta_2",
+        "theta_l_dot",
+        "theta_r_dot",
+        "theta_1_dot",
+        "theta_2_dot",
+    ];
+    [&BASE_MEASUREMENT[..], &arm, &REFERENCE].concat()
 }
 
-/// The car controller's inputs: [`CAR_MEASUREMENT`] then [`CAR_REFERENCE`].
+/// The car controller's inputs, in the order of [`car_controller_values`]: the car plant's
+/// outputs (but the energy and the residual), the reference, then `beta_d` and its rates.
 pub fn car_controller_input_names() -> Vec<&'static str> {
-    CAR_MEASUREMENT
-        .iter()
-        .chain(&CAR_REFERENCE)
-        .copied()
-        .collect()
+    let pose = [
+        "gamma",
+        "theta_1",
+        "theta_2",
+        "phi_dot",
+        "omega",
+        "gamma_dot",
+    ];
+    let beta = ["beta_d", "beta_dot_d", "beta_ddot_d"];
+    let rates = ["theta_1_dot", "theta_2_dot"];
+    [&BASE_MEASUREMENT[..], &pose, &rates, &REFERENCE, &beta].concat()
 }
 
 /// A measurement and a reference that change with `k` (the theta_2 entry stays off the
@@ -163,47 +165,6 @@ pub const CAR_PLANT: Spec = Spec {
         ("tau_2", 1e300),
     ],
 };
-
-/// The car controller's measurement inputs (the car plant's outputs), in the order of
-/// [`car_controller_values`].
-pub const CAR_MEASUREMENT: [&str; 17] = [
-    "x_E",
-    "y_E",
-    "x_F",
-    "y_F",
-    "x_E_dot",
-    "y_E_dot",
-    "x_F_dot",
-    "y_F_dot",
-    "phi",
-    "gamma",
-    "theta_1",
-    "theta_2",
-    "phi_dot",
-    "omega",
-    "gamma_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-];
-
-/// The car controller's reference inputs, after the measurement.
-pub const CAR_REFERENCE: [&str; 15] = [
-    "x_E_d",
-    "y_E_d",
-    "x_F_d",
-    "y_F_d",
-    "x_E_dot_d",
-    "y_E_dot_d",
-    "x_F_dot_d",
-    "y_F_dot_d",
-    "x_E_ddot_d",
-    "y_E_ddot_d",
-    "x_F_ddot_d",
-    "y_F_ddot_d",
-    "beta_d",
-    "beta_dot_d",
-    "beta_ddot_d",
-];
 
 /// A measurement and a reference that change with `k` (`theta_2`, entry 11, off the singularity).
 pub fn car_controller_values(k: usize, which: usize) -> Vec<f64> {
