@@ -139,56 +139,70 @@ fn bring<'a>(fmu: &'a Fmu, s: S, spec: &Spec) -> Instance<'a> {
     i
 }
 
-/// The FMI 2.0 co-simulation table (section 4.2.4): is the call allowed in
-/// [Instantiated, InitializationMode, StepComplete, Terminated, Error]?
-const TABLE: [(&str, [bool; 5]); 31] = [
-    ("fmi2SetDebugLogging", [true, true, true, true, true]),
-    ("fmi2SetupExperiment", [true, false, false, false, false]),
+/// The FMI 2.0 co-simulation table (section 4.2.4), the calls of one row together: is the call
+/// allowed (`x`) in [Instantiated, InitializationMode, StepComplete, Terminated, Error]?
+const TABLE: [(&str, &[&str]); 9] = [
     (
-        "fmi2EnterInitializationMode",
-        [true, false, false, false, false],
+        "xxxxx",
+        &[
+            "fmi2SetDebugLogging",
+            "fmi2Reset",
+            "fmi2GetFMUstate",
+            "fmi2SetFMUstate",
+            "fmi2FreeFMUstate",
+            "fmi2SerializedFMUstateSize",
+            "fmi2SerializeFMUstate",
+            "fmi2DeSerializeFMUstate",
+            "fmi2GetTypesPlatform",
+        ],
     ),
     (
-        "fmi2ExitInitializationMode",
-        [false, true, false, false, false],
+        "x....",
+        &["fmi2SetupExperiment", "fmi2EnterInitializationMode"],
     ),
-    ("fmi2Terminate", [false, false, true, false, false]),
-    ("fmi2Reset", [true, true, true, true, true]),
-    ("fmi2GetReal", [false, true, true, true, true]),
-    ("fmi2GetInteger", [false, true, true, true, true]),
-    ("fmi2GetBoolean", [false, true, true, true, true]),
-    ("fmi2GetString", [false, true, true, true, true]),
-    ("fmi2SetReal", [true, true, true, false, false]),
-    ("fmi2SetInteger", [true, true, true, false, false]),
-    ("fmi2SetBoolean", [true, true, true, false, false]),
-    ("fmi2SetString", [true, true, true, false, false]),
-    ("fmi2GetFMUstate", [true, true, true, true, true]),
-    ("fmi2SetFMUstate", [true, true, true, true, true]),
-    ("fmi2FreeFMUstate", [true, true, true, true, true]),
-    ("fmi2SerializedFMUstateSize", [true, true, true, true, true]),
-    ("fmi2SerializeFMUstate", [true, true, true, true, true]),
-    ("fmi2DeSerializeFMUstate", [true, true, true, true, true]),
+    (".x...", &["fmi2ExitInitializationMode"]),
+    ("..x..", &["fmi2Terminate", "fmi2DoStep"]),
     (
-        "fmi2GetDirectionalDerivative",
-        [false, true, true, true, true],
+        ".xxxx",
+        &[
+            "fmi2GetReal",
+            "fmi2GetInteger",
+            "fmi2GetBoolean",
+            "fmi2GetString",
+            "fmi2GetDirectionalDerivative",
+        ],
     ),
     (
-        "fmi2SetRealInputDerivatives",
-        [true, true, true, false, false],
+        "xxx..",
+        &[
+            "fmi2SetReal",
+            "fmi2SetInteger",
+            "fmi2SetBoolean",
+            "fmi2SetString",
+            "fmi2SetRealInputDerivatives",
+        ],
     ),
+    ("..xxx", &["fmi2GetRealOutputDerivatives"]),
+    (".....", &["fmi2CancelStep"]),
     (
-        "fmi2GetRealOutputDerivatives",
-        [false, false, true, true, true],
+        "..xx.",
+        &[
+            "fmi2GetStatus",
+            "fmi2GetRealStatus",
+            "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus",
+            "fmi2GetStringStatus",
+        ],
     ),
-    ("fmi2DoStep", [false, false, true, false, false]),
-    ("fmi2CancelStep", [false, false, false, false, false]),
-    ("fmi2GetStatus", [false, false, true, true, false]),
-    ("fmi2GetRealStatus", [false, false, true, true, false]),
-    ("fmi2GetIntegerStatus", [false, false, true, true, false]),
-    ("fmi2GetBooleanStatus", [false, false, true, true, false]),
-    ("fmi2GetStringStatus", [false, false, true, true, false]),
-    ("fmi2GetTypesPlatform", [true, true, true, true, true]),
 ];
+
+/// Each call of a table with where it is allowed (`allowed[k]`: in the table's `k`-th state).
+fn calls(table: &'static [(&str, &[&str])]) -> impl Iterator<Item = (&'static str, Vec<bool>)> {
+    table.iter().flat_map(|(row, names)| {
+        let allowed: Vec<bool> = row.chars().map(|c| c == 'x').collect();
+        names.iter().map(move |n| (*n, allowed.clone()))
+    })
+}
 
 /// Calls `name` with harmless arguments; the statuses a legal call may answer with.
 unsafe fn call(
@@ -329,7 +343,7 @@ impl CStrPtr {
 pub fn state_machine(spec: &Spec) {
     let fmu = Fmu::load(spec.id);
     let first_input = fmu.names("input").first().map(|n| fmu.vr(n));
-    for (name, allowed) in TABLE {
+    for (name, allowed) in calls(&TABLE) {
         for (k, state) in STATES.iter().enumerate() {
             let i = bring(&fmu, *state, spec);
             let before = i.serialized();
@@ -1045,53 +1059,44 @@ enum MeState {
     Terminated,
 }
 
-/// FMI 2.0 section 3.2.3, written here from the standard: is the call allowed in
-/// [Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated]?
+/// FMI 2.0 section 3.2.3, written here from the standard, the calls of one row together: is
+/// the call allowed (`x`) in [Instantiated, InitializationMode, EventMode, ContinuousTimeMode,
+/// Terminated]?
 /// Co-Simulation's calls are never allowed in a Model Exchange instance.
-const ME_TABLE: [(&str, [bool; 5]); 22] = [
-    ("fmi2SetupExperiment", [true, false, false, false, false]),
+const ME_TABLE: [(&str, &[&str]); 11] = [
     (
-        "fmi2EnterInitializationMode",
-        [true, false, false, false, false],
+        "x....",
+        &["fmi2SetupExperiment", "fmi2EnterInitializationMode"],
+    ),
+    (".x...", &["fmi2ExitInitializationMode"]),
+    ("..xx.", &["fmi2Terminate", "fmi2SetTime"]),
+    ("xxxxx", &["fmi2Reset", "fmi2GetFMUstate"]),
+    (
+        ".xxxx",
+        &[
+            "fmi2GetReal",
+            "fmi2GetDirectionalDerivative",
+            "fmi2GetDerivatives",
+            "fmi2GetEventIndicators",
+            "fmi2GetContinuousStates",
+        ],
+    ),
+    ("xxxx.", &["fmi2SetReal"]),
+    ("xxx..", &["fmi2SetInteger"]),
+    (
+        "...x.",
+        &[
+            "fmi2EnterEventMode",
+            "fmi2CompletedIntegratorStep",
+            "fmi2SetContinuousStates",
+        ],
     ),
     (
-        "fmi2ExitInitializationMode",
-        [false, true, false, false, false],
+        "..x..",
+        &["fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode"],
     ),
-    ("fmi2Terminate", [false, false, true, true, false]),
-    ("fmi2Reset", [true, true, true, true, true]),
-    ("fmi2GetReal", [false, true, true, true, true]),
-    ("fmi2SetReal", [true, true, true, true, false]),
-    ("fmi2SetInteger", [true, true, true, false, false]),
-    ("fmi2GetFMUstate", [true, true, true, true, true]),
-    (
-        "fmi2GetDirectionalDerivative",
-        [false, true, true, true, true],
-    ),
-    ("fmi2EnterEventMode", [false, false, false, true, false]),
-    ("fmi2NewDiscreteStates", [false, false, true, false, false]),
-    (
-        "fmi2EnterContinuousTimeMode",
-        [false, false, true, false, false],
-    ),
-    (
-        "fmi2CompletedIntegratorStep",
-        [false, false, false, true, false],
-    ),
-    ("fmi2SetTime", [false, false, true, true, false]),
-    (
-        "fmi2SetContinuousStates",
-        [false, false, false, true, false],
-    ),
-    ("fmi2GetDerivatives", [false, true, true, true, true]),
-    ("fmi2GetEventIndicators", [false, true, true, true, true]),
-    ("fmi2GetContinuousStates", [false, true, true, true, true]),
-    (
-        "fmi2GetNominalsOfContinuousStates",
-        [true, false, true, true, true],
-    ),
-    ("fmi2DoStep", [false, false, false, false, false]),
-    ("fmi2GetRealStatus", [false, false, false, false, false]),
+    ("x.xxx", &["fmi2GetNominalsOfContinuousStates"]),
+    (".....", &["fmi2DoStep", "fmi2GetRealStatus"]),
 ];
 
 fn bring_me<'a>(fmu: &'a Fmu, s: MeState) -> Instance<'a> {
@@ -1179,7 +1184,7 @@ unsafe fn me_call(i: &Instance, name: &str, n: usize, input: u32) -> fmi2Status 
 pub fn model_exchange_state_machine(fmu: &Fmu, n_states: usize) {
     use fmi2Status::*;
     let input = fmu.vr(&fmu.names("input")[0]);
-    for (name, allowed) in ME_TABLE {
+    for (name, allowed) in calls(&ME_TABLE) {
         for (k, state) in [
             MeState::Instantiated,
             MeState::Initialization,
