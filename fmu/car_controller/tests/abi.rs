@@ -91,8 +91,7 @@ fn look_ahead_must_be_ahead_of_the_wheel() {
 #[test]
 fn near_the_arm_singularity_one_warning_then_an_exact_singularity_is_refused() {
     let fmu = Fmu::load("mobman_car_controller");
-    let i = fmu.instantiate("singular");
-    i.initialize(&[]);
+    let i = fmu.initialized("singular");
     i.take_messages();
     let mut v = values(0, 0);
     v[11] = 1e-3;

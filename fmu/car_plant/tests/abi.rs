@@ -26,8 +26,7 @@ const STARTS: [&str; 6] = [
 #[test]
 fn outputs_equal_the_model_crate_bit_for_bit() {
     let fmu = Fmu::load("mobman_car_plant");
-    let i = fmu.instantiate("car");
-    i.initialize(&[]);
+    let i = fmu.initialized("car");
     let p = CarParams::default();
     let mut x = CarState::at_rest(Q6::from_column_slice(&i.reals(&STARTS)));
     // Every output, in the model description's order (the table's): `CarOutputs::to_array`'s.
@@ -57,8 +56,7 @@ fn outputs_equal_the_model_crate_bit_for_bit() {
 #[test]
 fn the_start_is_the_car_plan_plus_the_offset_with_the_fork_along_the_first_motion() {
     let fmu = Fmu::load("mobman_car_plant");
-    let i = fmu.instantiate("start");
-    i.initialize(&[]);
+    let i = fmu.initialized("start");
     let plan = Plan::new(&Scenario::paper(Platform::CarLike), &Params::default()).unwrap();
     let s = plan.sample(0.0);
     let (beta_0, _, _) = plan.beta(0.0);

@@ -61,8 +61,7 @@ fn torques_answer_the_inputs_of_the_same_point_and_equal_the_control_law() {
 #[test]
 fn near_the_singularity_the_torques_stay_finite_and_one_warning_is_logged() {
     let fmu = Fmu::load("mobman_controller");
-    let i = fmu.instantiate("singular");
-    i.initialize(&[]);
+    let i = fmu.initialized("singular");
     i.take_messages();
     let names = controller_input_names();
     for (k, th2) in [0.0, 1e-9, -1e-3].into_iter().enumerate() {

@@ -14,8 +14,7 @@ mobman_testkit::model_exchange_tests!(SPEC, 9);
 #[test]
 fn outputs_equal_the_model_crate() {
     let fmu = Fmu::load("mobman_plant");
-    let i = fmu.instantiate("plant");
-    i.initialize(&[]);
+    let i = fmu.initialized("plant");
     let p = Params::default();
     let start = i.reals(&[
         "x_F_start",
@@ -60,8 +59,7 @@ fn outputs_equal_the_model_crate() {
 #[test]
 fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
     let fmu = Fmu::load("mobman_plant");
-    let i = fmu.instantiate("overflow");
-    i.initialize(&[]);
+    let i = fmu.initialized("overflow");
     let names = ["tau_l", "tau_r", "tau_1", "tau_2"];
     assert_eq!(i.set_reals(&names, &[1013582300.5938833; 4]), fmi2OK);
     assert_eq!(i.do_step(0.0, 1e-3), fmi2Error);

@@ -473,8 +473,7 @@ fn bits(rows: &[Vec<f64>]) -> Vec<Vec<u64>> {
 /// a state of the FMI 2.0 edition (another token) and altered bytes are refused.
 pub fn states_continue_bit_for_bit(spec: &Spec) {
     let fmu = Fmu3::load(spec.id);
-    let i = fmu.instantiate("state");
-    i.initialize(&[]);
+    let i = fmu.initialized("state");
     run(&i, spec, 0, 0, 50);
     let saved = i.get_state();
     let bytes = i.serialize(saved);
@@ -522,8 +521,7 @@ pub fn interleaved_instances_equal_the_fmi2_edition(spec: &Spec) {
     let n = 200;
     let alone: Vec<_> = (0..2)
         .map(|w| {
-            let i = fmu.instantiate("alone");
-            i.initialize(&[]);
+            let i = fmu.initialized("alone");
             bits(&run(&i, spec, w, 0, n))
         })
         .collect();
@@ -568,8 +566,7 @@ pub fn variable_dependencies_are_the_xml_ones(spec: &Spec) {
     let fmu = Fmu3::load(spec.id);
     let declared = declared_output_dependencies(&fmu.xml);
     assert!(!declared.is_empty());
-    let i = fmu.instantiate("deps");
-    i.initialize(&[]);
+    let i = fmu.initialized("deps");
     for (vr, deps) in declared {
         let mut n = usize::MAX;
         let s = unsafe { (fmu.api.get_number_of_variable_dependencies)(i.c, vr, &mut n) };

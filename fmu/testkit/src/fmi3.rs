@@ -201,6 +201,13 @@ impl Fmu3 {
         inst.unwrap_or_else(|| panic!("fmi3InstantiateCoSimulation failed: {msgs:?}"))
     }
 
+    /// A new Co-Simulation instance in Step Mode, every parameter at its default.
+    pub fn initialized(&self, name: &str) -> Instance3<'_> {
+        let i = self.instantiate(name);
+        i.initialize(&[]);
+        i
+    }
+
     /// A Model Exchange instance, or `None` with the messages.
     pub fn try_instantiate_me(&self, name: &str) -> (Option<Instance3<'_>>, Vec<Message3>) {
         let sink = Box::new(Sink3::default());

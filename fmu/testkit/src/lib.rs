@@ -410,6 +410,13 @@ impl Fmu {
         let (inst, msgs) = self.try_instantiate(name, &self.guid);
         inst.unwrap_or_else(|| panic!("fmi2Instantiate failed: {msgs:?}"))
     }
+
+    /// A new Co-Simulation instance in step mode, every parameter at its default.
+    pub fn initialized(&self, name: &str) -> Instance<'_> {
+        let i = self.instantiate(name);
+        i.initialize(&[]);
+        i
+    }
 }
 
 fn newest(dir: &Path) -> std::time::SystemTime {

@@ -12,8 +12,7 @@ fn main() {
     let inputs = fmu.names("input");
     let names: Vec<&str> = inputs.iter().map(|s| s.as_str()).collect();
     {
-        let i = fmu.instantiate("valgrind");
-        i.initialize(&[]);
+        let i = fmu.initialized("valgrind");
         for k in 0..1000 {
             if !names.is_empty() {
                 // Small, finite inputs; for the controller keep the elbow off the singularity.
