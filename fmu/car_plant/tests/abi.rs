@@ -8,27 +8,18 @@ use mobman_model::integrator::DEFAULT_MAX_STEP;
 use mobman_model::{Params, Plan, Platform, Scenario, V4};
 use mobman_testkit::Fmu;
 
-use mobman_testkit::specs::{car_plant_inputs, CAR_PLANT as SPEC};
+use mobman_testkit::specs::{car_plant_inputs, CAR_PLANT as SPEC, CAR_PLANT_START};
 
 mobman_testkit::conformance_tests!(SPEC, mobman_car_plant::CarPlant);
 mobman_testkit::conformance3_tests!(SPEC, mobman_car_plant::CarPlant);
 mobman_testkit::model_exchange_tests!(SPEC, 10);
-
-const STARTS: [&str; 6] = [
-    "x_F_start",
-    "y_F_start",
-    "phi_start",
-    "gamma_start",
-    "theta_1_start",
-    "theta_2_start",
-];
 
 #[test]
 fn outputs_equal_the_model_crate_bit_for_bit() {
     let fmu = Fmu::load("mobman_car_plant");
     let i = fmu.initialized("car");
     let p = CarParams::default();
-    let mut x = CarState::at_rest(Q6::from_column_slice(&i.reals(&STARTS)));
+    let mut x = CarState::at_rest(Q6::from_column_slice(&i.reals(&CAR_PLANT_START)));
     // Every output, in the model description's order (the table's): `CarOutputs::to_array`'s.
     let outputs = fmu.names("output");
     let outputs: Vec<&str> = outputs.iter().map(String::as_str).collect();
@@ -70,8 +61,8 @@ fn the_start_is_the_car_plan_plus_the_offset_with_the_fork_along_the_first_motio
         s.q[3] + 2.0 * deg,
         s.q[4] - 2.0 * deg,
     ];
-    let got = i.reals(&STARTS);
-    for ((n, g), w) in STARTS.iter().zip(&got).zip(want) {
+    let got = i.reals(&CAR_PLANT_START);
+    for ((n, g), w) in CAR_PLANT_START.iter().zip(&got).zip(want) {
         assert!((g - w).abs() <= 1e-12, "{n}: {g} vs {w}");
     }
     assert_eq!(

@@ -5,7 +5,7 @@ use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use mobman_testkit::Fmu;
 
-use mobman_testkit::specs::{plant_torques as torques, PLANT as SPEC};
+use mobman_testkit::specs::{plant_torques as torques, PLANT as SPEC, PLANT_START};
 
 mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);
 mobman_testkit::conformance3_tests!(SPEC, mobman_plant::Plant);
@@ -16,13 +16,7 @@ fn outputs_equal_the_model_crate() {
     let fmu = Fmu::load("mobman_plant");
     let i = fmu.initialized("plant");
     let p = Params::default();
-    let start = i.reals(&[
-        "x_F_start",
-        "y_F_start",
-        "phi_start",
-        "theta_1_start",
-        "theta_2_start",
-    ]);
+    let start = i.reals(&PLANT_START);
     let mut x = PlantState::at_rest(Q::from_column_slice(&start));
     // Every output, in the model description's order (the table's): the order `want` is built in.
     let outputs = fmu.names("output");

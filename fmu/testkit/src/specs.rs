@@ -4,6 +4,26 @@
 
 use crate::conformance::Spec;
 
+/// The differential-drive plant's start parameters, in the order of its configuration `q`.
+pub const PLANT_START: [&str; 5] = [
+    "x_F_start",
+    "y_F_start",
+    "phi_start",
+    "theta_1_start",
+    "theta_2_start",
+];
+
+/// The car plant's start parameters, in the order of its configuration `q` (the steering
+/// angle after the heading).
+pub const CAR_PLANT_START: [&str; 6] = [
+    PLANT_START[0],
+    PLANT_START[1],
+    PLANT_START[2],
+    "gamma_start",
+    PLANT_START[3],
+    PLANT_START[4],
+];
+
 /// Smooth torques (N m) for step `k` of instance `which`.
 pub fn plant_torques(k: usize, which: usize) -> [f64; 4] {
     let t = k as f64 * 1e-3;

@@ -4,15 +4,9 @@
 
 use mobman_model::closed_loop::{paper_initial_offset, ClosedLoop};
 use mobman_model::{Params, Plan, Platform, Scenario};
+use mobman_testkit::specs::PLANT_START;
 use mobman_testkit::Fmu;
 
-const START: [&str; 5] = [
-    "x_F_start",
-    "y_F_start",
-    "phi_start",
-    "theta_1_start",
-    "theta_2_start",
-];
 const PLANNED: [&str; 5] = ["x_F_d", "y_F_d", "phi_d", "theta_1_d", "theta_2_d"];
 
 fn paper_loop() -> ClosedLoop {
@@ -31,7 +25,7 @@ fn the_plants_default_start_is_the_plan_at_zero_plus_the_offset() {
     t.initialize(&[]);
     let q_d0 = t.reals(&PLANNED);
     let offset = paper_initial_offset();
-    for (k, name) in START.iter().enumerate() {
+    for (k, name) in PLANT_START.iter().enumerate() {
         let start = plant.variables[plant.vr(name) as usize]
             .start
             .expect("a start value");
