@@ -10,8 +10,7 @@ use mobman_testkit::specs::{
     car_controller_input_names, car_controller_values as values, CAR_CONTROLLER as SPEC,
 };
 
-mobman_testkit::conformance_tests!(SPEC, mobman_car_controller::CarControllerFmu);
-mobman_testkit::conformance3_tests!(SPEC, mobman_car_controller::CarControllerFmu);
+mobman_testkit::fmu_tests!(SPEC, mobman_car_controller::CarControllerFmu);
 
 const OUTPUTS: [&str; 11] = [
     "tau_w", "tau_g", "tau_1", "tau_2", "e_x_E", "e_y_E", "e_x_P", "e_y_P", "e_x_F", "e_y_F",

@@ -10,9 +10,7 @@ use mobman_testkit::Fmu;
 
 use mobman_testkit::specs::{car_plant_inputs, CAR_PLANT as SPEC, CAR_PLANT_START};
 
-mobman_testkit::conformance_tests!(SPEC, mobman_car_plant::CarPlant);
-mobman_testkit::conformance3_tests!(SPEC, mobman_car_plant::CarPlant);
-mobman_testkit::model_exchange_tests!(SPEC, 10);
+mobman_testkit::fmu_tests!(SPEC, mobman_car_plant::CarPlant, states 10);
 
 #[test]
 fn outputs_equal_the_model_crate_bit_for_bit() {

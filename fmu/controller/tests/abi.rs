@@ -9,8 +9,7 @@ use mobman_testkit::specs::{
     controller_input_names, controller_values as values, CONTROLLER as SPEC,
 };
 
-mobman_testkit::conformance_tests!(SPEC, mobman_controller::ControllerFmu);
-mobman_testkit::conformance3_tests!(SPEC, mobman_controller::ControllerFmu);
+mobman_testkit::fmu_tests!(SPEC, mobman_controller::ControllerFmu);
 
 fn law(c: &Controller, v: &[f64]) -> mobman_model::ControlOutput {
     let m = Measurement {

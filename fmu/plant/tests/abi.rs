@@ -7,9 +7,7 @@ use mobman_testkit::Fmu;
 
 use mobman_testkit::specs::{plant_torques as torques, PLANT as SPEC, PLANT_START};
 
-mobman_testkit::conformance_tests!(SPEC, mobman_plant::Plant);
-mobman_testkit::conformance3_tests!(SPEC, mobman_plant::Plant);
-mobman_testkit::model_exchange_tests!(SPEC, 9);
+mobman_testkit::fmu_tests!(SPEC, mobman_plant::Plant, states 9);
 
 #[test]
 fn outputs_equal_the_model_crate() {

@@ -51,6 +51,21 @@ macro_rules! conformance_tests {
     };
 }
 
+/// Every generic check of an FMU of both editions as `#[test]` functions:
+/// `fmu_tests!(SPEC, mobman_controller::ControllerFmu);`, and for a plant with `n` continuous
+/// states its Model Exchange checks too: `fmu_tests!(SPEC, mobman_plant::Plant, states 9);`.
+#[macro_export]
+macro_rules! fmu_tests {
+    ($spec:expr, $model:ty) => {
+        $crate::conformance_tests!($spec, $model);
+        $crate::conformance3_tests!($spec, $model);
+    };
+    ($spec:expr, $model:ty, states $n:expr) => {
+        $crate::fmu_tests!($spec, $model);
+        $crate::model_exchange_tests!($spec, $n);
+    };
+}
+
 /// A plant's Model Exchange checks, with `n` continuous states, as `#[test]` functions: the
 /// FMI 2.0 state machine and the FMI 3.0 door's derivatives equal to the 2.0 door's:
 /// `model_exchange_tests!(SPEC, 9);`

@@ -7,8 +7,7 @@ use mobman_testkit::Fmu;
 
 use mobman_testkit::specs::TRAJECTORY as SPEC;
 
-mobman_testkit::conformance_tests!(SPEC, mobman_trajectory::Trajectory);
-mobman_testkit::conformance3_tests!(SPEC, mobman_trajectory::Trajectory);
+mobman_testkit::fmu_tests!(SPEC, mobman_trajectory::Trajectory);
 
 #[test]
 fn outputs_are_the_plan_at_t_plus_h_on_both_platforms() {
