@@ -13,9 +13,9 @@ mobman_testkit::fmu_tests!(SPEC, mobman_plant::Plant, states 9);
 fn outputs_equal_the_model_crate() {
     let fmu = Fmu::load("mobman_plant");
     let i = fmu.initialized("plant");
-    let p = Params::default();
     let start = i.reals(&PLANT_START);
     let mut x = PlantState::at_rest(Q::from_column_slice(&start));
+    let p = Params::default();
     // Every output, in the model description's order (the table's): the order `want` is built in.
     let outputs = fmu.names("output");
     let names: Vec<&str> = outputs.iter().map(String::as_str).collect();
