@@ -173,12 +173,14 @@ valgrind: build
 	    --errors-for-leak-kinds=definite,indirect --error-exitcode=1 $(RELEASE)/fmu-cycle $$id || exit 1; \
 	done
 
-## The FMI call-sequence fuzzer at length: FUZZ_CASES random sequences per FMU (`make test`
-## runs 3000); prints what the sequences reached.
+## The FMI call-sequence fuzzers at length: FUZZ_CASES random sequences per FMU, edition and
+## interface (FMI 2.0 Co-Simulation and Model Exchange, FMI 3.0 both; `make test` runs 3000 of
+## the first, 1000 of the others); prints what the sequences reached.
 FUZZ_CASES ?= 100000
 fuzz: build
 	MOBMAN_FUZZ_CASES=$(FUZZ_CASES) $(CARGO) test --release -p mobman-plant -p mobman-controller \
-	  -p mobman-trajectory --test abi -- --nocapture random_call_sequences
+	  -p mobman-trajectory -p mobman-car-plant -p mobman-car-controller --test abi -- --nocapture \
+	  random_
 
 ## docs/compatibility.md from real runs: the importer tests of the suite (fmpy, fmi-sim,
 ## fmutool, Wine, qemu, the SSP engines) with a JUnit report, turned into the page by

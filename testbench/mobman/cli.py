@@ -26,150 +26,68 @@ def _wrote(*paths):
         print(f"wrote {path}")
 
 
-def _write_json(doc, *paths):
-    for path in paths:
-        if path:
-            Path(path).write_text(json.dumps(doc, indent=2) + "\n")
-            _wrote(path)
-
-
 def _cmd_run(args):
-    from mobman.runs import run_case, run_summary, summary_header
+    from mobman.runs import scenario
 
-    setup = _setup(args)
-    line, made, result = run_case(setup, args.param_error, args.stop, args.out)
-    print(summary_header(args.platform))
-    print(line)
-    _wrote(*made)
-    doc = {
-        "case": "param_error" if args.param_error else "exact",
-        "platform": args.platform,
-        "step": args.step,
-        "parameters": setup.parameters(args.param_error),
-        **run_summary(result),
-    }
-    _write_json(doc, args.json)
-    return 0
+    return _show(scenario(_setup(args), args.param_error, args.stop, args.out), args)
 
 
 def _cmd_demo(args):
     """The paper's scenario with exact parameters and with the 3-5 % errors: one table."""
-    from mobman.runs import run_case, summary_header
+    from mobman.runs import demo
 
-    rows, made = [], []
-    for param_error in (False, True):
-        line, files, _ = run_case(_setup(args), param_error, args.stop, args.out)
-        rows.append(line)
-        made += files
-    print(summary_header(args.platform))
-    print("\n".join(rows))
-    print("figures and results:")
-    for m in made:
-        print(f"  {m}")
-    return 0
+    return _show(demo(_setup(args), args.stop, args.out), args)
 
 
 def _cmd_poles(args):
-    from mobman import figures, poles
-    from mobman.linearize import exact_report, exact_report_json, format_exact_report
+    from mobman import poles
 
-    setup = _setup(args)
-    doc = {"param_error": bool(args.param_error), "platform": args.platform}
-    stable = True
-    if args.method in ("jacobian", "both"):
-        estimates = setup.parameters(args.param_error).get("controller", {})
-        linear = exact_report(args.fmus, args.platform, estimates)
-        print(format_exact_report(linear))
-        doc["jacobian"] = exact_report_json(linear)
-    if args.method in ("measured", "both"):
-        report = poles.pole_report(setup.loop(args.param_error))
-        print(poles.format_report(report))
-        name = "poles_param_error" if args.param_error else "poles"
-        case = "with 3-5 % parameter errors" if args.param_error else "exact parameters"
-        if args.platform == "car":
-            name, case = f"car_{name}", f"car-like, {case}"
-        _wrote(figures.pole_zero(report, Path(args.out) / f"{name}.png", f"Closed-loop error poles, {case}"))
-        stable = poles.stable(report)
-        print(f"all measured poles in the left half-plane: {stable}")
-        doc["measured"] = poles.report_json(report)
-    _write_json(doc, args.json)
-    return 0 if stable else 1
+    return _show(poles.command(_setup(args), args.method, args.param_error, args.out), args)
 
 
 def _cmd_sensitivity(args):
-    from mobman import global_sensitivity as gs
     from mobman import sensitivity
 
-    method, platform, prefix = args.method, args.platform, "car_" if args.platform == "car" else ""
-    baseline, samples, stored = sensitivity.baseline_study(
-        method, args.check, args.update_baseline, args.baseline, args.samples, args.seed, platform
-    )
-    run = {"seed": args.seed, "jobs": args.jobs, "step": args.step, "fmus": args.fmus}
-    run |= {"scheduler": args.scheduler, "output": args.output, "platform": platform}
-    if method in gs.METHODS:
-        figs = gs.study(method, samples=samples, progress=sys.stderr, **run)
-        print(gs.format_study(figs))
-        _wrote(gs.bar_chart(figs, Path(args.out) / f"{prefix}{method}_indices.png"))
-        _write_json(figs, Path(args.out) / f"{prefix}{method}.json", args.json)
-        bad = gs.compare(figs, stored) if stored is not None else None
-    else:
-        study = sensitivity.study if method == "regression" else lambda **kw: sensitivity.part(method, **kw)
-        figs = study(samples=samples, **run)
-        print(sensitivity.format_study(figs))
-        _write_json(figs, Path(args.out) / f"{prefix}sensitivity.json", args.json)
-        bad = sensitivity.compare(figs, stored) if stored is not None else None
-    if args.update_baseline:
-        if method in gs.METHODS:
-            sensitivity.write_global_baseline(figs, gs.WHY, baseline, platform)
-        else:
-            sensitivity.write_baseline(figs, baseline, platform)
-        print(f"updated {baseline}")
-    if bad is None:
-        return 0
-    print("\n".join(sensitivity.check_lines(method, bad)))
-    _write_junit(
-        args.junit,
-        f"mobman sensitivity {method} {platform}",
-        sensitivity.junit_cases(method, figs, stored, platform),
-    )
-    return 1 if bad else 0
-
-
-def _write_junit(path, suite, cases):
-    from mobman import junit
-
-    if path:
-        junit.write(path, suite, cases)
-        _wrote(path)
+    run = {"jobs": args.jobs, "step": args.step, "fmus": args.fmus, "scheduler": args.scheduler}
+    run |= {"output": args.output, "platform": args.platform, "progress": sys.stderr}
+    given = {"samples": args.samples, "seed": args.seed, "check": args.check, "baseline": args.baseline}
+    done = sensitivity.command(args.method, args.out, update_baseline=args.update_baseline, **given, **run)
+    return _show(done, args)
 
 
 def _cmd_robustness(args):
     from mobman import robustness
 
-    prefix = "car_" if args.platform == "car" else ""
-    stored = robustness.load_baseline(args.baseline, args.platform) if args.check else None
     given = {"box": args.box, "samples": args.samples, "seed": args.seed, "max_error": args.max_error}
     given |= {"end_error": args.end_error, "tolerance": args.tolerance, "varying": args.vary}
     given["with_margin"] = False if args.no_margin else None
-    chosen = robustness.settings(given, stored and stored["settings"])
     run = {"jobs": args.jobs, "scheduler": args.scheduler, "output": args.output, "fmus": args.fmus}
-    result = robustness.study(args.platform, **chosen, **run, step=args.step)
-    print(robustness.format_study(result))
-    _wrote(robustness.plot(result, args.out, args.fmus, args.step))
-    _write_json(result, Path(args.out) / f"{prefix}robustness.json", args.json)
-    if args.update_baseline:
-        robustness.write_baseline(result, args.baseline)
-        print(f"updated {args.baseline}")
-    if not args.check:
-        return 0
-    cases = robustness.checks(result, stored)
-    failed = [c for c in cases if c.failure]
-    print("\n".join(f"failed: {c.name}: {c.failure}" for c in failed))
-    print(
-        f"robustness check: {'passed' if not failed else f'{len(failed)} of {len(cases)} failed'} ({len(cases)} checks)"
+    done = robustness.command(
+        args.platform, args.out, given, args.check, args.update_baseline, args.baseline, args.step, **run
     )
-    _write_junit(args.junit, f"mobman robustness {args.platform}", cases)
-    return 1 if failed else 0
+    return _show(done, args)
+
+
+def _show(done, args):
+    """Prints a command's :class:`mobman.outcome.Outcome` and writes its files; its exit
+    status."""
+    if done.text:
+        print(done.text)
+    _wrote(*done.files)
+    for path in (done.json, getattr(args, "json", None)) if done.figures else ():
+        if path:
+            Path(path).write_text(json.dumps(done.figures, indent=2) + "\n")
+            _wrote(path)
+    if done.updated:
+        print(f"updated {done.updated}")
+    if done.check is not None:
+        print("\n".join(done.check))
+        if args.junit:
+            from mobman import junit
+
+            junit.write(args.junit, done.suite, done.cases)
+            _wrote(args.junit)
+    return 1 if done.failed else 0
 
 
 def _cmd_bench(args):
@@ -189,57 +107,28 @@ def _cmd_report(args):
     """The demo, the animation, the poles and the sensitivity study on one HTML page with the
     spec §5 and §8 checks marked passed or failed."""
     from mobman import report
-    from mobman.progress import Stages
 
-    files = args.robustness or [f for f in _ROBUSTNESS_FILES if Path(f).exists()]
-    studies = [json.loads(Path(f).read_text()) for f in files]
-    stage = Stages("report", 12 + len(studies))
-    try:
-        page, checks, tables = report.build(_setup(args), args.out, args.stop, args.jobs, stage, studies)
-    finally:
-        stage.close()
-    print("\n".join(tables))
-    for c in checks:
-        print(f"{'passed' if c.passed else 'FAILED'}: {c.name} ({c.detail})")
-    _wrote(page)
-    return 0 if all(c.passed for c in checks) else 1
+    return _show(report.command(_setup(args), args.out, args.stop, args.jobs, args.robustness), args)
 
 
 def _cmd_animate(args):
     """The paper's scenario (exact, or with --param-error) as a GIF of the simulated robot."""
-    from mobman.runs import animation
+    from mobman.runs import animate
 
-    setup = _setup(args)
-    result = setup.loop(args.param_error).run(args.stop)
-    name = "param_error" if args.param_error else "exact"
-    _wrote(animation(setup, result, args.out, name, fps=args.fps))
-    return 0
+    return _show(animate(_setup(args), args.param_error, args.stop, args.out, args.fps), args)
 
 
 def _cmd_plan(args):
     """The planner alone (the trajectory FMU) for either platform: CSV, paths and snapshots."""
-    from mobman.planning import plan_report
+    from mobman.planning import command
 
-    doc, made = plan_report(_setup(args), args.stop, args.out)
-    print(f"plan, {args.platform} platform, 0 to {args.stop:g} s every {args.step:g} s:")
-    for key, value in doc.items():
-        if key != "platform":
-            print(f"  {key:<28}{value}")
-    _wrote(*made)
-    _write_json(doc, args.json)
-    return 0
+    return _show(command(_setup(args), args.stop, args.out), args)
 
 
 def _cmd_ssp(args):
     from mobman import ssp
 
-    name = "mobman_car_closed_loop.ssp" if args.platform == "car" else "mobman_closed_loop.ssp"
-    out = ssp.write_ssp(args.out or Path("dist") / name, fmus=args.fmus, platform=args.platform)
-    problems = ssp.validate(out)
-    for p in problems:
-        print(f"SSP 1.0 schema: {p}", file=sys.stderr)
-    print(f"wrote {out} (SSP 1.0 schema check: {'passed' if not problems else 'FAILED'})")
-    return 1 if problems else 0
+    return _show(ssp.command(args.out, args.fmus, args.platform), args)
 
 
 def _positive(kind):
@@ -365,8 +254,6 @@ _NO_SETTINGS = {
     "robustness": "a study sets the controller's estimates of each run itself",
     "ssp": "the package wires the FMUs with their own defaults",
 }
-#: Where ``mobman robustness`` writes its results by default (what the report shows).
-_ROBUSTNESS_FILES = ("out/robustness/robustness.json", "out/robustness/car_robustness.json")
 _JUNIT = _option("--junit", metavar="FILE", help="with --check: the checks as JUnit XML for CI servers")
 #: Each command: its function, its help and its options.
 _COMMANDS = {

@@ -72,3 +72,24 @@ def plan_report(setup, stop, out):
     if platform == 2:
         doc["max_abs_steering_angle_deg"] = float(np.degrees(np.abs(p["gamma_d"]).max()))
     return doc, made
+
+
+@parameters(STOP_AND_OUT)
+def command(setup, stop, out):
+    """What ``mobman plan`` does: :func:`plan_report` and its summary as text.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+        As for :func:`plan_report`.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman.outcome import Outcome
+
+    doc, made = plan_report(setup, stop, out)
+    lines = [f"plan, {setup.platform} platform, 0 to {stop:g} s every {setup.step:g} s:"]
+    lines += [f"  {key:<28}{value}" for key, value in doc.items() if key != "platform"]
+    return Outcome(doc, "\n".join(lines), made)

@@ -431,3 +431,52 @@ def report_json(report):
         "identified": pairs(report["identified"]),
         "stable": bool(stable(report)),
     }
+
+
+def command(setup, method, param_error, out):
+    """What ``mobman poles`` does: the exact linearization (``method`` ``"jacobian"``), the
+    poles measured on the simulated loop against python-control's design (``"measured"``), or
+    both; fails when a measured pole is not in the open left half-plane.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+        What to run it on.
+    method : {"both", "measured", "jacobian"}
+        Which analysis.
+    param_error : bool
+        The controller with the 3-5 % estimates.
+    out : path-like
+        The folder of the pole-zero figure.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from pathlib import Path
+
+    from mobman import figures
+    from mobman.linearize import exact_report, exact_report_json, format_exact_report
+    from mobman.outcome import Outcome
+
+    done = Outcome({"param_error": bool(param_error), "platform": setup.platform}, "")
+    texts = []
+    if method in ("jacobian", "both"):
+        estimates = setup.parameters(param_error).get("controller", {})
+        linear = exact_report(setup.fmus, setup.platform, estimates)
+        texts.append(format_exact_report(linear))
+        done.figures["jacobian"] = exact_report_json(linear)
+    if method in ("measured", "both"):
+        report = pole_report(setup.loop(param_error))
+        name = "poles_param_error" if param_error else "poles"
+        case = "with 3-5 % parameter errors" if param_error else "exact parameters"
+        if setup.platform == "car":
+            name, case = f"car_{name}", f"car-like, {case}"
+        done.files.append(
+            figures.pole_zero(report, Path(out) / f"{name}.png", f"Closed-loop error poles, {case}")
+        )
+        done.failed = not stable(report)
+        texts += [format_report(report), f"all measured poles in the left half-plane: {not done.failed}"]
+        done.figures["measured"] = report_json(report)
+    done.text = "\n".join(texts)
+    return done

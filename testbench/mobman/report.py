@@ -437,3 +437,45 @@ def _car_part(setup, out, stop, stage):
         ("Car-like poles, 3-5 % parameter errors", poles.format_report(reports[True]), []),
     ]
     return checks, sections, table
+
+
+#: Where ``mobman robustness`` writes its results by default (what the report shows).
+ROBUSTNESS_FILES = ("out/robustness/robustness.json", "out/robustness/car_robustness.json")
+
+
+def command(setup, out, stop=8.0, jobs=2, robustness=None):
+    """What ``mobman report`` does: :func:`build` with a progress line per stage, the tables
+    and every check as text; fails when a check fails.
+
+    Parameters
+    ----------
+    setup : mobman.runs.Setup
+        What to run it on.
+    out : path-like
+        The folder of the page and its figures.
+    stop : float
+        Stop time of the scenario runs (s).
+    jobs : int
+        Workers of the sensitivity study.
+    robustness : list of path-like, optional
+        ``mobman robustness`` JSON files to show (default: those of :data:`ROBUSTNESS_FILES`
+        that exist).
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    import json
+
+    from mobman.outcome import Outcome
+    from mobman.progress import Stages
+
+    files = robustness or [f for f in ROBUSTNESS_FILES if Path(f).exists()]
+    studies = [json.loads(Path(f).read_text()) for f in files]
+    stage = Stages("report", 12 + len(studies))
+    try:
+        page, checks, tables = build(setup, out, stop, jobs, stage, studies)
+    finally:
+        stage.close()
+    lines = tables + [f"{'passed' if c.passed else 'FAILED'}: {c.name} ({c.detail})" for c in checks]
+    return Outcome({}, "\n".join(lines), [page], failed=not all(c.passed for c in checks))

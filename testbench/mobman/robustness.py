@@ -927,3 +927,53 @@ def plot(result, out, fmus=None, step=1e-3):
 
     name = "car_robustness.png" if result["platform"] == "car" else "robustness.png"
     return fig_robustness(result, trajectories(result, fmus, step=step), Path(out) / name)
+
+
+def command(platform, out, given, check=False, update_baseline=False, baseline=None, step=1e-3, **run):
+    """What ``mobman robustness`` does: the study with the ``given`` settings (the others the
+    baseline's when checking, else the defaults), its tables and figure, the baseline stored
+    with ``update_baseline``, and with ``check`` the specification and the baseline's bands as
+    lines and JUnit cases.
+
+    Parameters
+    ----------
+    platform : {"diff", "car"}
+        The differential drive or the car-like platform.
+    out : path-like
+        The folder of the figure and the JSON.
+    given : dict
+        Settings by name (:func:`settings`), None for one not given.
+    check : bool
+        Check the specification over the box and the baseline's bands.
+    update_baseline : bool
+        Store the result in ``baseline``.
+    baseline : str or path-like, optional
+        The baseline file.
+    step : float
+        Communication step (s).
+    **run
+        The study's runners: ``jobs``, ``scheduler``, ``output``, ``fmus``.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman.outcome import Outcome
+
+    stored = load_baseline(baseline, platform) if check else None
+    chosen = settings(given, stored and stored["settings"])
+    result = study(platform, **chosen, **run, step=step)
+    prefix = "car_" if platform == "car" else ""
+    done = Outcome(result, format_study(result), [plot(result, out, run.get("fmus"), step)])
+    done.json = Path(out) / f"{prefix}robustness.json"
+    if update_baseline:
+        write_baseline(result, baseline)
+        done.updated = baseline
+    if check:
+        cases = checks(result, stored)
+        failed = [c for c in cases if c.failure]
+        verdict = "passed" if not failed else f"{len(failed)} of {len(cases)} failed"
+        done.check = [f"failed: {c.name}: {c.failure}" for c in failed]
+        done.check.append(f"robustness check: {verdict} ({len(cases)} checks)")
+        done.failed, done.suite, done.cases = bool(failed), f"mobman robustness {platform}", cases
+    return done

@@ -404,3 +404,87 @@ def writable_folders(folders):
             raise ValueError(f"{option}: cannot make the folder {folder} ({exc.strerror})") from None
         if not os.access(folder, os.W_OK):
             raise ValueError(f"{option}: the folder {folder} is not writable")
+
+
+def scenario(setup, param_error, stop, out):
+    """What ``mobman run`` does: one run of the scenario (:func:`run_case`), its summary table
+    and what its JSON holds.
+
+    Parameters
+    ----------
+    setup : Setup
+        What to run it on.
+    param_error : bool
+        The controller with the 3-5 % estimates.
+    stop : float
+        Stop time (s).
+    out : path-like
+        The folder of the files.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman.outcome import Outcome
+
+    line, made, result = run_case(setup, param_error, stop, out)
+    doc = {
+        "case": "param_error" if param_error else "exact",
+        "platform": setup.platform,
+        "step": setup.step,
+        "parameters": setup.parameters(param_error),
+        **run_summary(result),
+    }
+    return Outcome(doc, f"{summary_header(setup.platform)}\n{line}", made)
+
+
+@parameters(STOP_AND_OUT)
+def demo(setup, stop, out):
+    """What ``mobman demo`` does: the scenario exact and with the 3-5 % errors, one table.
+
+    Parameters
+    ----------
+    setup : Setup
+        What to run it on.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+        Its figures empty: the runs' files are listed in its text.
+    """
+    from mobman.outcome import Outcome
+
+    rows, made = [], []
+    for param_error in (False, True):
+        line, files, _ = run_case(setup, param_error, stop, out)
+        rows.append(line)
+        made += files
+    listed = "\n".join(f"  {m}" for m in made)
+    return Outcome(
+        {}, f"{summary_header(setup.platform)}\n" + "\n".join(rows) + f"\nfigures and results:\n{listed}"
+    )
+
+
+@parameters(STOP_AND_OUT)
+def animate(setup, param_error, stop, out, fps=10):
+    """What ``mobman animate`` does: the scenario, exact or with the 3-5 % errors, run to
+    ``stop`` and drawn as a GIF (:func:`animation`).
+
+    Parameters
+    ----------
+    setup : Setup
+        What to run it on.
+    param_error : bool
+        The controller with the 3-5 % estimates.
+    fps : int
+        Frames per second.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman.outcome import Outcome
+
+    result = setup.loop(param_error).run(stop)
+    name = "param_error" if param_error else "exact"
+    return Outcome({}, "", [animation(setup, result, out, name, fps=fps)])

@@ -547,3 +547,68 @@ def junit_cases(method, figures, stored, platform="diff"):
         )
         cases.append(Case(path.lstrip("/"), group, None if within else why + " (the baseline's band)"))
     return cases
+
+
+def command(method, out, samples=None, seed=1, check=False, update_baseline=False, baseline=None, **run):
+    """What ``mobman sensitivity`` does: the study of ``method`` (its samples from the baseline
+    when checking), its tables and figure, the baseline stored with ``update_baseline``, and with
+    ``check`` the comparison with the baseline as lines and JUnit cases.
+
+    Parameters
+    ----------
+    method : {"regression", "oat", "monte-carlo", "sobol", "morris"}
+        The study.
+    out : path-like
+        The folder of the figure and the JSON.
+    samples : int, optional
+        Monte Carlo samples or SALib's N (default: the method's, or the baseline's).
+    seed : int
+        The sampling seed.
+    check : bool
+        Compare with the baseline.
+    update_baseline : bool
+        Store the result as the baseline.
+    baseline : str or path-like, optional
+        The baseline file (default: the one the package ships).
+    **run
+        The study's runners and platform: ``jobs``, ``step``, ``fmus``, ``scheduler``,
+        ``output``, ``platform``, ``progress``.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman import global_sensitivity as gs
+    from mobman.outcome import Outcome
+
+    platform = run.get("platform", "diff")
+    prefix = "car_" if platform == "car" else ""
+    baseline, samples, stored = baseline_study(
+        method, check, update_baseline, baseline, samples, seed, platform
+    )
+    if method in gs.METHODS:
+        figs = gs.study(method, samples=samples, seed=seed, **run)
+        done = Outcome(
+            figs, gs.format_study(figs), [gs.bar_chart(figs, Path(out) / f"{prefix}{method}_indices.png")]
+        )
+        done.json = Path(out) / f"{prefix}{method}.json"
+        bad = gs.compare(figs, stored) if stored is not None else None
+    else:
+        figs = (
+            study(samples=samples, seed=seed, **run)
+            if method == "regression"
+            else part(method, samples=samples, seed=seed, **run)
+        )
+        done = Outcome(figs, format_study(figs), json=Path(out) / f"{prefix}sensitivity.json")
+        bad = compare(figs, stored) if stored is not None else None
+    if update_baseline:
+        if method in gs.METHODS:
+            write_global_baseline(figs, gs.WHY, baseline, platform)
+        else:
+            write_baseline(figs, baseline, platform)
+        done.updated = baseline
+    if bad is not None:
+        done.check, done.failed = check_lines(method, bad), bool(bad)
+        done.suite = f"mobman sensitivity {method} {platform}"
+        done.cases = junit_cases(method, figs, stored, platform)
+    return done

@@ -354,3 +354,28 @@ def temporary_unpacked(ssp):
     pathlib.Path
     """
     return unpack(ssp, Path(tempfile.mkdtemp(prefix="mobman_ssp_")) / "closed_loop")
+
+
+@parameters(FMUS, PLATFORM)
+def command(out=None, fmus=None, platform="diff"):
+    """What ``mobman ssp`` does: the package of ``platform``'s closed loop (:func:`write_ssp`,
+    by default ``dist/mobman_closed_loop.ssp`` or ``dist/mobman_car_closed_loop.ssp``) checked
+    against the SSP 1.0 schemas (:func:`validate`); fails on any problem.
+
+    Parameters
+    ----------
+    out : str or path-like, optional
+        The ``.ssp`` to write.
+
+    Returns
+    -------
+    mobman.outcome.Outcome
+    """
+    from mobman.outcome import Outcome
+
+    name = "mobman_car_closed_loop.ssp" if platform == "car" else "mobman_closed_loop.ssp"
+    path = write_ssp(out or Path("dist") / name, fmus=fmus, platform=platform)
+    problems = validate(path)
+    lines = [f"SSP 1.0 schema: {p}" for p in problems]
+    lines.append(f"wrote {path} (SSP 1.0 schema check: {'passed' if not problems else 'FAILED'})")
+    return Outcome({}, "\n".join(lines), failed=bool(problems))

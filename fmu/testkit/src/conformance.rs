@@ -82,6 +82,22 @@ macro_rules! model_exchange_tests {
         fn fmi3_model_exchange_equals_fmi2() {
             $crate::conformance3::model_exchange_equals_the_fmi2_edition(&$spec, $n);
         }
+
+        /// Issue 24: `MOBMAN_FUZZ_CASES` random FMI 2.0 Model Exchange call sequences
+        /// (default 1000, [`crate::fuzz2me`]).
+        #[test]
+        fn random_model_exchange_sequences_follow_the_standard() {
+            let cases = std::env::var("MOBMAN_FUZZ_CASES")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(1000);
+            let c = $crate::fuzz2me::fuzz2me($spec.id, cases, $spec.id.len() as u64)
+                .unwrap_or_else(|e| panic!("{e}"));
+            println!("{} (FMI 2.0 ME): no violation in {c:?}", $spec.id);
+            // The sequences went deep: derivatives computed, the Error state reached and left
+            // through a restored state.
+            assert!(c.derivatives > 0 && c.reached_error_state > 0 && c.states_restored > 0);
+        }
     };
 }
 
@@ -212,7 +228,9 @@ const TABLE: [(&str, &[&str]); 9] = [
 ];
 
 /// Each call of a table with where it is allowed (`allowed[k]`: in the table's `k`-th state).
-fn calls(table: &'static [(&str, &[&str])]) -> impl Iterator<Item = (&'static str, Vec<bool>)> {
+pub(crate) fn calls(
+    table: &'static [(&str, &[&str])],
+) -> impl Iterator<Item = (&'static str, Vec<bool>)> {
     table.iter().flat_map(|(row, names)| {
         let allowed: Vec<bool> = row.chars().map(|c| c == 'x').collect();
         names.iter().map(move |n| (*n, allowed.clone()))
@@ -1076,18 +1094,18 @@ enum MeState {
 
 /// FMI 2.0 section 3.2.3, written here from the standard, the calls of one row together: is
 /// the call allowed (`x`) in [Instantiated, InitializationMode, EventMode, ContinuousTimeMode,
-/// Terminated]?
+/// Terminated, Error]? (In Error only what diagnoses the failure, restores a state or resets.)
 /// Co-Simulation's calls are never allowed in a Model Exchange instance.
-const ME_TABLE: [(&str, &[&str]); 11] = [
+pub(crate) const ME_TABLE: [(&str, &[&str]); 11] = [
     (
-        "x....",
+        "x.....",
         &["fmi2SetupExperiment", "fmi2EnterInitializationMode"],
     ),
-    (".x...", &["fmi2ExitInitializationMode"]),
-    ("..xx.", &["fmi2Terminate", "fmi2SetTime"]),
-    ("xxxxx", &["fmi2Reset", "fmi2GetFMUstate"]),
+    (".x....", &["fmi2ExitInitializationMode"]),
+    ("..xx..", &["fmi2Terminate", "fmi2SetTime"]),
+    ("xxxxxx", &["fmi2Reset", "fmi2GetFMUstate"]),
     (
-        ".xxxx",
+        ".xxxxx",
         &[
             "fmi2GetReal",
             "fmi2GetDirectionalDerivative",
@@ -1096,10 +1114,10 @@ const ME_TABLE: [(&str, &[&str]); 11] = [
             "fmi2GetContinuousStates",
         ],
     ),
-    ("xxxx.", &["fmi2SetReal"]),
-    ("xxx..", &["fmi2SetInteger"]),
+    ("xxxx..", &["fmi2SetReal"]),
+    ("xxx...", &["fmi2SetInteger"]),
     (
-        "...x.",
+        "...x..",
         &[
             "fmi2EnterEventMode",
             "fmi2CompletedIntegratorStep",
@@ -1107,11 +1125,11 @@ const ME_TABLE: [(&str, &[&str]); 11] = [
         ],
     ),
     (
-        "..x..",
+        "..x...",
         &["fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode"],
     ),
-    ("x.xxx", &["fmi2GetNominalsOfContinuousStates"]),
-    (".....", &["fmi2DoStep", "fmi2GetRealStatus"]),
+    ("x.xxxx", &["fmi2GetNominalsOfContinuousStates"]),
+    ("......", &["fmi2DoStep", "fmi2GetRealStatus"]),
 ];
 
 fn bring_me<'a>(fmu: &'a Fmu, s: MeState) -> Instance<'a> {

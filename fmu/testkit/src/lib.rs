@@ -8,6 +8,7 @@ pub mod conformance;
 pub mod conformance3;
 pub mod fmi3;
 pub mod fuzz;
+pub mod fuzz2me;
 pub mod fuzz3;
 pub mod fuzz_states;
 pub mod master;

@@ -1,0 +1,443 @@
+//! The call-sequence fuzzer of the FMI 2.0 editions' Model Exchange (issue 24): proptest
+//! sequences of legal and illegal calls with odd arguments, each under the [`crate::watchdog`],
+//! judged against FMI 2.0's Model Exchange state machine (section 3.2.3) as the testkit writes it
+//! from the standard ([`crate::conformance`]'s table), independently of the layer's table.
+//!
+//! Since every `fmi2Error` leaves the Error state ("the simulation cannot be continued"), the
+//! reference knows the one state the instance is in. Oracle, for every call:
+//! - it returns (no crash, no hang);
+//! - a call the table does not allow in the state gives `fmi2Error` and a message naming it
+//!   (and, in the Error state, the earlier error); an allowed call is not refused as illegal;
+//! - every non-OK status comes with a message of that status, in format `"%s"`;
+//! - every value `fmi2GetReal` and `fmi2GetDerivatives` give with `fmi2OK` is finite;
+//! - an altered serialized state is never accepted.
+
+use crate::conformance::{calls, ME_TABLE};
+use crate::fuzz::{counters, odd_real, odd_step, run_cases, seed_bytes, vr};
+use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
+use crate::watchdog::bounded;
+use crate::{Fmu, Instance};
+use mobman_fmi2::sys::*;
+use proptest::prelude::*;
+
+use fmi2Status::*;
+
+/// The Model Exchange states a test instance can reach, in the order of the table's columns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum St {
+    Instantiated,
+    Init,
+    Event,
+    ContinuousTime,
+    Terminated,
+    Error,
+}
+
+/// FMI 2.0 Model Exchange: whether `call` is allowed in `s`. The FMU-state functions and debug
+/// logging are allowed in every state but Fatal (section 3.2.3's table); the rest is the
+/// testkit's table.
+fn allowed(call: &str, s: St) -> bool {
+    if matches!(
+        call,
+        "fmi2SetFMUstate"
+            | "fmi2FreeFMUstate"
+            | "fmi2SerializedFMUstateSize"
+            | "fmi2SerializeFMUstate"
+            | "fmi2DeSerializeFMUstate"
+    ) {
+        return true;
+    }
+    let (_, row) = calls(&ME_TABLE)
+        .find(|(name, _)| *name == call)
+        .unwrap_or_else(|| panic!("no Model Exchange table row for {call}"));
+    row[s as usize]
+}
+
+/// One FMI 2.0 Model Exchange call with its arguments (value references as in the
+/// Co-Simulation fuzzer: some unknown).
+#[derive(Debug, Clone)]
+pub enum Op2 {
+    /// From wherever the instance is (a reset first unless Instantiated) through set-up and
+    /// initialization into Event Mode, and on into Continuous-Time Mode when `continuous`
+    /// (each call checked): so that sequences reach the deep states despite the errors.
+    Ready {
+        continuous: bool,
+    },
+    Setup {
+        stop: Option<f64>,
+    },
+    EnterInit,
+    ExitInit,
+    Terminate,
+    Reset,
+    SetReals {
+        vrs: Vec<u32>,
+        values: Vec<f64>,
+    },
+    GetReals {
+        vrs: Vec<u32>,
+    },
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime {
+        offset: f64,
+    },
+    SetStates {
+        delta: f64,
+        extra: bool,
+    },
+    Derivatives {
+        extra: bool,
+    },
+    States,
+    Nominals,
+    EventIndicators {
+        n: usize,
+    },
+    /// Co-Simulation's step: never allowed in a Model Exchange instance.
+    DoStep {
+        h: f64,
+    },
+    /// An operation on the pool of FMU states.
+    State(StateOp),
+}
+
+/// The calls, weighted so that sequences go deep (resets frequent: the way out of Error
+/// besides a saved state).
+fn op2() -> impl Strategy<Value = Op2> {
+    prop_oneof![
+        8 => any::<bool>().prop_map(|continuous| Op2::Ready { continuous }),
+        1 => proptest::option::of(prop_oneof![Just(8.0), odd_real()])
+            .prop_map(|stop| Op2::Setup { stop }),
+        1 => Just(Op2::EnterInit),
+        1 => Just(Op2::ExitInit),
+        1 => Just(Op2::Terminate),
+        4 => Just(Op2::Reset),
+        6 => proptest::collection::vec((vr(), odd_real()), 0..5).prop_map(|pairs| {
+            let (vrs, values) = pairs.into_iter().unzip();
+            Op2::SetReals { vrs, values }
+        }),
+        5 => proptest::collection::vec(vr(), 0..6).prop_map(|vrs| Op2::GetReals { vrs }),
+        3 => Just(Op2::EnterEventMode),
+        3 => Just(Op2::NewDiscreteStates),
+        3 => Just(Op2::EnterContinuousTimeMode),
+        3 => Just(Op2::CompletedIntegratorStep),
+        8 => prop_oneof![8 => 0.0..1e-2f64, 1 => odd_real()].prop_map(|offset| Op2::SetTime { offset }),
+        8 => (prop_oneof![8 => -1e-3..1e-3f64, 1 => odd_real()], prop::bool::weighted(0.1))
+            .prop_map(|(delta, extra)| Op2::SetStates { delta, extra }),
+        8 => prop::bool::weighted(0.1).prop_map(|extra| Op2::Derivatives { extra }),
+        1 => Just(Op2::States),
+        1 => Just(Op2::Nominals),
+        1 => (0usize..2).prop_map(|n| Op2::EventIndicators { n }),
+        1 => odd_step().prop_map(|h| Op2::DoStep { h }),
+        8 => state_op().prop_map(Op2::State),
+    ]
+}
+
+counters! {
+    /// What a run reached (summed over sequences).
+    pub struct Coverage2Me {
+        sequences,
+        calls,
+        illegal,
+        errors,
+        derivatives,
+        reached_error_state,
+        states_restored,
+    }
+}
+
+struct Run<'a> {
+    i: Instance<'a>,
+    st: St,
+    /// The instance's time as the reference predicts it (the last time set).
+    time: f64,
+    n_states: usize,
+    /// The FMU states taken, with the state and the time when each was.
+    slots: Vec<Option<Slot<(St, f64)>>>,
+    n_vars: u32,
+    seen: Coverage2Me,
+}
+
+impl Run<'_> {
+    fn map_vr(&self, vr: u32) -> u32 {
+        if vr < 64 {
+            vr % (self.n_vars + 3)
+        } else {
+            vr
+        }
+    }
+
+    fn step(&mut self, op: &Op2) -> Result<(), String> {
+        let a = &self.i.fmu.api;
+        let c = self.i.c;
+        let n = self.n_states;
+        let mut out = vec![0.0f64; 16.max(n + 1)];
+        let (name, status): (&str, fmi2Status) = match op {
+            Op2::Ready { continuous } => {
+                let mut parts = vec![Op2::Setup { stop: None }, Op2::EnterInit, Op2::ExitInit];
+                if self.st != St::Instantiated {
+                    parts.insert(0, Op2::Reset);
+                }
+                if *continuous {
+                    parts.extend([Op2::NewDiscreteStates, Op2::EnterContinuousTimeMode]);
+                }
+                return parts.iter().try_for_each(|p| self.step(p));
+            }
+            Op2::Setup { stop } => ("fmi2SetupExperiment", unsafe {
+                let defined = stop.is_some() as i32;
+                (a.setup_experiment)(c, 0, 0.0, 0.0, defined, stop.unwrap_or(0.0))
+            }),
+            Op2::EnterInit => ("fmi2EnterInitializationMode", unsafe {
+                (a.enter_initialization_mode)(c)
+            }),
+            Op2::ExitInit => ("fmi2ExitInitializationMode", unsafe {
+                (a.exit_initialization_mode)(c)
+            }),
+            Op2::Terminate => ("fmi2Terminate", unsafe { (a.terminate)(c) }),
+            Op2::Reset => ("fmi2Reset", unsafe { (a.reset)(c) }),
+            Op2::SetReals { vrs, values } => {
+                let vrs: Vec<u32> = vrs.iter().map(|v| self.map_vr(*v)).collect();
+                ("fmi2SetReal", unsafe {
+                    (a.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
+                })
+            }
+            Op2::GetReals { vrs } => {
+                let vrs: Vec<u32> = vrs.iter().map(|v| self.map_vr(*v)).collect();
+                let s = unsafe { (a.get_real)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+                if s == fmi2OK {
+                    if let Some(x) = out[..vrs.len()].iter().find(|x| !x.is_finite()) {
+                        return Err(format!("fmi2GetReal({vrs:?}) gave OK and {x}"));
+                    }
+                }
+                ("fmi2GetReal", s)
+            }
+            Op2::EnterEventMode => ("fmi2EnterEventMode", unsafe { (a.enter_event_mode)(c) }),
+            Op2::NewDiscreteStates => {
+                let mut info = fmi2EventInfo::default();
+                ("fmi2NewDiscreteStates", unsafe {
+                    (a.new_discrete_states)(c, &mut info)
+                })
+            }
+            Op2::EnterContinuousTimeMode => ("fmi2EnterContinuousTimeMode", unsafe {
+                (a.enter_continuous_time_mode)(c)
+            }),
+            Op2::CompletedIntegratorStep => {
+                let (mut event, mut terminate) = (0, 0);
+                ("fmi2CompletedIntegratorStep", unsafe {
+                    (a.completed_integrator_step)(c, 1, &mut event, &mut terminate)
+                })
+            }
+            Op2::SetTime { offset } => {
+                let t = self.time + offset;
+                let s = unsafe { (a.set_time)(c, t) };
+                if s == fmi2OK {
+                    self.time = t;
+                }
+                ("fmi2SetTime", s)
+            }
+            Op2::SetStates { delta, extra } => {
+                let x: Vec<f64> = (0..n + 1).map(|k| delta * (k as f64 + 1.0)).collect();
+                ("fmi2SetContinuousStates", unsafe {
+                    (a.set_continuous_states)(c, x.as_ptr(), n + *extra as usize)
+                })
+            }
+            Op2::Derivatives { extra } => {
+                let m = n + *extra as usize;
+                let s = unsafe { (a.get_derivatives)(c, out.as_mut_ptr(), m) };
+                if s == fmi2OK {
+                    self.seen.derivatives += 1;
+                    if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
+                        return Err(format!("the derivatives gave OK and {x}"));
+                    }
+                }
+                ("fmi2GetDerivatives", s)
+            }
+            Op2::States => ("fmi2GetContinuousStates", unsafe {
+                (a.get_continuous_states)(c, out.as_mut_ptr(), n)
+            }),
+            Op2::Nominals => ("fmi2GetNominalsOfContinuousStates", unsafe {
+                (a.get_nominals_of_continuous_states)(c, out.as_mut_ptr(), n)
+            }),
+            Op2::EventIndicators { n } => ("fmi2GetEventIndicators", unsafe {
+                (a.get_event_indicators)(c, out.as_mut_ptr(), *n)
+            }),
+            Op2::DoStep { h } => ("fmi2DoStep", unsafe { (a.do_step)(c, self.time, *h, 1) }),
+            Op2::State(op) => return fuzz_states::apply(self, op),
+        };
+        self.check(name, status)?;
+        let ok = matches!(status, fmi2OK | fmi2Warning);
+        match op {
+            Op2::Setup { .. } if ok => self.time = 0.0,
+            Op2::EnterInit if ok => self.st = St::Init,
+            Op2::ExitInit if ok => self.st = St::Event,
+            Op2::Terminate if ok => self.st = St::Terminated,
+            Op2::Reset if ok => (self.st, self.time) = (St::Instantiated, 0.0),
+            Op2::EnterEventMode if ok => self.st = St::Event,
+            Op2::EnterContinuousTimeMode if ok => self.st = St::ContinuousTime,
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Judges one call's status and messages against the reference state; every fmi2Error
+    /// moves the reference to Error.
+    fn check(&mut self, name: &str, status: fmi2Status) -> Result<(), String> {
+        let log = self.i.take_messages();
+        let illegal = log
+            .iter()
+            .any(|m| m.text.contains("is not allowed in state"));
+        let legal = allowed(name, self.st);
+        let refused = illegal && status == fmi2Error;
+        if !legal && !refused {
+            return Err(format!(
+                "{name} is illegal in {:?} but gave {status:?}: {log:?}",
+                self.st
+            ));
+        }
+        if legal && illegal {
+            return Err(format!(
+                "{name} is legal in {:?} but was refused: {log:?}",
+                self.st
+            ));
+        }
+        let names_earlier = log
+            .iter()
+            .any(|m| m.text.contains("an earlier call failed"));
+        if illegal && self.st == St::Error && !names_earlier {
+            return Err(format!(
+                "{name} refused in Error without naming the earlier error: {log:?}"
+            ));
+        }
+        if status != fmi2OK && !log.iter().any(|m| m.status == status) {
+            return Err(format!(
+                "{name} gave {status:?} with no message of that status: {log:?}"
+            ));
+        }
+        if let Some(m) = log.iter().find(|m| m.format != "%s") {
+            return Err(format!("{name} logged with format {:?}", m.format));
+        }
+        if status == fmi2Fatal {
+            return Err(format!("{name} gave fmi2Fatal: {log:?}"));
+        }
+        self.seen.calls += 1;
+        if status == fmi2Error {
+            if illegal {
+                self.seen.illegal += 1;
+            } else {
+                self.seen.errors += 1;
+            }
+            self.st = St::Error;
+            self.seen.reached_error_state = 1;
+        }
+        Ok(())
+    }
+}
+
+impl States for Run<'_> {
+    type Snapshot = (St, f64);
+
+    fn slots(&mut self) -> &mut Vec<Option<Slot<(St, f64)>>> {
+        &mut self.slots
+    }
+
+    fn snapshot(&self) -> (St, f64) {
+        (self.st, self.time)
+    }
+
+    fn restore(&mut self, (st, time): (St, f64)) {
+        (self.st, self.time) = (st, time);
+    }
+
+    fn deserialized(&mut self, accepted: bool) {
+        self.seen.states_restored += accepted as usize;
+    }
+
+    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
+        let (a, c) = (&self.i.fmu.api, self.i.c);
+        let (name, status) = match call {
+            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
+                (a.serialized_fmu_state_size)(c, s, n)
+            }),
+            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
+                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
+            }),
+            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
+            }),
+        };
+        self.check(name, status)?;
+        Ok(status == fmi2OK)
+    }
+
+    fn release(&mut self, state: &mut Ptr) {
+        unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
+    }
+}
+
+/// Runs one sequence on a fresh Model Exchange instance; the first violation.
+pub fn run_sequence(fmu: &Fmu, ops: &[Op2]) -> Result<Coverage2Me, String> {
+    let n_states = fmu
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("der("))
+        .count();
+    let mut run = Run {
+        i: fmu.instantiate_me("fuzz2me"),
+        st: St::Instantiated,
+        time: 0.0,
+        n_states,
+        slots: fuzz_states::pool(),
+        n_vars: fmu.variables.len() as u32,
+        seen: Coverage2Me {
+            sequences: 1,
+            ..Coverage2Me::default()
+        },
+    };
+    let mut outcome = Ok(());
+    for (k, op) in ops.iter().enumerate() {
+        outcome = bounded(
+            || format!("{}: call {k} of an FMI 2.0 ME sequence: {op:?}", fmu.id),
+            || run.step(op),
+        );
+        if let Err(e) = &outcome {
+            outcome = Err(format!("call {k} ({op:?}): {e}"));
+            break;
+        }
+    }
+    fuzz_states::release_all(&mut run);
+    outcome.map(|_| run.seen)
+}
+
+/// Runs `cases` random Model Exchange sequences on FMU `id`'s FMI 2.0 edition (proptest,
+/// seeded by `seed`); on a violation, the shrunk sequence and what went wrong.
+pub fn fuzz2me(id: &str, cases: u32, seed: u64) -> Result<Coverage2Me, String> {
+    let fmu = Fmu::load(id);
+    let sequences = proptest::collection::vec(op2(), 1..60);
+    run_cases(&sequences, cases, seed_bytes(seed, &[2]), |ops| {
+        run_sequence(&fmu, ops)
+    })
+    .map_err(|e| format!("{id} (FMI 2.0, Model Exchange): {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{allowed, St};
+
+    #[test]
+    fn the_reference_follows_section_3_2_3() {
+        // A few cells of the standard's table, and the Error state's diagnosis and way out.
+        assert!(allowed("fmi2SetTime", St::ContinuousTime) && !allowed("fmi2SetTime", St::Init));
+        assert!(allowed("fmi2NewDiscreteStates", St::Event));
+        assert!(!allowed("fmi2NewDiscreteStates", St::ContinuousTime));
+        assert!(!allowed("fmi2DoStep", St::Event) && !allowed("fmi2DoStep", St::Error));
+        assert!(allowed("fmi2GetDerivatives", St::Error) && !allowed("fmi2SetReal", St::Error));
+        assert!(allowed("fmi2Reset", St::Error) && allowed("fmi2SetFMUstate", St::Error));
+        assert!(!allowed("fmi2GetNominalsOfContinuousStates", St::Init));
+    }
+}
