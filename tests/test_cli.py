@@ -393,3 +393,27 @@ def test_the_car_demo_and_animation(tmp_path):
         rgb = np.asarray(im.convert("RGB"), dtype=int)
         frames.append(rgb[rgb.shape[0] // 10 :])
     assert np.abs(frames[0] - frames[1]).sum() > 10 * np.abs(frames[2] - frames[3]).sum()
+
+
+def test_a_command_is_a_library_call_the_command_line_only_prints(tmp_path, capsys):
+    # Issue 21: `mobman plan` and `mobman ssp` are `planning.command` and `ssp.command`, whose
+    # Outcome holds what the command line prints and writes.
+    from mobman import cli, planning, ssp
+    from mobman.fmu import find_fmus
+    from mobman.outcome import Outcome
+    from mobman.runs import Setup
+
+    done = planning.command(Setup(None, "diff", 0.01), 1.0, tmp_path / "plan")
+    assert isinstance(done, Outcome) and not done.failed
+    assert done.text.startswith("plan, diff platform, 0 to 1 s every 0.01 s:")
+    assert all(Path(f).exists() for f in done.files) and done.files
+    package = ssp.command(tmp_path / "loop.ssp", find_fmus())
+    assert package.text.endswith("(SSP 1.0 schema check: passed)") and (tmp_path / "loop.ssp").exists()
+    # The command line prints that text and the files, and gives the exit status.
+    args = cli.parser().parse_args(["plan", "--stop", "1", "--step", "0.01", "--out", str(tmp_path / "p")])
+    assert cli.main(["plan", "--stop", "1", "--step", "0.01", "--out", str(tmp_path / "p")]) == 0
+    printed = capsys.readouterr().out
+    assert (
+        printed.startswith(done.text.split("\n")[0])
+        and f"wrote {Path(args.out) / Path(done.files[0]).name}" in printed
+    )
