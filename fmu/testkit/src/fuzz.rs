@@ -684,7 +684,7 @@ impl States for Run<'_> {
         &mut self.slots
     }
 
-    fn snapshot(&self) -> (Possible, f64) {
+    fn snapshot(&mut self) -> (Possible, f64) {
         (self.possible, self.time)
     }
 

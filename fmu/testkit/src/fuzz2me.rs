@@ -13,9 +13,9 @@
 //! - an altered serialized state is never accepted.
 
 use crate::conformance::{calls, ME_TABLE};
-use crate::fuzz::{counters, odd_real, odd_step, run_cases, seed_bytes, vr};
-use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
-use crate::watchdog::bounded;
+use crate::fuzz::{odd_real, odd_step, run_cases, seed_bytes, vr};
+use crate::fuzz_exact::{drive, Coverage, ExactRun, Reference};
+use crate::fuzz_states::{self, state_op, Ptr, StateCall, StateOp};
 use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
 use proptest::prelude::*;
@@ -136,29 +136,12 @@ fn op2() -> impl Strategy<Value = Op2> {
     ]
 }
 
-counters! {
-    /// What a run reached (summed over sequences).
-    pub struct Coverage2Me {
-        sequences,
-        calls,
-        illegal,
-        errors,
-        derivatives,
-        reached_error_state,
-        states_restored,
-    }
-}
-
 struct Run<'a> {
     i: Instance<'a>,
-    st: St,
-    /// The instance's time as the reference predicts it (the last time set).
-    time: f64,
     n_states: usize,
-    /// The FMU states taken, with the state and the time when each was.
-    slots: Vec<Option<Slot<(St, f64)>>>,
     n_vars: u32,
-    seen: Coverage2Me,
+    /// The state, the time (the last set), the FMU states taken, what the run reached.
+    r: Reference<St>,
 }
 
 impl Run<'_> {
@@ -178,7 +161,7 @@ impl Run<'_> {
         let (name, status): (&str, fmi2Status) = match op {
             Op2::Ready { continuous } => {
                 let mut parts = vec![Op2::Setup { stop: None }, Op2::EnterInit, Op2::ExitInit];
-                if self.st != St::Instantiated {
+                if self.r.st != St::Instantiated {
                     parts.insert(0, Op2::Reset);
                 }
                 if *continuous {
@@ -231,10 +214,10 @@ impl Run<'_> {
                 })
             }
             Op2::SetTime { offset } => {
-                let t = self.time + offset;
+                let t = self.r.time + offset;
                 let s = unsafe { (a.set_time)(c, t) };
                 if s == fmi2OK {
-                    self.time = t;
+                    self.r.time = t;
                 }
                 ("fmi2SetTime", s)
             }
@@ -248,7 +231,7 @@ impl Run<'_> {
                 let m = n + *extra as usize;
                 let s = unsafe { (a.get_derivatives)(c, out.as_mut_ptr(), m) };
                 if s == fmi2OK {
-                    self.seen.derivatives += 1;
+                    self.r.seen.derivatives += 1;
                     if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
                         return Err(format!("the derivatives gave OK and {x}"));
                     }
@@ -264,98 +247,40 @@ impl Run<'_> {
             Op2::EventIndicators { n } => ("fmi2GetEventIndicators", unsafe {
                 (a.get_event_indicators)(c, out.as_mut_ptr(), *n)
             }),
-            Op2::DoStep { h } => ("fmi2DoStep", unsafe { (a.do_step)(c, self.time, *h, 1) }),
+            Op2::DoStep { h } => ("fmi2DoStep", unsafe { (a.do_step)(c, self.r.time, *h, 1) }),
             Op2::State(op) => return fuzz_states::apply(self, op),
         };
         self.check(name, status)?;
         let ok = matches!(status, fmi2OK | fmi2Warning);
         match op {
-            Op2::Setup { .. } if ok => self.time = 0.0,
-            Op2::EnterInit if ok => self.st = St::Init,
-            Op2::ExitInit if ok => self.st = St::Event,
-            Op2::Terminate if ok => self.st = St::Terminated,
-            Op2::Reset if ok => (self.st, self.time) = (St::Instantiated, 0.0),
-            Op2::EnterEventMode if ok => self.st = St::Event,
-            Op2::EnterContinuousTimeMode if ok => self.st = St::ContinuousTime,
+            Op2::Setup { .. } if ok => self.r.time = 0.0,
+            Op2::EnterInit if ok => self.r.st = St::Init,
+            Op2::ExitInit if ok => self.r.st = St::Event,
+            Op2::Terminate if ok => self.r.st = St::Terminated,
+            Op2::Reset if ok => (self.r.st, self.r.time) = (St::Instantiated, 0.0),
+            Op2::EnterEventMode if ok => self.r.st = St::Event,
+            Op2::EnterContinuousTimeMode if ok => self.r.st = St::ContinuousTime,
             _ => {}
         }
         Ok(())
     }
 
-    /// Judges one call's status and messages against the reference state; every fmi2Error
-    /// moves the reference to Error.
+    /// Judges one call against the reference ([`Reference::judge`]).
     fn check(&mut self, name: &str, status: fmi2Status) -> Result<(), String> {
         let log = self.i.take_messages();
-        let illegal = log
-            .iter()
-            .any(|m| m.text.contains("is not allowed in state"));
-        let legal = allowed(name, self.st);
-        let refused = illegal && status == fmi2Error;
-        if !legal && !refused {
-            return Err(format!(
-                "{name} is illegal in {:?} but gave {status:?}: {log:?}",
-                self.st
-            ));
-        }
-        if legal && illegal {
-            return Err(format!(
-                "{name} is legal in {:?} but was refused: {log:?}",
-                self.st
-            ));
-        }
-        let names_earlier = log
-            .iter()
-            .any(|m| m.text.contains("an earlier call failed"));
-        if illegal && self.st == St::Error && !names_earlier {
-            return Err(format!(
-                "{name} refused in Error without naming the earlier error: {log:?}"
-            ));
-        }
-        if status != fmi2OK && !log.iter().any(|m| m.status == status) {
-            return Err(format!(
-                "{name} gave {status:?} with no message of that status: {log:?}"
-            ));
-        }
-        if let Some(m) = log.iter().find(|m| m.format != "%s") {
-            return Err(format!("{name} logged with format {:?}", m.format));
-        }
-        if status == fmi2Fatal {
-            return Err(format!("{name} gave fmi2Fatal: {log:?}"));
-        }
-        self.seen.calls += 1;
-        if status == fmi2Error {
-            if illegal {
-                self.seen.illegal += 1;
-            } else {
-                self.seen.errors += 1;
-            }
-            self.st = St::Error;
-            self.seen.reached_error_state = 1;
-        }
-        Ok(())
+        let legal = allowed(name, self.r.st);
+        self.r.judge(name, status, &log, legal)
     }
 }
 
-impl States for Run<'_> {
-    type Snapshot = (St, f64);
+impl ExactRun for Run<'_> {
+    type St = St;
 
-    fn slots(&mut self) -> &mut Vec<Option<Slot<(St, f64)>>> {
-        &mut self.slots
+    fn reference(&mut self) -> &mut Reference<St> {
+        &mut self.r
     }
 
-    fn snapshot(&self) -> (St, f64) {
-        (self.st, self.time)
-    }
-
-    fn restore(&mut self, (st, time): (St, f64)) {
-        (self.st, self.time) = (st, time);
-    }
-
-    fn deserialized(&mut self, accepted: bool) {
-        self.seen.states_restored += accepted as usize;
-    }
-
-    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
+    fn state_call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
         let (a, c) = (&self.i.fmu.api, self.i.c);
         let (name, status) = match call {
             StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
@@ -375,13 +300,13 @@ impl States for Run<'_> {
         Ok(status == fmi2OK)
     }
 
-    fn release(&mut self, state: &mut Ptr) {
+    fn release_state(&mut self, state: &mut Ptr) {
         unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
     }
 }
 
 /// Runs one sequence on a fresh Model Exchange instance; the first violation.
-pub fn run_sequence(fmu: &Fmu, ops: &[Op2]) -> Result<Coverage2Me, String> {
+pub fn run_sequence(fmu: &Fmu, ops: &[Op2]) -> Result<Coverage, String> {
     let n_states = fmu
         .variables
         .iter()
@@ -389,34 +314,16 @@ pub fn run_sequence(fmu: &Fmu, ops: &[Op2]) -> Result<Coverage2Me, String> {
         .count();
     let mut run = Run {
         i: fmu.instantiate_me("fuzz2me"),
-        st: St::Instantiated,
-        time: 0.0,
         n_states,
-        slots: fuzz_states::pool(),
         n_vars: fmu.variables.len() as u32,
-        seen: Coverage2Me {
-            sequences: 1,
-            ..Coverage2Me::default()
-        },
+        r: Reference::new(St::Instantiated, St::Error),
     };
-    let mut outcome = Ok(());
-    for (k, op) in ops.iter().enumerate() {
-        outcome = bounded(
-            || format!("{}: call {k} of an FMI 2.0 ME sequence: {op:?}", fmu.id),
-            || run.step(op),
-        );
-        if let Err(e) = &outcome {
-            outcome = Err(format!("call {k} ({op:?}): {e}"));
-            break;
-        }
-    }
-    fuzz_states::release_all(&mut run);
-    outcome.map(|_| run.seen)
+    drive(&fmu.id, "an FMI 2.0 ME sequence", &mut run, ops, Run::step)
 }
 
 /// Runs `cases` random Model Exchange sequences on FMU `id`'s FMI 2.0 edition (proptest,
 /// seeded by `seed`); on a violation, the shrunk sequence and what went wrong.
-pub fn fuzz2me(id: &str, cases: u32, seed: u64) -> Result<Coverage2Me, String> {
+pub fn fuzz2me(id: &str, cases: u32, seed: u64) -> Result<Coverage, String> {
     let fmu = Fmu::load(id);
     let sequences = proptest::collection::vec(op2(), 1..60);
     run_cases(&sequences, cases, seed_bytes(seed, &[2]), |ops| {

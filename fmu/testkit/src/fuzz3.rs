@@ -14,9 +14,9 @@
 //! - an altered serialized state is never accepted.
 
 use crate::fmi3::{Fmu3, Instance3};
-use crate::fuzz::{counters, odd_real, odd_step, run_cases, seed_bytes, vr};
-use crate::fuzz_states::{self, state_op, Ptr, Slot, StateCall, StateOp, States};
-use crate::watchdog::bounded;
+use crate::fuzz::{odd_real, odd_step, run_cases, seed_bytes, vr};
+use crate::fuzz_exact::{drive, Coverage, ExactRun, Reference};
+use crate::fuzz_states::{self, state_op, Ptr, StateCall, StateOp};
 use mobman_fmi3::sys::fmi3Status::{self, *};
 use proptest::prelude::*;
 
@@ -162,32 +162,14 @@ fn op3(me: bool) -> impl Strategy<Value = Op3> {
     ]
 }
 
-counters! {
-    /// What a run reached (summed over sequences).
-    pub struct Coverage3 {
-        sequences,
-        calls,
-        illegal,
-        errors,
-        steps_done,
-        derivatives,
-        reached_error_state,
-        states_restored,
-    }
-}
-
 struct Run<'a> {
     i: Instance3<'a>,
     me: bool,
-    st: St,
-    /// The instance's time as the reference predicts it (Co-Simulation: from the steps; Model
-    /// Exchange: the last time set).
-    time: f64,
     n_states: usize,
-    /// The FMU states taken, with the state and the time when each was.
-    slots: Vec<Option<Slot<(St, f64)>>>,
     n_vars: u32,
-    seen: Coverage3,
+    /// The state, the time (Co-Simulation: from the steps; Model Exchange: the last time
+    /// set), the FMU states taken, what the run reached.
+    r: Reference<St>,
 }
 
 impl Run<'_> {
@@ -207,7 +189,7 @@ impl Run<'_> {
         let (name, status): (&str, fmi3Status) = match op {
             Op3::Ready { continuous } => {
                 let mut parts = vec![Op3::EnterInit { stop: None }, Op3::ExitInit];
-                if self.st != St::Instantiated {
+                if self.r.st != St::Instantiated {
                     parts.insert(0, Op3::Reset);
                 }
                 if self.me && *continuous {
@@ -250,7 +232,7 @@ impl Run<'_> {
             }
             Op3::DoStep { offset, h } => {
                 let (mut e, mut t, mut r, mut last) = (false, false, false, 0.0);
-                let at = self.time + offset;
+                let at = self.r.time + offset;
                 ("fmi3DoStep", unsafe {
                     (a.do_step)(c, at, *h, true, &mut e, &mut t, &mut r, &mut last)
                 })
@@ -269,10 +251,10 @@ impl Run<'_> {
                 })
             }
             Op3::SetTime { offset } => {
-                let t = self.time + offset;
+                let t = self.r.time + offset;
                 let s = unsafe { (a.set_time)(c, t) };
                 if s == fmi3OK {
-                    self.time = t;
+                    self.r.time = t;
                 }
                 ("fmi3SetTime", s)
             }
@@ -286,7 +268,7 @@ impl Run<'_> {
                 let m = n + *extra as usize;
                 let s = unsafe { (a.get_continuous_state_derivatives)(c, out.as_mut_ptr(), m) };
                 if s == fmi3OK {
-                    self.seen.derivatives += 1;
+                    self.r.seen.derivatives += 1;
                     if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
                         return Err(format!("the derivatives gave OK and {x}"));
                     }
@@ -303,96 +285,39 @@ impl Run<'_> {
         self.check(name, status)?;
         let ok = matches!(status, fmi3OK | fmi3Warning);
         match op {
-            Op3::EnterInit { .. } if ok => self.st = St::Init,
-            Op3::ExitInit if ok => self.st = if self.me { St::Event } else { St::Step },
-            Op3::Terminate if ok => self.st = St::Terminated,
-            Op3::Reset if ok => (self.st, self.time) = (St::Instantiated, 0.0),
+            Op3::EnterInit { .. } if ok => self.r.st = St::Init,
+            Op3::ExitInit if ok => self.r.st = if self.me { St::Event } else { St::Step },
+            Op3::Terminate if ok => self.r.st = St::Terminated,
+            Op3::Reset if ok => (self.r.st, self.r.time) = (St::Instantiated, 0.0),
             Op3::DoStep { offset, h } if ok => {
-                self.time += offset;
-                self.time += h;
-                self.seen.steps_done += 1;
+                self.r.time += offset;
+                self.r.time += h;
+                self.r.seen.steps_done += 1;
             }
-            Op3::DoStep { .. } if status == fmi3Discard => self.st = St::StepDiscarded,
-            Op3::EnterEventMode if ok => self.st = St::Event,
-            Op3::EnterContinuousTimeMode if ok => self.st = St::ContinuousTime,
+            Op3::DoStep { .. } if status == fmi3Discard => self.r.st = St::StepDiscarded,
+            Op3::EnterEventMode if ok => self.r.st = St::Event,
+            Op3::EnterContinuousTimeMode if ok => self.r.st = St::ContinuousTime,
             _ => {}
         }
         Ok(())
     }
 
-    /// Judges one call's status and messages against the reference state; every fmi3Error
-    /// moves the reference to Error.
+    /// Judges one call against the reference ([`Reference::judge`]).
     fn check(&mut self, name: &str, status: fmi3Status) -> Result<(), String> {
         let log = self.i.take_messages();
-        let illegal = log
-            .iter()
-            .any(|m| m.text.contains("is not allowed in state"));
-        let legal = allowed(name, self.st, self.me);
-        let refused = illegal && status == fmi3Error;
-        if !legal && !refused {
-            return Err(format!(
-                "{name} is illegal in {:?} but gave {status:?}: {log:?}",
-                self.st
-            ));
-        }
-        if legal && illegal {
-            return Err(format!(
-                "{name} is legal in {:?} but was refused: {log:?}",
-                self.st
-            ));
-        }
-        if illegal
-            && self.st == St::Error
-            && !log
-                .iter()
-                .any(|m| m.text.contains("an earlier call failed"))
-        {
-            return Err(format!(
-                "{name} refused in Error without naming the earlier error: {log:?}"
-            ));
-        }
-        if status != fmi3OK && !log.iter().any(|m| m.status == status) {
-            return Err(format!(
-                "{name} gave {status:?} with no message of that status: {log:?}"
-            ));
-        }
-        if status == fmi3Fatal {
-            return Err(format!("{name} gave fmi3Fatal: {log:?}"));
-        }
-        self.seen.calls += 1;
-        if status == fmi3Error {
-            if illegal {
-                self.seen.illegal += 1;
-            } else {
-                self.seen.errors += 1;
-            }
-            self.st = St::Error;
-            self.seen.reached_error_state = 1;
-        }
-        Ok(())
+        let legal = allowed(name, self.r.st, self.me);
+        self.r.judge(name, status, &log, legal)
     }
 }
 
-impl States for Run<'_> {
-    type Snapshot = (St, f64);
+impl ExactRun for Run<'_> {
+    type St = St;
 
-    fn slots(&mut self) -> &mut Vec<Option<Slot<(St, f64)>>> {
-        &mut self.slots
+    fn reference(&mut self) -> &mut Reference<St> {
+        &mut self.r
     }
 
-    fn snapshot(&self) -> (St, f64) {
-        (self.st, self.time)
-    }
-
-    fn restore(&mut self, (st, time): (St, f64)) {
-        (self.st, self.time) = (st, time);
-    }
-
-    fn deserialized(&mut self, accepted: bool) {
-        self.seen.states_restored += accepted as usize;
-    }
-
-    fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
+    fn state_call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
         let (a, c) = (&self.i.fmu.api, self.i.c);
         let (name, status) = match call {
             StateCall::Get(s) => ("fmi3GetFMUState", unsafe { (a.get_fmu_state)(c, s) }),
@@ -412,13 +337,13 @@ impl States for Run<'_> {
         Ok(status == fmi3OK)
     }
 
-    fn release(&mut self, state: &mut Ptr) {
+    fn release_state(&mut self, state: &mut Ptr) {
         unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
     }
 }
 
 /// Runs one sequence on a fresh instance of the interface (`me`); the first violation.
-pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, String> {
+pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage, String> {
     let i = if me {
         let (i, msgs) = fmu.try_instantiate_me("fuzz3");
         i.ok_or_else(|| format!("fmi3InstantiateModelExchange: {msgs:?}"))?
@@ -433,34 +358,16 @@ pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage3, Stri
     let mut run = Run {
         i,
         me,
-        st: St::Instantiated,
-        time: 0.0,
         n_states,
-        slots: fuzz_states::pool(),
         n_vars: fmu.variables.len() as u32,
-        seen: Coverage3 {
-            sequences: 1,
-            ..Coverage3::default()
-        },
+        r: Reference::new(St::Instantiated, St::Error),
     };
-    let mut outcome = Ok(());
-    for (k, op) in ops.iter().enumerate() {
-        outcome = bounded(
-            || format!("{}: call {k} of an FMI 3.0 sequence: {op:?}", fmu.id),
-            || run.step(op),
-        );
-        if let Err(e) = &outcome {
-            outcome = Err(format!("call {k} ({op:?}): {e}"));
-            break;
-        }
-    }
-    fuzz_states::release_all(&mut run);
-    outcome.map(|_| run.seen)
+    drive(&fmu.id, "an FMI 3.0 sequence", &mut run, ops, Run::step)
 }
 
 /// Runs `cases` random sequences on FMU `id`'s FMI 3.0 edition, Co-Simulation or Model
 /// Exchange (`me`), seeded by `seed`; the shrunk failing sequence, or what the run reached.
-pub fn fuzz3(id: &str, me: bool, cases: u32, seed: u64) -> Result<Coverage3, String> {
+pub fn fuzz3(id: &str, me: bool, cases: u32, seed: u64) -> Result<Coverage, String> {
     let fmu = Fmu3::load(id);
     let sequences = proptest::collection::vec(op3(me), 1..60);
     run_cases(&sequences, cases, seed_bytes(seed, &[me as u8]), |ops| {

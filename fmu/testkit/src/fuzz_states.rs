@@ -69,7 +69,7 @@ pub trait States {
     /// What the reference knows of the instance (its state, its time).
     type Snapshot: Copy;
     fn slots(&mut self) -> &mut Vec<Option<Slot<Self::Snapshot>>>;
-    fn snapshot(&self) -> Self::Snapshot;
+    fn snapshot(&mut self) -> Self::Snapshot;
     fn restore(&mut self, snapshot: Self::Snapshot);
     /// Counts a serialized state given back: accepted or refused.
     fn deserialized(&mut self, accepted: bool);

@@ -10,6 +10,7 @@ pub mod fmi3;
 pub mod fuzz;
 pub mod fuzz2me;
 pub mod fuzz3;
+pub mod fuzz_exact;
 pub mod fuzz_states;
 pub mod master;
 pub mod specs;
