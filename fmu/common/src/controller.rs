@@ -94,9 +94,7 @@ impl<C: ControllerTable> ControllerFmu<C> {
 }
 
 impl<C: ControllerTable> Model for ControllerFmu<C> {
-    fn info() -> &'static ModelInfo {
-        C::INFO
-    }
+    const INFO: &'static ModelInfo = C::INFO;
 
     fn variables() -> &'static [Variable] {
         C::VARIABLES

@@ -104,9 +104,7 @@ impl<P: PlantTable> PlantFmu<P> {
 }
 
 impl<P: PlantTable> Model for PlantFmu<P> {
-    fn info() -> &'static ModelInfo {
-        P::INFO
-    }
+    const INFO: &'static ModelInfo = P::INFO;
 
     fn variables() -> &'static [Variable] {
         P::VARIABLES

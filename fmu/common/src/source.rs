@@ -58,9 +58,7 @@ impl<T: SourceTable> SourceFmu<T> {
 }
 
 impl<T: SourceTable> Model for SourceFmu<T> {
-    fn info() -> &'static ModelInfo {
-        T::INFO
-    }
+    const INFO: &'static ModelInfo = T::INFO;
 
     fn variables() -> &'static [Variable] {
         T::VARIABLES

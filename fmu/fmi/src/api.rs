@@ -75,7 +75,7 @@ pub unsafe fn instantiate<M: Model, E: Edition>(r: Request) -> *mut c_void {
                 } else {
                     "Co-Simulation only"
                 };
-                let id = M::info().model_identifier;
+                let id = M::INFO.model_identifier;
                 return fail(format!("{id} supports {what} ({asked})"));
             }
         };

@@ -35,7 +35,7 @@ pub unsafe fn instance<'a, M: Model, C: Edition>(c: *mut c_void) -> Option<&'a m
     }
     // SAFETY: as documented.
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
-    (inst.tag == tag::<M>(C::EDITION)).then_some(inst)
+    (inst.tag == tag::<M, C>()).then_some(inst)
 }
 
 /// The guard, answering in the edition's status type: what every exported instance call

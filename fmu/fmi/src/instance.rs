@@ -1,5 +1,6 @@
 //! One FMU instance: the state machine, the values, the model and the importer's logger.
 
+use crate::edition::Edition;
 use crate::logger::Logger;
 use crate::model::{Model, Values};
 use crate::state::{FsmState, Interface};
@@ -45,12 +46,20 @@ impl<M: Model> Default for Core<M> {
 
 /// A tag at the start of every instance and FMU-state allocation, so that a pointer of another
 /// FMU, of another kind or of the other edition (FMI 2.0 and 3.0 live in one library) is
-/// refused rather than misread.
-pub fn tag<M: Model>(edition: u8) -> u64 {
-    // FNV-1a of the model identifier and the edition.
+/// refused rather than misread. A constant of the model and the edition: no call hashes.
+pub fn tag<M: Model, E: Edition>() -> u64 {
+    const { fnv(M::INFO.model_identifier, E::EDITION) }
+}
+
+/// FNV-1a of `id` and the edition.
+const fn fnv(id: &str, edition: u8) -> u64 {
+    let bytes = id.as_bytes();
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in M::info().model_identifier.bytes().chain([edition]) {
+    let mut i = 0;
+    while i <= bytes.len() {
+        let b = if i < bytes.len() { bytes[i] } else { edition };
         h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
     }
     h
 }

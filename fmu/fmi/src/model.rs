@@ -74,7 +74,7 @@ impl Values {
 /// do so before changing `self` or `v`, so that the instance stays as it was.
 pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// Identifier, names and default experiment.
-    fn info() -> &'static ModelInfo;
+    const INFO: &'static ModelInfo;
 
     /// The variable table; row `i` has value reference `i`.
     fn variables() -> &'static [Variable];

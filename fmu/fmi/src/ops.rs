@@ -28,7 +28,7 @@ pub fn new_instance<M: Model, C: Edition>(
         "instantiated \"{name}\" ({interface:?}, resources {resource_dir:?})"
     ));
     Box::into_raw(Box::new(Instance::<M> {
-        tag: tag::<M>(C::EDITION),
+        tag: tag::<M, C>(),
         name: name.to_string(),
         log,
         resource_dir,
@@ -502,7 +502,7 @@ pub unsafe fn state_box<'a, M: Model, C: Edition>(s: *mut c_void) -> Result<&'a 
     }
     // SAFETY: as documented.
     let b = unsafe { &mut *(s as *mut StateBox<M>) };
-    if b.tag != tag::<M>(C::EDITION) {
+    if b.tag != tag::<M, C>() {
         return Err(Error::new(
             Kind::BadFmuState,
             "FMUstate was not made by this FMU (or by its other edition)",
@@ -523,7 +523,7 @@ pub unsafe fn store_state<M: Model, C: Edition>(target: *mut *mut c_void, core: 
     let slot = unsafe { &mut *target };
     if slot.is_null() {
         *slot = Box::into_raw(Box::new(StateBox {
-            tag: tag::<M>(C::EDITION),
+            tag: tag::<M, C>(),
             core,
         })) as *mut c_void;
     } else {

@@ -68,7 +68,7 @@ pub fn to_bytes<M: Model>(core: &Core<M>, token: &str) -> Result<Vec<u8>, Error>
             format!("cannot serialize the state: {e}"),
         )
     })?;
-    let (id, guid) = (M::info().model_identifier, token);
+    let (id, guid) = (M::INFO.model_identifier, token);
     let total = FIXED + 2 + id.len() + 2 + guid.len() + payload.len() + CRC;
     let mut out = Vec::with_capacity(total);
     out.extend_from_slice(MAGIC);
@@ -122,7 +122,7 @@ pub fn from_bytes<M: Model>(data: &[u8], token: &str) -> Result<Core<M>, StateEr
     }
     let mut at = FIXED;
     let id = take_text(body, &mut at)?;
-    if id != M::info().model_identifier.as_bytes() {
+    if id != M::INFO.model_identifier.as_bytes() {
         return Err(StateError::OtherFmu {
             found: String::from_utf8_lossy(id).into_owned(),
         });

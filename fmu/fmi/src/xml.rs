@@ -88,7 +88,7 @@ pub fn variability_word(v: Variability) -> &'static str {
 /// `f64` (exact, and independent of any formatting code).
 pub fn interface_text<M: Model>() -> String {
     let bits = |x: f64| format!("{:016x}", x.to_bits());
-    let mut s = format!("mobman-interface/2\n{}\n", M::info().model_identifier);
+    let mut s = format!("mobman-interface/2\n{}\n", M::INFO.model_identifier);
     for v in M::variables() {
         let (kind, start) = match v.start {
             Start::Real(x) => ("Real", bits(x)),
@@ -233,7 +233,7 @@ pub fn log_categories(w: &mut W, categories: &[crate::logger::Category]) -> std:
 
 /// `<DefaultExperiment>` of the model.
 pub fn default_experiment<M: Model>(w: &mut W) -> std::io::Result<()> {
-    let (t0, t1, h) = M::info().default_experiment;
+    let (t0, t1, h) = M::INFO.default_experiment;
     let (t0, t1, h) = (t0.to_string(), t1.to_string(), h.to_string());
     empty(
         w,
@@ -334,7 +334,7 @@ pub fn open_model_description<M: Model>(
     identity: (&str, &str),
     extra: &[(&str, &str)],
 ) -> std::io::Result<W> {
-    let info = M::info();
+    let info = M::INFO;
     let version = format!("{edition}.0");
     // The front-ends are versioned with the core (one workspace version).
     let tool = format!("mobman-fmi{edition} {}", env!("CARGO_PKG_VERSION"));

@@ -30,7 +30,7 @@ fn write<M: Model>() -> std::io::Result<String> {
         ("guid", &identity),
         &[("numberOfEventIndicators", "0")],
     )?;
-    let id = M::info().model_identifier;
+    let id = M::INFO.model_identifier;
     let vars = x::rows::<M>();
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     if M::N_STATES > 0 {

@@ -23,9 +23,7 @@ static INFO: ModelInfo = ModelInfo {
 struct Toy;
 
 impl Model for Toy {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: &'static ModelInfo = &INFO;
     fn variables() -> &'static [Variable] {
         ROWS
     }
@@ -53,9 +51,7 @@ variables! {
 }
 
 impl Model for Toy2 {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: &'static ModelInfo = &INFO;
     fn variables() -> &'static [Variable] {
         ROWS2
     }

@@ -34,7 +34,7 @@ fn variable(w: &mut W, v: &Variable) -> std::io::Result<()> {
 fn write<M: Model>() -> std::io::Result<String> {
     let identity = instantiation_token::<M>();
     let mut w = x::open_model_description::<M>(3, ("instantiationToken", &identity), &[])?;
-    let id = M::info().model_identifier;
+    let id = M::INFO.model_identifier;
     let vars = x::rows::<M>();
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
     let common = [

@@ -35,9 +35,7 @@ fn maybe_panic(armed: bool, what: &str) {
 }
 
 impl Model for Probe {
-    fn info() -> &'static ModelInfo {
-        &INFO
-    }
+    const INFO: &'static ModelInfo = &INFO;
 
     fn variables() -> &'static [Variable] {
         ROWS

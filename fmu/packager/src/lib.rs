@@ -45,7 +45,7 @@ fn markdown(text: &str) -> String {
 /// `documentation/index.html`: what the FMU computes (its readme, rendered) and the variable
 /// table, self-contained (no file the `.fmu` does not carry).
 pub fn documentation<M: Model>(readme: &str, platforms: &str, edition: Edition) -> String {
-    let info = M::info();
+    let info = M::INFO;
     let rows: String = M::variables().iter().map(variable_row).collect();
     format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{id}</title>\n\
@@ -188,7 +188,7 @@ pub fn package<M: Model>(
     libraries: &[(Platform, &Path)],
     out: &Path,
 ) -> std::io::Result<PathBuf> {
-    let id = M::info().model_identifier;
+    let id = M::INFO.model_identifier;
     let xml = edition.model_description::<M>();
     let mut binaries = Vec::new();
     for &(platform, dir) in libraries {
@@ -246,7 +246,7 @@ pub fn package<M: Model>(
 /// Writes `dir/<id>.xml`, the model description of `edition` generated from the variable table.
 pub fn write_xml<M: Model>(edition: Edition, dir: &Path) -> std::io::Result<PathBuf> {
     std::fs::create_dir_all(dir)?;
-    let path = dir.join(format!("{}.xml", M::info().model_identifier));
+    let path = dir.join(format!("{}.xml", M::INFO.model_identifier));
     std::fs::write(&path, edition.model_description::<M>())?;
     Ok(path)
 }
@@ -318,7 +318,7 @@ pub fn main<M: Model>(docs: &Docs) {
     match done {
         Ok(p) => println!("{}", p.display()),
         Err(e) => {
-            eprintln!("package-{}: {e}", M::info().model_identifier);
+            eprintln!("package-{}: {e}", M::INFO.model_identifier);
             std::process::exit(1);
         }
     }

@@ -1024,7 +1024,7 @@ pub fn bad_input(spec: &Spec) {
 
 /// `modelDescription/<id>.xml` in the repository is exactly what the variable table generates.
 pub fn model_description_is_checked_in<M: mobman_fmi::Model>() {
-    let id = M::info().model_identifier;
+    let id = M::INFO.model_identifier;
     let path = crate::repo_root()
         .join("modelDescription")
         .join(format!("{id}.xml"));

@@ -617,7 +617,7 @@ fn declared_output_dependencies(xml: &str) -> Vec<(u32, Option<Vec<u32>>)> {
 
 /// The checked-in `modelDescription/fmi3/<id>.xml` is what the table generates.
 pub fn model_description_is_checked_in<M: mobman_fmi::Model>() {
-    let id = M::info().model_identifier;
+    let id = M::INFO.model_identifier;
     let path = crate::repo_root()
         .join("modelDescription/fmi3")
         .join(format!("{id}.xml"));
