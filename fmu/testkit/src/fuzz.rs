@@ -205,6 +205,16 @@ pub(crate) fn odd_step() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// A generated value reference for an FMU of `n_vars` variables: the small ones modulo the
+/// table's length plus three (so most are known, some not), the others as they are.
+pub(crate) fn map_vr(vr: u32, n_vars: u32) -> u32 {
+    if vr < 64 {
+        vr % (n_vars + 3)
+    } else {
+        vr
+    }
+}
+
 pub(crate) fn vr() -> impl Strategy<Value = u32> {
     prop_oneof![9 => 0u32..64, 1 => any::<u32>()]
 }
@@ -383,11 +393,7 @@ const CATEGORIES: [&std::ffi::CStr; 9] = [
 
 impl Run<'_> {
     fn map_vr(&self, vr: u32) -> u32 {
-        if vr < 64 {
-            vr % (self.n_vars + 3)
-        } else {
-            vr
-        }
+        map_vr(vr, self.n_vars)
     }
 
     /// Makes one call and checks it; `Err` describes a violation.
@@ -701,21 +707,7 @@ impl States for Run<'_> {
     }
 
     fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
-        let (a, c) = (&self.fmu.api, self.i.c);
-        let (name, status) = match call {
-            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
-            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
-            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
-            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
-                (a.serialized_fmu_state_size)(c, s, n)
-            }),
-            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
-                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
-            }),
-            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
-                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
-            }),
-        };
+        let (name, status) = call.fmi2(&self.i);
         let illegal = self.check_outcome(name, status)?;
         Ok(status == fmi2Status::fmi2OK && !illegal)
     }

@@ -13,9 +13,9 @@
 //! - an altered serialized state is never accepted.
 
 use crate::conformance::{calls, ME_TABLE};
-use crate::fuzz::{odd_real, odd_step, run_cases, seed_bytes, vr};
-use crate::fuzz_exact::{drive, Coverage, ExactRun, Reference};
-use crate::fuzz_states::{self, state_op, Ptr, StateCall, StateOp};
+use crate::fuzz::{map_vr, odd_real, odd_step, run_cases, seed_bytes, vr};
+use crate::fuzz_exact::{self, drive, me_op, Coverage, ExactRun, MeOp, Reference};
+use crate::fuzz_states::{self, state_op, StateOp};
 use crate::{Fmu, Instance};
 use mobman_fmi2::sys::*;
 use proptest::prelude::*;
@@ -81,18 +81,8 @@ pub enum Op2 {
     NewDiscreteStates,
     EnterContinuousTimeMode,
     CompletedIntegratorStep,
-    SetTime {
-        offset: f64,
-    },
-    SetStates {
-        delta: f64,
-        extra: bool,
-    },
-    Derivatives {
-        extra: bool,
-    },
-    States,
-    Nominals,
+    /// A continuous-time call of Model Exchange.
+    Me(MeOp),
     EventIndicators {
         n: usize,
     },
@@ -124,12 +114,7 @@ fn op2() -> impl Strategy<Value = Op2> {
         3 => Just(Op2::NewDiscreteStates),
         3 => Just(Op2::EnterContinuousTimeMode),
         3 => Just(Op2::CompletedIntegratorStep),
-        8 => prop_oneof![8 => 0.0..1e-2f64, 1 => odd_real()].prop_map(|offset| Op2::SetTime { offset }),
-        8 => (prop_oneof![8 => -1e-3..1e-3f64, 1 => odd_real()], prop::bool::weighted(0.1))
-            .prop_map(|(delta, extra)| Op2::SetStates { delta, extra }),
-        8 => prop::bool::weighted(0.1).prop_map(|extra| Op2::Derivatives { extra }),
-        1 => Just(Op2::States),
-        1 => Just(Op2::Nominals),
+        26 => me_op().prop_map(Op2::Me),
         1 => (0usize..2).prop_map(|n| Op2::EventIndicators { n }),
         1 => odd_step().prop_map(|h| Op2::DoStep { h }),
         8 => state_op().prop_map(Op2::State),
@@ -146,11 +131,7 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn map_vr(&self, vr: u32) -> u32 {
-        if vr < 64 {
-            vr % (self.n_vars + 3)
-        } else {
-            vr
-        }
+        map_vr(vr, self.n_vars)
     }
 
     fn step(&mut self, op: &Op2) -> Result<(), String> {
@@ -213,44 +194,14 @@ impl Run<'_> {
                     (a.completed_integrator_step)(c, 1, &mut event, &mut terminate)
                 })
             }
-            Op2::SetTime { offset } => {
-                let t = self.r.time + offset;
-                let s = unsafe { (a.set_time)(c, t) };
-                if s == fmi2OK {
-                    self.r.time = t;
-                }
-                ("fmi2SetTime", s)
-            }
-            Op2::SetStates { delta, extra } => {
-                let x: Vec<f64> = (0..n + 1).map(|k| delta * (k as f64 + 1.0)).collect();
-                ("fmi2SetContinuousStates", unsafe {
-                    (a.set_continuous_states)(c, x.as_ptr(), n + *extra as usize)
-                })
-            }
-            Op2::Derivatives { extra } => {
-                let m = n + *extra as usize;
-                let s = unsafe { (a.get_derivatives)(c, out.as_mut_ptr(), m) };
-                if s == fmi2OK {
-                    self.r.seen.derivatives += 1;
-                    if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
-                        return Err(format!("the derivatives gave OK and {x}"));
-                    }
-                }
-                ("fmi2GetDerivatives", s)
-            }
-            Op2::States => ("fmi2GetContinuousStates", unsafe {
-                (a.get_continuous_states)(c, out.as_mut_ptr(), n)
-            }),
-            Op2::Nominals => ("fmi2GetNominalsOfContinuousStates", unsafe {
-                (a.get_nominals_of_continuous_states)(c, out.as_mut_ptr(), n)
-            }),
+            Op2::Me(op) => return fuzz_exact::apply_me(self, op, n),
             Op2::EventIndicators { n } => ("fmi2GetEventIndicators", unsafe {
                 (a.get_event_indicators)(c, out.as_mut_ptr(), *n)
             }),
             Op2::DoStep { h } => ("fmi2DoStep", unsafe { (a.do_step)(c, self.r.time, *h, 1) }),
             Op2::State(op) => return fuzz_states::apply(self, op),
         };
-        self.check(name, status)?;
+        fuzz_exact::check(self, name, status)?;
         let ok = matches!(status, fmi2OK | fmi2Warning);
         match op {
             Op2::Setup { .. } if ok => self.r.time = 0.0,
@@ -264,44 +215,22 @@ impl Run<'_> {
         }
         Ok(())
     }
-
-    /// Judges one call against the reference ([`Reference::judge`]).
-    fn check(&mut self, name: &str, status: fmi2Status) -> Result<(), String> {
-        let log = self.i.take_messages();
-        let legal = allowed(name, self.r.st);
-        self.r.judge(name, status, &log, legal)
-    }
 }
 
-impl ExactRun for Run<'_> {
+impl<'a> ExactRun for Run<'a> {
     type St = St;
+    type Instance = Instance<'a>;
 
     fn reference(&mut self) -> &mut Reference<St> {
         &mut self.r
     }
 
-    fn state_call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
-        let (a, c) = (&self.i.fmu.api, self.i.c);
-        let (name, status) = match call {
-            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
-            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
-            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
-            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
-                (a.serialized_fmu_state_size)(c, s, n)
-            }),
-            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
-                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
-            }),
-            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
-                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
-            }),
-        };
-        self.check(name, status)?;
-        Ok(status == fmi2OK)
+    fn instance(&self) -> &Instance<'a> {
+        &self.i
     }
 
-    fn release_state(&mut self, state: &mut Ptr) {
-        unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
+    fn allowed(&self, call: &str, st: St) -> bool {
+        allowed(call, st)
     }
 }
 

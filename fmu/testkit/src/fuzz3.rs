@@ -14,9 +14,9 @@
 //! - an altered serialized state is never accepted.
 
 use crate::fmi3::{Fmu3, Instance3};
-use crate::fuzz::{odd_real, odd_step, run_cases, seed_bytes, vr};
-use crate::fuzz_exact::{drive, Coverage, ExactRun, Reference};
-use crate::fuzz_states::{self, state_op, Ptr, StateCall, StateOp};
+use crate::fuzz::{map_vr, odd_real, odd_step, run_cases, seed_bytes, vr};
+use crate::fuzz_exact::{self, drive, me_op, Coverage, ExactRun, MeOp, Reference};
+use crate::fuzz_states::{self, state_op, StateOp};
 use mobman_fmi3::sys::fmi3Status::{self, *};
 use proptest::prelude::*;
 
@@ -114,18 +114,8 @@ pub enum Op3 {
     EnterEventMode,
     EnterContinuousTimeMode,
     UpdateDiscreteStates,
-    SetTime {
-        offset: f64,
-    },
-    SetStates {
-        delta: f64,
-        extra: bool,
-    },
-    Derivatives {
-        extra: bool,
-    },
-    States,
-    Nominals,
+    /// A continuous-time call of Model Exchange.
+    Me(MeOp),
 }
 
 /// The calls of both interfaces, weighted for interface `me` so that sequences go deep: the
@@ -153,12 +143,7 @@ fn op3(me: bool) -> impl Strategy<Value = Op3> {
         mex => Just(Op3::EnterEventMode),
         mex => Just(Op3::EnterContinuousTimeMode),
         mex => Just(Op3::UpdateDiscreteStates),
-        mex => prop_oneof![8 => 0.0..1e-2f64, 1 => odd_real()].prop_map(|offset| Op3::SetTime { offset }),
-        mex => (prop_oneof![8 => -1e-3..1e-3f64, 1 => odd_real()], prop::bool::weighted(0.1))
-            .prop_map(|(delta, extra)| Op3::SetStates { delta, extra }),
-        mex => prop::bool::weighted(0.1).prop_map(|extra| Op3::Derivatives { extra }),
-        1 => Just(Op3::States),
-        1 => Just(Op3::Nominals),
+        3 * mex + 2 => me_op().prop_map(Op3::Me),
     ]
 }
 
@@ -174,11 +159,7 @@ struct Run<'a> {
 
 impl Run<'_> {
     fn map_vr(&self, vr: u32) -> u32 {
-        if vr < 64 {
-            vr % (self.n_vars + 3)
-        } else {
-            vr
-        }
+        map_vr(vr, self.n_vars)
     }
 
     fn step(&mut self, op: &Op3) -> Result<(), String> {
@@ -250,39 +231,9 @@ impl Run<'_> {
                     (a.update_discrete_states)(c, p, q, r, u, v, &mut t)
                 })
             }
-            Op3::SetTime { offset } => {
-                let t = self.r.time + offset;
-                let s = unsafe { (a.set_time)(c, t) };
-                if s == fmi3OK {
-                    self.r.time = t;
-                }
-                ("fmi3SetTime", s)
-            }
-            Op3::SetStates { delta, extra } => {
-                let x: Vec<f64> = (0..n + 1).map(|k| delta * (k as f64 + 1.0)).collect();
-                ("fmi3SetContinuousStates", unsafe {
-                    (a.set_continuous_states)(c, x.as_ptr(), n + *extra as usize)
-                })
-            }
-            Op3::Derivatives { extra } => {
-                let m = n + *extra as usize;
-                let s = unsafe { (a.get_continuous_state_derivatives)(c, out.as_mut_ptr(), m) };
-                if s == fmi3OK {
-                    self.r.seen.derivatives += 1;
-                    if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
-                        return Err(format!("the derivatives gave OK and {x}"));
-                    }
-                }
-                ("fmi3GetContinuousStateDerivatives", s)
-            }
-            Op3::States => ("fmi3GetContinuousStates", unsafe {
-                (a.get_continuous_states)(c, out.as_mut_ptr(), n)
-            }),
-            Op3::Nominals => ("fmi3GetNominalsOfContinuousStates", unsafe {
-                (a.get_nominals_of_continuous_states)(c, out.as_mut_ptr(), n)
-            }),
+            Op3::Me(op) => return fuzz_exact::apply_me(self, op, n),
         };
-        self.check(name, status)?;
+        fuzz_exact::check(self, name, status)?;
         let ok = matches!(status, fmi3OK | fmi3Warning);
         match op {
             Op3::EnterInit { .. } if ok => self.r.st = St::Init,
@@ -301,44 +252,22 @@ impl Run<'_> {
         }
         Ok(())
     }
-
-    /// Judges one call against the reference ([`Reference::judge`]).
-    fn check(&mut self, name: &str, status: fmi3Status) -> Result<(), String> {
-        let log = self.i.take_messages();
-        let legal = allowed(name, self.r.st, self.me);
-        self.r.judge(name, status, &log, legal)
-    }
 }
 
-impl ExactRun for Run<'_> {
+impl<'a> ExactRun for Run<'a> {
     type St = St;
+    type Instance = Instance3<'a>;
 
     fn reference(&mut self) -> &mut Reference<St> {
         &mut self.r
     }
 
-    fn state_call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
-        let (a, c) = (&self.i.fmu.api, self.i.c);
-        let (name, status) = match call {
-            StateCall::Get(s) => ("fmi3GetFMUState", unsafe { (a.get_fmu_state)(c, s) }),
-            StateCall::Set(s) => ("fmi3SetFMUState", unsafe { (a.set_fmu_state)(c, s) }),
-            StateCall::Free(s) => ("fmi3FreeFMUState", unsafe { (a.free_fmu_state)(c, s) }),
-            StateCall::Size(s, n) => ("fmi3SerializedFMUStateSize", unsafe {
-                (a.serialized_fmu_state_size)(c, s, n)
-            }),
-            StateCall::Serialize(s, bytes) => ("fmi3SerializeFMUState", unsafe {
-                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr(), bytes.len())
-            }),
-            StateCall::Deserialize(bytes, out) => ("fmi3DeserializeFMUState", unsafe {
-                (a.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), out)
-            }),
-        };
-        self.check(name, status)?;
-        Ok(status == fmi3OK)
+    fn instance(&self) -> &Instance3<'a> {
+        &self.i
     }
 
-    fn release_state(&mut self, state: &mut Ptr) {
-        unsafe { (self.i.fmu.api.free_fmu_state)(self.i.c, state) };
+    fn allowed(&self, call: &str, st: St) -> bool {
+        allowed(call, st, self.me)
     }
 }
 

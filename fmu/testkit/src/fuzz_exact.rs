@@ -2,10 +2,14 @@
 //! error leaves the Error state, it knows the one state the instance is in, its time and the FMU
 //! states taken, and judges each call's status and messages against the edition's table.
 
-use crate::fuzz::counters;
+use crate::fmi3::Instance3;
+use crate::fuzz::{counters, odd_real};
 use crate::fuzz_states::{self, Ptr, Slot, StateCall, States};
 use crate::watchdog::bounded;
-use crate::{Message, Message3};
+use crate::{Instance, Message, Message3};
+use mobman_fmi2::sys::fmi2Status;
+use mobman_fmi3::sys::fmi3Status;
+use proptest::prelude::*;
 use std::fmt::Debug;
 
 counters! {
@@ -150,14 +154,177 @@ impl<S: Copy + PartialEq + Debug> Reference<S> {
     }
 }
 
-/// A run of an exact-state fuzzer: its reference and its edition's FMU-state calls.
+/// The continuous-time calls both editions' Model Exchange have alike.
+#[derive(Debug, Clone)]
+pub enum MeOp {
+    /// `SetTime` at the reference's time plus `offset`.
+    SetTime {
+        offset: f64,
+    },
+    /// The continuous states `delta`, `2 delta`, ..., one too many with `extra`.
+    SetStates {
+        delta: f64,
+        extra: bool,
+    },
+    /// The derivatives, one too many with `extra`.
+    Derivatives {
+        extra: bool,
+    },
+    States,
+    Nominals,
+}
+
+/// The calls of [`MeOp`], the state vectors' own the most often.
+pub fn me_op() -> impl Strategy<Value = MeOp> {
+    prop_oneof![
+        8 => prop_oneof![8 => 0.0..1e-2f64, 1 => odd_real()].prop_map(|offset| MeOp::SetTime { offset }),
+        8 => (prop_oneof![8 => -1e-3..1e-3f64, 1 => odd_real()], prop::bool::weighted(0.1))
+            .prop_map(|(delta, extra)| MeOp::SetStates { delta, extra }),
+        8 => prop::bool::weighted(0.1).prop_map(|extra| MeOp::Derivatives { extra }),
+        1 => Just(MeOp::States),
+        1 => Just(MeOp::Nominals),
+    ]
+}
+
+/// One call of [`MeOp`] with its arguments, for the edition's C API.
+pub enum MeCall<'a> {
+    SetTime(f64),
+    SetStates(&'a [f64]),
+    Derivatives(&'a mut [f64]),
+    States(&'a mut [f64]),
+    Nominals(&'a mut [f64]),
+}
+
+/// An instance of one edition as the exact-state fuzzers call it: its log and its C calls.
+pub trait Api {
+    type Log: Logged;
+    /// The messages logged since the last call.
+    fn take_log(&self) -> Vec<Self::Log>;
+    /// One FMU-state call: the function's name and its status.
+    fn state_api(&self, call: StateCall<'_>) -> (&'static str, <Self::Log as Logged>::Status);
+    /// One Model Exchange call: the function's name and its status.
+    fn me_api(&self, call: MeCall<'_>) -> (&'static str, <Self::Log as Logged>::Status);
+    /// Frees a state outside the sequence, unjudged.
+    fn release_state(&self, state: &mut Ptr);
+}
+
+impl Api for Instance<'_> {
+    type Log = Message;
+    fn take_log(&self) -> Vec<Message> {
+        self.take_messages()
+    }
+    fn state_api(&self, call: StateCall<'_>) -> (&'static str, fmi2Status) {
+        call.fmi2(self)
+    }
+    fn me_api(&self, call: MeCall<'_>) -> (&'static str, fmi2Status) {
+        let (a, c) = (&self.fmu.api, self.c);
+        match call {
+            MeCall::SetTime(t) => ("fmi2SetTime", unsafe { (a.set_time)(c, t) }),
+            MeCall::SetStates(x) => ("fmi2SetContinuousStates", unsafe {
+                (a.set_continuous_states)(c, x.as_ptr(), x.len())
+            }),
+            MeCall::Derivatives(d) => ("fmi2GetDerivatives", unsafe {
+                (a.get_derivatives)(c, d.as_mut_ptr(), d.len())
+            }),
+            MeCall::States(x) => ("fmi2GetContinuousStates", unsafe {
+                (a.get_continuous_states)(c, x.as_mut_ptr(), x.len())
+            }),
+            MeCall::Nominals(x) => ("fmi2GetNominalsOfContinuousStates", unsafe {
+                (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), x.len())
+            }),
+        }
+    }
+    fn release_state(&self, state: &mut Ptr) {
+        unsafe { (self.fmu.api.free_fmu_state)(self.c, state) };
+    }
+}
+
+impl Api for Instance3<'_> {
+    type Log = Message3;
+    fn take_log(&self) -> Vec<Message3> {
+        self.take_messages()
+    }
+    fn state_api(&self, call: StateCall<'_>) -> (&'static str, fmi3Status) {
+        call.fmi3(self)
+    }
+    fn me_api(&self, call: MeCall<'_>) -> (&'static str, fmi3Status) {
+        let (a, c) = (&self.fmu.api, self.c);
+        match call {
+            MeCall::SetTime(t) => ("fmi3SetTime", unsafe { (a.set_time)(c, t) }),
+            MeCall::SetStates(x) => ("fmi3SetContinuousStates", unsafe {
+                (a.set_continuous_states)(c, x.as_ptr(), x.len())
+            }),
+            MeCall::Derivatives(d) => ("fmi3GetContinuousStateDerivatives", unsafe {
+                (a.get_continuous_state_derivatives)(c, d.as_mut_ptr(), d.len())
+            }),
+            MeCall::States(x) => ("fmi3GetContinuousStates", unsafe {
+                (a.get_continuous_states)(c, x.as_mut_ptr(), x.len())
+            }),
+            MeCall::Nominals(x) => ("fmi3GetNominalsOfContinuousStates", unsafe {
+                (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), x.len())
+            }),
+        }
+    }
+    fn release_state(&self, state: &mut Ptr) {
+        unsafe { (self.fmu.api.free_fmu_state)(self.c, state) };
+    }
+}
+
+/// A run of an exact-state fuzzer: its reference, its instance and the edition's table.
 pub trait ExactRun {
     type St: Copy + PartialEq + Debug;
+    type Instance: Api;
     fn reference(&mut self) -> &mut Reference<Self::St>;
-    /// Makes one FMU-state call and judges it: whether the FMU answered OK.
-    fn state_call(&mut self, call: StateCall<'_>) -> Result<bool, String>;
-    /// Frees a state outside the sequence, unjudged.
-    fn release_state(&mut self, state: &mut Ptr);
+    fn instance(&self) -> &Self::Instance;
+    /// Whether the edition's table allows `call` in `st` (for this interface).
+    fn allowed(&self, call: &str, st: Self::St) -> bool;
+}
+
+/// The status type of a run's edition.
+pub type Status<R> = <<<R as ExactRun>::Instance as Api>::Log as Logged>::Status;
+
+/// Judges one call of `run` against its reference ([`Reference::judge`]).
+pub fn check<R: ExactRun>(run: &mut R, name: &str, status: Status<R>) -> Result<(), String> {
+    let log = run.instance().take_log();
+    let st = run.reference().st;
+    let legal = run.allowed(name, st);
+    run.reference().judge(name, status, &log, legal)
+}
+
+/// Makes the Model Exchange call `op` on an instance of `n` continuous states and judges it:
+/// a time set with OK is the reference's, a derivative read with OK must be finite.
+pub fn apply_me<R: ExactRun>(run: &mut R, op: &MeOp, n: usize) -> Result<(), String> {
+    let ok = <<R::Instance as Api>::Log as Logged>::OK;
+    let mut out = vec![0.0f64; n + 1];
+    let (name, status) = match op {
+        MeOp::SetTime { offset } => {
+            let t = run.reference().time + offset;
+            let (name, status) = run.instance().me_api(MeCall::SetTime(t));
+            if status == ok {
+                run.reference().time = t;
+            }
+            (name, status)
+        }
+        MeOp::SetStates { delta, extra } => {
+            let x: Vec<f64> = (0..n + 1).map(|k| delta * (k as f64 + 1.0)).collect();
+            run.instance()
+                .me_api(MeCall::SetStates(&x[..n + *extra as usize]))
+        }
+        MeOp::Derivatives { extra } => {
+            let m = n + *extra as usize;
+            let (name, status) = run.instance().me_api(MeCall::Derivatives(&mut out[..m]));
+            if status == ok {
+                run.reference().seen.derivatives += 1;
+                if let Some(x) = out[..m].iter().find(|x| !x.is_finite()) {
+                    return Err(format!("the derivatives gave OK and {x}"));
+                }
+            }
+            (name, status)
+        }
+        MeOp::States => run.instance().me_api(MeCall::States(&mut out[..n])),
+        MeOp::Nominals => run.instance().me_api(MeCall::Nominals(&mut out[..n])),
+    };
+    check(run, name, status)
 }
 
 impl<R: ExactRun> States for R {
@@ -182,11 +349,13 @@ impl<R: ExactRun> States for R {
     }
 
     fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
-        self.state_call(call)
+        let (name, status) = self.instance().state_api(call);
+        check(self, name, status)?;
+        Ok(status == <<R::Instance as Api>::Log as Logged>::OK)
     }
 
     fn release(&mut self, state: &mut Ptr) {
-        self.release_state(state)
+        self.instance().release_state(state)
     }
 }
 

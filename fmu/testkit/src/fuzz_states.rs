@@ -3,7 +3,11 @@
 //! give back serialized and perhaps altered). An edition supplies its C calls, each judged
 //! against its own reference ([`States::call`]).
 
+use crate::fmi3::Instance3;
 use crate::fuzz::{mutation, Mutation};
+use crate::Instance;
+use mobman_fmi2::sys::{fmi2Byte, fmi2Status};
+use mobman_fmi3::sys::fmi3Status;
 use proptest::prelude::*;
 use std::ffi::c_void;
 use std::ptr::null_mut;
@@ -62,6 +66,46 @@ pub enum StateCall<'a> {
     Size(Ptr, &'a mut usize),
     Serialize(Ptr, &'a mut [u8]),
     Deserialize(&'a [u8], &'a mut Ptr),
+}
+
+impl StateCall<'_> {
+    /// Makes the call through an FMI 2.0 instance: the function's name and its status.
+    pub fn fmi2(self, i: &Instance<'_>) -> (&'static str, fmi2Status) {
+        let (a, c) = (&i.fmu.api, i.c);
+        match self {
+            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
+                (a.serialized_fmu_state_size)(c, s, n)
+            }),
+            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
+                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
+            }),
+            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
+            }),
+        }
+    }
+
+    /// Makes the call through an FMI 3.0 instance: the function's name and its status.
+    pub fn fmi3(self, i: &Instance3<'_>) -> (&'static str, fmi3Status) {
+        let (a, c) = (&i.fmu.api, i.c);
+        match self {
+            StateCall::Get(s) => ("fmi3GetFMUState", unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => ("fmi3SetFMUState", unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => ("fmi3FreeFMUState", unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, n) => ("fmi3SerializedFMUStateSize", unsafe {
+                (a.serialized_fmu_state_size)(c, s, n)
+            }),
+            StateCall::Serialize(s, bytes) => ("fmi3SerializeFMUState", unsafe {
+                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr(), bytes.len())
+            }),
+            StateCall::Deserialize(bytes, out) => ("fmi3DeserializeFMUState", unsafe {
+                (a.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), out)
+            }),
+        }
+    }
 }
 
 /// A fuzz run of one edition, as the pool sees it.
