@@ -35,6 +35,17 @@ out : path-like
     The folder of the files.
 """
 
+#: What a command runs on, as the commands' functions take it.
+SETUP = """\
+setup : mobman.runs.Setup
+    What to run it on.
+"""
+#: The case of the paper's scenario, as the commands' functions take it.
+PARAM_ERROR = """\
+param_error : bool
+    The controller with the 3-5 % estimates.
+"""
+
 
 def _entries(lines):
     """The numpydoc entries of a section body: each its ``name : type`` line and the indented

@@ -24,7 +24,7 @@ import math
 import control
 import numpy as np
 
-from mobman._docstrings import parameters
+from mobman._docstrings import PARAM_ERROR, SETUP, parameters
 from mobman.fmu import find_fmus, read_description
 
 #: The report the formatting functions take.
@@ -433,6 +433,7 @@ def report_json(report):
     }
 
 
+@parameters(SETUP, PARAM_ERROR)
 def command(setup, method, param_error, out):
     """What ``mobman poles`` does: the exact linearization (``method`` ``"jacobian"``), the
     poles measured on the simulated loop against python-control's design (``"measured"``), or
@@ -440,12 +441,8 @@ def command(setup, method, param_error, out):
 
     Parameters
     ----------
-    setup : mobman.runs.Setup
-        What to run it on.
     method : {"both", "measured", "jacobian"}
         Which analysis.
-    param_error : bool
-        The controller with the 3-5 % estimates.
     out : path-like
         The folder of the pole-zero figure.
 

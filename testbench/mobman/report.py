@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman._docstrings import parameters
+from mobman._docstrings import SETUP, parameters
 from mobman.poles import design_response, pair_gap, stable
 
 #: The two runs the checks judge.
@@ -443,14 +443,13 @@ def _car_part(setup, out, stop, stage):
 ROBUSTNESS_FILES = ("out/robustness/robustness.json", "out/robustness/car_robustness.json")
 
 
+@parameters(SETUP)
 def command(setup, out, stop=8.0, jobs=2, robustness=None):
     """What ``mobman report`` does: :func:`build` with a progress line per stage, the tables
     and every check as text; fails when a check fails.
 
     Parameters
     ----------
-    setup : mobman.runs.Setup
-        What to run it on.
     out : path-like
         The folder of the page and its figures.
     stop : float

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from mobman import figures
-from mobman._docstrings import STOP_AND_OUT, parameters
+from mobman._docstrings import PARAM_ERROR, SETUP, STOP_AND_OUT, parameters
 from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
 from mobman.scenario import paper_relative_errors, parameter_error_set
@@ -228,15 +228,13 @@ def report_messages(result, verbose=False, stream=None):
             print(f"{fmu} at t = {t:g} s: {m.level}: {m.text}", file=stream)
 
 
-@parameters(STOP_AND_OUT)
+@parameters(STOP_AND_OUT, SETUP)
 def run_case(setup, param_error, stop, out):
     """One run of the scenario, exact or with the 3-5 % set; writes its CSV and figures into
     ``out`` (the car's files named ``car_*``).
 
     Parameters
     ----------
-    setup : Setup
-        What to run it on.
     param_error : bool
         The controller with the 3-5 % estimates (the exact run is made too, for the figures).
 
@@ -406,20 +404,11 @@ def writable_folders(folders):
             raise ValueError(f"{option}: the folder {folder} is not writable")
 
 
+@parameters(SETUP, PARAM_ERROR, STOP_AND_OUT)
 def scenario(setup, param_error, stop, out):
     """What ``mobman run`` does: one run of the scenario (:func:`run_case`), its summary table
     and what its JSON holds.
 
-    Parameters
-    ----------
-    setup : Setup
-        What to run it on.
-    param_error : bool
-        The controller with the 3-5 % estimates.
-    stop : float
-        Stop time (s).
-    out : path-like
-        The folder of the files.
 
     Returns
     -------
@@ -438,14 +427,10 @@ def scenario(setup, param_error, stop, out):
     return Outcome(doc, f"{summary_header(setup.platform)}\n{line}", made)
 
 
-@parameters(STOP_AND_OUT)
+@parameters(STOP_AND_OUT, SETUP)
 def demo(setup, stop, out):
     """What ``mobman demo`` does: the scenario exact and with the 3-5 % errors, one table.
 
-    Parameters
-    ----------
-    setup : Setup
-        What to run it on.
 
     Returns
     -------
@@ -465,17 +450,13 @@ def demo(setup, stop, out):
     )
 
 
-@parameters(STOP_AND_OUT)
+@parameters(STOP_AND_OUT, SETUP, PARAM_ERROR)
 def animate(setup, param_error, stop, out, fps=10):
     """What ``mobman animate`` does: the scenario, exact or with the 3-5 % errors, run to
     ``stop`` and drawn as a GIF (:func:`animation`).
 
     Parameters
     ----------
-    setup : Setup
-        What to run it on.
-    param_error : bool
-        The controller with the 3-5 % estimates.
     fps : int
         Frames per second.
 
