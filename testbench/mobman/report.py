@@ -476,5 +476,5 @@ def command(setup, out, stop=8.0, jobs=2, robustness=None):
         page, checks, tables = build(setup, out, stop, jobs, stage, studies)
     finally:
         stage.close()
-    lines = tables + [f"{'passed' if c.passed else 'FAILED'}: {c.name} ({c.detail})" for c in checks]
+    lines = [*tables, *(f"{'passed' if c.passed else 'FAILED'}: {c.name} ({c.detail})" for c in checks)]
     return Outcome({}, "\n".join(lines), [page], failed=not all(c.passed for c in checks))
