@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman._docstrings import SETUP, parameters
+from mobman._docstrings import parameters
 from mobman.poles import design_response, pair_gap, stable
 
 #: The two runs the checks judge.
@@ -443,19 +443,14 @@ def _car_part(setup, out, stop, stage):
 ROBUSTNESS_FILES = ("out/robustness/robustness.json", "out/robustness/car_robustness.json")
 
 
-@parameters(SETUP)
 def command(setup, out, stop=8.0, jobs=2, robustness=None):
     """What ``mobman report`` does: :func:`build` with a progress line per stage, the tables
     and every check as text; fails when a check fails.
 
     Parameters
     ----------
-    out : path-like
-        The folder of the page and its figures.
-    stop : float
-        Stop time of the scenario runs (s).
-    jobs : int
-        Workers of the sensitivity study.
+    setup, out, stop, jobs
+        As for :func:`build`.
     robustness : list of path-like, optional
         ``mobman robustness`` JSON files to show (default: those of :data:`ROBUSTNESS_FILES`
         that exist).

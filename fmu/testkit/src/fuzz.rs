@@ -300,20 +300,21 @@ macro_rules! counters {
         }
     };
 }
-pub(crate) use counters;
 
 counters! {
-    /// What a fuzz run reached, to show it went deep (printed by the test and `make fuzz`).
+    /// What a fuzz run reached, to show it went deep (printed by the tests and `make fuzz`),
+    /// summed over its sequences; each fuzzer counts what its interface has.
     pub struct Coverage {
         sequences,
         calls,
         /// Calls refused as illegal in the state.
         illegal,
-        /// Other calls answered with fmi2Error (bad arguments, refused parameters, failures).
+        /// Other calls answered with an error (bad arguments, refused parameters, failures).
         errors,
         warnings,
         steps_done,
-        /// Sequences that saw the instance certainly in the Error state.
+        derivatives,
+        /// Sequences that saw the instance (certainly) in the Error state.
         reached_error_state,
         /// Serialized states given back and accepted (unaltered) or refused (altered).
         states_restored,

@@ -3,7 +3,8 @@
 //! states taken, and judges each call's status and messages against the edition's table.
 
 use crate::fmi3::Instance3;
-use crate::fuzz::{counters, odd_real};
+use crate::fuzz::odd_real;
+pub use crate::fuzz::Coverage;
 use crate::fuzz_states::{self, Ptr, Slot, StateCall, States};
 use crate::watchdog::bounded;
 use crate::{Instance, Message, Message3};
@@ -11,22 +12,6 @@ use mobman_fmi2::sys::fmi2Status;
 use mobman_fmi3::sys::fmi3Status;
 use proptest::prelude::*;
 use std::fmt::Debug;
-
-counters! {
-    /// What a run of an exact-state fuzzer reached (summed over sequences).
-    pub struct Coverage {
-        sequences,
-        calls,
-        /// Calls refused as illegal in the state.
-        illegal,
-        /// Other calls answered with an error (bad arguments, failures).
-        errors,
-        steps_done,
-        derivatives,
-        reached_error_state,
-        states_restored,
-    }
-}
 
 /// A logged message of either edition, as the judge reads it.
 pub trait Logged: Debug {
@@ -345,7 +330,9 @@ impl<R: ExactRun> States for R {
     }
 
     fn deserialized(&mut self, accepted: bool) {
-        self.reference().seen.states_restored += accepted as usize;
+        let seen = &mut self.reference().seen;
+        seen.states_restored += accepted as usize;
+        seen.states_refused += !accepted as usize;
     }
 
     fn call(&mut self, call: StateCall<'_>) -> Result<bool, String> {
