@@ -21,6 +21,18 @@ pub struct CarGeometry {
     pub l: f64,
 }
 
+impl CarGeometry {
+    /// `r`, `l_1`, `l_2` of a parameter set, with the distance `l` from F to the rear axle.
+    pub fn new(p: &crate::Params, l: f64) -> Self {
+        CarGeometry {
+            r: p.r,
+            l_1: p.l_1,
+            l_2: p.l_2,
+            l,
+        }
+    }
+}
+
 /// Eq. (8): `[x_F_dot, y_F_dot, phi_dot] = W(phi, gamma) [v_F, gamma_dot]`.
 pub fn platform_jacobian(phi: f64, gamma: f64, l: f64) -> Matrix3x2<f64> {
     Matrix3x2::new(

@@ -638,12 +638,7 @@ impl Plan {
 
     /// The car-like geometry of this plan (`r`, `l_1`, `l_2` of the params, `l` of the scenario).
     pub fn car_geometry(&self) -> CarGeometry {
-        CarGeometry {
-            r: self.params.r,
-            l_1: self.params.l_1,
-            l_2: self.params.l_2,
-            l: self.scenario.l,
-        }
+        CarGeometry::new(&self.params, self.scenario.l)
     }
 
     /// The planned configuration at `t` (the plant's start is `configuration(0)` plus an error).

@@ -46,12 +46,7 @@ fn det_s_t_s_is_the_corrected_eq_19() {
 #[test]
 fn det_j_a_and_det_j_b_are_eqs_12_and_13() {
     let p = params();
-    let g = CarGeometry {
-        r: p.r,
-        l_1: p.l_1,
-        l_2: p.l_2,
-        l: 0.5,
-    };
+    let g = CarGeometry::new(&p, 0.5);
     let mut rng = Rng::new(3);
     for _ in 0..N {
         let q = rng.q();
@@ -148,12 +143,7 @@ fn wheel_speeds_move_the_wheel_contacts_without_slip() {
 #[test]
 fn j2_is_the_derivative_of_the_forward_kinematics_under_eq_8() {
     let p = params();
-    let g = CarGeometry {
-        r: p.r,
-        l_1: p.l_1,
-        l_2: p.l_2,
-        l: 0.5,
-    };
+    let g = CarGeometry::new(&p, 0.5);
     let mut rng = Rng::new(8);
     for _ in 0..N {
         let q = rng.q();
