@@ -6,35 +6,14 @@ import numpy as np
 from mobman import FmuInstance, find_fmus
 
 TORQUES = ("tau_l", "tau_r", "tau_1", "tau_2")
-STATE = (
-    "x_E",
-    "y_E",
-    "x_F",
-    "y_F",
-    "phi",
-    "theta_1",
-    "theta_2",
-    "theta_l_dot",
-    "theta_r_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-)
+#: The plant's outputs that are its state with E's position: q = (x_F, y_F, phi, theta_1,
+#: theta_2) and the four independent velocities, after x_E, y_E.
+STATE = tuple("x_E y_E x_F y_F phi theta_1 theta_2 theta_l_dot theta_r_dot theta_1_dot theta_2_dot".split())
 
 
 #: The car plant's torques and its state as outputs (spec §8): q, then v.
 CAR_TORQUES = ("tau_w", "tau_g", "tau_1", "tau_2")
-CAR_STATE = (
-    "x_F",
-    "y_F",
-    "phi",
-    "gamma",
-    "theta_1",
-    "theta_2",
-    "omega",
-    "gamma_dot",
-    "theta_1_dot",
-    "theta_2_dot",
-)
+CAR_STATE = tuple("x_F y_F phi gamma theta_1 theta_2 omega gamma_dot theta_1_dot theta_2_dot".split())
 
 
 class Plant:
@@ -57,6 +36,41 @@ class Plant:
 
     def free(self):
         self.fmu.free()
+
+    def energy_balance(self, velocities, torque, h=1e-3):
+        """Torques ``torque(t)`` held on ``h`` intervals for 1 s, the velocities read every
+        ``h / 2``: the kinetic energy then, the work ``tau . v`` by Simpson's rule, and the
+        kinetic energy after 7 s more at zero torque."""
+        work = 0.0
+        v = self.read(velocities)
+        for k in range(1000):
+            tau = torque(k * h)
+            self.step(tau, h / 2)
+            mid = self.read(velocities)
+            self.step(tau, h / 2)
+            end = self.read(velocities)
+            work += tau @ (v + 4 * mid + end) * h / 6
+            v = end
+        ke = self.read(["kinetic_energy"])[0]
+        for _ in range(7000):
+            self.step(np.zeros(4), h)
+        return ke, work, self.read(["kinetic_energy"])[0]
+
+
+def assert_both_interfaces_and_the_states(plant, controller, states):
+    """The plant's model description declares Model Exchange beside Co-Simulation, both with
+    directional derivatives, its continuous states in the order of ``states`` (the order of the
+    derivatives), named ``der(...)``, and no event indicators; the controller gives directional
+    derivatives too."""
+    from fmpy import read_model_description
+
+    md = read_model_description(str(plant))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.modelExchange.providesDirectionalDerivative and md.coSimulation.providesDirectionalDerivative
+    assert [d.variable.derivative.name for d in md.derivatives] == list(states)
+    assert [d.variable.name for d in md.derivatives] == [f"der({s})" for s in states]
+    assert md.numberOfEventIndicators == 0
+    assert read_model_description(str(controller)).coSimulation.providesDirectionalDerivative
 
 
 def torque_signal(platform, seed, scale, stop=2.0, grid=0.1):
@@ -112,24 +126,32 @@ def cvode_reproduces_the_co_simulation_plant(path, platform, states, seed, scale
     return cs
 
 
+def fmpy_slave(path, name):
+    """The FMU at ``path`` as fmpy's Co-Simulation class of its edition, instantiated as
+    ``name``: ``(model description, value references by name, instance)``."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi3 import FMU3Slave
+
+    md = read_model_description(str(path))
+    three = md.fmiVersion.startswith("3")
+    fmu = (FMU3Slave if three else FMU2Slave)(
+        guid=md.instantiationToken if three else md.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    fmu.instantiate()
+    return md, {v.name: v.valueReference for v in md.modelVariables}, fmu
+
+
 def controller_matches_central_differences(path, seed, points):
     """The controller FMU's ``fmi2GetDirectionalDerivative`` of every output for every input,
     at ``points`` random inputs (``theta_2`` away from the arm's singularity), against central
     differences of its outputs: the best of four steps within 1e-7 relative."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(str(path))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    md, vr, fmu = fmpy_slave(path, "c")
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
-    fmu = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=extract(str(path)),
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName="c",
-    )
-    fmu.instantiate()
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()

@@ -16,50 +16,23 @@ from mobman import ClosedLoop
 #: Every function of the FMI 2.0 API, both interface types (FMI 2.0 sections 2.1, 3.2, 4.2):
 #: each FMU exports them all (Model Exchange ones refuse unless the model opts in).
 FMI2 = {
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
+    f"fmi2{f}"
+    for group in (
+        # common to both interface types (section 2.1)
+        "GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment "
+        "EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger "
+        "GetBoolean GetString SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate "
+        "FreeFMUstate SerializedFMUstateSize SerializeFMUstate DeSerializeFMUstate "
+        "GetDirectionalDerivative",
+        # Co-Simulation (section 4.2)
+        "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus "
+        "GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus",
+        # Model Exchange (section 3.2)
+        "EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime "
+        "SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates "
+        "GetNominalsOfContinuousStates",
+    )
+    for f in group.split()
 }
 #: Every function of the FMI 3.0 API (FMI 3.0 sections 2.3, 3.2, 4.2, 5.2): common, Model
 #: Exchange, Co-Simulation, Scheduled Execution. The same library serves both editions.
@@ -173,10 +146,12 @@ def check_report(proc):
     assert proc.stdout.count("closed loop: 8001 points") == 2, proc.stdout
 
 
-def assert_the_linux_closed_loop(out):
-    """``out/closed_loop_fmi2.csv`` and ``closed_loop_fmi3.csv`` (another platform's run) hold
+def assert_the_linux_closed_loop(proc, out):
+    """The importer ``proc`` succeeded, and ``out/closed_loop_fmi2.csv`` and
+    ``closed_loop_fmi3.csv`` (another platform's run) hold
     e(t) and tau(t) of the x86-64 Linux FMUs in fmpy, bit for bit: the model computes its
     transcendental functions itself, so every platform gets the same bits."""
+    assert proc.returncode == 0, proc.stderr[-3000:]
     linux = ClosedLoop().run(8.0)
     for edition in (2, 3):
         other = np.genfromtxt(out / f"closed_loop_fmi{edition}.csv", delimiter=",", names=True)

@@ -92,6 +92,4 @@ def test_the_arm_binaries_pass_the_conformance_checks_under_qemu(qemu_run):
 
 
 def test_the_arm_closed_loop_is_the_linux_one_bit_for_bit(qemu_run):
-    proc, out = qemu_run
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    platforms.assert_the_linux_closed_loop(out)
+    platforms.assert_the_linux_closed_loop(*qemu_run)

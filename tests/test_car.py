@@ -184,22 +184,10 @@ def test_kinetic_energy_balance_of_the_car_plant():
     ``tau . v``; with zero torque afterwards the energy stays put."""
     plant = Plant("car energy", platform="car")
     try:
-        h, work = 1e-3, 0.0
-        v = plant.read(CAR_STATE[6:])
-        for k in range(1000):
-            tau = _torque(k * h)
-            plant.step(tau, h / 2)
-            mid = plant.read(CAR_STATE[6:])
-            plant.step(tau, h / 2)
-            end = plant.read(CAR_STATE[6:])
-            work += tau @ (v + 4 * mid + end) * h / 6
-            v = end
-        ke = plant.read(["kinetic_energy"])[0]
+        ke, work, coasted = plant.energy_balance(CAR_STATE[6:], _torque)
         assert ke > 0.05
         assert abs(ke - work) <= 1e-8 * ke, (ke, work)
-        for _ in range(7000):
-            plant.step(np.zeros(4), h)
-        assert abs(plant.read(["kinetic_energy"])[0] / ke - 1) <= 1e-10
+        assert abs(coasted / ke - 1) <= 1e-10
         assert plant.read(["constraint_residual"])[0] <= 1e-12
     finally:
         plant.free()

@@ -6,11 +6,11 @@ from bench_helpers import (
     CAR_STATE,
     CAR_TORQUES,
     MePlant,
+    assert_both_interfaces_and_the_states,
     controller_matches_central_differences,
     cvode_reproduces_the_co_simulation_plant,
     dependencies_are_the_exact_sparsity,
 )
-from fmpy import read_model_description
 
 from conftest import DIST
 
@@ -19,13 +19,7 @@ CONTROLLER = DIST / "mobman_car_controller.fmu"
 
 
 def test_the_car_plant_declares_both_interfaces_and_its_10_states():
-    md = read_model_description(str(PLANT))
-    assert md.modelExchange is not None and md.coSimulation is not None
-    assert md.modelExchange.providesDirectionalDerivative and md.coSimulation.providesDirectionalDerivative
-    states = [d.variable.derivative.name for d in md.derivatives]
-    assert states == list(CAR_STATE)
-    assert md.numberOfEventIndicators == 0
-    assert read_model_description(str(CONTROLLER)).coSimulation.providesDirectionalDerivative
+    assert_both_interfaces_and_the_states(PLANT, CONTROLLER, CAR_STATE)
 
 
 def test_cvode_on_the_model_exchange_car_plant_reproduces_the_co_simulation_plant():

@@ -133,24 +133,12 @@ def test_kinetic_energy_balance_of_the_plant():
     zero torque afterwards the energy stays put."""
     plant = Plant()
     try:
-        h = 1e-3
-        work = 0.0
-        v = plant.read(STATE[7:])
-        for k in range(1000):
-            t = k * h
-            tau = np.array([2.0 * np.sin(3 * t), -1.5 * np.cos(2 * t), 0.4, -0.2 * t])
-            plant.step(tau, h / 2)
-            mid = plant.read(STATE[7:])
-            plant.step(tau, h / 2)
-            end = plant.read(STATE[7:])
-            work += tau @ (v + 4 * mid + end) * h / 6
-            v = end
-        ke = plant.read(["kinetic_energy"])[0]
+        ke, work, coasted = plant.energy_balance(
+            STATE[7:], lambda t: np.array([2.0 * np.sin(3 * t), -1.5 * np.cos(2 * t), 0.4, -0.2 * t])
+        )
         assert ke > 0.1
         assert abs(ke - work) <= 1e-8 * ke
-        for _ in range(7000):
-            plant.step(np.zeros(4), h)
-        assert abs(plant.read(["kinetic_energy"])[0] / ke - 1) <= 1e-10
+        assert abs(coasted / ke - 1) <= 1e-10
     finally:
         plant.free()
 

@@ -10,7 +10,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from bench_helpers import fmpy_slave
+from fmpy import simulate_fmu
 
 from conftest import DIST, DIST3
 from mobman.engines import run_ecos
@@ -83,18 +84,7 @@ def test_model_exchange_plant_fmi3_equals_fmi2():
 def _jacobians(fmu_path, unknowns, knowns, inputs):
     """``(J from directional derivatives, J^T from adjoints)`` of the 3.0 edition at ``inputs``
     (Step Mode after initialization), one seed vector at a time."""
-    from fmpy import extract
-    from fmpy.fmi3 import FMU3Slave
-
-    md = read_model_description(str(fmu_path))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU3Slave(
-        guid=md.instantiationToken,
-        unzipDirectory=extract(str(fmu_path)),
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName="partials",
-    )
-    fmu.instantiate()
+    _, vr, fmu = fmpy_slave(fmu_path, "partials")
     try:
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()

@@ -10,13 +10,13 @@ from bench_helpers import (
     STATE,
     TORQUES,
     MePlant,
+    assert_both_interfaces_and_the_states,
     controller_matches_central_differences,
     cosim_reference,
     cvode_reproduces_the_co_simulation_plant,
     dependencies_are_the_exact_sparsity,
     torque_signal,
 )
-from fmpy import read_model_description
 
 from conftest import DIST
 
@@ -27,15 +27,8 @@ STATES = STATE[2:]
 
 
 def test_the_model_description_declares_both_interfaces_and_the_states():
-    md = read_model_description(str(PLANT))
-    assert md.modelExchange is not None and md.coSimulation is not None
-    assert md.modelExchange.providesDirectionalDerivative and md.coSimulation.providesDirectionalDerivative
     # The state vector is the order of the derivatives (spec §3.2).
-    states = [d.variable.derivative.name for d in md.derivatives]
-    assert states == list(STATES)
-    assert [d.variable.name for d in md.derivatives] == [f"der({s})" for s in STATES]
-    assert md.numberOfEventIndicators == 0
-    assert read_model_description(str(CONTROLLER)).coSimulation.providesDirectionalDerivative
+    assert_both_interfaces_and_the_states(PLANT, CONTROLLER, STATES)
 
 
 def test_cvode_on_the_model_exchange_plant_reproduces_the_co_simulation_plant():

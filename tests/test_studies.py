@@ -173,27 +173,21 @@ def cluster(tmp_path):
     working directory; stopped afterwards. ``--no-dashboard`` alone still leaves an HTTP server
     (health, metrics) on 0.0.0.0: ``--dashboard-address 127.0.0.1:0`` binds it to loopback."""
     procs = []
-    try:
-        file = tmp_path / "scheduler.json"
+    loopback = ["--host", "127.0.0.1", "--dashboard-address", "127.0.0.1:0"]
+
+    def start(where, *args):
         procs.append(
             subprocess.Popen(
-                [
-                    str(DASK),
-                    "scheduler",
-                    "--host",
-                    "127.0.0.1",
-                    "--port",
-                    "0",
-                    "--dashboard-address",
-                    "127.0.0.1:0",
-                    "--scheduler-file",
-                    str(file),
-                ],
-                cwd=tmp_path,
+                [str(DASK), *args, *loopback],
+                cwd=where,
                 stdout=subprocess.DEVNULL,
                 stderr=subprocess.DEVNULL,
             )
         )
+
+    try:
+        file = tmp_path / "scheduler.json"
+        start(tmp_path, "scheduler", "--port", "0", "--scheduler-file", str(file))
         for _ in range(300):
             if file.exists() and file.stat().st_size:
                 break
@@ -202,26 +196,7 @@ def cluster(tmp_path):
         for k in range(2):
             where = tmp_path / f"worker{k}"
             where.mkdir()
-            procs.append(
-                subprocess.Popen(
-                    [
-                        str(DASK),
-                        "worker",
-                        address,
-                        "--host",
-                        "127.0.0.1",
-                        "--dashboard-address",
-                        "127.0.0.1:0",
-                        "--nthreads",
-                        "1",
-                        "--local-directory",
-                        str(where),
-                    ],
-                    cwd=where,
-                    stdout=subprocess.DEVNULL,
-                    stderr=subprocess.DEVNULL,
-                )
-            )
+            start(where, "worker", address, "--nthreads", "1", "--local-directory", str(where))
         from distributed import Client
 
         with Client(address, timeout=60) as client:

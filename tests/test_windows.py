@@ -131,6 +131,4 @@ def test_the_windows_binaries_pass_the_conformance_checks_under_wine(wine_run):
 
 
 def test_the_windows_closed_loop_is_the_linux_one_bit_for_bit(wine_run):
-    proc, out = wine_run
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    platforms.assert_the_linux_closed_loop(out)
+    platforms.assert_the_linux_closed_loop(*wine_run)

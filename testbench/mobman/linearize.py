@@ -76,6 +76,21 @@ def require_fmi2(paths):
     return md
 
 
+def _initializing(cls, md, interface, path, name):
+    """An instance of fmpy's FMI 2.0 class ``cls`` for the FMU at ``path`` (``interface``: the
+    model description's ``modelExchange`` or ``coSimulation``), in Initialization Mode."""
+    fmu = cls(
+        guid=md.guid,
+        unzipDirectory=extract(str(path)),
+        modelIdentifier=getattr(md, interface).modelIdentifier,
+        instanceName=name,
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    return fmu
+
+
 class Linearizer:
     """The plant (Model Exchange) and the controller (Co-Simulation), instantiated once.
 
@@ -106,27 +121,15 @@ class Linearizer:
         # The torques: the plant's inputs, which the controller's outputs of those names drive.
         self.torques = [v.name for v in self.plant_md.modelVariables if v.causality == "input"]
         self.n = len(self.states)
-        self._me = FMU2Model(
-            guid=self.plant_md.guid,
-            unzipDirectory=extract(str(paths["plant"])),
-            modelIdentifier=self.plant_md.modelExchange.modelIdentifier,
-            instanceName="linearized plant",
+        self._me = _initializing(
+            FMU2Model, self.plant_md, "modelExchange", paths["plant"], "linearized plant"
         )
-        self._me.instantiate()
-        self._me.setupExperiment(startTime=0.0)
-        self._me.enterInitializationMode()
         self._me.exitInitializationMode()
         self._me.newDiscreteStates()
         self._me.enterContinuousTimeMode()
-        self._ctl = FMU2Slave(
-            guid=self.ctl_md.guid,
-            unzipDirectory=extract(str(paths["controller"])),
-            modelIdentifier=self.ctl_md.coSimulation.modelIdentifier,
-            instanceName="linearized controller",
+        self._ctl = _initializing(
+            FMU2Slave, self.ctl_md, "coSimulation", paths["controller"], "linearized controller"
         )
-        self._ctl.instantiate()
-        self._ctl.setupExperiment(startTime=0.0)
-        self._ctl.enterInitializationMode()
         for name, value in (controller_parameters or {}).items():
             self._ctl.setReal([self.c_vr[name]], [float(value)])
         self._ctl.exitInitializationMode()

@@ -438,15 +438,7 @@ class ClosedLoop:
         if run is not None:
             start = _time.perf_counter()
             self._run_compiled(run, rows, n, t0, h, who, calls, order, stepping, log)
-            elapsed = _time.perf_counter() - start
-            _collect(order, t0 + n * h, log)
-            dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
-            return Result(
-                rows.view(dtype).reshape(n + 1),
-                {"loop": elapsed, "steps": n, "executor": "compiled"},
-                log,
-                self.platform,
-            )
+            return self._result(rows, columns, start, n, "compiled", order, t0 + n * h, log)
         start = _time.perf_counter()
         for k in range(n + 1):
             row = base + k * stride
@@ -476,13 +468,17 @@ class ClosedLoop:
                 for fmu, status in zip(order, (a, b, c), strict=True):
                     fmu.check(status, fmu.symbols["step"], t)
                 _collect(order, t, log)
+        return self._result(rows, columns, start, n, "python", order, t0 + n * h, log)
+
+    def _result(self, rows, columns, start, n, executor, order, t_end, log):
+        """The run's Result, timed from ``start``, with what came with OK statuses (the call
+        trace, when logging is on) collected at the last point."""
         elapsed = _time.perf_counter() - start
-        # What came with OK statuses (the call trace, when logging is on), at the last point.
-        _collect(order, t0 + n * h, log)
+        _collect(order, t_end, log)
         dtype = [("time" if r == "" else f"{r}.{n}", "f8") for r, n in columns]
         return Result(
             rows.view(dtype).reshape(n + 1),
-            {"loop": elapsed, "steps": n, "executor": "python"},
+            {"loop": elapsed, "steps": n, "executor": executor},
             log,
             self.platform,
         )

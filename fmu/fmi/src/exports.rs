@@ -118,3 +118,17 @@ macro_rules! typed_call {
         $crate::api::none_of_type::<$m, _, _>($c, Call::$call, $($a),*, $name)
     };
 }
+
+/// Exported functions that only hand their arguments on (`name(arguments) -> type = function`):
+/// each calls `function::<$m>` with its arguments in order, so a front-end states a C signature
+/// once and the core's or its own function does the work.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! forward {
+    ($m:ty; $($name:ident($($a:ident: $t:ty),* $(,)?) -> $r:ty = $($f:ident)::+;)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($a: $t),*) -> $r {
+            unsafe { $($f)::+::<$m>($($a),*) }
+        }
+    )* };
+}

@@ -66,6 +66,23 @@ pub struct Variable {
     pub derivative_of: Option<u32>,
 }
 
+/// The constructors of real rows of one causality and variability (`name = causality,
+/// variability`): a name, a value reference, the start value, a unit and a description.
+macro_rules! real_rows {
+    ($($(#[$doc:meta])* $f:ident = $c:ident, $v:ident;)*) => { $(
+        $(#[$doc])*
+        pub const fn $f(
+            name: &'static str,
+            vr: u32,
+            start: f64,
+            unit: &'static str,
+            description: &'static str,
+        ) -> Self {
+            Self::real(name, vr, Causality::$c, Variability::$v, start, unit, description)
+        }
+    )* };
+}
+
 impl Variable {
     /// A real variable of the given causality and variability, with no range or dependencies.
     const fn real(
@@ -93,23 +110,11 @@ impl Variable {
         }
     }
 
-    /// A fixed real parameter.
-    pub const fn parameter(
-        name: &'static str,
-        vr: u32,
-        start: f64,
-        unit: &'static str,
-        description: &'static str,
-    ) -> Self {
-        Self::real(
-            name,
-            vr,
-            Causality::Parameter,
-            Variability::Fixed,
-            start,
-            unit,
-            description,
-        )
+    real_rows! {
+        /// A fixed real parameter.
+        parameter = Parameter, Fixed;
+        /// A continuous real input.
+        input = Input, Continuous;
     }
 
     /// A fixed real parameter within `[min, max]` (infinite for no bound on that side).
@@ -153,25 +158,6 @@ impl Variable {
                 description,
             )
         }
-    }
-
-    /// A continuous real input.
-    pub const fn input(
-        name: &'static str,
-        vr: u32,
-        start: f64,
-        unit: &'static str,
-        description: &'static str,
-    ) -> Self {
-        Self::real(
-            name,
-            vr,
-            Causality::Input,
-            Variability::Continuous,
-            start,
-            unit,
-            description,
-        )
     }
 
     /// A continuous real output with its dependencies at communication points and initially.

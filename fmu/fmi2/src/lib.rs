@@ -55,34 +55,32 @@ macro_rules! export_fmu {
             pub extern "C" fn fmi2GetVersion() -> fmi2String {
                 api::get_version()
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                name: fmi2String,
-                kind: fmi2Type,
-                guid: fmi2String,
-                resources: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                visible: fmi2Boolean,
-                logging_on: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe {
-                    api::instantiate::<$m>(
-                        name, kind, guid, resources, functions, visible, logging_on,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                tol_defined: fmi2Boolean,
-                tol: fmi2Real,
-                start: fmi2Real,
-                stop_defined: fmi2Boolean,
-                stop: fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    api::setup_experiment::<$m>(c, tol_defined, tol, start, stop_defined, stop)
-                }
+            $crate::core::forward! { $m;
+                fmi2Instantiate(name: fmi2String, kind: fmi2Type, guid: fmi2String,
+                    resources: fmi2String, functions: *const fmi2CallbackFunctions,
+                    visible: fmi2Boolean, logging_on: fmi2Boolean) -> fmi2Component
+                    = api::instantiate;
+                fmi2SetupExperiment(c: fmi2Component, tol_defined: fmi2Boolean, tol: fmi2Real,
+                    start: fmi2Real, stop_defined: fmi2Boolean, stop: fmi2Real) -> fmi2Status
+                    = api::setup_experiment;
+                fmi2SetRealInputDerivatives(c: fmi2Component, vr: *const fmi2ValueReference,
+                    n: usize, order: *const fmi2Integer, v: *const fmi2Real) -> fmi2Status
+                    = api::set_real_input_derivatives;
+                fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, no_prior: fmi2Boolean)
+                    -> fmi2Status = api::do_step;
+                fmi2CancelStep(c: fmi2Component) -> fmi2Status = api::cancel_step;
+                fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Status)
+                    -> fmi2Status = api::get_status;
+                fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real)
+                    -> fmi2Status = api::get_real_status;
+                fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer)
+                    -> fmi2Status = api::get_integer_status;
+                fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean)
+                    -> fmi2Status = api::get_boolean_status;
+                fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String)
+                    -> fmi2Status = api::get_string_status;
+                fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status
+                    = api::new_discrete_states;
             }
             $crate::typed_values! { $m;
                 fmi2GetReal / fmi2SetReal: fmi2Real = GetReal / SetReal;
@@ -118,16 +116,6 @@ macro_rules! export_fmu {
                 }
             }
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                n: usize,
-                order: *const fmi2Integer,
-                v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::set_real_input_derivatives::<$m>(c, vr, n, order, v) }
-            }
-            #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
                 _vr: *const fmi2ValueReference,
@@ -138,66 +126,6 @@ macro_rules! export_fmu {
                 unsafe {
                     shared::no_output_derivatives::<$m, _>(c, Call::GetRealOutputDerivatives, n, n)
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                t: fmi2Real,
-                h: fmi2Real,
-                no_prior: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::do_step::<$m>(c, t, h, no_prior) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { api::cancel_step::<$m>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { api::get_status::<$m>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { api::get_real_status::<$m>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { api::get_integer_status::<$m>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { api::get_boolean_status::<$m>(c, k, v) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2NewDiscreteStates(
-                c: fmi2Component,
-                info: *mut fmi2EventInfo,
-            ) -> fmi2Status {
-                unsafe { api::new_discrete_states::<$m>(c, info) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                k: fmi2StatusKind,
-                v: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { api::get_string_status::<$m>(c, k, v) }
             }
         }
     };

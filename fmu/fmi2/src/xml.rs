@@ -33,39 +33,30 @@ fn write<M: Model>() -> std::io::Result<String> {
     let id = M::INFO.model_identifier;
     let vars = x::rows::<M>();
     let dd = x::flag(M::PROVIDES_DIRECTIONAL_DERIVATIVE);
-    if M::N_STATES > 0 {
-        empty(
-            &mut w,
-            "ModelExchange",
-            &[
-                ("modelIdentifier", id),
-                ("needsExecutionTool", "false"),
-                ("completedIntegratorStepNotNeeded", "true"),
-                ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                ("canNotUseMemoryManagementFunctions", "true"),
-                ("canGetAndSetFMUstate", "true"),
-                ("canSerializeFMUstate", "true"),
-                ("providesDirectionalDerivative", dd),
-            ],
-        )?;
-    }
-    empty(
-        &mut w,
-        "CoSimulation",
-        &[
-            ("modelIdentifier", id),
-            ("needsExecutionTool", "false"),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "false"),
-            ("maxOutputDerivativeOrder", "0"),
-            ("canRunAsynchronuously", "false"),
+    // Each interface's own capabilities between what both state alike.
+    let interface = |w: &mut W, name: &str, own: &[(&str, &str)]| {
+        let head = [("modelIdentifier", id), ("needsExecutionTool", "false")];
+        let tail = [
             ("canBeInstantiatedOnlyOncePerProcess", "false"),
             ("canNotUseMemoryManagementFunctions", "true"),
             ("canGetAndSetFMUstate", "true"),
             ("canSerializeFMUstate", "true"),
             ("providesDirectionalDerivative", dd),
-        ],
-    )?;
+        ];
+        let attrs: Vec<_> = head.iter().chain(own).chain(&tail).copied().collect();
+        empty(w, name, &attrs)
+    };
+    if M::N_STATES > 0 {
+        let own = [("completedIntegratorStepNotNeeded", "true")];
+        interface(&mut w, "ModelExchange", &own)?;
+    }
+    let own = [
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("canInterpolateInputs", "false"),
+        ("maxOutputDerivativeOrder", "0"),
+        ("canRunAsynchronuously", "false"),
+    ];
+    interface(&mut w, "CoSimulation", &own)?;
     x::unit_definitions(&mut w, vars, &[])?;
     x::type_definitions(&mut w, vars, &[], |w, name, attrs| {
         start(w, "SimpleType", &[("name", name)])?;

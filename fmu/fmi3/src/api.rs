@@ -341,22 +341,13 @@ pub unsafe fn update_discrete_states<M: Model>(
 
 // ---- Model Exchange ------------------------------------------------------------------------
 
-pub unsafe fn get_number_of_event_indicators<M: Model>(
-    c: fmi3Instance,
-    n: *mut usize,
-) -> fmi3Status {
-    entry::<M>(c, Call::GetNumberOfEventIndicators, |_| unsafe {
-        put(n, "nEventIndicators", 0)
-    })
-}
-
-pub unsafe fn get_number_of_continuous_states<M: Model>(
-    c: fmi3Instance,
-    n: *mut usize,
-) -> fmi3Status {
-    entry::<M>(c, Call::GetNumberOfContinuousStates, |_| unsafe {
-        put(n, "nContinuousStates", M::N_STATES)
-    })
+/// `fmi3GetNumberOfEventIndicators` (none) and `fmi3GetNumberOfContinuousStates` (the model's).
+pub unsafe fn get_number_of<M: Model>(c: fmi3Instance, call: Call, n: *mut usize) -> fmi3Status {
+    let (what, count) = match call {
+        Call::GetNumberOfEventIndicators => ("nEventIndicators", 0),
+        _ => ("nContinuousStates", M::N_STATES),
+    };
+    entry::<M>(c, call, |_| unsafe { put(n, what, count) })
 }
 
 // ---- Co-Simulation -------------------------------------------------------------------------

@@ -52,53 +52,43 @@ macro_rules! export_fmu {
             pub extern "C" fn fmi3GetVersion() -> fmi3String {
                 api::get_version()
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                name: fmi3String,
-                token: fmi3String,
-                resources: fmi3String,
-                visible: fmi3Boolean,
-                logging_on: fmi3Boolean,
-                env: fmi3InstanceEnvironment,
-                log: Option<fmi3LogMessageCallback>,
-            ) -> fmi3Instance {
-                unsafe {
-                    api::instantiate_model_exchange::<$m>(
-                        name, token, resources, visible, logging_on, env, log,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-                name: fmi3String,
-                token: fmi3String,
-                resources: fmi3String,
-                visible: fmi3Boolean,
-                logging_on: fmi3Boolean,
-                event_mode_used: fmi3Boolean,
-                early_return_allowed: fmi3Boolean,
-                required: *const fmi3ValueReference,
-                n_required: usize,
-                env: fmi3InstanceEnvironment,
-                log: Option<fmi3LogMessageCallback>,
-                intermediate: Option<fmi3IntermediateUpdateCallback>,
-            ) -> fmi3Instance {
-                unsafe {
-                    api::instantiate_co_simulation::<$m>(
-                        name,
-                        token,
-                        resources,
-                        visible,
-                        logging_on,
-                        event_mode_used,
-                        early_return_allowed,
-                        required,
-                        n_required,
-                        env,
-                        log,
-                        intermediate,
-                    )
-                }
+            $crate::core::forward! { $m;
+                fmi3InstantiateModelExchange(name: fmi3String, token: fmi3String,
+                    resources: fmi3String, visible: fmi3Boolean, logging_on: fmi3Boolean,
+                    env: fmi3InstanceEnvironment, log: Option<fmi3LogMessageCallback>,
+                ) -> fmi3Instance = api::instantiate_model_exchange;
+                fmi3InstantiateCoSimulation(name: fmi3String, token: fmi3String,
+                    resources: fmi3String, visible: fmi3Boolean, logging_on: fmi3Boolean,
+                    event_mode_used: fmi3Boolean, early_return_allowed: fmi3Boolean,
+                    required: *const fmi3ValueReference, n_required: usize,
+                    env: fmi3InstanceEnvironment, log: Option<fmi3LogMessageCallback>,
+                    intermediate: Option<fmi3IntermediateUpdateCallback>,
+                ) -> fmi3Instance = api::instantiate_co_simulation;
+                fmi3EnterInitializationMode(c: fmi3Instance, tol_defined: fmi3Boolean,
+                    tol: fmi3Float64, start: fmi3Float64, stop_defined: fmi3Boolean,
+                    stop: fmi3Float64) -> fmi3Status = api::enter_initialization_mode;
+                fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status
+                    = api::enter_configuration_mode;
+                fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status
+                    = api::exit_configuration_mode;
+                fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status
+                    = api::evaluate_discrete_states;
+                fmi3GetNumberOfVariableDependencies(c: fmi3Instance, vr: fmi3ValueReference,
+                    n: *mut usize) -> fmi3Status = api::get_number_of_variable_dependencies;
+                fmi3GetVariableDependencies(c: fmi3Instance, dependent: fmi3ValueReference,
+                    element_of_dependent: *mut usize, independents: *mut fmi3ValueReference,
+                    element_of_independents: *mut usize, kinds: *mut fmi3DependencyKind,
+                    n: usize) -> fmi3Status = api::get_variable_dependencies;
+                fmi3UpdateDiscreteStates(c: fmi3Instance, need_update: *mut fmi3Boolean,
+                    terminate: *mut fmi3Boolean, nominals_changed: *mut fmi3Boolean,
+                    values_changed: *mut fmi3Boolean, next_defined: *mut fmi3Boolean,
+                    next: *mut fmi3Float64) -> fmi3Status = api::update_discrete_states;
+                fmi3DoStep(c: fmi3Instance, t: fmi3Float64, h: fmi3Float64,
+                    no_prior: fmi3Boolean, event_handling_needed: *mut fmi3Boolean,
+                    terminate: *mut fmi3Boolean, early_return: *mut fmi3Boolean,
+                    last_successful_time: *mut fmi3Float64) -> fmi3Status = api::do_step;
+                fmi3ActivateModelPartition(c: fmi3Instance, clock: fmi3ValueReference,
+                    t: fmi3Float64) -> fmi3Status = api::activate_model_partition;
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -118,38 +108,6 @@ macro_rules! export_fmu {
                         name, token, resources, visible, logging_on, env, log,
                     )
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterInitializationMode(
-                c: fmi3Instance,
-                tol_defined: fmi3Boolean,
-                tol: fmi3Float64,
-                start: fmi3Float64,
-                stop_defined: fmi3Boolean,
-                stop: fmi3Float64,
-            ) -> fmi3Status {
-                unsafe {
-                    api::enter_initialization_mode::<$m>(
-                        c,
-                        tol_defined,
-                        tol,
-                        start,
-                        stop_defined,
-                        stop,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::enter_configuration_mode::<$m>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::exit_configuration_mode::<$m>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
-                unsafe { api::evaluate_discrete_states::<$m>(c) }
             }
             $crate::typed_values! { $m;
                 fmi3GetFloat64 / fmi3SetFloat64: fmi3Float64 = GetFloat64 / SetFloat64;
@@ -180,75 +138,13 @@ macro_rules! export_fmu {
                 fmi3SetShiftDecimal = SetShiftDecimal(_v: *const fmi3Float64);
                 fmi3SetShiftFraction = SetShiftFraction(_v: *const fmi3UInt64, _r: *const fmi3UInt64);
             }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                c: fmi3Instance,
-                vr: fmi3ValueReference,
-                n: *mut usize,
-            ) -> fmi3Status {
-                unsafe { api::get_number_of_variable_dependencies::<$m>(c, vr, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                c: fmi3Instance,
-                dependent: fmi3ValueReference,
-                element_of_dependent: *mut usize,
-                independents: *mut fmi3ValueReference,
-                element_of_independents: *mut usize,
-                kinds: *mut fmi3DependencyKind,
-                n: usize,
-            ) -> fmi3Status {
-                unsafe {
-                    api::get_variable_dependencies::<$m>(
-                        c,
-                        dependent,
-                        element_of_dependent,
-                        independents,
-                        element_of_independents,
-                        kinds,
-                        n,
-                    )
-                }
+            $crate::counts! { $m;
+                fmi3GetNumberOfEventIndicators = GetNumberOfEventIndicators;
+                fmi3GetNumberOfContinuousStates = GetNumberOfContinuousStates;
             }
             $crate::partial_derivatives! { $m;
                 fmi3GetDirectionalDerivative = GetDirectionalDerivative, false;
                 fmi3GetAdjointDerivative = GetAdjointDerivative, true;
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                c: fmi3Instance,
-                need_update: *mut fmi3Boolean,
-                terminate: *mut fmi3Boolean,
-                nominals_changed: *mut fmi3Boolean,
-                values_changed: *mut fmi3Boolean,
-                next_defined: *mut fmi3Boolean,
-                next: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe {
-                    api::update_discrete_states::<$m>(
-                        c,
-                        need_update,
-                        terminate,
-                        nominals_changed,
-                        values_changed,
-                        next_defined,
-                        next,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
-                c: fmi3Instance,
-                n: *mut usize,
-            ) -> fmi3Status {
-                unsafe { api::get_number_of_event_indicators::<$m>(c, n) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
-                c: fmi3Instance,
-                n: *mut usize,
-            ) -> fmi3Status {
-                unsafe { api::get_number_of_continuous_states::<$m>(c, n) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
@@ -262,38 +158,6 @@ macro_rules! export_fmu {
                 unsafe {
                     shared::no_output_derivatives::<$m, _>(c, Call::GetOutputDerivatives, n_vr, n_v)
                 }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3DoStep(
-                c: fmi3Instance,
-                t: fmi3Float64,
-                h: fmi3Float64,
-                no_prior: fmi3Boolean,
-                event_handling_needed: *mut fmi3Boolean,
-                terminate: *mut fmi3Boolean,
-                early_return: *mut fmi3Boolean,
-                last_successful_time: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe {
-                    api::do_step::<$m>(
-                        c,
-                        t,
-                        h,
-                        no_prior,
-                        event_handling_needed,
-                        terminate,
-                        early_return,
-                        last_successful_time,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                c: fmi3Instance,
-                clock: fmi3ValueReference,
-                t: fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { api::activate_model_partition::<$m>(c, clock, t) }
             }
         }
     };
@@ -347,6 +211,18 @@ macro_rules! no_clocks {
             $($arg: $t),*
         ) -> fmi3Status {
             unsafe { api::no_clocks::<$m>(c, Call::$call, vr, n_vr) }
+        }
+    )* };
+}
+
+/// The numbers of event indicators and continuous states (`name = Call`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! counts {
+    ($m:ty; $($name:ident = $call:ident;)*) => { $(
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: fmi3Instance, n: *mut usize) -> fmi3Status {
+            unsafe { api::get_number_of::<$m>(c, Call::$call, n) }
         }
     )* };
 }

@@ -4,32 +4,24 @@
 
 mod common;
 
-use common::{central, rel};
+use common::{central, rel, unit, unit_derivatives};
 use mobman_model::car_control::{split_inputs, CarController};
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};
 use mobman_model::car_plant::evaluate;
 use mobman_model::math::{directional, Dual};
 
-fn plant(x: &[f64; 14]) -> [f64; 29] {
-    let (d, o) = evaluate(
-        &x[..10].try_into().unwrap(),
-        &x[10..].try_into().unwrap(),
-        &CarParams::default(),
-    )
-    .unwrap();
-    std::array::from_fn(|i| if i < 10 { d[i] } else { o[i - 10] })
-}
-
-fn plant_dual(x: &[Dual; 14]) -> Result<[Dual; 29], ()> {
-    let (d, o) = evaluate(
-        &x[..10].try_into().unwrap(),
-        &x[10..].try_into().unwrap(),
-        &CarParams::default(),
-    )
-    .map_err(|_| ())?;
+/// The plant map `[state (10), tau (4)] -> [derivatives (10), outputs (19)]`,
+/// in f64 or in dual numbers.
+fn plant_dual<T: mobman_model::math::Real>(x: &[T; 14]) -> Result<[T; 29], ()> {
+    let (state, tau) = (x[..10].try_into().unwrap(), x[10..].try_into().unwrap());
+    let (d, o) = evaluate(&state, &tau, &CarParams::default()).map_err(|_| ())?;
     Ok(std::array::from_fn(
         |i| if i < 10 { d[i] } else { o[i - 10] },
     ))
+}
+
+fn plant(x: &[f64; 14]) -> [f64; 29] {
+    plant_dual(x).unwrap()
 }
 
 /// A fixed pseudo-random sequence in [-1, 1].
@@ -68,12 +60,11 @@ fn car_plant_jacobian_matches_central_differences() {
     let mut s = Seq(0.377);
     for _ in 0..30 {
         let x = point(&mut s);
-        for j in 0..14 {
-            let mut v = [0.0; 14];
-            v[j] = 1.0;
-            let (value, exact) = directional(&x, &v, plant_dual).unwrap();
-            assert!(rel(&value, &plant(&x)) <= 1e-14, "value part");
-            let best = best_fd(plant, &x, j, &exact);
+        for (j, exact) in unit_derivatives(&x, plant, plant_dual, 1e-14)
+            .iter()
+            .enumerate()
+        {
+            let best = best_fd(plant, &x, j, exact);
             assert!(best <= 1e-7, "direction {j}: best FD agreement {best:e}");
         }
     }
@@ -86,11 +77,7 @@ fn car_plant_jacobian_blocks_are_s_and_the_inverse_of_s_transpose_m_s() {
     for _ in 0..30 {
         let x = point(&mut s);
         let q = Q6::from_column_slice(&x[..6]);
-        let jac = |j: usize| {
-            let mut v = [0.0; 14];
-            v[j] = 1.0;
-            directional(&x, &v, plant_dual).unwrap().1
-        };
+        let jac = |j: usize| directional(&x, &unit(j), plant_dual).unwrap().1;
         let s_m = car::s_matrix(&q, &p);
         let m_inv = car::m_star(&q, &p).try_inverse().unwrap();
         for k in 0..4 {
@@ -147,12 +134,8 @@ fn car_control_law_jacobian_matches_central_differences() {
     let mut s = Seq(0.911);
     for _ in 0..20 {
         let u = law_inputs(&mut s);
-        for j in 0..32 {
-            let mut v = [0.0; 32];
-            v[j] = 1.0;
-            let (value, exact) = directional(&u, &v, f_dual).unwrap();
-            assert!(rel(&value, &f(&u)) <= 1e-13, "value part");
-            let best = best_fd(f, &u, j, &exact);
+        for (j, exact) in unit_derivatives(&u, f, f_dual, 1e-13).iter().enumerate() {
+            let best = best_fd(f, &u, j, exact);
             assert!(best <= 1e-7, "input {j}: best FD agreement {best:e}");
         }
     }

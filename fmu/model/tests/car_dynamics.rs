@@ -4,6 +4,9 @@
 //! solution of the 6-dof system whose `V` comes from finite differences of the Lagrangian, and
 //! energy conservation and the work of the torques over 8 s.
 
+mod common;
+
+use common::{assert_constraints_and_projection, rate};
 use mobman_model::car_control as cc;
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};
 use mobman_model::V4;
@@ -35,13 +38,8 @@ fn samples() -> Vec<(Q6, V4)> {
 fn the_constraints_annihilate_s_and_s_transpose_e_is_the_identity() {
     let p = CarParams::default();
     for (q, _) in samples() {
-        let a_s = car::a_matrix(&q, &p) * car::s_matrix(&q, &p);
-        assert!(a_s.amax() < 1e-15, "A S = {a_s}");
-        let st_e = car::s_matrix(&q, &p).transpose() * car::e_matrix(&q, &p);
-        assert!(
-            (st_e - nalgebra::Matrix4::identity()).amax() < 1e-15,
-            "S^T E = {st_e}"
-        );
+        let (a, s) = (car::a_matrix(&q, &p), car::s_matrix(&q, &p));
+        assert_constraints_and_projection(&a, &s, &car::e_matrix(&q, &p), 1e-15);
     }
 }
 
@@ -112,10 +110,8 @@ fn the_reduced_form_is_the_lagrange_multiplier_solution_of_the_six_dof_system() 
     for (q, v) in samples() {
         let s = car::s_matrix(&q, &p);
         let q_dot = s * v;
-        let h = 1e-6;
         let a = car::a_matrix(&q, &p);
-        let a_dot =
-            (car::a_matrix(&(q + h * q_dot), &p) - car::a_matrix(&(q - h * q_dot), &p)) / (2.0 * h);
+        let a_dot = rate(&q, &q_dot, 1e-6, |q| car::a_matrix(q, &p));
         let mut k = DMatrix::zeros(8, 8);
         let m = car::mass_matrix(&q, &p);
         for i in 0..6 {
@@ -217,11 +213,9 @@ fn the_look_ahead_jacobian_is_the_derivative_of_the_output_and_its_determinant_i
     let p = CarParams::default();
     let d = 0.1;
     for (q, v) in samples() {
-        let s = car::s_matrix(&q, &p);
-        let h = 1e-6;
+        let q_dot = car::s_matrix(&q, &p) * v;
         // x_dot = J v: central differences of the output along q_dot = S v.
-        let fd =
-            (cc::output(&(q + h * s * v), &p, d) - cc::output(&(q - h * s * v), &p, d)) / (2.0 * h);
+        let fd = rate(&q, &q_dot, 1e-6, |q| cc::output(q, &p, d));
         let j = cc::j_matrix(&q, &p, d);
         assert!(
             (fd - j * v).amax() <= 1e-8 * v.amax().max(1.0),
@@ -229,9 +223,7 @@ fn the_look_ahead_jacobian_is_the_derivative_of_the_output_and_its_determinant_i
             j * v
         );
         // J_dot v: central differences of J(q(t)) v along the motion.
-        let jd = (cc::j_matrix(&(q + h * s * v), &p, d) - cc::j_matrix(&(q - h * s * v), &p, d))
-            / (2.0 * h)
-            * v;
+        let jd = rate(&q, &q_dot, 1e-6, |q| cc::j_matrix(q, &p, d)) * v;
         let an = cc::j_dot_v(&q, &v, &p, d);
         assert!(
             (jd - an).amax() <= 1e-6 * jd.amax().max(1.0),

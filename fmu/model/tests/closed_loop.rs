@@ -30,23 +30,24 @@ fn deviation(cl: &ClosedLoop) -> (f64, f64) {
     (worst, last.amax())
 }
 
+/// The loop's error stays within `limit` of the design's response and is gone at 8 s.
+fn follows_the_design(cl: &ClosedLoop, what: &str, limit: f64) {
+    let (worst, end) = deviation(cl);
+    println!("{what}: max |e - e_design| = {worst:.3e} m, |e(8 s)| = {end:.3e} m");
+    assert!(worst <= limit, "max deviation {worst:e}");
+    assert!(end <= 1e-8, "|e(8 s)| = {end:e}");
+}
+
 #[test]
 fn sample_and_hold_follows_the_critically_damped_design() {
-    let cl = paper_loop();
-    let (worst, end) = deviation(&cl);
-    println!("sample and hold 1 ms: max |e - e_design| = {worst:.3e} m, |e(8 s)| = {end:.3e} m");
-    assert!(worst <= 1e-4, "max deviation {worst:e}");
-    assert!(end <= 1e-8, "|e(8 s)| = {end:e}");
+    follows_the_design(&paper_loop(), "sample and hold 1 ms", 1e-4);
 }
 
 #[test]
 fn continuous_control_matches_the_design_to_integration_accuracy() {
     let mut cl = paper_loop();
     cl.continuous = true;
-    let (worst, end) = deviation(&cl);
-    println!("continuous control: max |e - e_design| = {worst:.3e} m, |e(8 s)| = {end:.3e} m");
-    assert!(worst <= 1e-8, "max deviation {worst:e}");
-    assert!(end <= 1e-8, "|e(8 s)| = {end:e}");
+    follows_the_design(&cl, "continuous control", 1e-8);
 }
 
 #[test]

@@ -22,6 +22,18 @@ fn reference(rng: &mut Rng, m: &Measurement) -> Reference {
     }
 }
 
+/// A random motion of the plant `truth`, its measurement, a reference near it, and the
+/// accelerations `x_ddot = J1 v_ddot + J1_dot v` the law's torques give there.
+fn applied(rng: &mut Rng, ctl: &Controller, truth: &Params) -> (Q, V4, Measurement, Reference, V4) {
+    let (q, v) = (rng.q(), rng.v_dot());
+    let m = measure(&q, &v, truth);
+    let r = reference(rng, &m);
+    let tau = ctl.control(&m, &r).tau;
+    let v_ddot = dynamics::forward_dynamics(&q, &v, &tau, truth).unwrap();
+    let x_ddot = diff_drive::j1(&q, truth) * v_ddot + diff_drive::j1_dot(&q, &v, truth) * v;
+    (q, v, m, r, x_ddot)
+}
+
 #[test]
 fn control_law_equals_the_paper_form_through_m_bar_and_v_bar() {
     let mut rng = Rng::new(21);
@@ -55,12 +67,7 @@ fn exact_parameters_impose_the_designed_error_dynamics() {
     let p = params();
     let ctl = Controller::new(p);
     for _ in 0..100 {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let m = measure(&q, &v, &p);
-        let r = reference(&mut rng, &m);
-        let tau = ctl.control(&m, &r).tau;
-        let v_ddot = dynamics::forward_dynamics(&q, &v, &tau, &p).unwrap();
-        let x_ddot = diff_drive::j1(&q, &p) * v_ddot + diff_drive::j1_dot(&q, &v, &p) * v;
+        let (_, _, m, r, x_ddot) = applied(&mut rng, &ctl, &p);
         let (x_star, e) = ctl.x_ddot_star(&m, &r);
         assert!((x_ddot - x_star).amax() < 1e-9 * x_star.amax().max(1.0));
         let e_ddot = r.x_ddot - x_ddot;
@@ -76,12 +83,7 @@ fn parameter_errors_leave_exactly_the_disturbance_of_eq_28() {
     let truth = params();
     let ctl = Controller::new(truth.paper_estimate());
     for _ in 0..100 {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let m = measure(&q, &v, &truth);
-        let r = reference(&mut rng, &m);
-        let tau = ctl.control(&m, &r).tau;
-        let v_ddot = dynamics::forward_dynamics(&q, &v, &tau, &truth).unwrap();
-        let x_ddot = diff_drive::j1(&q, &truth) * v_ddot + diff_drive::j1_dot(&q, &v, &truth) * v;
+        let (q, v, m, r, x_ddot) = applied(&mut rng, &ctl, &truth);
         let (x_star, _) = ctl.x_ddot_star(&m, &r);
         let d = error_disturbance(&q, &v, &x_star, &truth, &ctl.params).unwrap();
         let observed = x_star - x_ddot;

@@ -4,30 +4,21 @@
 
 mod common;
 
-use common::{central, params, rel, Rng};
-use mobman_model::math::directional;
+use common::{central, params, rel, unit, unit_derivatives, Rng};
+use mobman_model::math::{directional, Dual};
 use mobman_model::plant::evaluate;
 use mobman_model::{diff_drive, dynamics, Controller, V4};
 
-/// The plant map `[state (9), tau (4)] -> [derivatives (9), outputs (18)]` in f64.
-fn plant(x: &[f64; 13]) -> [f64; 27] {
-    let (d, o) = evaluate(
-        &x[..9].try_into().unwrap(),
-        &x[9..].try_into().unwrap(),
-        &params(),
-    )
-    .unwrap();
-    std::array::from_fn(|i| if i < 9 { d[i] } else { o[i - 9] })
+/// The plant map `[state (9), tau (4)] -> [derivatives (9), outputs (18)]`,
+/// in f64 or in dual numbers.
+fn plant_dual<T: mobman_model::math::Real>(x: &[T; 13]) -> Result<[T; 27], ()> {
+    let (state, tau) = (x[..9].try_into().unwrap(), x[9..].try_into().unwrap());
+    let (d, o) = evaluate(&state, &tau, &params()).map_err(|_| ())?;
+    Ok(std::array::from_fn(|i| if i < 9 { d[i] } else { o[i - 9] }))
 }
 
-fn plant_dual(x: &[mobman_model::math::Dual; 13]) -> Result<[mobman_model::math::Dual; 27], ()> {
-    let (d, o) = evaluate(
-        &x[..9].try_into().unwrap(),
-        &x[9..].try_into().unwrap(),
-        &params(),
-    )
-    .map_err(|_| ())?;
-    Ok(std::array::from_fn(|i| if i < 9 { d[i] } else { o[i - 9] }))
+fn plant(x: &[f64; 13]) -> [f64; 27] {
+    plant_dual(x).unwrap()
 }
 
 fn random_point(rng: &mut Rng) -> [f64; 13] {
@@ -46,16 +37,13 @@ fn plant_jacobian_matches_central_differences_falling_as_h_squared() {
     let mut worst_best = 0.0f64;
     for _ in 0..40 {
         let x = random_point(&mut rng);
-        for j in 0..13 {
-            let mut v = [0.0; 13];
-            v[j] = 1.0;
-            let (value, exact) = directional(&x, &v, plant_dual).unwrap();
-            // The dual's value part is the f64 evaluation (num-dual divides through a
-            // reciprocal, so to rounding, not bit for bit: the FMUs take values from f64).
-            assert!(rel(&value, &plant(&x)) <= 1e-14, "value part");
+        for (j, exact) in unit_derivatives(&x, plant, plant_dual, 1e-14)
+            .iter()
+            .enumerate()
+        {
             let errors: Vec<f64> = steps
                 .iter()
-                .map(|&h| rel(&central(plant, &x, j, h), &exact))
+                .map(|&h| rel(&central(plant, &x, j, h), exact))
                 .collect();
             let best = errors.iter().cloned().fold(f64::INFINITY, f64::min);
             worst_best = worst_best.max(best);
@@ -84,11 +72,7 @@ fn plant_jacobian_blocks_are_the_hand_derived_matrices() {
         let x = random_point(&mut rng);
         let q = mobman_model::Q::from_column_slice(&x[..5]);
         let v_dot = V4::from_column_slice(&x[5..9]);
-        let jac = |j: usize| {
-            let mut v = [0.0; 13];
-            v[j] = 1.0;
-            directional(&x, &v, plant_dual).unwrap().1
-        };
+        let jac = |j: usize| directional(&x, &unit(j), plant_dual).unwrap().1;
         let s = dynamics::s_matrix(&q, &p);
         let m_inv = dynamics::m_star(&q, &p).try_inverse().unwrap();
         let s_dot_phi = dynamics::s_dot(&q, 1.0, &p) * v_dot;
@@ -156,35 +140,20 @@ fn controller_jacobian_matches_central_differences() {
     let steps = [1e-3, 1e-4, 1e-5, 1e-6];
     for _ in 0..40 {
         let u = controller_inputs(&mut rng);
-        for j in 0..27 {
-            let mut v = [0.0; 27];
-            v[j] = 1.0;
-            let (value, exact) = directional(&u, &v, |x| Ok::<_, ()>(control(&c, x))).unwrap();
-            assert!(rel(&value, &control(&c, &u)) <= 1e-14, "value part");
+        let f = |x: &[f64; 27]| control(&c, x);
+        let f_dual = |x: &[Dual; 27]| Ok(control(&c, x));
+        for (j, exact) in unit_derivatives(&u, f, f_dual, 1e-14).iter().enumerate() {
             let best = steps
                 .iter()
-                .map(|&h| rel(&central(|x| control(&c, x), &u, j, h), &exact))
+                .map(|&h| rel(&central(f, &u, j, h), exact))
                 .fold(f64::INFINITY, f64::min);
             assert!(best <= 1e-7, "input {j}: {best:e}");
         }
         // The error is x_d - x: exactly -1 along x, +1 along x_d, per axis.
+        let along = |j: usize| directional(&u, &unit(j), f_dual).unwrap().1;
         for a in 0..4 {
-            let mut v = [0.0; 27];
-            v[a] = 1.0;
-            assert_eq!(
-                directional(&u, &v, |x| Ok::<_, ()>(control(&c, x)))
-                    .unwrap()
-                    .1[4 + a],
-                -1.0
-            );
-            v[a] = 0.0;
-            v[15 + a] = 1.0;
-            assert_eq!(
-                directional(&u, &v, |x| Ok::<_, ()>(control(&c, x)))
-                    .unwrap()
-                    .1[4 + a],
-                1.0
-            );
+            assert_eq!(along(a)[4 + a], -1.0);
+            assert_eq!(along(15 + a)[4 + a], 1.0);
         }
     }
 }

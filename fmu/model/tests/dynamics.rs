@@ -2,10 +2,10 @@
 
 mod common;
 
-use common::{params, rel_err, Rng};
+use common::{configurations, motions, params, rate, rel_err, Rng};
 use mobman_model::integrator::{self, PlantState};
 use mobman_model::{diff_drive, dynamics, Q, V4};
-use nalgebra::{Matrix5, SMatrix, SVector, Vector2};
+use nalgebra::{SMatrix, SVector, Vector2};
 
 const N: usize = 100;
 
@@ -40,9 +40,7 @@ fn random_q_dot(rng: &mut Rng) -> Q {
 #[test]
 fn mass_matrix_is_symmetric_positive_definite() {
     let p = params();
-    let mut rng = Rng::new(11);
-    for _ in 0..N {
-        let q = rng.q();
+    for q in configurations(11, N) {
         let m = dynamics::mass_matrix(&q, &p);
         assert!((m - m.transpose()).amax() < 1e-14);
         let eig = m.symmetric_eigenvalues();
@@ -141,14 +139,8 @@ fn reduced_dynamics_agree_with_the_multiplier_formulation() {
 #[test]
 fn s_dot_is_the_time_derivative_of_s() {
     let p = params();
-    let mut rng = Rng::new(15);
-    for _ in 0..N {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let q_dot = dynamics::s_matrix(&q, &p) * v;
-        let h = 1e-6;
-        let fd = (dynamics::s_matrix(&(q + q_dot * h), &p)
-            - dynamics::s_matrix(&(q - q_dot * h), &p))
-            / (2.0 * h);
+    for (q, _, q_dot) in motions(15, N) {
+        let fd = rate(&q, &q_dot, 1e-6, |q| dynamics::s_matrix(q, &p));
         assert!(rel_err(&dynamics::s_dot(&q, q_dot[2], &p), &fd) < 1e-8);
     }
 }
@@ -157,12 +149,9 @@ fn s_dot_is_the_time_derivative_of_s() {
 fn reduced_jacobian_form_equals_the_projection_of_m_and_v() {
     // Second formulation: M* = S^T M S and V* = S^T (M S_dot v_dot + V) from the 5x5 model.
     let p = params();
-    let mut rng = Rng::new(16);
-    for _ in 0..N {
-        let (q, v) = (rng.q(), rng.v_dot());
+    for (q, v, q_dot) in motions(16, N) {
         let s = dynamics::s_matrix(&q, &p);
         let m = dynamics::mass_matrix(&q, &p);
-        let q_dot = s * v;
         let ms_ref = s.transpose() * m * s;
         let vs_ref = s.transpose()
             * (m * (dynamics::s_dot(&q, q_dot[2], &p) * v) + dynamics::v_vector(&q, &q_dot, &p));
@@ -171,9 +160,7 @@ fn reduced_jacobian_form_equals_the_projection_of_m_and_v() {
         assert!(rel_err(&vs, &vs_ref) < 1e-12, "{vs} vs {vs_ref}");
         assert_eq!(ms, dynamics::m_star(&q, &p));
         assert_eq!(vs, dynamics::v_star(&q, &v, &p));
-        let m5: Matrix5<f64> = dynamics::mass_matrix(&q, &p);
-        let t =
-            0.5 * (dynamics::s_matrix(&q, &p) * v).dot(&(m5 * (dynamics::s_matrix(&q, &p) * v)));
+        let t = 0.5 * q_dot.dot(&(m * q_dot));
         assert!((dynamics::kinetic_energy(&q, &v, &p) - t).abs() <= 1e-13 * t);
     }
 }

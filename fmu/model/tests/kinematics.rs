@@ -2,42 +2,30 @@
 
 mod common;
 
-use common::{params, rel_err, Rng};
+use common::{
+    assert_constraints_and_projection, configurations, motions, params, rate, rel_err, Rng,
+};
 use mobman_model::car_like::{self, CarGeometry};
 use mobman_model::{diff_drive, dynamics, Q, V4};
 use nalgebra::Vector2;
 
 const N: usize = 200;
 
-/// The configuration after moving for `dt` with constant `v_dot` to first order, and the
-/// derivative of `x(q)` along it by central differences.
-fn fd_velocity(q: &Q, q_dot: &Q, dt: f64, f: impl Fn(&Q) -> V4) -> V4 {
-    (f(&(q + q_dot * dt)) - f(&(q - q_dot * dt))) / (2.0 * dt)
-}
-
 #[test]
 fn constraint_annihilates_s_and_s_t_e_is_identity() {
     let p = params();
-    let mut rng = Rng::new(1);
-    for _ in 0..N {
-        let q = rng.q();
-        let a_s = dynamics::a_matrix(&q, &p) * dynamics::s_matrix(&q, &p);
-        assert!(a_s.amax() < 1e-15, "A S = {a_s}");
-        let ste = dynamics::s_matrix(&q, &p).transpose() * dynamics::e_matrix(&q, &p);
-        assert!(
-            (ste - nalgebra::Matrix4::identity()).amax() < 1e-14,
-            "S^T E = {ste}"
-        );
+    for q in configurations(1, N) {
+        let (a, s) = (dynamics::a_matrix(&q, &p), dynamics::s_matrix(&q, &p));
+        assert_constraints_and_projection(&a, &s, &dynamics::e_matrix(&q, &p), 1e-14);
     }
 }
 
 #[test]
 fn det_s_t_s_is_the_corrected_eq_19() {
     let p = params();
-    let mut rng = Rng::new(2);
     let expected = (1.0 + p.l_g * p.l_g) * p.r.powi(4) / (p.b * p.b);
-    for _ in 0..N {
-        let s = dynamics::s_matrix(&rng.q(), &p);
+    for q in configurations(2, N) {
+        let s = dynamics::s_matrix(&q, &p);
         let d = (s.transpose() * s).determinant();
         assert!((d / expected - 1.0).abs() < 1e-12, "{d} vs {expected}");
     }
@@ -47,9 +35,7 @@ fn det_s_t_s_is_the_corrected_eq_19() {
 fn det_j_a_and_det_j_b_are_eqs_12_and_13() {
     let p = params();
     let g = CarGeometry::new(&p, 0.5);
-    let mut rng = Rng::new(3);
-    for _ in 0..N {
-        let q = rng.q();
+    for q in configurations(3, N) {
         let da = diff_drive::j_a(q[3], q[4], &p).determinant();
         let db = car_like::j_b(q[3], q[4], &g).determinant();
         let (ea, eb) = (diff_drive::det_j_a(q[4], &p), car_like::det_j_b(q[4], &g));
@@ -68,11 +54,8 @@ fn det_j_a_and_det_j_b_are_eqs_12_and_13() {
 #[test]
 fn j1_is_the_derivative_of_the_forward_kinematics_along_s() {
     let p = params();
-    let mut rng = Rng::new(4);
-    for _ in 0..N {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let q_dot = dynamics::s_matrix(&q, &p) * v;
-        let fd = fd_velocity(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
+    for (q, v, q_dot) in motions(4, N) {
+        let fd = rate(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
         let x_dot = diff_drive::j1(&q, &p) * v;
         assert!(rel_err(&x_dot, &fd) < 1e-8, "J1 v = {x_dot}, fd = {fd}");
         // Eq. (2) gives the same platform rates as S.
@@ -85,13 +68,8 @@ fn j1_is_the_derivative_of_the_forward_kinematics_along_s() {
 #[test]
 fn j1_dot_is_the_time_derivative_of_j1() {
     let p = params();
-    let mut rng = Rng::new(5);
-    for _ in 0..N {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let q_dot = dynamics::s_matrix(&q, &p) * v;
-        let dt = 1e-6;
-        let fd = (diff_drive::j1(&(q + q_dot * dt), &p) - diff_drive::j1(&(q - q_dot * dt), &p))
-            / (2.0 * dt);
+    for (q, v, q_dot) in motions(5, N) {
+        let fd = rate(&q, &q_dot, 1e-6, |q| diff_drive::j1(q, &p));
         let an = diff_drive::j1_dot(&q, &v, &p);
         assert!(rel_err(&an, &fd) < 1e-7, "J1_dot = {an}, fd = {fd}");
     }
@@ -100,9 +78,7 @@ fn j1_dot_is_the_time_derivative_of_j1() {
 #[test]
 fn body_points_agree_with_the_forward_kinematics_and_the_geometry() {
     let p = params();
-    let mut rng = Rng::new(6);
-    for _ in 0..N {
-        let q = rng.q();
+    for q in configurations(6, N) {
         let b = diff_drive::body_points(&q, &p);
         let x = diff_drive::forward_kinematics(&q, &p);
         assert!((b.e - Vector2::new(x[0], x[1])).amax() < 1e-14);
@@ -122,18 +98,14 @@ fn wheel_speeds_move_the_wheel_contacts_without_slip() {
     // Independent of S: each wheel contact moves along the heading at r * its rate, and G has
     // no lateral velocity. Check with finite differences of the body points.
     let p = params();
-    let mut rng = Rng::new(7);
-    for _ in 0..N {
-        let (q, v) = (rng.q(), rng.v_dot());
-        let q_dot = dynamics::s_matrix(&q, &p) * v;
-        let dt = 1e-6;
-        let bp = |q: &Q| diff_drive::body_points(q, &p);
-        let (bf, bb) = (bp(&(q + q_dot * dt)), bp(&(q - q_dot * dt)));
+    for (q, v, q_dot) in motions(7, N) {
         let heading = Vector2::new(q[2].cos(), q[2].sin());
-        for (i, rate) in [v[0], v[1]].into_iter().enumerate() {
-            let vel = (bf.wheels[i] - bb.wheels[i]) / (2.0 * dt);
+        for (i, turning) in [v[0], v[1]].into_iter().enumerate() {
+            let vel = rate(&q, &q_dot, 1e-6, |q| {
+                diff_drive::body_points(q, &p).wheels[i]
+            });
             assert!(
-                (vel - heading * (p.r * rate)).amax() < 1e-7,
+                (vel - heading * (p.r * turning)).amax() < 1e-7,
                 "wheel {i}: {vel}"
             );
         }
@@ -155,7 +127,7 @@ fn j2_is_the_derivative_of_the_forward_kinematics_under_eq_8() {
         // The car's constraint Eq. (7) holds for Eq. (8).
         let c7 = w[0] * q[2].sin() - w[1] * q[2].cos() + w[2] * g.l;
         assert!(c7.abs() < 1e-13, "Eq. 7 residual {c7}");
-        let fd = fd_velocity(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
+        let fd = rate(&q, &q_dot, 1e-6, |q| diff_drive::forward_kinematics(q, &p));
         let (oc, os) = car_like::omega_components(omega, gamma);
         let x_dot = car_like::j2(&q, &g) * V4::new(t1d, t2d, oc, os);
         assert!(rel_err(&x_dot, &fd) < 1e-8, "J2 Omega = {x_dot}, fd = {fd}");

@@ -236,37 +236,16 @@ fn angles_are_not_wrapped() {
 #[test]
 fn bad_scenarios_are_refused_with_the_field() {
     let p = params();
-    let cases: [(Scenario, &str); 4] = [
-        (
-            Scenario {
-                motion_time: 0.0,
-                ..Scenario::default()
-            },
-            "motion_time",
-        ),
-        (
-            Scenario {
-                x_e_end: f64::NAN,
-                ..Scenario::default()
-            },
-            "x_E_end",
-        ),
-        (
-            Scenario {
-                l: -1.0,
-                ..Scenario::default()
-            },
-            "l",
-        ),
-        (
-            Scenario {
-                crack_waves: f64::INFINITY,
-                ..Scenario::default()
-            },
-            "crack_waves",
-        ),
+    type Change = fn(&mut Scenario);
+    let cases: [(Change, &str); 4] = [
+        (|s| s.motion_time = 0.0, "motion_time"),
+        (|s| s.x_e_end = f64::NAN, "x_E_end"),
+        (|s| s.l = -1.0, "l"),
+        (|s| s.crack_waves = f64::INFINITY, "crack_waves"),
     ];
-    for (sc, field) in cases {
+    for (change, field) in cases {
+        let mut sc = Scenario::default();
+        change(&mut sc);
         match Plan::new(&sc, &p) {
             Err(e @ PlanError::Scenario { field: f, .. }) => {
                 assert_eq!(f, field);

@@ -37,10 +37,7 @@ macro_rules! conformance_tests {
         /// Issue 14: `MOBMAN_FUZZ_CASES` random call sequences (default 3000).
         #[test]
         fn random_call_sequences_follow_the_standard() {
-            let cases = std::env::var("MOBMAN_FUZZ_CASES")
-                .ok()
-                .and_then(|v| v.parse().ok())
-                .unwrap_or(3000);
+            let cases = $crate::fuzz::cases(3000);
             // A seed of each FMU's own, so the three see different sequences.
             let seed = $spec.id.len() as u64;
             match $crate::fuzz::fuzz($spec.id, cases, seed) {
@@ -87,10 +84,7 @@ macro_rules! model_exchange_tests {
         /// (default 1000, [`crate::fuzz2me`]).
         #[test]
         fn random_model_exchange_sequences_follow_the_standard() {
-            let cases = std::env::var("MOBMAN_FUZZ_CASES")
-                .ok()
-                .and_then(|v| v.parse().ok())
-                .unwrap_or(1000);
+            let cases = $crate::fuzz::cases(1000);
             let c = $crate::fuzz2me::fuzz2me($spec.id, cases, $spec.id.len() as u64)
                 .unwrap_or_else(|e| panic!("{e}"));
             println!("{} (FMI 2.0 ME): no violation in {c:?}", $spec.id);
@@ -170,70 +164,48 @@ fn bring<'a>(fmu: &'a Fmu, s: S, spec: &Spec) -> Instance<'a> {
     i
 }
 
-/// The FMI 2.0 co-simulation table (section 4.2.4), the calls of one row together: is the call
-/// allowed (`x`) in [Instantiated, InitializationMode, StepComplete, Terminated, Error]?
-const TABLE: [(&str, &[&str]); 9] = [
+/// The FMI 2.0 co-simulation table (section 4.2.4), calls with the same row together (names
+/// separated by spaces): is the call allowed (`x`) in [Instantiated, InitializationMode,
+/// StepComplete, Terminated, Error]?
+const TABLE: [(&str, &str); 14] = [
     (
         "xxxxx",
-        &[
-            "fmi2SetDebugLogging",
-            "fmi2Reset",
-            "fmi2GetFMUstate",
-            "fmi2SetFMUstate",
-            "fmi2FreeFMUstate",
-            "fmi2SerializedFMUstateSize",
-            "fmi2SerializeFMUstate",
-            "fmi2DeSerializeFMUstate",
-            "fmi2GetTypesPlatform",
-        ],
+        "fmi2SetDebugLogging fmi2Reset fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate",
     ),
     (
-        "x....",
-        &["fmi2SetupExperiment", "fmi2EnterInitializationMode"],
+        "xxxxx",
+        "fmi2SerializedFMUstateSize fmi2SerializeFMUstate fmi2DeSerializeFMUstate",
     ),
-    (".x...", &["fmi2ExitInitializationMode"]),
-    ("..x..", &["fmi2Terminate", "fmi2DoStep"]),
+    ("xxxxx", "fmi2GetTypesPlatform"),
+    ("x....", "fmi2SetupExperiment fmi2EnterInitializationMode"),
+    (".x...", "fmi2ExitInitializationMode"),
+    ("..x..", "fmi2Terminate fmi2DoStep"),
     (
         ".xxxx",
-        &[
-            "fmi2GetReal",
-            "fmi2GetInteger",
-            "fmi2GetBoolean",
-            "fmi2GetString",
-            "fmi2GetDirectionalDerivative",
-        ],
+        "fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString",
     ),
+    (".xxxx", "fmi2GetDirectionalDerivative"),
     (
         "xxx..",
-        &[
-            "fmi2SetReal",
-            "fmi2SetInteger",
-            "fmi2SetBoolean",
-            "fmi2SetString",
-            "fmi2SetRealInputDerivatives",
-        ],
+        "fmi2SetReal fmi2SetInteger fmi2SetBoolean fmi2SetString",
     ),
-    ("..xxx", &["fmi2GetRealOutputDerivatives"]),
-    (".....", &["fmi2CancelStep"]),
+    ("xxx..", "fmi2SetRealInputDerivatives"),
+    ("..xxx", "fmi2GetRealOutputDerivatives"),
+    (".....", "fmi2CancelStep"),
     (
         "..xx.",
-        &[
-            "fmi2GetStatus",
-            "fmi2GetRealStatus",
-            "fmi2GetIntegerStatus",
-            "fmi2GetBooleanStatus",
-            "fmi2GetStringStatus",
-        ],
+        "fmi2GetStatus fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus",
     ),
+    ("..xx.", "fmi2GetStringStatus"),
 ];
 
 /// Each call of a table with where it is allowed (`allowed[k]`: in the table's `k`-th state).
 pub(crate) fn calls(
-    table: &'static [(&str, &[&str])],
+    table: &'static [(&str, &str)],
 ) -> impl Iterator<Item = (&'static str, Vec<bool>)> {
     table.iter().flat_map(|(row, names)| {
         let allowed: Vec<bool> = row.chars().map(|c| c == 'x').collect();
-        names.iter().map(move |n| (*n, allowed.clone()))
+        names.split_whitespace().map(move |n| (n, allowed.clone()))
     })
 }
 
@@ -1092,44 +1064,32 @@ enum MeState {
     Terminated,
 }
 
-/// FMI 2.0 section 3.2.3, written here from the standard, the calls of one row together: is
+/// FMI 2.0 section 3.2.3, written here from the standard, calls with the same row together: is
 /// the call allowed (`x`) in [Instantiated, InitializationMode, EventMode, ContinuousTimeMode,
 /// Terminated, Error]? (In Error only what diagnoses the failure, restores a state or resets.)
 /// Co-Simulation's calls are never allowed in a Model Exchange instance.
-pub(crate) const ME_TABLE: [(&str, &[&str]); 11] = [
-    (
-        "x.....",
-        &["fmi2SetupExperiment", "fmi2EnterInitializationMode"],
-    ),
-    (".x....", &["fmi2ExitInitializationMode"]),
-    ("..xx..", &["fmi2Terminate", "fmi2SetTime"]),
-    ("xxxxxx", &["fmi2Reset", "fmi2GetFMUstate"]),
+pub(crate) const ME_TABLE: [(&str, &str); 12] = [
+    ("x.....", "fmi2SetupExperiment fmi2EnterInitializationMode"),
+    (".x....", "fmi2ExitInitializationMode"),
+    ("..xx..", "fmi2Terminate fmi2SetTime"),
+    ("xxxxxx", "fmi2Reset fmi2GetFMUstate"),
     (
         ".xxxxx",
-        &[
-            "fmi2GetReal",
-            "fmi2GetDirectionalDerivative",
-            "fmi2GetDerivatives",
-            "fmi2GetEventIndicators",
-            "fmi2GetContinuousStates",
-        ],
+        "fmi2GetReal fmi2GetDirectionalDerivative fmi2GetDerivatives",
     ),
-    ("xxxx..", &["fmi2SetReal"]),
-    ("xxx...", &["fmi2SetInteger"]),
+    (".xxxxx", "fmi2GetEventIndicators fmi2GetContinuousStates"),
+    ("xxxx..", "fmi2SetReal"),
+    ("xxx...", "fmi2SetInteger"),
     (
         "...x..",
-        &[
-            "fmi2EnterEventMode",
-            "fmi2CompletedIntegratorStep",
-            "fmi2SetContinuousStates",
-        ],
+        "fmi2EnterEventMode fmi2CompletedIntegratorStep fmi2SetContinuousStates",
     ),
     (
         "..x...",
-        &["fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode"],
+        "fmi2NewDiscreteStates fmi2EnterContinuousTimeMode",
     ),
-    ("x.xxxx", &["fmi2GetNominalsOfContinuousStates"]),
-    ("......", &["fmi2DoStep", "fmi2GetRealStatus"]),
+    ("x.xxxx", "fmi2GetNominalsOfContinuousStates"),
+    ("......", "fmi2DoStep fmi2GetRealStatus"),
 ];
 
 fn bring_me<'a>(fmu: &'a Fmu, s: MeState) -> Instance<'a> {

@@ -309,10 +309,7 @@ pub fn state_machine(spec: &Spec) {
 /// Issue 24: `MOBMAN_FUZZ_CASES` random FMI 3.0 call sequences (default 1000) in
 /// Co-Simulation and, where the FMU offers it, Model Exchange ([`crate::fuzz3`]).
 pub fn random_call_sequences_follow_the_standard(spec: &Spec) {
-    let cases = std::env::var("MOBMAN_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1000);
+    let cases = crate::fuzz::cases(1000);
     let has_me = Fmu3::load(spec.id).xml.contains("<ModelExchange");
     for me in [false, true].into_iter().filter(|me| !me || has_me) {
         match crate::fuzz3::fuzz3(spec.id, me, cases, spec.id.len() as u64) {

@@ -322,6 +322,14 @@ counters! {
     }
 }
 
+/// How many random sequences a fuzz test runs: `MOBMAN_FUZZ_CASES`, else `default`.
+pub fn cases(default: u32) -> u32 {
+    std::env::var("MOBMAN_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 /// Runs `cases` sequences of `strategy` (proptest, seeded by `seed`), each through `run`, and
 /// sums what they reached; on a violation, the shrunk sequence and what went wrong.
 pub(crate) fn run_cases<S, C>(

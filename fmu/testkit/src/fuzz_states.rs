@@ -6,7 +6,7 @@
 use crate::fmi3::Instance3;
 use crate::fuzz::{mutation, Mutation};
 use crate::Instance;
-use mobman_fmi2::sys::{fmi2Byte, fmi2Status};
+use mobman_fmi2::sys::fmi2Status;
 use mobman_fmi3::sys::fmi3Status;
 use proptest::prelude::*;
 use std::ffi::c_void;
@@ -68,43 +68,37 @@ pub enum StateCall<'a> {
     Deserialize(&'a [u8], &'a mut Ptr),
 }
 
+/// The call `$call` through the instance `$i` of either edition (their function tables name
+/// the six functions alike), with the edition's names of them in the enum's order.
+macro_rules! state_call {
+    ($call:expr, $i:expr; $($name:literal)*) => {{
+        let (a, c, n) = (&$i.fmu.api, $i.c, [$($name),*]);
+        match $call {
+            StateCall::Get(s) => (n[0], unsafe { (a.get_fmu_state)(c, s) }),
+            StateCall::Set(s) => (n[1], unsafe { (a.set_fmu_state)(c, s) }),
+            StateCall::Free(s) => (n[2], unsafe { (a.free_fmu_state)(c, s) }),
+            StateCall::Size(s, k) => (n[3], unsafe { (a.serialized_fmu_state_size)(c, s, k) }),
+            StateCall::Serialize(s, b) => (n[4], unsafe {
+                (a.serialize_fmu_state)(c, s, b.as_mut_ptr().cast(), b.len())
+            }),
+            StateCall::Deserialize(b, out) => (n[5], unsafe {
+                (a.deserialize_fmu_state)(c, b.as_ptr().cast(), b.len(), out)
+            }),
+        }
+    }};
+}
+
 impl StateCall<'_> {
     /// Makes the call through an FMI 2.0 instance: the function's name and its status.
     pub fn fmi2(self, i: &Instance<'_>) -> (&'static str, fmi2Status) {
-        let (a, c) = (&i.fmu.api, i.c);
-        match self {
-            StateCall::Get(s) => ("fmi2GetFMUstate", unsafe { (a.get_fmu_state)(c, s) }),
-            StateCall::Set(s) => ("fmi2SetFMUstate", unsafe { (a.set_fmu_state)(c, s) }),
-            StateCall::Free(s) => ("fmi2FreeFMUstate", unsafe { (a.free_fmu_state)(c, s) }),
-            StateCall::Size(s, n) => ("fmi2SerializedFMUstateSize", unsafe {
-                (a.serialized_fmu_state_size)(c, s, n)
-            }),
-            StateCall::Serialize(s, bytes) => ("fmi2SerializeFMUstate", unsafe {
-                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
-            }),
-            StateCall::Deserialize(bytes, out) => ("fmi2DeSerializeFMUstate", unsafe {
-                (a.deserialize_fmu_state)(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), out)
-            }),
-        }
+        state_call!(self, i; "fmi2GetFMUstate" "fmi2SetFMUstate" "fmi2FreeFMUstate"
+            "fmi2SerializedFMUstateSize" "fmi2SerializeFMUstate" "fmi2DeSerializeFMUstate")
     }
 
     /// Makes the call through an FMI 3.0 instance: the function's name and its status.
     pub fn fmi3(self, i: &Instance3<'_>) -> (&'static str, fmi3Status) {
-        let (a, c) = (&i.fmu.api, i.c);
-        match self {
-            StateCall::Get(s) => ("fmi3GetFMUState", unsafe { (a.get_fmu_state)(c, s) }),
-            StateCall::Set(s) => ("fmi3SetFMUState", unsafe { (a.set_fmu_state)(c, s) }),
-            StateCall::Free(s) => ("fmi3FreeFMUState", unsafe { (a.free_fmu_state)(c, s) }),
-            StateCall::Size(s, n) => ("fmi3SerializedFMUStateSize", unsafe {
-                (a.serialized_fmu_state_size)(c, s, n)
-            }),
-            StateCall::Serialize(s, bytes) => ("fmi3SerializeFMUState", unsafe {
-                (a.serialize_fmu_state)(c, s, bytes.as_mut_ptr(), bytes.len())
-            }),
-            StateCall::Deserialize(bytes, out) => ("fmi3DeserializeFMUState", unsafe {
-                (a.deserialize_fmu_state)(c, bytes.as_ptr(), bytes.len(), out)
-            }),
-        }
+        state_call!(self, i; "fmi3GetFMUState" "fmi3SetFMUState" "fmi3FreeFMUState"
+            "fmi3SerializedFMUStateSize" "fmi3SerializeFMUState" "fmi3DeserializeFMUState")
     }
 }
 

@@ -90,3 +90,71 @@ pub fn rel(a: &[f64], b: &[f64]) -> f64 {
         .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
         / scale
 }
+
+/// The rate of `f` along the motion `q_dot` at `q`: a central difference with step `h`.
+pub fn rate<const D: usize, T>(
+    q: &nalgebra::SVector<f64, D>,
+    q_dot: &nalgebra::SVector<f64, D>,
+    h: f64,
+    f: impl Fn(&nalgebra::SVector<f64, D>) -> T,
+) -> T
+where
+    T: std::ops::Sub<Output = T> + std::ops::Div<f64, Output = T>,
+{
+    (f(&(q + q_dot * h)) - f(&(q - q_dot * h))) / (2.0 * h)
+}
+
+/// `n` random motions of the differential drive with the default parameters (drawn from
+/// `Rng::new(seed)`): a configuration, its independent velocities and `q_dot = S(q) v`.
+pub fn motions(seed: u64, n: usize) -> impl Iterator<Item = (Q, V4, Q)> {
+    let p = params();
+    let mut rng = Rng::new(seed);
+    (0..n).map(move |_| {
+        let (q, v) = (rng.q(), rng.v_dot());
+        (q, v, mobman_model::dynamics::s_matrix(&q, &p) * v)
+    })
+}
+
+/// `n` random configurations (drawn from `Rng::new(seed)`).
+pub fn configurations(seed: u64, n: usize) -> impl Iterator<Item = Q> {
+    let mut rng = Rng::new(seed);
+    (0..n).map(move |_| rng.q())
+}
+
+/// The constraints annihilate the admissible motions (`A S = 0`) and `S^T E = I`, to `tol`.
+pub fn assert_constraints_and_projection<const C: usize, const D: usize>(
+    a: &nalgebra::SMatrix<f64, C, D>,
+    s: &nalgebra::SMatrix<f64, D, 4>,
+    e: &nalgebra::SMatrix<f64, D, 4>,
+    tol: f64,
+) {
+    let a_s = a * s;
+    assert!(a_s.amax() < 1e-15, "A S = {a_s}");
+    let s_t_e = s.transpose() * e;
+    let off = (s_t_e - nalgebra::Matrix4::identity()).amax();
+    assert!(off < tol, "S^T E = {s_t_e}");
+}
+
+/// The unit vector along `j`.
+pub fn unit<const N: usize>(j: usize) -> [f64; N] {
+    std::array::from_fn(|i| if i == j { 1.0 } else { 0.0 })
+}
+
+/// The derivatives of `f_dual` along each unit direction at `x` (dual numbers), each after
+/// checking that its value part is `f(x)` to `tol` (num-dual divides through a reciprocal: equal
+/// to rounding, not bit for bit; the FMUs take values from f64).
+pub fn unit_derivatives<const N: usize, const M: usize>(
+    x: &[f64; N],
+    f: impl Fn(&[f64; N]) -> [f64; M],
+    f_dual: impl Fn(&[mobman_model::math::Dual; N]) -> Result<[mobman_model::math::Dual; M], ()>,
+    tol: f64,
+) -> Vec<[f64; M]> {
+    let at_x = f(x);
+    (0..N)
+        .map(|j| {
+            let (value, exact) = mobman_model::math::directional(x, &unit(j), &f_dual).unwrap();
+            assert!(rel(&value, &at_x) <= tol, "value part along {j}");
+            exact
+        })
+        .collect()
+}
