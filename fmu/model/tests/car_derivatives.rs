@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{central, rel, unit, unit_derivatives};
+use common::{assert_reduced_blocks, central, rel, unit, unit_derivatives};
 use mobman_model::car_control::{split_inputs, CarController};
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};
 use mobman_model::car_plant::evaluate;
@@ -80,19 +80,7 @@ fn car_plant_jacobian_blocks_are_s_and_the_inverse_of_s_transpose_m_s() {
         let jac = |j: usize| directional(&x, &unit(j), plant_dual).unwrap().1;
         let s_m = car::s_matrix(&q, &p);
         let m_inv = car::m_star(&q, &p).try_inverse().unwrap();
-        for k in 0..4 {
-            let (col_v, col_tau) = (jac(6 + k), jac(10 + k));
-            for i in 0..6 {
-                assert!((col_v[i] - s_m[(i, k)]).abs() <= 1e-14, "dq_dot/dv = S");
-            }
-            for i in 0..4 {
-                assert!(
-                    (col_tau[6 + i] - m_inv[(i, k)]).abs() <= 1e-11 * m_inv.amax(),
-                    "dv_dot/dtau = M*^-1"
-                );
-                assert_eq!(col_tau[10 + i], 0.0, "no direct feedthrough");
-            }
-        }
+        assert_reduced_blocks(jac, &s_m, &m_inv, 1e-11);
         // Nothing depends on where the platform is, nor (for the dynamics) on its heading.
         for j in [0, 1] {
             assert!(jac(j)[..10].iter().all(|d| *d == 0.0));

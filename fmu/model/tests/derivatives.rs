@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{central, params, rel, unit, unit_derivatives, Rng};
+use common::{assert_reduced_blocks, central, params, rel, unit, unit_derivatives, Rng};
 use mobman_model::math::{directional, Dual};
 use mobman_model::plant::evaluate;
 use mobman_model::{diff_drive, dynamics, Controller, V4};
@@ -77,23 +77,7 @@ fn plant_jacobian_blocks_are_the_hand_derived_matrices() {
         let m_inv = dynamics::m_star(&q, &p).try_inverse().unwrap();
         let s_dot_phi = dynamics::s_dot(&q, 1.0, &p) * v_dot;
         let j1 = diff_drive::j1(&q, &p);
-        for k in 0..4 {
-            let col_v = jac(5 + k);
-            let col_tau = jac(9 + k);
-            for i in 0..5 {
-                // d q_dot / d v_dot = S (Eq. 19).
-                assert!((col_v[i] - s[(i, k)]).abs() <= 1e-14, "dq_dot/dv_dot");
-            }
-            for i in 0..4 {
-                // d v_ddot / d tau = M*^-1 (Eq. 21).
-                assert!(
-                    (col_tau[5 + i] - m_inv[(i, k)]).abs() <= 1e-12 * m_inv.amax(),
-                    "dv_ddot/dtau"
-                );
-                // The outputs do not depend on the torques (no direct feedthrough).
-                assert_eq!(col_tau[9 + i], 0.0);
-            }
-        }
+        assert_reduced_blocks(jac, &s, &m_inv, 1e-12);
         // d q_dot / d phi = dS/dphi v_dot (the hand-derived S_dot at phi_dot = 1).
         let col_phi = jac(2);
         for i in 0..5 {

@@ -172,28 +172,25 @@ impl Fmu3 {
         event_mode_used: bool,
         required: &[u32],
     ) -> (Option<Instance3<'_>>, Vec<Message3>) {
-        let sink = Box::new(Sink3::default());
-        let env = &*sink as *const Sink3 as fmi3InstanceEnvironment;
-        let (n, t) = (CString::new(name).unwrap(), CString::new(token).unwrap());
-        let c = unsafe {
-            (self.api.instantiate_cs)(
-                n.as_ptr(),
-                t.as_ptr(),
+        let cs = self.api.instantiate_cs;
+        self.instantiated(name, token, |n, t, env| unsafe {
+            let (req, n_req) = (required.as_ptr(), required.len());
+            let cb = Some(capture as fmi3LogMessageCallback);
+            cs(
+                n,
+                t,
                 null(),
                 false,
                 false,
                 event_mode_used,
                 false,
-                required.as_ptr(),
-                required.len(),
+                req,
+                n_req,
                 env,
-                Some(capture),
+                cb,
                 None,
             )
-        };
-        let messages = std::mem::take(&mut *sink.0.lock().unwrap());
-        let inst = (!c.is_null()).then_some(Instance3 { fmu: self, c, sink });
-        (inst, messages)
+        })
     }
 
     pub fn instantiate(&self, name: &str) -> Instance3<'_> {
@@ -210,23 +207,24 @@ impl Fmu3 {
 
     /// A Model Exchange instance, or `None` with the messages.
     pub fn try_instantiate_me(&self, name: &str) -> (Option<Instance3<'_>>, Vec<Message3>) {
+        let me = self.api.instantiate_me;
+        self.instantiated(name, &self.token, |n, t, env| unsafe {
+            me(n, t, null(), false, false, env, Some(capture))
+        })
+    }
+
+    /// What both instantiations share: `make(name, token, environment)` calls the function
+    /// with a fresh message sink as the environment; the instance, or `None`, and the messages.
+    fn instantiated(
+        &self,
+        name: &str,
+        token: &str,
+        make: impl FnOnce(*const c_char, *const c_char, fmi3InstanceEnvironment) -> fmi3Instance,
+    ) -> (Option<Instance3<'_>>, Vec<Message3>) {
         let sink = Box::new(Sink3::default());
         let env = &*sink as *const Sink3 as fmi3InstanceEnvironment;
-        let (n, t) = (
-            CString::new(name).unwrap(),
-            CString::new(self.token.clone()).unwrap(),
-        );
-        let c = unsafe {
-            (self.api.instantiate_me)(
-                n.as_ptr(),
-                t.as_ptr(),
-                null(),
-                false,
-                false,
-                env,
-                Some(capture),
-            )
-        };
+        let (n, t) = (CString::new(name).unwrap(), CString::new(token).unwrap());
+        let c = make(n.as_ptr(), t.as_ptr(), env);
         let messages = std::mem::take(&mut *sink.0.lock().unwrap());
         let inst = (!c.is_null()).then_some(Instance3 { fmu: self, c, sink });
         (inst, messages)

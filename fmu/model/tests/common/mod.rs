@@ -158,3 +158,26 @@ pub fn unit_derivatives<const N: usize, const M: usize>(
         })
         .collect()
 }
+
+/// The blocks of a plant map `[q (D), v (4), tau (4)] -> [q_dot (D), v_dot (4), outputs]` that
+/// the reduced form states (`jac(j)`: the map's derivative along input `j`): `d q_dot / d v = S`
+/// (Eq. 19), `d v_dot / d tau = M*^-1` (Eq. 21, to `tol` of its largest entry), and the first
+/// outputs (the operational point) do not depend on the torques (no direct feedthrough).
+pub fn assert_reduced_blocks<const D: usize, const M: usize>(
+    jac: impl Fn(usize) -> [f64; M],
+    s: &nalgebra::SMatrix<f64, D, 4>,
+    m_inv: &nalgebra::Matrix4<f64>,
+    tol: f64,
+) {
+    for k in 0..4 {
+        let (col_v, col_tau) = (jac(D + k), jac(D + 4 + k));
+        for i in 0..D {
+            assert!((col_v[i] - s[(i, k)]).abs() <= 1e-14, "dq_dot/dv = S");
+        }
+        for i in 0..4 {
+            let err = (col_tau[D + i] - m_inv[(i, k)]).abs();
+            assert!(err <= tol * m_inv.amax(), "dv_dot/dtau = M*^-1");
+            assert_eq!(col_tau[D + 4 + i], 0.0, "no direct feedthrough");
+        }
+    }
+}
