@@ -342,6 +342,19 @@ impl CStrPtr {
     }
 }
 
+/// The instance's serialized FMU state, then what `call` returns, the messages it logged, and
+/// whether they refuse the call for the instance's state.
+fn probed<T>(i: &Instance, call: impl FnOnce() -> T) -> (Vec<u8>, T, Vec<crate::Message>, bool) {
+    let before = i.serialized();
+    i.take_messages();
+    let result = call();
+    let msgs = i.take_messages();
+    let refused = msgs
+        .iter()
+        .any(|m| m.text.contains("is not allowed in state"));
+    (before, result, msgs, refused)
+}
+
 /// Every call in every reachable state: allowed ones work, illegal ones give `fmi2Error`, a
 /// message naming the call and the state, and leave the instance in the Error state, from
 /// which the FMU state taken before brings it back.
@@ -351,13 +364,8 @@ pub fn state_machine(spec: &Spec) {
     for (name, allowed) in calls(&TABLE) {
         for (k, state) in STATES.iter().enumerate() {
             let i = bring(&fmu, *state, spec);
-            let before = i.serialized();
-            i.take_messages();
-            let (status, legal) = unsafe { call(&i, name, first_input) };
-            let msgs = i.take_messages();
-            let refused = msgs
-                .iter()
-                .any(|m| m.text.contains("is not allowed in state"));
+            let (before, (status, legal), msgs, refused) =
+                probed(&i, || unsafe { call(&i, name, first_input) });
             if allowed[k] {
                 assert!(
                     !refused,
@@ -1189,13 +1197,8 @@ pub fn model_exchange_state_machine(fmu: &Fmu, n_states: usize) {
         .enumerate()
         {
             let i = bring_me(fmu, *state);
-            let before = i.serialized();
-            i.take_messages();
-            let status = unsafe { me_call(&i, name, n_states, input) };
-            let msgs = i.take_messages();
-            let refused = msgs
-                .iter()
-                .any(|m| m.text.contains("is not allowed in state"));
+            let (before, status, msgs, refused) =
+                probed(&i, || unsafe { me_call(&i, name, n_states, input) });
             if allowed[k] {
                 assert!(
                     !refused && status == fmi2OK,
