@@ -9,6 +9,15 @@
 /// inside a front-end's export module (where `Call` and the status type are in scope).
 #[macro_export]
 macro_rules! export_shared {
+    // Getting, setting and freeing an FMU state: the instance's operation on it.
+    (@state $m:ty, $status:ty; $name:ident = $call:ident($s:ident: $st:ty) => $op:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name(c: Ptr, $s: $st) -> $status {
+            let call = Call::$call;
+            let op = |i: &mut _| unsafe { $crate::ops::$op::<$m, Call>(i, call, $s) };
+            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
+        }
+    };
     (
         $m:ty, $status:ty, $boolean:ty;
         instance: $free_instance:ident, $logging:ident = $loggingc:ident;
@@ -41,24 +50,9 @@ macro_rules! export_shared {
                 unsafe { shared_calls::transition::<$m, _>(c, Call::$tc, $crate::ops::$top) }
             }
         )+
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $get(c: Ptr, s: *mut Ptr) -> $status {
-            let call = Call::$getc;
-            let op = |i: &mut _| unsafe { $crate::ops::get_fmu_state::<$m, Call>(i, call, s) };
-            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $set(c: Ptr, s: Ptr) -> $status {
-            let call = Call::$setc;
-            let op = |i: &mut _| unsafe { $crate::ops::set_fmu_state::<$m, Call>(i, call, s) };
-            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $free(c: Ptr, s: *mut Ptr) -> $status {
-            let call = Call::$freec;
-            let op = |i: &mut _| unsafe { $crate::ops::free_fmu_state::<$m, Call>(i, call, s) };
-            unsafe { $crate::guard::call::<$m, Call>(c, call, op) }
-        }
+        $crate::export_shared!(@state $m, $status; $get = $getc(s: *mut Ptr) => get_fmu_state);
+        $crate::export_shared!(@state $m, $status; $set = $setc(s: Ptr) => set_fmu_state);
+        $crate::export_shared!(@state $m, $status; $free = $freec(s: *mut Ptr) => free_fmu_state);
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $size(c: Ptr, s: Ptr, size: *mut usize) -> $status {
             let op = |_: &mut _| unsafe { $crate::ops::serialized_fmu_state_size::<$m, Call>(s, size) };

@@ -152,66 +152,25 @@ unsafe fn status_query<M: Model, T>(
     })
 }
 
-pub unsafe fn get_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Status,
-) -> fmi2Status {
-    unsafe { status_query::<M, _>(c, Call::GetStatus, kind, None, value, |_| fmi2OK) }
+/// The status queries (`name(value type) = Call, the kind it answers, how it reads it`).
+macro_rules! status_queries {
+    ($($name:ident($t:ty) = $call:ident, $answers:expr, $read:expr;)*) => { $(
+        pub unsafe fn $name<M: Model>(
+            c: fmi2Component,
+            kind: fmi2StatusKind,
+            value: *mut $t,
+        ) -> fmi2Status {
+            unsafe { status_query::<M, _>(c, Call::$call, kind, $answers, value, $read) }
+        }
+    )* };
 }
 
-pub unsafe fn get_real_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    unsafe {
-        status_query::<M, _>(
-            c,
-            Call::GetRealStatus,
-            kind,
-            Some(fmi2LastSuccessfulTime),
-            value,
-            |core| core.time,
-        )
-    }
-}
-
-pub unsafe fn get_integer_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    unsafe { status_query::<M, _>(c, Call::GetIntegerStatus, kind, None, value, |_| 0) }
-}
-
-pub unsafe fn get_boolean_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    unsafe {
-        status_query::<M, _>(
-            c,
-            Call::GetBooleanStatus,
-            kind,
-            Some(fmi2Terminated),
-            value,
-            |_| fmi2False,
-        )
-    }
-}
-
-pub unsafe fn get_string_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    unsafe {
-        status_query::<M, _>(c, Call::GetStringStatus, kind, None, value, |_| {
-            std::ptr::null()
-        })
-    }
+status_queries! {
+    get_status(fmi2Status) = GetStatus, None, |_| fmi2OK;
+    get_real_status(fmi2Real) = GetRealStatus, Some(fmi2LastSuccessfulTime), |core| core.time;
+    get_integer_status(fmi2Integer) = GetIntegerStatus, None, |_| 0;
+    get_boolean_status(fmi2Boolean) = GetBooleanStatus, Some(fmi2Terminated), |_| fmi2False;
+    get_string_status(fmi2String) = GetStringStatus, None, |_| std::ptr::null();
 }
 
 // ---- derivatives -------------------------------------------------------------------------

@@ -139,23 +139,24 @@ macro_rules! export_fmu {
 macro_rules! typed_values {
     ($m:ty; $($get:ident / $set:ident : $t:ty = $cget:ident / $cset:ident
        $(, none $name:literal)?;)*) => { $(
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $get(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            n: usize,
-            v: *mut $t,
-        ) -> fmi2Status {
-            unsafe { $crate::core::typed_call!([$($name)?] $m, $cget, get_values, c, vr, n, v, n) }
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $set(
-            c: fmi2Component,
-            vr: *const fmi2ValueReference,
-            n: usize,
-            v: *const $t,
-        ) -> fmi2Status {
-            unsafe { $crate::core::typed_call!([$($name)?] $m, $cset, set_values, c, vr, n, v, n) }
-        }
+        $crate::typed_value!($m, $get(mut $t) = $cget, get_values $(, $name)?);
+        $crate::typed_value!($m, $set(const $t) = $cset, set_values $(, $name)?);
     )* };
+}
+
+/// One typed getter (`mut`) or setter (`const`) of [`typed_values!`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! typed_value {
+    ($m:ty, $f:ident($p:tt $t:ty) = $call:ident, $op:ident $(, $name:literal)?) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $f(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            v: *$p $t,
+        ) -> fmi2Status {
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $call, $op, c, vr, n, v, n) }
+        }
+    };
 }

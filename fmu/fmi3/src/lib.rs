@@ -172,29 +172,28 @@ macro_rules! export_fmu {
 macro_rules! typed_values {
     ($m:ty; $($get:ident / $set:ident : $t:ty $([$sizes:ident])? = $cget:ident / $cset:ident
        $(, none $name:literal)?;)*) => { $(
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $get(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            n_vr: usize,
-            $($sizes: *mut usize,)?
-            v: *mut $t,
-            n_v: usize,
-        ) -> fmi3Status {
-            unsafe { $crate::core::typed_call!([$($name)?] $m, $cget, get_values, c, vr, n_vr, v, n_v) }
-        }
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $set(
-            c: fmi3Instance,
-            vr: *const fmi3ValueReference,
-            n_vr: usize,
-            $($sizes: *const usize,)?
-            v: *const $t,
-            n_v: usize,
-        ) -> fmi3Status {
-            unsafe { $crate::core::typed_call!([$($name)?] $m, $cset, set_values, c, vr, n_vr, v, n_v) }
-        }
+        $crate::typed_value!($m, $get(mut $t $(, $sizes)?) = $cget, get_values $(, $name)?);
+        $crate::typed_value!($m, $set(const $t $(, $sizes)?) = $cset, set_values $(, $name)?);
     )* };
+}
+
+/// One typed getter (`mut`) or setter (`const`) of [`typed_values!`].
+#[doc(hidden)]
+#[macro_export]
+macro_rules! typed_value {
+    ($m:ty, $f:ident($p:tt $t:ty $(, $sizes:ident)?) = $call:ident, $op:ident $(, $name:literal)?) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $f(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            n_vr: usize,
+            $($sizes: *$p usize,)?
+            v: *$p $t,
+            n_v: usize,
+        ) -> fmi3Status {
+            unsafe { $crate::core::typed_call!([$($name)?] $m, $call, $op, c, vr, n_vr, v, n_v) }
+        }
+    };
 }
 
 /// The clock functions (`name = Call(the other arguments)`): the FMUs have no clocks, so each

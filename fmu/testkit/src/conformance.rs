@@ -438,13 +438,18 @@ fn ready<'a>(fmu: &'a Fmu, name: &str) -> Instance<'a> {
     i
 }
 
+/// The outputs of `n` steps of each of the two input waves, each on a fresh instance alone.
+fn alone(fmu: &Fmu, spec: &Spec, n: usize) -> Vec<Vec<Vec<f64>>> {
+    (0..2)
+        .map(|w| run(&ready(fmu, "alone"), spec, w, 0, n))
+        .collect()
+}
+
 /// Two instances stepped interleaved give exactly what each gives alone.
 pub fn independent_instances(spec: &Spec) {
     let fmu = Fmu::load(spec.id);
     let n = 200;
-    let alone: Vec<Vec<Vec<f64>>> = (0..2)
-        .map(|w| run(&ready(&fmu, "alone"), spec, w, 0, n))
-        .collect();
+    let alone = alone(&fmu, spec, n);
     let (a, b) = (ready(&fmu, "a"), ready(&fmu, "b"));
     for (k, (wa, wb)) in alone[0].iter().zip(&alone[1]).enumerate() {
         assert_eq!(&run(&a, spec, 0, k, 1)[0], wa, "instance a at step {k}");
@@ -605,9 +610,7 @@ pub fn every_call_returns_in_bounded_time(spec: &Spec) {
 pub fn instances_on_threads_and_a_thousand_at_once(spec: &Spec) {
     let fmu = Fmu::load(spec.id);
     let n = 300;
-    let alone: Vec<Vec<Vec<f64>>> = (0..2)
-        .map(|w| run(&ready(&fmu, "alone"), spec, w, 0, n))
-        .collect();
+    let alone = alone(&fmu, spec, n);
     std::thread::scope(|scope| {
         let workers: Vec<_> = (0..4)
             .map(|k| {

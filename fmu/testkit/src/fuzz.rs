@@ -68,42 +68,34 @@ impl Possible {
 }
 
 /// FMI 2.0, section 4.2.4: in which states each call is allowed (columns: Instantiated,
-/// InitializationMode, StepComplete, StepFailed, Terminated, Error).
+/// InitializationMode, StepComplete, StepFailed, Terminated, Error), the calls without their
+/// `fmi2` prefix.
+const ALLOWED: [(&str, &str); 16] = [
+    ("111111", "SetDebugLogging Reset GetFMUstate"),
+    ("111111", "SetFMUstate FreeFMUstate"),
+    ("111111", "SerializedFMUstateSize SerializeFMUstate"),
+    ("111111", "DeSerializeFMUstate"),
+    ("100000", "SetupExperiment EnterInitializationMode"),
+    ("010000", "ExitInitializationMode"),
+    ("001100", "Terminate"),
+    ("011111", "GetReal GetInteger GetBoolean GetString"),
+    ("011111", "GetDirectionalDerivative"),
+    ("111000", "SetReal SetInteger SetBoolean SetString"),
+    ("111000", "SetRealInputDerivatives"),
+    ("001111", "GetRealOutputDerivatives"),
+    ("001000", "DoStep"),
+    ("000000", "CancelStep"),
+    ("001110", "GetStatus GetRealStatus GetIntegerStatus"),
+    ("001110", "GetBooleanStatus GetStringStatus"),
+];
+
 fn allowed(call: &str, s: St) -> bool {
-    let col = s as usize;
-    let row: [u8; 6] = match call {
-        "fmi2SetDebugLogging"
-        | "fmi2Reset"
-        | "fmi2GetFMUstate"
-        | "fmi2SetFMUstate"
-        | "fmi2FreeFMUstate"
-        | "fmi2SerializedFMUstateSize"
-        | "fmi2SerializeFMUstate"
-        | "fmi2DeSerializeFMUstate" => [1, 1, 1, 1, 1, 1],
-        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => [1, 0, 0, 0, 0, 0],
-        "fmi2ExitInitializationMode" => [0, 1, 0, 0, 0, 0],
-        "fmi2Terminate" => [0, 0, 1, 1, 0, 0],
-        "fmi2GetReal"
-        | "fmi2GetInteger"
-        | "fmi2GetBoolean"
-        | "fmi2GetString"
-        | "fmi2GetDirectionalDerivative" => [0, 1, 1, 1, 1, 1],
-        "fmi2SetReal"
-        | "fmi2SetInteger"
-        | "fmi2SetBoolean"
-        | "fmi2SetString"
-        | "fmi2SetRealInputDerivatives" => [1, 1, 1, 0, 0, 0],
-        "fmi2GetRealOutputDerivatives" => [0, 0, 1, 1, 1, 1],
-        "fmi2DoStep" => [0, 0, 1, 0, 0, 0],
-        "fmi2CancelStep" => [0, 0, 0, 0, 0, 0],
-        "fmi2GetStatus"
-        | "fmi2GetRealStatus"
-        | "fmi2GetIntegerStatus"
-        | "fmi2GetBooleanStatus"
-        | "fmi2GetStringStatus" => [0, 0, 1, 1, 1, 0],
-        other => panic!("no table row for {other}"),
-    };
-    row[col] == 1
+    let name = call.strip_prefix("fmi2").unwrap_or(call);
+    let (row, _) = ALLOWED
+        .iter()
+        .find(|(_, names)| names.split_whitespace().any(|n| n == name))
+        .unwrap_or_else(|| panic!("no table row for {call}"));
+    row.as_bytes()[s as usize] == b'1'
 }
 
 /// How a serialized state is altered before it is given back.

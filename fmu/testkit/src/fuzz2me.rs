@@ -217,22 +217,7 @@ impl Run<'_> {
     }
 }
 
-impl<'a> ExactRun for Run<'a> {
-    type St = St;
-    type Instance = Instance<'a>;
-
-    fn reference(&mut self) -> &mut Reference<St> {
-        &mut self.r
-    }
-
-    fn instance(&self) -> &Instance<'a> {
-        &self.i
-    }
-
-    fn allowed(&self, call: &str, st: St) -> bool {
-        allowed(call, st)
-    }
-}
+fuzz_exact::exact_run!(Instance, |_, call, st| allowed(call, st));
 
 /// Runs one sequence on a fresh Model Exchange instance; the first violation.
 pub fn run_sequence(fmu: &Fmu, ops: &[Op2]) -> Result<Coverage, String> {

@@ -254,22 +254,7 @@ impl Run<'_> {
     }
 }
 
-impl<'a> ExactRun for Run<'a> {
-    type St = St;
-    type Instance = Instance3<'a>;
-
-    fn reference(&mut self) -> &mut Reference<St> {
-        &mut self.r
-    }
-
-    fn instance(&self) -> &Instance3<'a> {
-        &self.i
-    }
-
-    fn allowed(&self, call: &str, st: St) -> bool {
-        allowed(call, st, self.me)
-    }
-}
+fuzz_exact::exact_run!(Instance3, |run, call, st| allowed(call, st, run.me));
 
 /// Runs one sequence on a fresh instance of the interface (`me`); the first violation.
 pub fn run_sequence(fmu: &Fmu3, me: bool, ops: &[Op3]) -> Result<Coverage, String> {

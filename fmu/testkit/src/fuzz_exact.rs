@@ -27,34 +27,32 @@ pub trait Logged: Debug {
     }
 }
 
-impl Logged for Message {
-    type Status = mobman_fmi2::sys::fmi2Status;
-    const OK: Self::Status = Self::Status::fmi2OK;
-    const ERROR: Self::Status = Self::Status::fmi2Error;
-    const FATAL: Self::Status = Self::Status::fmi2Fatal;
-    fn status(&self) -> Self::Status {
-        self.status
-    }
-    fn text(&self) -> &str {
-        &self.text
-    }
+/// The [`Logged`] of an edition's captured message `$msg` (fields `status` and `text`), its
+/// status type and the names of OK, Error and Fatal; then any further methods.
+macro_rules! logged {
+    ($msg:ident, $status:ident: $ok:ident, $error:ident, $fatal:ident; $($more:tt)*) => {
+        impl Logged for $msg {
+            type Status = $status;
+            const OK: $status = $status::$ok;
+            const ERROR: $status = $status::$error;
+            const FATAL: $status = $status::$fatal;
+            fn status(&self) -> $status {
+                self.status
+            }
+            fn text(&self) -> &str {
+                &self.text
+            }
+            $($more)*
+        }
+    };
+}
+
+logged!(Message, fmi2Status: fmi2OK, fmi2Error, fmi2Fatal;
     fn malformed(&self) -> Option<String> {
         (self.format != "%s").then(|| format!("logged with format {:?}", self.format))
     }
-}
-
-impl Logged for Message3 {
-    type Status = mobman_fmi3::sys::fmi3Status;
-    const OK: Self::Status = Self::Status::fmi3OK;
-    const ERROR: Self::Status = Self::Status::fmi3Error;
-    const FATAL: Self::Status = Self::Status::fmi3Fatal;
-    fn status(&self) -> Self::Status {
-        self.status
-    }
-    fn text(&self) -> &str {
-        &self.text
-    }
-}
+);
+logged!(Message3, fmi3Status: fmi3OK, fmi3Error, fmi3Fatal;);
 
 /// What the reference knows: the state (`S`, with `error` its Error state), the time, the FMU
 /// states taken (each with the state and time of then), and what the run reached.
@@ -193,67 +191,48 @@ pub trait Api {
     fn release_state(&self, state: &mut Ptr);
 }
 
-impl Api for Instance<'_> {
-    type Log = Message;
-    fn take_log(&self) -> Vec<Message> {
-        self.take_messages()
-    }
-    fn state_api(&self, call: StateCall<'_>) -> (&'static str, fmi2Status) {
-        call.fmi2(self)
-    }
-    fn me_api(&self, call: MeCall<'_>) -> (&'static str, fmi2Status) {
-        let (a, c) = (&self.fmu.api, self.c);
-        match call {
-            MeCall::SetTime(t) => ("fmi2SetTime", unsafe { (a.set_time)(c, t) }),
-            MeCall::SetStates(x) => ("fmi2SetContinuousStates", unsafe {
-                (a.set_continuous_states)(c, x.as_ptr(), x.len())
-            }),
-            MeCall::Derivatives(d) => ("fmi2GetDerivatives", unsafe {
-                (a.get_derivatives)(c, d.as_mut_ptr(), d.len())
-            }),
-            MeCall::States(x) => ("fmi2GetContinuousStates", unsafe {
-                (a.get_continuous_states)(c, x.as_mut_ptr(), x.len())
-            }),
-            MeCall::Nominals(x) => ("fmi2GetNominalsOfContinuousStates", unsafe {
-                (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), x.len())
-            }),
+/// The [`Api`] of an edition's test instance `$inst` (its messages `$log`, its status type, its
+/// [`StateCall`] method, its derivatives function), with the edition's names of the Model
+/// Exchange calls in [`MeCall`]'s order.
+macro_rules! exact_api {
+    ($inst:ident, $log:ident, $status:ty, $state:ident, $der:ident; $($name:literal)*) => {
+        impl Api for $inst<'_> {
+            type Log = $log;
+            fn take_log(&self) -> Vec<$log> {
+                self.take_messages()
+            }
+            fn state_api(&self, call: StateCall<'_>) -> (&'static str, $status) {
+                call.$state(self)
+            }
+            fn me_api(&self, call: MeCall<'_>) -> (&'static str, $status) {
+                let (a, c, n) = (&self.fmu.api, self.c, [$($name),*]);
+                match call {
+                    MeCall::SetTime(t) => (n[0], unsafe { (a.set_time)(c, t) }),
+                    MeCall::SetStates(x) => (n[1], unsafe {
+                        (a.set_continuous_states)(c, x.as_ptr(), x.len())
+                    }),
+                    MeCall::Derivatives(d) => (n[2], unsafe { (a.$der)(c, d.as_mut_ptr(), d.len()) }),
+                    MeCall::States(x) => (n[3], unsafe {
+                        (a.get_continuous_states)(c, x.as_mut_ptr(), x.len())
+                    }),
+                    MeCall::Nominals(x) => (n[4], unsafe {
+                        (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), x.len())
+                    }),
+                }
+            }
+            fn release_state(&self, state: &mut Ptr) {
+                unsafe { (self.fmu.api.free_fmu_state)(self.c, state) };
+            }
         }
-    }
-    fn release_state(&self, state: &mut Ptr) {
-        unsafe { (self.fmu.api.free_fmu_state)(self.c, state) };
-    }
+    };
 }
 
-impl Api for Instance3<'_> {
-    type Log = Message3;
-    fn take_log(&self) -> Vec<Message3> {
-        self.take_messages()
-    }
-    fn state_api(&self, call: StateCall<'_>) -> (&'static str, fmi3Status) {
-        call.fmi3(self)
-    }
-    fn me_api(&self, call: MeCall<'_>) -> (&'static str, fmi3Status) {
-        let (a, c) = (&self.fmu.api, self.c);
-        match call {
-            MeCall::SetTime(t) => ("fmi3SetTime", unsafe { (a.set_time)(c, t) }),
-            MeCall::SetStates(x) => ("fmi3SetContinuousStates", unsafe {
-                (a.set_continuous_states)(c, x.as_ptr(), x.len())
-            }),
-            MeCall::Derivatives(d) => ("fmi3GetContinuousStateDerivatives", unsafe {
-                (a.get_continuous_state_derivatives)(c, d.as_mut_ptr(), d.len())
-            }),
-            MeCall::States(x) => ("fmi3GetContinuousStates", unsafe {
-                (a.get_continuous_states)(c, x.as_mut_ptr(), x.len())
-            }),
-            MeCall::Nominals(x) => ("fmi3GetNominalsOfContinuousStates", unsafe {
-                (a.get_nominals_of_continuous_states)(c, x.as_mut_ptr(), x.len())
-            }),
-        }
-    }
-    fn release_state(&self, state: &mut Ptr) {
-        unsafe { (self.fmu.api.free_fmu_state)(self.c, state) };
-    }
-}
+exact_api!(Instance, Message, fmi2Status, fmi2, get_derivatives; "fmi2SetTime"
+    "fmi2SetContinuousStates" "fmi2GetDerivatives" "fmi2GetContinuousStates"
+    "fmi2GetNominalsOfContinuousStates");
+exact_api!(Instance3, Message3, fmi3Status, fmi3, get_continuous_state_derivatives; "fmi3SetTime"
+    "fmi3SetContinuousStates" "fmi3GetContinuousStateDerivatives" "fmi3GetContinuousStates"
+    "fmi3GetNominalsOfContinuousStates");
 
 /// A run of an exact-state fuzzer: its reference, its instance and the edition's table.
 pub trait ExactRun {
@@ -264,6 +243,29 @@ pub trait ExactRun {
     /// Whether the edition's table allows `call` in `st` (for this interface).
     fn allowed(&self, call: &str, st: Self::St) -> bool;
 }
+
+/// The [`ExactRun`] of a fuzzer's `Run` struct, whose field `r` is its reference and `i` its
+/// instance (of type `$inst`), with the edition's state enum `St`; `|run, call, st| allowed`
+/// says whether the table allows `call` in `st`.
+macro_rules! exact_run {
+    ($inst:ident, |$run:pat_param, $call:ident, $st:ident| $allowed:expr) => {
+        impl<'a> ExactRun for Run<'a> {
+            type St = St;
+            type Instance = $inst<'a>;
+            fn reference(&mut self) -> &mut Reference<St> {
+                &mut self.r
+            }
+            fn instance(&self) -> &$inst<'a> {
+                &self.i
+            }
+            fn allowed(&self, $call: &str, $st: St) -> bool {
+                let $run = self;
+                $allowed
+            }
+        }
+    };
+}
+pub(crate) use exact_run;
 
 /// The status type of a run's edition.
 pub type Status<R> = <<<R as ExactRun>::Instance as Api>::Log as Logged>::Status;
