@@ -2,18 +2,24 @@
 //! trajectory). The table reads what the plan is made of at initialization; the plan itself is
 //! rebuilt from that when needed, so an FMU state holds only the inputs, and every output is
 //! the plan at the FMU's time (after `DoStep(t, h)`, at `t + h`).
+//!
+//! Since the outputs are a pure function, the instance keeps what it computed (the plan, and
+//! the outputs by time) across resets: a study's runs reset and initialize the same plan again
+//! and again, and then read the bits computed the first time instead of sampling the plan again.
 
-use mobman_fmi::{Error, Logger, Model, ModelInfo, Result, Values, Variable};
+use mobman_fmi::{Causality, Error, Logger, Model, ModelInfo, Result, Values, Variable};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 use std::fmt::Debug;
+use std::sync::{Arc, Mutex};
 
 /// What a source FMU states: its table, what a plan is made of and how outputs come from it.
 pub trait SourceTable: Debug + Clone + Default + 'static {
     /// What the plan is made of, read from the parameters (kept in FMU states).
     type Inputs: Debug + Clone + Serialize + DeserializeOwned;
     /// The plan (rebuilt from the inputs, never serialized).
-    type Plan: Debug + Clone;
+    type Plan: Debug + Clone + Send;
     const INFO: &'static ModelInfo;
     const VARIABLES: &'static [Variable];
 
@@ -25,34 +31,113 @@ pub trait SourceTable: Debug + Clone + Default + 'static {
     fn write(plan: &Self::Plan, v: &mut Values, t: f64);
 }
 
+/// How many points of outputs a memo keeps (16 s at 1 ms steps; about 3.4 MB for the
+/// trajectory's 26 outputs); later points are computed each time.
+const MEMO_POINTS: usize = 16384;
+
+/// What an instance computed for the inputs `key` (their serialized bytes): the plan, and the
+/// outputs at each time met (by the time's bits), `outputs.len()` numbers a point.
+#[derive(Debug)]
+struct Memo<P> {
+    key: Vec<u8>,
+    plan: Option<P>,
+    outputs: Vec<u32>,
+    at: HashMap<u64, usize>,
+    rows: Vec<f64>,
+}
+
+impl<P> Default for Memo<P> {
+    fn default() -> Self {
+        Memo {
+            key: Vec::new(),
+            plan: None,
+            outputs: Vec::new(),
+            at: HashMap::new(),
+            rows: Vec::new(),
+        }
+    }
+}
+
+impl<P> Memo<P> {
+    /// Forgets everything unless it is for `key`.
+    fn keep_only(&mut self, key: &[u8], table: &[Variable]) {
+        if self.key != key {
+            *self = Memo {
+                key: key.to_vec(),
+                outputs: table
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output && v.is_real())
+                    .map(|v| v.vr)
+                    .collect(),
+                ..Memo::default()
+            };
+        }
+    }
+
+    /// The outputs at `t` into `v`, if they were computed.
+    fn read(&self, v: &mut Values, t: f64) -> bool {
+        let Some(&row) = self.at.get(&t.to_bits()) else {
+            return false;
+        };
+        let n = self.outputs.len();
+        for (&vr, &x) in self.outputs.iter().zip(&self.rows[row * n..(row + 1) * n]) {
+            v.set_real(vr, x);
+        }
+        true
+    }
+
+    /// Keeps the outputs at `t` from `v` (while there is room).
+    fn keep(&mut self, v: &Values, t: f64) {
+        if self.at.len() < MEMO_POINTS {
+            self.at.insert(t.to_bits(), self.at.len());
+            self.rows.extend(self.outputs.iter().map(|&vr| v.real(vr)));
+        }
+    }
+}
+
 /// A source FMU: `T`'s table over its plan.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct SourceFmu<T: SourceTable> {
     inputs: Option<T::Inputs>,
+    /// The inputs' serialized bytes (empty: not yet known), the memo's key.
     #[serde(skip)]
-    plan: Option<T::Plan>,
+    key: Vec<u8>,
+    /// Shared by the instance and its FMU states (each point computed from the inputs `key`).
+    #[serde(skip)]
+    memo: Arc<Mutex<Memo<T::Plan>>>,
 }
 
 impl<T: SourceTable> Default for SourceFmu<T> {
     fn default() -> Self {
         SourceFmu {
             inputs: None,
-            plan: None,
+            key: Vec::new(),
+            memo: Arc::default(),
         }
     }
 }
 
 impl<T: SourceTable> SourceFmu<T> {
     fn write_outputs(&mut self, v: &mut Values, t: f64) -> Result {
-        if self.plan.is_none() {
-            let inputs = self
-                .inputs
-                .as_ref()
-                .ok_or_else(|| Error::failed("the plan is not initialized"))?;
-            self.plan = Some(T::plan(inputs)?);
+        let inputs = self
+            .inputs
+            .as_ref()
+            .ok_or_else(|| Error::failed("the plan is not initialized"))?;
+        if self.key.is_empty() {
+            self.key = postcard::to_allocvec(inputs)
+                .map_err(|e| Error::failed(format!("the plan's inputs: {e}")))?;
         }
-        T::write(self.plan.as_ref().expect("made above"), v, t);
+        let mut memo = self.memo.lock().unwrap_or_else(|p| p.into_inner());
+        memo.keep_only(&self.key, T::VARIABLES);
+        if memo.read(v, t) {
+            return Ok(());
+        }
+        if memo.plan.is_none() {
+            memo.plan = Some(T::plan(inputs)?);
+        }
+        T::write(memo.plan.as_ref().expect("made above"), v, t);
+        memo.keep(v, t);
         Ok(())
     }
 }
@@ -64,11 +149,16 @@ impl<T: SourceTable> Model for SourceFmu<T> {
         T::VARIABLES
     }
 
+    fn after_reset(&self) -> Self {
+        SourceFmu {
+            memo: self.memo.clone(),
+            ..SourceFmu::default()
+        }
+    }
+
     fn initialize(&mut self, v: &mut Values, t: f64, _: &mut Logger) -> Result {
-        *self = SourceFmu {
-            inputs: Some(T::read(v)?),
-            plan: None,
-        };
+        self.inputs = Some(T::read(v)?);
+        self.key.clear();
         self.write_outputs(v, t)
     }
 

@@ -79,6 +79,12 @@ pub trait Model: Clone + Default + Serialize + DeserializeOwned + 'static {
     /// The variable table; row `i` has value reference `i`.
     fn variables() -> &'static [Variable];
 
+    /// The model a reset leaves: as instantiated (the default). A model may carry over what is
+    /// no part of its state, such as a memo of a pure function of its parameters.
+    fn after_reset(&self) -> Self {
+        Self::default()
+    }
+
     /// `fmi*ExitInitializationMode`: validate the parameters, set up, write the outputs at the
     /// start time `t`. Called on a copy to answer `fmi*Get*` in initialization mode.
     fn initialize(&mut self, v: &mut Values, t: f64, log: &mut Logger) -> Result;

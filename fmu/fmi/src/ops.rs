@@ -122,7 +122,9 @@ pub fn exit_initialization_mode<M: Model>(inst: &mut Instance<M>) -> Result {
 
 /// Back to the state right after instantiation, every start value again.
 pub fn reset<M: Model>(inst: &mut Instance<M>) -> Result {
+    let model = inst.core.model.after_reset();
     inst.core = Core::new(inst.core.interface);
+    inst.core.model = model;
     Ok(())
 }
 

@@ -102,3 +102,37 @@ fn an_unknown_platform_code_is_refused() {
 fn refuses_model_exchange() {
     mobman_testkit::conformance::refuses_model_exchange(&Fmu::load("mobman_trajectory"));
 }
+
+/// Every real output over `steps` steps of 10 ms after initializing with `reals`.
+fn outputs(i: &mobman_testkit::Instance<'_>, reals: &[(&str, f64)], steps: usize) -> Vec<f64> {
+    i.initialize(reals);
+    let mut all = i.all_reals();
+    for k in 0..steps {
+        assert_eq!(i.do_step(k as f64 * 0.01, 0.01), fmi2OK);
+        all.extend(i.all_reals());
+    }
+    all
+}
+
+/// An instance keeps what it computed across resets (a study's runs sample the same plan again
+/// and again): a run after a reset gives exactly what a fresh instance gives, with the same
+/// parameters or with others, and the memo never answers for parameters it was not made for.
+#[test]
+fn a_reset_instance_answers_as_a_fresh_one_whatever_the_parameters() {
+    let fmu = Fmu::load("mobman_trajectory");
+    let reset = |i: &mobman_testkit::Instance<'_>| {
+        assert_eq!(unsafe { (fmu.api.reset)(i.c) }, fmi2OK);
+    };
+    let moved = [("crack_amplitude", -0.03), ("motion_time", 5.0)];
+    let fresh = |reals: &[(&str, f64)]| outputs(&fmu.instantiate("fresh"), reals, 300);
+    let (paper, other) = (fresh(&[]), fresh(&moved));
+    assert_ne!(paper, other);
+    let i = fmu.instantiate("reused");
+    assert_eq!(outputs(&i, &[], 300), paper);
+    reset(&i);
+    assert_eq!(outputs(&i, &[], 300), paper, "the same parameters again");
+    reset(&i);
+    assert_eq!(outputs(&i, &moved, 300), other, "other parameters after a reset");
+    reset(&i);
+    assert_eq!(outputs(&i, &[], 300), paper, "and back");
+}
