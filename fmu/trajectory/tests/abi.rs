@@ -132,7 +132,11 @@ fn a_reset_instance_answers_as_a_fresh_one_whatever_the_parameters() {
     reset(&i);
     assert_eq!(outputs(&i, &[], 300), paper, "the same parameters again");
     reset(&i);
-    assert_eq!(outputs(&i, &moved, 300), other, "other parameters after a reset");
+    assert_eq!(
+        outputs(&i, &moved, 300),
+        other,
+        "other parameters after a reset"
+    );
     reset(&i);
     assert_eq!(outputs(&i, &[], 300), paper, "and back");
 }
