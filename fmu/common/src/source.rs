@@ -31,8 +31,8 @@ pub trait SourceTable: Debug + Clone + Default + 'static {
     fn write(plan: &Self::Plan, v: &mut Values, t: f64);
 }
 
-/// How many points of outputs a memo keeps (16 s at 1 ms steps; about 3.4 MB for the
-/// trajectory's 26 outputs); later points are computed each time.
+/// How many points of outputs a memo keeps (16 s at 1 ms steps; about 3.5 MB for the
+/// trajectory's 27 outputs); later points are computed each time.
 const MEMO_POINTS: usize = 16384;
 
 /// What an instance computed for the inputs `key` (their serialized bytes): the plan, and the
