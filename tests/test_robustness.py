@@ -257,3 +257,21 @@ def test_the_shipped_baseline_s_worst_estimates_still_give_its_figures(platform)
         and broken["radius"] <= stored["rho"] + 1.000001 * settings["tolerance"]
     )
     assert figures_of(broken["errors"])[broken["criterion"]] > bound[broken["criterion"]]
+
+
+@pytest.mark.parametrize("platform", ["diff", "car"])
+def test_no_independent_point_of_the_full_box_beats_the_shipped_worst_case(platform):
+    # The check on the whole box (13 or 14 estimates), without its 2^13 or 2^14
+    # vertices in every CI run: 100 vertices and 100 interior points drawn here, run on two
+    # workers, stay at or below each worst value the shipped baseline's full study found.
+    stored = robustness.load_baseline(platform=platform)
+    names = parameter_names(platform=platform)
+    box = stored["settings"]["box"]
+    _, torques = exact_run(platform=platform)
+    options = {"step": 1e-3, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
+    points = _independent_points(names, box, seed=20261223)
+    tasks = [(f"full box {i}", p) for i, p in enumerate(points)]
+    records = run_tasks(tasks, nominal_parameters(platform=platform), options, jobs=2)
+    for name, f in stored["figures"].items():
+        found = max(records[label]["figures"][name] for label, _ in tasks)
+        assert found <= f["worst"], (name, found, f["worst"])
