@@ -68,7 +68,8 @@ def master_overhead(loop, steps):
 def fmu_share(repeat):
     """Milliseconds the same 8 s loop takes through the FMUs' C ABI with a Rust master
     (``fmu-loop`` of the repository's ``target/release``, or ``$MOBMAN_FMU_LOOP``): the FMUs'
-    share measured on its own; None where the tool is not built.
+    share measured on its own, ``(fresh instances, the same instances after a reset)``; None
+    where the tool is not built.
 
     Parameters
     ----------
@@ -77,7 +78,7 @@ def fmu_share(repeat):
 
     Returns
     -------
-    float or None
+    tuple of float or None
     """
     tool = (
         os.environ.get("MOBMAN_FMU_LOOP") or Path(__file__).resolve().parents[2] / "target/release/fmu-loop"
@@ -85,7 +86,8 @@ def fmu_share(repeat):
     if not Path(tool).exists():
         return None
     out = subprocess.run([str(tool), "--repeat", str(repeat)], capture_output=True, text=True, check=True)
-    return float(out.stdout.split(":")[1].split("ms")[0])
+    fresh, reset = out.stdout.splitlines()[:2]
+    return tuple(float(line.split(":")[1].split("ms")[0]) for line in (fresh, reset))
 
 
 def bench(setup, repeat=5, fmi=2):
@@ -122,7 +124,8 @@ def bench(setup, repeat=5, fmi=2):
         "end_to_end": min(totals),
         "python_loop": min(loops),
         "master_alone": min(masters),
-        "fmus_alone": inside / 1e3 if inside is not None else None,
+        "fmus_alone": inside[0] / 1e3 if inside is not None else None,
+        "fmus_alone_after_reset": inside[1] / 1e3 if inside is not None else None,
         "compiled_loop": None,
         "sizes": format_sizes(sizes(setup.fmus, fmi)),
     }
@@ -165,6 +168,9 @@ def format_bench(f, fmi=2):
     if f["fmus_alone"] is not None:
         lines.append(
             f"    the FMUs alone (the same calls from a Rust master):   {f['fmus_alone'] * 1e3:8.1f} ms"
+        )
+        lines.append(
+            f"    the FMUs alone after a reset (a study's next run):    {f['fmus_alone_after_reset'] * 1e3:8.1f} ms"
         )
     elif f["platform"] == "car":
         lines.append("    the FMUs alone: measured on the differential drive (--platform diff)")

@@ -30,6 +30,8 @@ pub trait Importer: Sized {
     fn vr(&self, name: &str) -> u32;
     /// An instance through initialization from its defaults.
     fn start(&self, name: &str) -> Self::Instance<'_>;
+    /// The instance reset and initialized from its defaults again (a study's next run).
+    fn restart(i: &Self::Instance<'_>);
     /// Reads `out.len()` reals of `vrs`; whether the status was OK.
     fn get(i: &Self::Instance<'_>, vrs: &[u32], out: &mut [f64]) -> bool;
     fn set(i: &Self::Instance<'_>, vrs: &[u32], values: &[f64]) -> bool;
@@ -52,6 +54,11 @@ impl Importer for Fmu {
         let i = self.instantiate(name);
         i.initialize(&[]);
         i
+    }
+    fn restart(i: &Instance<'_>) {
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { (i.fmu.api.reset)(i.c) }, fmi2OK, "fmi2Reset");
+        i.initialize(&[]);
     }
     fn get(i: &Instance<'_>, vrs: &[u32], out: &mut [f64]) -> bool {
         assert_eq!(vrs.len(), out.len());
@@ -87,6 +94,11 @@ impl Importer for Fmu3 {
         let i = self.instantiate(name);
         i.initialize(&[]);
         i
+    }
+    fn restart(i: &Instance3<'_>) {
+        // SAFETY: a live instance.
+        assert_eq!(unsafe { (i.fmu.api.reset)(i.c) }, fmi3OK, "fmi3Reset");
+        i.initialize(&[]);
     }
     fn get(i: &Instance3<'_>, vrs: &[u32], out: &mut [f64]) -> bool {
         let (n, m) = (vrs.len(), out.len());
@@ -130,12 +142,28 @@ fn vrs<F: Importer, S: AsRef<str>>(fmu: &F, names: &[S]) -> Vec<u32> {
 impl<F: Importer> Loop<F> {
     /// Runs `steps` steps of `h` from the FMUs' defaults (spec §2); `on_point` sees every
     /// communication point, both ends included. Panics on any non-OK status.
-    pub fn run(&self, h: f64, steps: usize, mut on_point: impl FnMut(Point)) {
-        let (t, c, p) = (
+    pub fn run(&self, h: f64, steps: usize, on_point: impl FnMut(Point)) {
+        self.run_on(&self.start(), h, steps, on_point);
+    }
+
+    /// The trajectory, controller and plant instances, initialized from their defaults.
+    pub fn start(&self) -> [F::Instance<'_>; 3] {
+        [
             self.trajectory.start("trajectory"),
             self.controller.start("controller"),
             self.plant.start("plant"),
-        );
+        ]
+    }
+
+    /// [`Loop::run`] on instances of [`Loop::start`] (reset and initialized again for another
+    /// run with [`Importer::restart`], as a study's runs are).
+    pub fn run_on(
+        &self,
+        [t, c, p]: &[F::Instance<'_>; 3],
+        h: f64,
+        steps: usize,
+        mut on_point: impl FnMut(Point),
+    ) {
         // Wiring by shared names (spec §3).
         let c_in = self.controller.names("input");
         let wired = |fmu: &F| -> Vec<String> {
@@ -166,19 +194,19 @@ impl<F: Importer> Loop<F> {
         let (mut tau, mut e) = ([0.0; 4], [0.0; 4]);
         for k in 0..=steps {
             let time = k as f64 * h;
-            let ok = F::get(&p, &p_out, &mut meas)
-                && F::get(&t, &t_out, &mut reference)
-                && F::set(&c, &c_meas, &meas)
-                && F::set(&c, &c_ref, &reference)
-                && F::get(&c, &c_tau, &mut tau)
-                && F::get(&c, &c_e, &mut e)
-                && F::set(&p, &p_tau, &tau);
+            let ok = F::get(p, &p_out, &mut meas)
+                && F::get(t, &t_out, &mut reference)
+                && F::set(c, &c_meas, &meas)
+                && F::set(c, &c_ref, &reference)
+                && F::get(c, &c_tau, &mut tau)
+                && F::get(c, &c_e, &mut e)
+                && F::set(p, &p_tau, &tau);
             assert!(ok, "a value call at t = {time} was refused");
             on_point(Point { e, tau });
             if k == steps {
                 break;
             }
-            for i in [&t, &c, &p] {
+            for i in [t, c, p] {
                 F::step(i, time, h).unwrap_or_else(|m| panic!("step at t = {time}: {m}"));
             }
         }
