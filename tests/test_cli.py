@@ -98,11 +98,12 @@ def test_bench_measures_both_shares_on_their_own():
     assert r.returncode == 0, r.stderr
     assert "runs/min" not in r.stdout
     ms = {}
+    keys = ("stepping loop", "the master alone", "the FMUs alone after a reset", "the FMUs alone")
     for line in r.stdout.splitlines():
-        for key in ("stepping loop", "the master alone", "the FMUs alone"):
-            if line.strip().startswith(key):
-                ms[key] = float(line.split(":")[1].split("ms")[0])
-    assert set(ms) == {"stepping loop", "the master alone", "the FMUs alone"}, r.stdout
+        key = next((k for k in keys if line.strip().startswith(k)), None)
+        if key is not None:
+            ms[key] = float(line.split(":")[1].split("ms")[0])
+    assert set(ms) == set(keys), r.stdout
     assert all(0.0 < v < 10_000 for v in ms.values()), ms
 
 
