@@ -8,6 +8,7 @@ import numpy as np
 
 from mobman import figures
 from mobman._docstrings import STOP_AND_OUT, parameters
+from mobman.outcome import Outcome
 from mobman.runs import geometry
 
 #: The trajectory's ``platform`` parameter of each platform.
@@ -87,8 +88,6 @@ def command(setup, stop, out):
     -------
     mobman.outcome.Outcome
     """
-    from mobman.outcome import Outcome
-
     doc, made = plan_report(setup, stop, out)
     lines = [f"plan, {setup.platform} platform, 0 to {stop:g} s every {setup.step:g} s:"]
     lines += [f"  {key:<28}{value}" for key, value in doc.items() if key != "platform"]

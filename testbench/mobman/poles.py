@@ -26,6 +26,7 @@ import numpy as np
 
 from mobman._docstrings import PARAM_ERROR, SETUP, parameters
 from mobman.fmu import find_fmus, read_description
+from mobman.outcome import Outcome
 
 #: The report the formatting functions take.
 REPORT = """\
@@ -454,7 +455,6 @@ def command(setup, method, param_error, out):
 
     from mobman import figures
     from mobman.linearize import exact_report, exact_report_json, format_exact_report
-    from mobman.outcome import Outcome
 
     done = Outcome({"param_error": bool(param_error), "platform": setup.platform}, "")
     texts = []

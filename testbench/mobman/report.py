@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from mobman._docstrings import parameters
+from mobman.outcome import Outcome
 from mobman.poles import design_response, pair_gap, stable
 
 #: The two runs the checks judge.
@@ -461,7 +462,6 @@ def command(setup, out, stop=8.0, jobs=2, robustness=None):
     """
     import json
 
-    from mobman.outcome import Outcome
     from mobman.progress import Stages
 
     files = robustness or [f for f in ROBUSTNESS_FILES if Path(f).exists()]

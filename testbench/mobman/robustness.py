@@ -35,6 +35,7 @@ import numpy as np
 
 from mobman._docstrings import FMUS, PLATFORM, STUDY_RESULT, parameters
 from mobman.fmu import find_fmus
+from mobman.outcome import Outcome
 from mobman.scenario import parameter_error_set, parameter_names
 from mobman.sensitivity import BASELINE, band, exact_run, nominal_parameters
 from mobman.studies import FIGURES, hold, local_runner, read_output, release, run_tasks
@@ -958,8 +959,6 @@ def command(platform, out, given, check=False, update_baseline=False, baseline=N
     -------
     mobman.outcome.Outcome
     """
-    from mobman.outcome import Outcome
-
     stored = load_baseline(baseline, platform) if check else None
     chosen = settings(given, stored and stored["settings"])
     result = study(platform, **chosen, **run, step=step)

@@ -20,6 +20,7 @@ from mobman import figures
 from mobman._docstrings import PARAM_ERROR, SETUP, STOP_AND_OUT, parameters
 from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
+from mobman.outcome import Outcome
 from mobman.scenario import paper_relative_errors, parameter_error_set
 from mobman.studies import summarize
 
@@ -414,8 +415,6 @@ def scenario(setup, param_error, stop, out):
     -------
     mobman.outcome.Outcome
     """
-    from mobman.outcome import Outcome
-
     line, made, result = run_case(setup, param_error, stop, out)
     doc = {
         "case": "param_error" if param_error else "exact",
@@ -437,8 +436,6 @@ def demo(setup, stop, out):
     mobman.outcome.Outcome
         Its figures empty: the runs' files are listed in its text.
     """
-    from mobman.outcome import Outcome
-
     rows, made = [], []
     for param_error in (False, True):
         line, files, _ = run_case(setup, param_error, stop, out)
@@ -464,8 +461,6 @@ def animate(setup, param_error, stop, out, fps=10):
     -------
     mobman.outcome.Outcome
     """
-    from mobman.outcome import Outcome
-
     result = setup.loop(param_error).run(stop)
     name = "param_error" if param_error else "exact"
     return Outcome({}, "", [animation(setup, result, out, name, fps=fps)])

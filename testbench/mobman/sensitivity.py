@@ -23,6 +23,7 @@ import numpy as np
 from mobman._docstrings import FMUS, PLATFORM, parameters
 from mobman.fmu import find_fmus, read_description
 from mobman.master import ClosedLoop
+from mobman.outcome import Outcome
 from mobman.scenario import paper_relative_errors, parameter_names
 from mobman.studies import figures, run_tasks, summarize
 
@@ -579,7 +580,6 @@ def command(method, out, samples=None, seed=1, check=False, update_baseline=Fals
     mobman.outcome.Outcome
     """
     from mobman import global_sensitivity as gs
-    from mobman.outcome import Outcome
 
     platform = run.get("platform", "diff")
     prefix = "car_" if platform == "car" else ""

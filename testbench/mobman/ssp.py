@@ -33,6 +33,7 @@ from xml.sax.saxutils import quoteattr
 from mobman._docstrings import FMUS, PLATFORM, SSP, parameters
 from mobman.fmu import FmuInstance, find_fmus, read_description
 from mobman.master import ROLES, ClosedLoop, connections
+from mobman.outcome import Outcome
 from mobman.scenario import paper_relative_errors, parameter_error_set, plant_start_names
 
 #: One case of the package: the model descriptions and the values it binds.
@@ -371,8 +372,6 @@ def command(out=None, fmus=None, platform="diff"):
     -------
     mobman.outcome.Outcome
     """
-    from mobman.outcome import Outcome
-
     name = "mobman_car_closed_loop.ssp" if platform == "car" else "mobman_closed_loop.ssp"
     path = write_ssp(out or Path("dist") / name, fmus=fmus, platform=platform)
     problems = validate(path)
