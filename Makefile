@@ -131,12 +131,12 @@ wheel: ssp venv
 ## Regenerate the drawing of the frames and angles and the icon every .fmu carries
 ## (fmu/common/assets/frames.svg, model.png; then commit them).
 drawings: venv
-	$(VENV)/bin/python -m mobman.drawing --out fmu/common/assets
+	$(VENV)/bin/python -m mobman.present.drawing --out fmu/common/assets
 
 ## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
-## computed independently of the Rust code by mobman.reference (then commit them).
+## computed independently of the Rust code by mobman.scenario.reference (then commit them).
 references: venv
-	$(VENV)/bin/python -m mobman.reference --xml modelDescription --out fmu
+	$(VENV)/bin/python -m mobman.scenario.reference --xml modelDescription --out fmu
 
 ## The Python environment: the test-bench (editable) with its test tools.
 venv: $(VENV)/.installed

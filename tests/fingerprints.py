@@ -17,10 +17,9 @@ from pathlib import Path
 import numpy as np
 
 from mobman import ClosedLoop, parameter_error_set
-from mobman.fmu import find_fmus
-from mobman.linearize import Linearizer
-from mobman.scenario import paper_relative_errors
-from mobman.sensitivity import nominal_parameters
+from mobman.analysis.linearize import Linearizer
+from mobman.fmi.description import find_fmus
+from mobman.scenario.facts import nominal_parameters, paper_relative_errors
 
 STORED = Path(__file__).resolve().parent / "data" / "fingerprints.json"
 #: The points of the exact run where the Model Exchange plants are evaluated (s).

@@ -10,9 +10,10 @@ import pytest
 from bench_helpers import CAR_STATE, Plant
 
 from mobman import ClosedLoop, FmuError
-from mobman.fmu import read_description
-from mobman.poles import design_response, look_ahead, pair_gap, pole_report, stable
-from mobman.scenario import paper_relative_errors
+from mobman.analysis.design import design_response
+from mobman.analysis.poles import pair_gap, pole_report, stable
+from mobman.fmi.description import read_description
+from mobman.scenario.facts import look_ahead, paper_relative_errors
 
 
 def car_nominal(paths):

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mobman.poles import design_response
+from mobman.analysis.design import design_response
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
@@ -111,7 +111,7 @@ def test_ssp_command_writes_a_valid_package(tmp_path):
     out = tmp_path / "loop.ssp"
     r = run("ssp", "--out", str(out))
     assert r.returncode == 0 and "schema check: passed" in r.stdout, r.stdout + r.stderr
-    from mobman.ssp import validate
+    from mobman.scenario.ssp import validate
 
     assert validate(out) == []
 
@@ -258,7 +258,7 @@ def test_output_folders_are_made_and_checked_before_the_work(tmp_path):
 def test_a_baseline_of_ones_own_round_trips_and_the_packaged_one_stays(tmp_path):
     import json
 
-    from mobman.sensitivity import BASELINE
+    from mobman.studies.sensitivity.baseline import BASELINE
 
     shipped = BASELINE.read_bytes()
     mine = tmp_path / "mine.json"
@@ -300,7 +300,7 @@ def test_plan_runs_the_planner_alone_for_either_platform(platform, tmp_path):
     # singularity, and the car-like plan turns the fork through the cusp (|gamma| -> 90 deg).
     from fmpy import read_model_description
 
-    from mobman.fmu import find_fmus
+    from mobman.fmi.description import find_fmus
 
     r = run("plan", "--platform", platform, "--out", str(tmp_path), "--json", str(tmp_path / "plan.json"))
     assert r.returncode == 0, r.stderr
@@ -407,10 +407,11 @@ def test_the_car_demo_and_animation(tmp_path):
 def test_a_command_is_a_library_call_the_command_line_only_prints(tmp_path, capsys):
     # Issue 21: `mobman plan` and `mobman ssp` are `planning.command` and `ssp.command`, whose
     # Outcome holds what the command line prints and writes.
-    from mobman import cli, planning, ssp
-    from mobman.fmu import find_fmus
-    from mobman.outcome import Outcome
-    from mobman.runs import Setup
+    from mobman import cli
+    from mobman.core.outcome import Outcome
+    from mobman.fmi.description import find_fmus
+    from mobman.scenario import planning, ssp
+    from mobman.scenario.runs import Setup
 
     done = planning.command(Setup(None, "diff", 0.01), 1.0, tmp_path / "plan")
     assert isinstance(done, Outcome) and not done.failed

@@ -5,8 +5,8 @@ import pytest
 from bench_helpers import STATE, Plant
 
 from mobman import ClosedLoop, FmuError, parameter_error_set
-from mobman.poles import design_response
-from mobman.sensitivity import nominal_parameters
+from mobman.analysis.design import design_response
+from mobman.scenario.facts import nominal_parameters
 
 
 @pytest.fixture(scope="module")
@@ -109,7 +109,7 @@ def test_fmu_warnings_reach_the_result_with_their_time():
     t, fmu, message = warnings[0]
     assert (t, fmu, message.level) == (0.0, "controller", "Warning")
     assert "singularity" in message.text and "det_J_a" in message.text
-    from mobman.runs import report_messages
+    from mobman.scenario.runs import report_messages
 
     class Sink(list):
         def write(self, text):
@@ -163,7 +163,7 @@ def test_step_independence_of_the_plant():
 
 
 def test_a_failing_fmu_raises_naming_it_and_frees_the_instances(monkeypatch):
-    from mobman import fmu as fmu_module
+    from mobman.fmi import instance as fmu_module
 
     freed = []
     original = fmu_module.FmuInstance.free

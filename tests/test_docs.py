@@ -87,10 +87,11 @@ def _public_functions():
     import importlib
     import inspect
 
-    for path in sorted((ROOT / "testbench" / "mobman").glob("*.py")):
+    package = ROOT / "testbench"
+    for path in sorted((package / "mobman").rglob("*.py")):
         if path.stem.startswith("_"):
             continue
-        module = importlib.import_module(f"mobman.{path.stem}")
+        module = importlib.import_module(".".join(path.relative_to(package).with_suffix("").parts))
         owned = [(n, f) for n, f in vars(module).items() if getattr(f, "__module__", None) == module.__name__]
         for name, obj in owned:
             if name.startswith("_"):
@@ -106,7 +107,7 @@ def _public_functions():
                 f = getattr(member, "__func__", member)
                 args = [p for p in inspect.signature(f).parameters.values() if p.name not in ("self", "cls")]
                 if args:
-                    yield path.stem, qualified, f, args
+                    yield module.__name__, qualified, f, args
 
 
 def test_every_public_function_of_the_testbench_documents_its_parameters():
@@ -130,7 +131,7 @@ def test_every_public_function_of_the_testbench_documents_its_parameters():
 
 
 def test_shared_parameter_descriptions_join_the_functions_own():
-    from mobman._docstrings import parameters
+    from mobman.core.docstrings import parameters
 
     @parameters("b : int\n    Second.\n")
     def f(a, b):
@@ -160,7 +161,7 @@ def test_shared_parameter_descriptions_join_the_functions_own():
 
 
 def test_shared_parameter_descriptions_take_the_signatures_place():
-    from mobman._docstrings import parameters
+    from mobman.core.docstrings import parameters
 
     @parameters("p : dict\n    A plan.\n")
     def h(p, i, *rest):

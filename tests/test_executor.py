@@ -6,11 +6,10 @@ where the Python loop does, naming the same FMU, call and time."""
 import numpy as np
 import pytest
 
-from mobman.executor import library_path
-from mobman.fmu import FmuError
-from mobman.master import ClosedLoop
-from mobman.scenario import parameter_error_set
-from mobman.sensitivity import nominal_parameters
+from mobman.fmi.executor import library_path
+from mobman.fmi.instance import FmuError
+from mobman.scenario.facts import nominal_parameters, parameter_error_set
+from mobman.scenario.master import ClosedLoop
 
 
 @pytest.fixture(scope="module", autouse=True)

@@ -14,8 +14,8 @@ from bench_helpers import fmpy_slave
 from fmpy import simulate_fmu
 
 from conftest import DIST, DIST3
-from mobman.engines import run_ecos
-from mobman.master import ClosedLoop
+from mobman.scenario.engines import run_ecos
+from mobman.scenario.master import ClosedLoop
 
 
 def bits(a):
@@ -24,8 +24,7 @@ def bits(a):
 
 @pytest.mark.parametrize("case", ["exact", "param_error"])
 def test_closed_loop_through_fmi3_is_the_fmi2_run_bit_for_bit(case):
-    from mobman.scenario import parameter_error_set
-    from mobman.sensitivity import nominal_parameters
+    from mobman.scenario.facts import nominal_parameters, parameter_error_set
 
     params = {"controller": parameter_error_set(nominal_parameters(None))} if case == "param_error" else None
     r2 = ClosedLoop(parameters=params).run(8.0)

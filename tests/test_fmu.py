@@ -1,10 +1,10 @@
 """The test-bench's one FMI status choke point (issue 21): every call of ``FmuInstance``, raw
-or through fmpy, comes down to :func:`mobman.fmu.result`."""
+or through fmpy, comes down to :func:`mobman.fmi.instance.result`."""
 
 import pytest
 
 from conftest import DIST, DIST3
-from mobman.fmu import FmuError, FmuInstance, result
+from mobman.fmi.instance import FmuError, FmuInstance, result
 
 
 def test_ok_and_warning_pass_and_the_rest_raise_with_what_was_logged():

@@ -47,9 +47,9 @@ def test_fmpy_validation_reports_nothing(fmu_path):
 
 def test_default_experiment_matches_the_shipped_reference(fmu_path):
     # Issue 14: each FMU's default experiment, run by fmpy, against the reference result it
-    # ships (documentation/<id>_ref.csv), which mobman.reference computes independently of the
+    # ships (documentation/<id>_ref.csv), which mobman.scenario.reference computes independently of the
     # Rust code (closed forms of spec §2, forward kinematics, Eq. 12).
-    from mobman.reference import OUTPUT_INTERVAL
+    from mobman.scenario.reference import OUTPUT_INTERVAL
 
     result = simulate_fmu(str(fmu_path), output_interval=OUTPUT_INTERVAL)
     assert_matches_the_shipped_reference(fmu_path, {n: result[n] for n in result.dtype.names})
@@ -62,7 +62,7 @@ def test_default_experiment_matches_the_shipped_reference(fmu_path):
 )
 def test_model_exchange_matches_the_shipped_reference(fmu_id, edition):
     # The plants' Model Exchange interface in fmpy (its CVode) on the default experiment.
-    from mobman.reference import OUTPUT_INTERVAL
+    from mobman.scenario.reference import OUTPUT_INTERVAL
 
     fmu_path = (DIST if edition == 2 else DIST / "fmi3") / f"{fmu_id}.fmu"
     result = simulate_fmu(str(fmu_path), fmi_type="ModelExchange", output_interval=OUTPUT_INTERVAL)
@@ -70,11 +70,11 @@ def test_model_exchange_matches_the_shipped_reference(fmu_id, edition):
 
 
 def test_shipped_reference_is_the_independent_computation(fmu_path):
-    # The file in the .fmu is what mobman.reference computes now (regenerate with
+    # The file in the .fmu is what mobman.scenario.reference computes now (regenerate with
     # `make references`): no hand edits, no stale reference. Bit for bit, because the
     # computation uses only IEEE arithmetic and correctly rounded functions, whatever the CPU
     # (issue 20; the next test shows it).
-    from mobman.reference import reference
+    from mobman.scenario.reference import reference
 
     t_ref, ref = shipped_reference(fmu_path)
     t, columns = reference(fmu_path)
@@ -95,7 +95,7 @@ def test_the_reference_does_not_depend_on_the_cpus_vector_units(tmp_path):
     out = {}
     for label, env in (("all", {}), ("baseline", {"NPY_DISABLE_CPU_FEATURES": " ".join(found)})):
         run = subprocess.run(
-            [sys.executable, "-m", "mobman.reference", "--out", str(tmp_path / label)],
+            [sys.executable, "-m", "mobman.scenario.reference", "--out", str(tmp_path / label)],
             cwd=DIST.parent,
             env={**os.environ, **env},
             capture_output=True,
@@ -186,10 +186,10 @@ def test_documentation_is_rendered_and_self_contained(fmu_path):
 
 def test_drawing_and_icon(fmu_path, tmp_path):
     # Issue 8: each .fmu carries the drawing of the frames and angles and an icon (FMI 2.0:
-    # model.png; FMI 3.0: terminalsAndIcons/icon.png too); they are what mobman.drawing makes.
+    # model.png; FMI 3.0: terminalsAndIcons/icon.png too); they are what mobman.present.drawing makes.
     from PIL import Image
 
-    from mobman import drawing
+    from mobman.present import drawing
 
     with zipfile.ZipFile(fmu_path) as z:
         svg = z.read("documentation/frames.svg").decode()
@@ -211,7 +211,7 @@ def test_drawing_and_icon(fmu_path, tmp_path):
 def test_the_readme_quotes_the_shipped_sizes():
     # Issue 20: the sizes the README gives are what `make fmus` ships (and `mobman bench` prints).
     from conftest import ROOT
-    from mobman.artifacts import format_sizes, sizes
+    from mobman.fmi.artifacts import format_sizes, sizes
 
     text = " ".join((ROOT / "README.md").read_text().split())
     for edition, kinds in ((2, 3), (3, 4)):

@@ -1,4 +1,4 @@
-"""Issue 13: exact linearizations from the FMUs' directional derivatives (mobman.linearize),
+"""Issue 13: exact linearizations from the FMUs' directional derivatives (mobman.analysis.linearize),
 against the paper's design and the physics of the constraint."""
 
 import control
@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 from mobman import parameter_error_set
-from mobman.linearize import Linearizer, designed_rest_polynomial, rest_poles
-from mobman.poles import default_gains
-from mobman.sensitivity import nominal_parameters
+from mobman.analysis.design import default_gains
+from mobman.analysis.linearize import Linearizer
+from mobman.analysis.transition import designed_rest_polynomial, rest_poles
+from mobman.scenario.facts import nominal_parameters
 
 
 @pytest.fixture(scope="module")
@@ -95,7 +96,7 @@ def test_along_the_motion_the_transition_matrix_is_the_designed_one(lin, motion,
     # double pole itself splits by ~1e-4, as a double root does under 1e-7 perturbations).
     import scipy.linalg
 
-    from mobman.linearize import axis_poles, transition
+    from mobman.analysis.transition import axis_poles, transition
 
     k_p, k_v = default_gains()
     delta = 0.1
@@ -112,8 +113,8 @@ def test_under_the_1_ms_hold_the_pairs_are_python_controls_c2d_prediction(lin, m
     # of the designed loop (python-control c2d: -6.358, -5.696): the pair's mean to 0.1 %,
     # each pole to 3 % (measured: means within 2e-3 of -6.027, poles -6.30 ... -6.51 and
     # -5.57 ... -5.74).
-    from mobman.linearize import axis_poles, transition
-    from mobman.poles import sampled_design
+    from mobman.analysis.design import sampled_design
+    from mobman.analysis.transition import axis_poles, transition
 
     k_p, k_v = default_gains()
     want = np.sort(sampled_design(k_p, k_v, 1e-3).real)
@@ -178,7 +179,7 @@ def test_along_the_car_motion_the_transition_matrix_is_the_designed_one(car_lin,
     # exp(A_design 0.1), each axis' pair with its mean at -6.
     import scipy.linalg
 
-    from mobman.linearize import axis_poles, transition
+    from mobman.analysis.transition import axis_poles, transition
 
     k_p, k_v = default_gains()
     phi_z = transition(car_lin, _state(car_lin, car_motion, t0), t0, delta=0.1)

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from mobman import ClosedLoop, parameter_error_set
-from mobman.poles import design, pair_gap, pole_gap, pole_report, sampled_design, stable
-from mobman.sensitivity import nominal_parameters
+from mobman.analysis.design import design, sampled_design
+from mobman.analysis.poles import pair_gap, pole_gap, pole_report, stable
+from mobman.scenario.facts import nominal_parameters
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow

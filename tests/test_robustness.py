@@ -9,13 +9,19 @@ import numpy as np
 import pytest
 from junitparser import JUnitXml
 
-from mobman import robustness
+from mobman.analysis.transition import frozen_time
 from mobman.cli import main
-from mobman.linearize import frozen_time
-from mobman.master import ClosedLoop
-from mobman.scenario import paper_relative_errors, parameter_error_set, parameter_names
-from mobman.sensitivity import exact_run, nominal_parameters
-from mobman.studies import FIGURES, run_tasks, summarize
+from mobman.scenario.facts import (
+    nominal_parameters,
+    paper_relative_errors,
+    parameter_error_set,
+    parameter_names,
+)
+from mobman.scenario.master import ClosedLoop
+from mobman.scenario.result import FIGURES, summarize
+from mobman.studies import robustness
+from mobman.studies.cluster import run_tasks
+from mobman.studies.runner import exact_run
 
 pytestmark = pytest.mark.slow
 
@@ -186,7 +192,7 @@ def test_robustness_check_refuses_other_settings_than_the_baseline_s(tmp_path, c
 
 
 def test_sensitivity_check_writes_junit_and_a_moved_band_fails_its_case(tmp_path):
-    from mobman.sensitivity import BASELINE
+    from mobman.studies.sensitivity.baseline import BASELINE
 
     junit = tmp_path / "sensitivity.xml"
     assert main(["sensitivity", "--check", "--out", str(tmp_path), "--junit", str(junit)]) == 0

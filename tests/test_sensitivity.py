@@ -4,8 +4,9 @@ import copy
 
 import pytest
 
-from mobman.scenario import parameter_names
-from mobman.sensitivity import LEVELS, compare, load_baseline, study
+from mobman.scenario.facts import parameter_names
+from mobman.studies.sensitivity.baseline import compare, load_baseline
+from mobman.studies.sensitivity.study import LEVELS, study
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow

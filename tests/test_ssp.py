@@ -9,10 +9,9 @@ from fmpy import read_model_description
 
 from conftest import DIST
 from mobman import ClosedLoop, parameter_error_set
-from mobman.engines import read_ssd, run_ecos, run_libcosim
-from mobman.scenario import initial_offset, plant_start_names
-from mobman.sensitivity import nominal_parameters
-from mobman.ssp import SETS, SSDS, validate
+from mobman.scenario.engines import read_ssd, run_ecos, run_libcosim
+from mobman.scenario.facts import initial_offset, nominal_parameters, plant_start_names
+from mobman.scenario.ssp import SETS, SSDS, validate
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
@@ -109,7 +108,7 @@ def test_structure_wires_outputs_to_inputs_by_name(ssp, case):
 def spec_values():
     """What each case must bind, computed here: spec §2's plant start (q_d(0) from the
     trajectory FMU plus the offset), the truth for the controller, or its 3-5 % estimates."""
-    from mobman.fmu import FmuInstance
+    from mobman.fmi.instance import FmuInstance
 
     traj = FmuInstance(DIST / "mobman_trajectory.fmu", "trajectory")
     try:
@@ -227,8 +226,8 @@ def car_ssp():
 
 @pytest.mark.parametrize("case", SETS)
 def test_car_package_binds_the_car_plan_start_and_estimates(car_ssp, case):
-    from mobman.fmu import find_fmus
-    from mobman.scenario import paper_relative_errors
+    from mobman.fmi.description import find_fmus
+    from mobman.scenario.facts import paper_relative_errors
 
     assert validate(car_ssp) == []
     names = set(zipfile.ZipFile(car_ssp).namelist())
@@ -251,8 +250,8 @@ def test_car_package_binds_the_car_plan_start_and_estimates(car_ssp, case):
 
 @pytest.fixture(scope="module")
 def car_runs(car_ssp):
-    from mobman.fmu import find_fmus
-    from mobman.scenario import paper_relative_errors
+    from mobman.fmi.description import find_fmus
+    from mobman.scenario.facts import paper_relative_errors
 
     paths = find_fmus(platform="car")
     truth = nominal_parameters(paths, "car")

@@ -14,9 +14,10 @@ import numpy as np
 import psutil
 import pytest
 
-from mobman import global_sensitivity, sensitivity, studies
-from mobman.master import ClosedLoop
-from mobman.scenario import paper_relative_errors, parameter_error_set, parameter_names
+from mobman import studies
+from mobman.scenario.facts import paper_relative_errors, parameter_error_set, parameter_names
+from mobman.scenario.master import ClosedLoop
+from mobman.studies import global_sensitivity, sensitivity
 
 DASK = Path(sys.executable).parent / "dask"
 STOP = 2.0
@@ -222,8 +223,8 @@ def test_a_cluster_of_separate_processes_gives_the_serial_records(setup, serial,
     assert len(workers) == 2 and not any(w.endswith(f":{psutil.Process().pid}") for w in workers)
     # Issue 22: the bench's study on an existing cluster (the line `mobman bench --scheduler`
     # adds), on the same workers.
-    from mobman import scaling
-    from mobman.runs import Setup
+    from mobman.scenario.runs import Setup
+    from mobman.studies import scaling
 
     (study,) = scaling.throughput(Setup(), runs=4, jobs=(), scheduler=address)
     assert (study["where"], study["workers"], study["runs"]) == (address, 2, 4)
@@ -234,7 +235,7 @@ def test_a_cluster_of_separate_processes_gives_the_serial_records(setup, serial,
 def test_a_robustness_search_on_an_existing_cluster_equals_the_serial_one(cluster):
     # Issue 23: a search asks for a few runs at a time; on an existing cluster it keeps one
     # client for all of them (studies.hold) and closes it at the end (studies.release).
-    from mobman import robustness
+    from mobman.studies import robustness
 
     address, _ = cluster
     kw = {"varying": ("m_0", "r"), "samples": 4, "seed": 2, "with_margin": False, "progress": None}
@@ -307,7 +308,7 @@ def test_second_order_sobol_indices_come_from_the_larger_design_and_keep_the_ran
 
 @pytest.mark.slow
 def test_the_morris_baseline_check_passes_and_catches_a_changed_index(tmp_path):
-    from mobman.sensitivity import BASELINE
+    from mobman.studies.sensitivity.baseline import BASELINE
 
     mobman = str(Path(sys.executable).parent / "mobman")
 

@@ -73,7 +73,9 @@ def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
     assert "exact" in demo.stdout and "param_error" in demo.stdout
     assert (work / "out" / "fig7_wheel_torques.png").stat().st_size > 10_000
     # The FMUs came from the wheel, not from this checkout.
-    where = installed("python", "-c", "from mobman.fmu import fmu_dir; print(fmu_dir())").stdout.strip()
+    where = installed(
+        "python", "-c", "from mobman.fmi.description import fmu_dir; print(fmu_dir())"
+    ).stdout.strip()
     assert str(ROOT) not in where and where.endswith("mobman/fmus")
     # Issue 15: the FMI 3.0 editions travel in the wheel too.
     installed("mobman", "run", "--fmi", "3", "--stop", "1", "--out", "out3")

@@ -4,6 +4,7 @@ Every command reads the .fmu files of dist/ (or --fmus DIR), runs the paper's sc
 study of it through fmpy, and writes what it made under out/<command>/ (or --out DIR).
 `mobman <command> --help` lists a command's options; a bad argument gets one line and exit
 status 2.
+
 """
 
 import argparse
@@ -13,8 +14,8 @@ import sys
 import zipfile
 from pathlib import Path
 
-from mobman.fmu import FmuError
-from mobman.runs import Setup
+from mobman.fmi.instance import FmuError
+from mobman.scenario.runs import Setup
 
 
 def _setup(args):
@@ -27,26 +28,26 @@ def _wrote(*paths):
 
 
 def _cmd_run(args):
-    from mobman.runs import scenario
+    from mobman.scenario.runs import scenario
 
     return _show(scenario(_setup(args), args.param_error, args.stop, args.out), args)
 
 
 def _cmd_demo(args):
     """The paper's scenario with exact parameters and with the 3-5 % errors: one table."""
-    from mobman.runs import demo
+    from mobman.scenario.runs import demo
 
     return _show(demo(_setup(args), args.stop, args.out), args)
 
 
 def _cmd_poles(args):
-    from mobman import poles
+    from mobman.analysis import poles
 
     return _show(poles.command(_setup(args), args.method, args.param_error, args.out), args)
 
 
 def _cmd_sensitivity(args):
-    from mobman import sensitivity
+    from mobman.studies import sensitivity
 
     run = {"jobs": args.jobs, "step": args.step, "fmus": args.fmus, "scheduler": args.scheduler}
     run |= {"output": args.output, "platform": args.platform, "progress": sys.stderr}
@@ -57,7 +58,7 @@ def _cmd_sensitivity(args):
 
 
 def _cmd_robustness(args):
-    from mobman import robustness
+    from mobman.studies import robustness
 
     given = {"box": args.box, "samples": args.samples, "seed": args.seed, "max_error": args.max_error}
     given |= {"end_error": args.end_error, "tolerance": args.tolerance, "varying": args.vary}
@@ -70,7 +71,7 @@ def _cmd_robustness(args):
 
 
 def _show(done, args):
-    """Prints a command's :class:`mobman.outcome.Outcome` and writes its files; its exit
+    """Prints a command's :class:`mobman.core.outcome.Outcome` and writes its files; its exit
     status."""
     if done.text:
         print(done.text)
@@ -84,7 +85,7 @@ def _show(done, args):
     if done.check is not None:
         print("\n".join(done.check))
         if args.junit:
-            from mobman import junit
+            from mobman.present import junit
 
             junit.write(args.junit, done.suite, done.cases)
             _wrote(args.junit)
@@ -94,8 +95,8 @@ def _show(done, args):
 def _cmd_bench(args):
     """The paper scenario end to end, and its two shares, each measured on its own; the
     stepping loop by the Python master and by the compiled executor of the same schedule."""
-    from mobman.bench import bench, format_bench
-    from mobman.scaling import format_throughput, throughput
+    from mobman.studies.bench import bench, format_bench
+    from mobman.studies.scaling import format_throughput, throughput
 
     setup = _setup(args)
     print(format_bench(bench(setup, args.repeat, args.fmi), args.fmi))
@@ -114,20 +115,20 @@ def _cmd_report(args):
 
 def _cmd_animate(args):
     """The paper's scenario (exact, or with --param-error) as a GIF of the simulated robot."""
-    from mobman.runs import animate
+    from mobman.scenario.runs import animate
 
     return _show(animate(_setup(args), args.param_error, args.stop, args.out, args.fps), args)
 
 
 def _cmd_plan(args):
     """The planner alone (the trajectory FMU) for either platform: CSV, paths and snapshots."""
-    from mobman.planning import command
+    from mobman.scenario.planning import command
 
     return _show(command(_setup(args), args.stop, args.out), args)
 
 
 def _cmd_ssp(args):
-    from mobman import ssp
+    from mobman.scenario import ssp
 
     return _show(ssp.command(args.out, args.fmus, args.platform), args)
 
@@ -157,7 +158,7 @@ def _names(text):
 
 def _setting(text):
     """``--set fmu.name=value``: ``(fmu, name, value)``."""
-    from mobman.master import ROLES
+    from mobman.scenario.master import ROLES
 
     target, sep, value = text.partition("=")
     role, dot, name = target.partition(".")
@@ -184,6 +185,8 @@ def _option(*flags, **kw):
 
 
 _FLAG = {"action": "store_true"}
+
+
 #: The options every command takes, before or after its name, with their defaults.
 _COMMON = (
     (_option("--fmus", help="directory of the .fmu files (default: $MOBMAN_FMUS, else dist/)"), None),
@@ -227,10 +230,20 @@ def _common(defaults):
 
 
 _PARAM_ERROR = _option("--param-error", **_FLAG, help="the controller's estimates off by spec §2's 3-5 %%")
+
+
 _STOP = _option("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
+
+
 _OUT = _option("--out", help="output directory (default: out/COMMAND; made if missing)")
+
+
 _JSON = _option("--json", metavar="FILE", help="also write the figures as JSON to FILE")
+
+
 _SCHEDULER = _option("--scheduler", metavar="ADDRESS", help="an existing dask cluster, e.g. tcp://host:8786")
+
+
 _METHODS = ("regression", "oat", "monte-carlo", "sobol", "morris")
 
 
@@ -255,7 +268,11 @@ _NO_SETTINGS = {
     "robustness": "a study sets the controller's estimates of each run itself",
     "ssp": "the package wires the FMUs with their own defaults",
 }
+
+
 _JUNIT = _option("--junit", metavar="FILE", help="with --check: the checks as JUnit XML for CI servers")
+
+
 #: Each command: its function, its help and its options.
 _COMMANDS = {
     "run": (_cmd_run, "the paper's scenario: results and figures", [_PARAM_ERROR, _OUT, _STOP, _JSON]),
@@ -398,8 +415,8 @@ def _outputs(args):
 
 def _check(args):
     """Checks of the arguments that need several of them: one clear line, no traceback."""
-    from mobman.fmu import check_settings, edition_dir
-    from mobman.runs import writable_folders
+    from mobman.fmi.description import check_settings, edition_dir
+    from mobman.scenario.runs import writable_folders
 
     args.fmus = str(edition_dir(args.fmus, args.fmi))
     check_settings(args.settings, args.fmus, args.fmi, args.platform)

@@ -5,6 +5,7 @@ spec §8.
 
 Images are embedded (data URIs), so the page can be mailed or archived alone; a script on the
 page counts the images that loaded (a test opens it in headless Chromium and reads the count).
+
 """
 
 import base64
@@ -13,15 +14,16 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman._docstrings import parameters
-from mobman.outcome import Outcome
-from mobman.poles import design_response, pair_gap, stable
+from mobman.analysis.design import PLATFORM_AXES, design_response
+from mobman.analysis.poles import pair_gap, stable
+from mobman.core.docstrings import parameters
+from mobman.core.outcome import Outcome
 
 #: The two runs the checks judge.
 RUNS = """\
-exact : mobman.master.Result
+exact : mobman.scenario.result.Result
     The run with exact estimates.
-with_errors : mobman.master.Result
+with_errors : mobman.scenario.result.Result
     The run with the 3-5 % set.
 """
 
@@ -81,7 +83,7 @@ def pole_checks(exact_report, error_report, figures, prefix=""):
     Parameters
     ----------
     exact_report, error_report : dict
-        :func:`mobman.poles.pole_report` of both runs.
+        :func:`mobman.analysis.poles.pole_report` of both runs.
     figures : dict
         The images by name.
     prefix : str
@@ -187,7 +189,7 @@ def exact_pole_checks(rest_gap, along, prefix=""):
     rest_gap : float
         The largest relative gap of the characteristic polynomial at rest.
     along : list of dict
-        The axis pairs along the motion (:func:`mobman.linearize.axis_poles`).
+        The axis pairs along the motion (:func:`mobman.analysis.transition.axis_poles`).
     prefix : str
 
     Returns
@@ -223,6 +225,7 @@ _STYLE = (
     "table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #ddd;text-align:left}"
     ".passed{color:#17752b;font-weight:bold}.failed{color:#b00020;font-weight:bold}"
 )
+
 
 # Counts the images that loaded (naturalWidth > 0) once the page is loaded.
 _SCRIPT = (
@@ -280,7 +283,7 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage, robustness=()):
 
     Parameters
     ----------
-    setup : mobman.runs.Setup
+    setup : mobman.scenario.runs.Setup
         The FMUs, step and settings (both platforms are run).
     out : path-like
         The folder of the page and its figures.
@@ -291,7 +294,7 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage, robustness=()):
     stage : callable
         ``stage(what)`` is called as each stage starts (progress).
     robustness : sequence of dict
-        Robustness studies to show (:func:`mobman.robustness.study` results, as their JSON
+        Robustness studies to show (:func:`mobman.studies.robustness.study.study` results, as their JSON
         files give them back); none: the page says how to make them.
 
     Returns
@@ -300,8 +303,10 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage, robustness=()):
         ``(page, checks, tables)``: the page's path, its :class:`Check` list, and the summary
         tables of both platforms (text).
     """
-    from mobman import figures, poles, sensitivity
-    from mobman.runs import animation, run_case, summary_header
+    from mobman.analysis import poles
+    from mobman.present import figures
+    from mobman.scenario.runs import animation, run_case, summary_header
+    from mobman.studies import sensitivity
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -316,7 +321,9 @@ def build(setup, out, stop=8.0, jobs=2, stage=_no_stage, robustness=()):
     table = "\n".join([summary_header("diff"), *rows])
     stage("the animation and the error and constraint figures")
     gif = animation(setup, exact, out)
-    error_fig = figures.fig_error_vs_design(exact, out / "error_vs_design.png")
+    error_fig = figures.fig_error_vs_design(
+        exact, out / "error_vs_design.png", PLATFORM_AXES["diff"], design_response
+    )
     residual_fig = figures.fig_constraint(exact, with_errors, out / "constraint_residual.png")
     reports, pole_figs = {}, []
     for param_error in (False, True):
@@ -364,7 +371,7 @@ def _robustness_part(setup, studies, out, stage):
     """The robustness studies' checks and sections: the worst case against the specification,
     the worst-case trajectories beside the paper's set and the Monte Carlo envelope, the margin
     and the frozen-time eigenvalues."""
-    from mobman import robustness
+    from mobman.studies import robustness
 
     if not studies:
         how = (
@@ -397,9 +404,11 @@ def _case(param_error):
 
 def _car_part(setup, out, stop, stage):
     """The car-like loop's part of the page (spec §8): its checks, sections and table."""
-    from mobman import figures, poles
-    from mobman.linearize import axis_poles, exact_report
-    from mobman.runs import animation, run_case, summary_header
+    from mobman.analysis import poles
+    from mobman.analysis.exact import exact_report
+    from mobman.analysis.transition import axis_poles
+    from mobman.present import figures
+    from mobman.scenario.runs import animation, run_case, summary_header
 
     rows, made, results, reports, pole_figs = [], [], {}, {}, []
     for case in (False, True):
@@ -415,7 +424,9 @@ def _car_part(setup, out, stop, stage):
             figures.pole_zero(reports[case], out / f"{name}.png", f"Car-like loop: error poles, {what}")
         )
     stage("the car-like loop's figures and animation")
-    error_fig = figures.fig_error_vs_design(results[False], out / "car_error_vs_design.png")
+    error_fig = figures.fig_error_vs_design(
+        results[False], out / "car_error_vs_design.png", PLATFORM_AXES["car"], design_response
+    )
     gif = animation(setup, results[False], out)
     stage("the car-like loop's exact linearization")
     linear = exact_report(setup.fmus, "car")
@@ -458,11 +469,11 @@ def command(setup, out, stop=8.0, jobs=2, robustness=None):
 
     Returns
     -------
-    mobman.outcome.Outcome
+    mobman.core.outcome.Outcome
     """
     import json
 
-    from mobman.progress import Stages
+    from mobman.present.progress import Stages
 
     files = robustness or [f for f in ROBUSTNESS_FILES if Path(f).exists()]
     studies = [json.loads(Path(f).read_text()) for f in files]

@@ -70,7 +70,7 @@ pub fn documentation<M: Model>(readme: &str, platforms: &str, edition: Edition) 
 }
 
 /// The drawing of the frames and angles (`documentation/frames.svg`) and the icon an FMU
-/// carries, written by `make drawings` (`mobman.drawing`) and checked in.
+/// carries, written by `make drawings` (`mobman.present.drawing`) and checked in.
 #[derive(Debug, Clone, Copy)]
 pub struct Drawing {
     pub frames_svg: &'static str,
@@ -91,7 +91,7 @@ pub const CAR_LIKE: Drawing = Drawing {
 
 /// What an FMU crate ships besides its library: its readme (the documentation page) and the
 /// reference result of its default experiment (`documentation/<id>_ref.csv`, computed
-/// independently by `mobman.reference`).
+/// independently by `mobman.scenario.reference`).
 pub struct Docs {
     pub readme: &'static str,
     pub reference_csv: &'static str,
