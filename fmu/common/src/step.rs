@@ -21,7 +21,7 @@ pub fn max_step(v: &Values, vr: impl Into<u32>) -> Result<f64, Error> {
 /// torques and why the rates diverge.
 pub fn step_error(e: DynamicsError, what: &str, h: f64, tau: &[f64]) -> Error {
     match e {
-        DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep(_) => {
+        DynamicsError::TooManySubsteps { .. } | DynamicsError::BadMaxStep { .. } => {
             Error::new(Kind::TooMuchWork, e.to_string())
         }
         _ => Error::failed(format!(

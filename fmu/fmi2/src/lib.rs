@@ -6,9 +6,11 @@
 pub mod api;
 pub mod state;
 pub mod sys;
+pub mod token;
 pub mod xml;
 
-pub use xml::{guid, model_description};
+pub use token::guid;
+pub use xml::model_description;
 
 #[doc(hidden)]
 pub use mobman_fmi as core;

@@ -59,7 +59,7 @@ mobman_fmi::edition! {
     rules ["FMI 2.0 Co-Simulation, section 4.2.4", "FMI 2.0 Model Exchange, section 3.2.3"],
     states "Instantiated|InitializationMode|StepComplete|StepFailed|Terminated|Error|Fatal|EventMode|ContinuousTimeMode",
     args ["fmuGUID", "vr", "value", "x", "nx", "ni"],
-    time_has_vr false, token crate::xml::guid,
+    time_has_vr false, token crate::token::guid,
     co_simulation_only [
         SetRealInputDerivatives, GetRealOutputDerivatives, DoStep, CancelStep, GetStatus,
         GetRealStatus, GetIntegerStatus, GetBooleanStatus, GetStringStatus

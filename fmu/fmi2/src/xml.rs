@@ -1,15 +1,11 @@
 //! The FMI 2.0 dialect of `modelDescription.xml` and the GUID, generated from the variable
 //! table (with the core's shared pieces: units and their types, categories, dependencies).
 
+use crate::token::guid;
 use mobman_fmi::variables::{Causality, Variable};
 use mobman_fmi::xml::{self as x, empty, end, start, W};
 use mobman_fmi::Edition;
 use mobman_fmi::Model;
-
-/// The GUID: a name-based UUID (v5) of the interface, so it changes whenever the interface does.
-pub fn guid<M: Model>() -> String {
-    x::uuid_of(&x::interface_text::<M>())
-}
 
 /// FMI 2.0 names a known by its 1-based index in `ModelVariables` (row `vr` is index `vr + 1`).
 fn index(vr: u32) -> u32 {

@@ -16,11 +16,6 @@ use mobman_fmi::variables::{Causality, Deps};
 use mobman_fmi::{ops, Edition, Error, Kind, Model, Result};
 use std::path::PathBuf;
 
-/// The value reference of the independent variable `time`: the row after the table.
-pub fn time_vr<M: Model>() -> u32 {
-    M::variables().len() as u32
-}
-
 /// The core's guard, answering in `fmi3Status`. Only called from the exported functions, with
 /// the importer's pointer (whose validity the standard promises; the guard checks its tag).
 pub(crate) fn entry<M: Model>(

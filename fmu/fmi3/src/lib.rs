@@ -7,9 +7,11 @@
 pub mod api;
 pub mod state;
 pub mod sys;
+pub mod token;
 pub mod xml;
 
-pub use xml::{instantiation_token, model_description};
+pub use token::{instantiation_token, time_vr};
+pub use xml::model_description;
 
 #[doc(hidden)]
 pub use mobman_fmi as core;

@@ -99,7 +99,7 @@ mobman_fmi::edition! {
     rules ["FMI 3.0 Co-Simulation, section 4.2", "FMI 3.0 Model Exchange, section 3.2"],
     states "Instantiated|Initialization Mode|Step Mode|Step Discarded|Terminated|Error|Fatal|Event Mode|Continuous-Time Mode",
     args ["instantiationToken", "valueReferences", "values", "continuousStates", "nContinuousStates", "nEventIndicators"],
-    time_has_vr true, token crate::xml::instantiation_token,
+    time_has_vr true, token crate::token::instantiation_token,
     co_simulation_only [
         EnterStepMode, GetOutputDerivatives, DoStep, EvaluateDiscreteStates
     ],

@@ -3,21 +3,11 @@
 //! `Int32` elements, the independent variable `time`, `<ModelStructure>` naming value
 //! references.
 
-use crate::api::time_vr;
+use crate::token::{instantiation_token, time_vr};
 use mobman_fmi::variables::{Causality, Variable};
 use mobman_fmi::xml::{self as x, empty, end, start, W};
 use mobman_fmi::Edition;
 use mobman_fmi::Model;
-
-/// The instantiation token: a name-based UUID (v5) of the 3.0 interface (the table and the
-/// time variable), so it differs from the 2.0 edition's GUID and changes with the interface.
-pub fn instantiation_token<M: Model>() -> String {
-    x::uuid_of(&format!(
-        "fmi3\n{}time;{};independent;continuous;Float64;;;;s;\n",
-        x::interface_text::<M>(),
-        time_vr::<M>()
-    ))
-}
 
 /// A `Float64` or `Int32` variable: the same attributes as FMI 2.0's two elements, on one; a
 /// derivative names its state by value reference.

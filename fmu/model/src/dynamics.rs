@@ -226,9 +226,9 @@ pub enum DynamicsError {
         needed: f64,
         limit: usize,
     },
-    /// A substep bound outside `[MIN_MAX_STEP, inf)` or not finite.
-    #[error("max_step = {0} s is not a finite step >= {min} s", min = crate::integrator::MIN_MAX_STEP)]
-    BadMaxStep(f64),
+    /// A substep bound outside `[min, inf)` (the integrator's smallest bound) or not finite.
+    #[error("max_step = {max_step} s is not a finite step >= {min} s")]
+    BadMaxStep { max_step: f64, min: f64 },
 }
 
 /// Forward dynamics `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`), by Cholesky.

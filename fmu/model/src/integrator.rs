@@ -186,7 +186,10 @@ pub const MAX_SUBSTEPS: usize = 100_000;
 /// [`MAX_SUBSTEPS`] would be needed.
 pub fn substeps(h: f64, max_step: f64) -> Result<usize, DynamicsError> {
     if !(max_step.is_finite() && max_step >= MIN_MAX_STEP) {
-        return Err(DynamicsError::BadMaxStep(max_step));
+        return Err(DynamicsError::BadMaxStep {
+            max_step,
+            min: MIN_MAX_STEP,
+        });
     }
     let needed = ((h / max_step) * (1.0 - 1e-12)).ceil();
     // A NaN step fails this test too.

@@ -79,7 +79,7 @@ fn work_per_step_is_bounded() {
     assert_eq!(substeps(0.1, MIN_MAX_STEP).unwrap(), MAX_SUBSTEPS);
     for m in [5e-324, 1e-7, 0.0, -1.0, f64::NAN, f64::INFINITY] {
         assert!(
-            matches!(substeps(1e-3, m), Err(DynamicsError::BadMaxStep(_))),
+            matches!(substeps(1e-3, m), Err(DynamicsError::BadMaxStep { .. })),
             "max_step = {m}"
         );
     }

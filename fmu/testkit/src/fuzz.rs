@@ -98,16 +98,6 @@ fn allowed(call: &str, s: St) -> bool {
     row.as_bytes()[s as usize] == b'1'
 }
 
-/// How a serialized state is altered before it is given back.
-#[derive(Debug, Clone)]
-pub enum Mutation {
-    None,
-    FlipBit(usize),
-    Truncate(usize),
-    Append(u8),
-    Random(usize),
-}
-
 /// One FMI call with its arguments. Value references are taken modulo the table length plus
 /// three, so some are unknown; slots index a small pool of FMU states.
 #[derive(Debug, Clone)]
@@ -209,36 +199,6 @@ pub(crate) fn map_vr(vr: u32, n_vars: u32) -> u32 {
 
 pub(crate) fn vr() -> impl Strategy<Value = u32> {
     prop_oneof![9 => 0u32..64, 1 => any::<u32>()]
-}
-
-/// How a serialized state is altered, mostly not at all.
-pub(crate) fn mutation() -> impl Strategy<Value = Mutation> {
-    prop_oneof![
-        4 => Just(Mutation::None),
-        2 => (0usize..20_000).prop_map(Mutation::FlipBit),
-        1 => (0usize..2_000).prop_map(Mutation::Truncate),
-        1 => any::<u8>().prop_map(Mutation::Append),
-        1 => (0usize..2_000).prop_map(Mutation::Random),
-    ]
-}
-
-impl Mutation {
-    /// The altered bytes.
-    pub(crate) fn apply(&self, mut bytes: Vec<u8>) -> Vec<u8> {
-        let n = bytes.len().max(1);
-        match self {
-            Mutation::None => {}
-            Mutation::FlipBit(k) if !bytes.is_empty() => bytes[k / 8 % n] ^= 1 << (k % 8),
-            Mutation::FlipBit(_) => {}
-            Mutation::Truncate(k) => bytes.truncate(k % n),
-            Mutation::Append(b) => bytes.push(*b),
-            Mutation::Random(k) => {
-                let mut noise = crate::conformance::Noise(*k as u64 + 1);
-                bytes = noise.bytes(k % (2 * n));
-            }
-        }
-        bytes
-    }
 }
 
 fn op() -> impl Strategy<Value = Op> {

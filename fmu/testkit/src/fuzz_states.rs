@@ -4,7 +4,6 @@
 //! against its own reference ([`States::call`]).
 
 use crate::fmi3::Instance3;
-use crate::fuzz::{mutation, Mutation};
 use crate::Instance;
 use mobman_fmi2::sys::fmi2Status;
 use mobman_fmi3::sys::fmi3Status;
@@ -188,5 +187,45 @@ pub fn release_all<R: States>(run: &mut R) {
     let left: Vec<Slot<R::Snapshot>> = run.slots().iter_mut().filter_map(Option::take).collect();
     for mut s in left {
         run.release(&mut s.state);
+    }
+}
+
+/// How a serialized state is altered before it is given back.
+#[derive(Debug, Clone)]
+pub enum Mutation {
+    None,
+    FlipBit(usize),
+    Truncate(usize),
+    Append(u8),
+    Random(usize),
+}
+
+/// How a serialized state is altered, mostly not at all.
+pub(crate) fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        4 => Just(Mutation::None),
+        2 => (0usize..20_000).prop_map(Mutation::FlipBit),
+        1 => (0usize..2_000).prop_map(Mutation::Truncate),
+        1 => any::<u8>().prop_map(Mutation::Append),
+        1 => (0usize..2_000).prop_map(Mutation::Random),
+    ]
+}
+
+impl Mutation {
+    /// The altered bytes.
+    pub(crate) fn apply(&self, mut bytes: Vec<u8>) -> Vec<u8> {
+        let n = bytes.len().max(1);
+        match self {
+            Mutation::None => {}
+            Mutation::FlipBit(k) if !bytes.is_empty() => bytes[k / 8 % n] ^= 1 << (k % 8),
+            Mutation::FlipBit(_) => {}
+            Mutation::Truncate(k) => bytes.truncate(k % n),
+            Mutation::Append(b) => bytes.push(*b),
+            Mutation::Random(k) => {
+                let mut noise = crate::conformance::Noise(*k as u64 + 1);
+                bytes = noise.bytes(k % (2 * n));
+            }
+        }
+        bytes
     }
 }
