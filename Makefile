@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: all demo demo-fmus build fmus ssp model-descriptions drawings test lint cargo-test pytest valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: all demo demo-fmus build fmus ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -42,10 +42,13 @@ build:
 WIN := x86_64-pc-windows-gnu
 ARM := aarch64-unknown-linux-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
+## The libraries alone (`--no-default-features`: without the packager their `package-<id>`
+## binary needs), and with the Linux ones the compiled executor (`make wheel` ships it).
+SHIP_LIBS := --profile dist --lib --no-default-features $(FMU_PKGS)
 fmus: build windows-toolchain arm-toolchain
-	$(CARGO) build --profile dist --lib $(FMU_PKGS)
-	$(CARGO) build --profile dist --lib --target $(WIN) $(FMU_PKGS)
-	$(CARGO) build --profile dist --lib --target $(ARM) $(FMU_PKGS)
+	$(CARGO) build $(SHIP_LIBS) -p mobman-executor
+	$(CARGO) build $(SHIP_LIBS) --target $(WIN)
+	$(CARGO) build $(SHIP_LIBS) --target $(ARM)
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir target/dist \
 	  --win-lib-dir target/$(WIN)/dist --out dist || exit 1; \
 	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir target/dist \
@@ -75,12 +78,14 @@ arm-tools: arm-toolchain
 
 ## fmi-sim (crates.io, the rust-fmi project's FMI 2.0 and 3.0 simulator) for
 ## tests/test_importers.py, in target/tools; bindgen makes its FMI bindings and needs Debian's
-## libclang-dev. A debug build: it only drives the FMUs, and builds in half the time.
+## libclang-dev. A debug build without debug info: it only drives the FMUs, and builds in a
+## third of a release build's time.
 FMI_SIM_VERSION := 0.7.0
 importer-tools:
 	@target/tools/bin/fmi-sim --version 2>&1 | grep -q "fmi-sim $(FMI_SIM_VERSION)$$" || { \
 	  dpkg -s libclang-dev >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev); }; \
-	  $(CARGO) install fmi-sim --version $(FMI_SIM_VERSION) --locked --debug --root target/tools; }
+	  CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim --version $(FMI_SIM_VERSION) --locked --debug \
+	    --root target/tools; }
 
 ## The Windows test importer (fmu-platform.exe), the guard probe's DLL and the stand-in
 ## bcryptprimitives.dll that Wine 8.0 lacks, for tests/test_windows.py.
@@ -115,7 +120,7 @@ model-descriptions: build
 GLIBC_NEEDED = $(shell objdump -T target/dist/libmobman_*.so | grep -o 'GLIBC_2\.[0-9]*' | sort -uV | tail -1 | sed 's/GLIBC_2\./2_/')
 WHEEL_SRC := target/wheel/testbench
 wheel: ssp venv
-	$(CARGO) build --profile dist -p mobman-executor
+	$(CARGO) build --profile dist --lib -p mobman-executor
 	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
 	rm -rf $(WHEEL_SRC)/*.egg-info $(WHEEL_SRC)/build dist/mobman_testbench-*.whl
 	mkdir -p $(WHEEL_SRC)/mobman/fmus/fmi3
@@ -146,25 +151,44 @@ $(VENV)/.installed: testbench/pyproject.toml
 	$(VPY) -m pip install -q -e "testbench[test]"
 	touch $@
 
-## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind.
-test: lint cargo-test pytest valgrind
+## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Two
+## jobs at a time: the Python environment and fmi-sim's build (outside the workspace's build
+## directory) go on beside the workspace's builds, valgrind beside pytest.
+test:
+	$(MAKE) -j2 --output-sync=line lint cargo-test pytest valgrind
 
-lint: venv
+## What a contributor runs before every commit, on a tree built once: formatting, lints, the
+## Rust tests and the tests not marked slow.
+check:
+	$(MAKE) -j2 --output-sync=line lint cargo-test pytest-quick
+
+lint: lint-rust lint-python
+
+lint-rust:
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+
+## ruff, and the test-bench's layers (import-linter's contracts in testbench/pyproject.toml).
+lint-python: venv
 	$(VENV)/bin/ruff check tests testbench
 	$(VENV)/bin/ruff format --check tests testbench
+	cd testbench && ../$(VENV)/bin/lint-imports --no-cache
 
 # The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
 cargo-test: build
 	$(CARGO) test --workspace --release
 
+## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
+## fixtures).
+PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope
 pytest: ssp wine-tools arm-tools importer-tools wheel
-	cd tests && ../$(VPY) -m pytest -q .
+	$(PYTEST) .
+
+pytest-quick: ssp
+	$(PYTEST) -m "not slow" .
 
 ## The quick part of the checks: Rust tests and pytest without the tests marked slow.
-test-quick: cargo-test ssp
-	cd tests && ../$(VPY) -m pytest -q -m "not slow" .
+test-quick: cargo-test pytest-quick
 
 ## An instantiate / 1000 steps / terminate / free cycle of each FMU under memcheck.
 valgrind: build

@@ -1,50 +1,11 @@
 """The path ``mobman.sensitivity`` of earlier releases, kept for scripts: its functions now live in
-:mod:`mobman.studies.sensitivity`."""
+:mod:`mobman.studies.sensitivity`, :func:`~mobman.scenario.facts.nominal_parameters` in
+:mod:`mobman.scenario.facts` and :func:`~mobman.studies.runner.exact_run` in
+:mod:`mobman.studies.runner`."""
 
-from mobman.studies.sensitivity import (
-    BASELINE,
-    BASELINE_METHODS,
-    DEFAULT_SAMPLES,
-    DEFAULT_TOLERANCES,
-    LEVELS,
-    band,
-    baseline_study,
-    check_lines,
-    checks,
-    command,
-    compare,
-    distribution,
-    format_study,
-    junit_cases,
-    load_baseline,
-    part,
-    study,
-    tasks_monte_carlo,
-    tasks_one_at_a_time,
-    write_baseline,
-    write_global_baseline,
-)
+from mobman.scenario.facts import nominal_parameters
+from mobman.studies.runner import exact_run
+from mobman.studies.sensitivity import *  # noqa: F403
+from mobman.studies.sensitivity import __all__ as _moved
 
-__all__ = [
-    "BASELINE",
-    "BASELINE_METHODS",
-    "DEFAULT_SAMPLES",
-    "DEFAULT_TOLERANCES",
-    "LEVELS",
-    "band",
-    "baseline_study",
-    "check_lines",
-    "checks",
-    "command",
-    "compare",
-    "distribution",
-    "format_study",
-    "junit_cases",
-    "load_baseline",
-    "part",
-    "study",
-    "tasks_monte_carlo",
-    "tasks_one_at_a_time",
-    "write_baseline",
-    "write_global_baseline",
-]
+__all__ = [*_moved, "exact_run", "nominal_parameters"]
