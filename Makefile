@@ -155,12 +155,12 @@ $(VENV)/.installed: testbench/pyproject.toml
 ## jobs at a time: the Python environment and fmi-sim's build (outside the workspace's build
 ## directory) go on beside the workspace's builds, valgrind beside pytest.
 test:
-	$(MAKE) -j2 --output-sync=line lint cargo-test pytest valgrind
+	$(MAKE) -j2 lint cargo-test pytest valgrind
 
 ## What a contributor runs before every commit, on a tree built once: formatting, lints, the
 ## Rust tests and the tests not marked slow.
 check:
-	$(MAKE) -j2 --output-sync=line lint cargo-test pytest-quick
+	$(MAKE) -j2 lint cargo-test pytest-quick
 
 lint: lint-rust lint-python
 

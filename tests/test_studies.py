@@ -15,9 +15,16 @@ import psutil
 import pytest
 
 from mobman import studies
-from mobman.scenario.facts import paper_relative_errors, parameter_error_set, parameter_names
+from mobman.scenario.facts import (
+    nominal_parameters,
+    paper_relative_errors,
+    parameter_error_set,
+    parameter_names,
+)
 from mobman.scenario.master import ClosedLoop
+from mobman.studies import cluster as study_cluster
 from mobman.studies import global_sensitivity, sensitivity
+from mobman.studies.runner import exact_run
 
 DASK = Path(sys.executable).parent / "dask"
 STOP = 2.0
@@ -25,8 +32,8 @@ STOP = 2.0
 
 @pytest.fixture(scope="module")
 def setup():
-    nominal = sensitivity.nominal_parameters()
-    _, torques = sensitivity.exact_run()
+    nominal = nominal_parameters()
+    _, torques = exact_run()
     options = {"step": 1e-3, "stop_time": STOP, "reference_torques": torques[: round(STOP / 1e-3) + 1]}
     tasks = [("paper", paper_relative_errors(None)), *sensitivity.tasks_monte_carlo(5, 7)]
     return nominal, options, tasks
@@ -143,14 +150,14 @@ def test_studies_of_both_platforms_share_one_local_cluster():
     sent = []
     for _ in range(2):
         for platform in ("diff", "car"):
-            nominal = sensitivity.nominal_parameters(None, platform)
+            nominal = nominal_parameters(None, platform)
             tasks = sensitivity.tasks_monte_carlo(3, 1, None, platform)
             options = {"step": 1e-3, "stop_time": 0.2, "platform": platform}
             serial = studies.run_tasks(tasks, nominal, options)
             shared = studies.run_tasks(tasks, nominal, options, jobs=2)
             assert {r["status"] for r in shared.values()} == {"ok"}, [r.get("error") for r in shared.values()]
             assert _figures(shared) == _figures(serial)
-        sent.append(dict(studies._CLIENTS[2].sent))
+        sent.append(dict(study_cluster._CLIENTS[2].sent))
     # Each platform's bundle is among what the client sent, and the second round sent nothing.
     assert {studies.bundle(platform=p)["digest"] for p in ("diff", "car")} <= set(sent[0])
     assert sent[1] == sent[0]
@@ -160,7 +167,7 @@ def test_many_short_studies_in_a_row_on_one_cluster():
     # A search asks for a few runs at a time, hundreds of times, with the same context: each
     # study's scatter of it gave a future of the same content key, and dropping the last
     # study's future released the data the next study's tasks waited for ("lost dependencies").
-    nominal = sensitivity.nominal_parameters()
+    nominal = nominal_parameters()
     options = {"step": 1e-3, "stop_time": 0.01, "platform": "diff"}
     for i in range(60):
         tasks = [(f"t{i}", {"m_0": 0.001 * i})]
@@ -240,7 +247,7 @@ def test_a_robustness_search_on_an_existing_cluster_equals_the_serial_one(cluste
     address, _ = cluster
     kw = {"varying": ("m_0", "r"), "samples": 4, "seed": 2, "with_margin": False, "progress": None}
     remote = robustness.study(**kw, scheduler=address)
-    assert address not in studies._CLIENTS
+    assert address not in study_cluster._CLIENTS
     assert remote["figures"] == robustness.study(**kw)["figures"]
 
 

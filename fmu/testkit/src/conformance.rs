@@ -725,6 +725,23 @@ fn resealed(mut bytes: Vec<u8>) -> Vec<u8> {
 /// another FMU's state, an older format version and another interface's GUID are all refused
 /// with `fmi2Error` and a message (the instance then in Error until its own state is restored).
 pub fn serialized_states_are_checked(spec: &Spec) {
+    serialized_states_checked(spec, Flips::EveryBit);
+}
+
+/// Which single-bit corruptions of a serialized state a check tries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flips {
+    /// Every bit of the state, one at a time (the host's tests).
+    EveryBit,
+    /// One bit of every byte, the bit rotating with the byte's index: every byte of the format
+    /// is corrupted once, in an eighth of the time. For a platform's run under Wine or qemu
+    /// (twenty to fifty times slower than the host), where the question is whether that
+    /// platform's binary reads and checks the format as the host's does, not the format's design.
+    OnePerByte,
+}
+
+/// [`serialized_states_are_checked`] with a choice of the bit flips.
+pub fn serialized_states_checked(spec: &Spec, flips: Flips) {
     let fmu = Fmu::load(spec.id);
     let i = ready(&fmu, "format");
     run(&i, spec, 0, 0, 10);
@@ -757,7 +774,11 @@ pub fn serialized_states_are_checked(spec: &Spec) {
             "not a serialized state",
         );
     }
-    for bit in 0..good.len() * 8 {
+    let bits: Vec<usize> = match flips {
+        Flips::EveryBit => (0..good.len() * 8).collect(),
+        Flips::OnePerByte => (0..good.len()).map(|byte| 8 * byte + byte % 8).collect(),
+    };
+    for bit in bits {
         let mut b = good.clone();
         b[bit / 8] ^= 1 << (bit % 8);
         refused(&b, &format!("bit {bit} flipped"), "not a serialized state");

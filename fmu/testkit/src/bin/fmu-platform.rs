@@ -15,6 +15,7 @@
 //! `<out dir>/closed_loop_fmi2.csv` and `closed_loop_fmi3.csv` for comparison with the x86-64
 //! Linux run. Any failure panics: a non-zero exit code.
 
+use mobman_testkit::conformance::Flips;
 use mobman_testkit::fmi3::Fmu3;
 use mobman_testkit::master::{Importer, Loop};
 use mobman_testkit::{conformance, conformance3, fuzz, specs, Fmu, PLATFORM};
@@ -34,20 +35,37 @@ fn main() {
     std::env::set_var("MOBMAN_FMU3_DIR", &args[2]);
     for spec in specs::ALL {
         let start = Instant::now();
-        conformance::state_machine(&spec);
-        conformance::bad_input(&spec);
-        conformance::independent_instances(&spec);
-        conformance::instances_on_threads_and_a_thousand_at_once(&spec);
-        conformance::state_and_reset(&spec);
-        conformance::serialized_states_are_checked(&spec);
-        conformance::every_call_returns_in_bounded_time(&spec);
-        conformance::declared_ranges_are_enforced(&spec);
-        let c = fuzz::fuzz(spec.id, 300, 10).unwrap_or_else(|e| panic!("{e}"));
-        conformance3::state_machine(&spec);
-        conformance3::instantiation_and_bad_input(&spec);
-        conformance3::states_continue_bit_for_bit(&spec);
-        conformance3::interleaved_instances_equal_the_fmi2_edition(&spec);
-        conformance3::variable_dependencies_are_the_xml_ones(&spec);
+        // Each check's seconds, so that the line says where an emulator's time goes.
+        let mut times: Vec<(&str, f64)> = Vec::new();
+        macro_rules! timed {
+            ($check:expr) => {{
+                let t = Instant::now();
+                let out = $check;
+                times.push((stringify!($check), t.elapsed().as_secs_f64()));
+                out
+            }};
+        }
+        timed!(conformance::state_machine(&spec));
+        timed!(conformance::bad_input(&spec));
+        timed!(conformance::independent_instances(&spec));
+        timed!(conformance::instances_on_threads_and_a_thousand_at_once(
+            &spec
+        ));
+        timed!(conformance::state_and_reset(&spec));
+        timed!(conformance::serialized_states_checked(
+            &spec,
+            Flips::OnePerByte
+        ));
+        timed!(conformance::every_call_returns_in_bounded_time(&spec));
+        timed!(conformance::declared_ranges_are_enforced(&spec));
+        let c = timed!(fuzz::fuzz(spec.id, 300, 10).unwrap_or_else(|e| panic!("{e}")));
+        timed!(conformance3::state_machine(&spec));
+        timed!(conformance3::instantiation_and_bad_input(&spec));
+        timed!(conformance3::states_continue_bit_for_bit(&spec));
+        timed!(conformance3::interleaved_instances_equal_the_fmi2_edition(
+            &spec
+        ));
+        timed!(conformance3::variable_dependencies_are_the_xml_ones(&spec));
         let fmu = Fmu::load(spec.id);
         let states = fmu
             .variables
@@ -55,18 +73,29 @@ fn main() {
             .filter(|v| v.name.starts_with("der("))
             .count();
         let me = if states > 0 {
-            conformance::model_exchange_state_machine(&fmu, states);
-            conformance3::model_exchange_equals_the_fmi2_edition(&spec, states);
+            timed!(conformance::model_exchange_state_machine(&fmu, states));
+            timed!(conformance3::model_exchange_equals_the_fmi2_edition(
+                &spec, states
+            ));
             format!(", Model Exchange ({states} states)")
         } else {
-            conformance::refuses_model_exchange(&fmu);
+            timed!(conformance::refuses_model_exchange(&fmu));
             String::new()
         };
+        times.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let slowest: Vec<String> = times
+            .iter()
+            .take(3)
+            .map(|(check, secs)| {
+                format!("{} {secs:.1} s", check.split('(').next().unwrap_or(check))
+            })
+            .collect();
         println!(
-            "{}: conformance ok (FMI 2.0 and 3.0{me}), {} fuzzed calls ok ({:.1} s)",
+            "{}: conformance ok (FMI 2.0 and 3.0{me}), {} fuzzed calls ok ({:.1} s; slowest: {})",
             spec.id,
             c.calls,
-            start.elapsed().as_secs_f64()
+            start.elapsed().as_secs_f64(),
+            slowest.join(", ")
         );
     }
     let probe = Fmu::from_files(

@@ -26,7 +26,7 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
         Simulated seconds per frame.
     """
     platform = 2 if getattr(result, "platform", "diff") == "car" else 1
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import PillowWriter
 
     fig, ax = plt.subplots(figsize=(ANIMATION_PIXELS / ANIMATION_DPI,) * 2)
     h = result.time[1] - result.time[0]
@@ -48,7 +48,13 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
         ax.grid(True, alpha=0.3)
         ax.set_title(f"simulated robot, t = {result.time[k]:.1f} s", fontsize=10)
 
-    anim = FuncAnimation(fig, draw, frames=frames)
-    anim.save(path, writer=PillowWriter(fps=fps), dpi=ANIMATION_DPI)
+    # The writer takes each frame as FuncAnimation.save would hand it over, without the
+    # animation's own redraw of every frame before the writer renders it again (half the time,
+    # the same GIF to the byte).
+    writer = PillowWriter(fps=fps)
+    with writer.saving(fig, path, ANIMATION_DPI):
+        for k in frames:
+            draw(k)
+            writer.grab_frame()
     plt.close(fig)
     return path
