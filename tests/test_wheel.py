@@ -44,7 +44,9 @@ def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     pip = subprocess.run(
-        [str(venv / "bin" / "python"), "-m", "pip", "install", "-q", str(wheel)],
+        # --no-compile: the question is whether the wheel installs and runs, not pip's byte
+        # compilation of every dependency (SciPy, matplotlib, dask: half the install's time).
+        [str(venv / "bin" / "python"), "-m", "pip", "install", "-q", "--no-compile", str(wheel)],
         capture_output=True,
         text=True,
         check=False,
