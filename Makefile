@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: all demo demo-fmus build fmus ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -44,11 +44,17 @@ ARM := aarch64-unknown-linux-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
 ## The libraries alone (`--no-default-features`: without the packager their `package-<id>`
 ## binary needs), and with the Linux ones the compiled executor (`make wheel` ships it).
+## Each platform's build is a target of its own, so that `make -j2` runs two beside each other
+## (each ends in single-threaded link-time optimization) and starts them before the release
+## build has finished; the packaging needs the release build's packagers.
 SHIP_LIBS := --profile dist --lib --no-default-features $(FMU_PKGS)
-fmus: build windows-toolchain arm-toolchain
+fmus-linux:
 	$(CARGO) build $(SHIP_LIBS) -p mobman-executor
+fmus-win: windows-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(WIN)
+fmus-arm: arm-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(ARM)
+fmus: build fmus-linux fmus-win fmus-arm
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir target/dist \
 	  --win-lib-dir target/$(WIN)/dist --out dist || exit 1; \
 	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir target/dist \
