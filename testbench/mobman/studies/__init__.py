@@ -4,10 +4,8 @@ reused instances, in this process or on dask workers, every finished run appende
 as it arrives), and the studies made of them: sensitivity, global sensitivity, robustness, and
 how they scale. The machinery's public functions are re-exported here (``mobman.studies.run_tasks``).
 
-A *task* is ``(label, relative errors by parameter name)``: one run of the paper's scenario with
-the controller's estimates off by those errors. Every way of running tasks gives the same
-figures bit for bit, because a run depends only on its task: the instances are reset
-(``fmi2Reset``/``fmi3Reset``) and initialized anew for each one."""
+What a task is and why every way of running it gives the same figures bit for bit:
+:mod:`mobman.studies.runner`."""
 
 from mobman.scenario.result import FIGURES, settled_key, summarize
 from mobman.studies.cluster import close_clusters, figures, hold, local_cluster, release, run_tasks
