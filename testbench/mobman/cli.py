@@ -14,7 +14,7 @@ import sys
 import zipfile
 from pathlib import Path
 
-from mobman.fmi.instance import FmuError
+from mobman.fmi.status import FmuError
 from mobman.scenario.runs import Setup
 
 
@@ -415,10 +415,15 @@ def _outputs(args):
 
 def _check(args):
     """Checks of the arguments that need several of them: one clear line, no traceback."""
-    from mobman.fmi.description import check_settings, edition_dir
+    from mobman.core.memory import refuse_unless_room
+    from mobman.fmi.binary import check_loadable
+    from mobman.fmi.description import check_settings, edition_dir, find_fmus
+    from mobman.scenario.master import signals
     from mobman.scenario.runs import writable_folders
 
     args.fmus = str(edition_dir(args.fmus, args.fmi))
+    loop = find_fmus(args.fmus, args.fmi, args.platform)
+    check_loadable(loop)
     check_settings(args.settings, args.fmus, args.fmi, args.platform)
     writable_folders(_outputs(args))
     if args.settings and args.command in _NO_SETTINGS:
@@ -432,6 +437,8 @@ def _check(args):
         steps = stop / args.step
         if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
             raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, spec §2)")
+        # A run with errors is drawn beside the exact one: two results are held at once.
+        refuse_unless_room(stop, args.step, signals(loop), runs=2, option="--stop")
 
 
 def main(argv=None):

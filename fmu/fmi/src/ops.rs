@@ -63,14 +63,18 @@ pub fn setup_experiment<M: Model>(
     if !start_time.is_finite() {
         return Err(Error::new(
             Kind::BadTime,
-            format!("startTime = {start_time} is not finite"),
+            format!("startTime = {} is not finite", g(start_time)),
         ));
     }
     if let Some(stop) = stop_time {
         if !stop.is_finite() || stop < start_time {
             return Err(Error::new(
                 Kind::BadTime,
-                format!("stopTime = {stop} is not a finite time >= startTime = {start_time}"),
+                format!(
+                    "stopTime = {} is not a finite time >= startTime = {}",
+                    g(stop),
+                    g(start_time)
+                ),
             ));
         }
     }
@@ -369,7 +373,7 @@ pub fn do_step<M: Model>(inst: &mut Instance<M>, call: &str, t: f64, h: f64) -> 
         if t + h > stop + tolerance(stop) {
             return Err(Error::new(
                 Kind::BadTime,
-                format!("t + h = {} is beyond stopTime = {stop}", t + h),
+                format!("t + h = {} is beyond stopTime = {}", g(t + h), g(stop)),
             ));
         }
     }
@@ -643,7 +647,7 @@ pub fn set_time<M: Model>(inst: &mut Instance<M>, time: f64) -> Result {
     if !time.is_finite() {
         return Err(Error::new(
             Kind::BadTime,
-            format!("time = {time} is not finite"),
+            format!("time = {} is not finite", g(time)),
         ));
     }
     // Not refused past a defined stop time (as the standards' words on stopTime would ask):
@@ -795,4 +799,10 @@ pub unsafe fn deserialize_fmu_state<M: Model, C: Edition>(
     let data = unsafe { guard::slice(bytes, size, "serializedState")? };
     let core = serialize::from_bytes::<M>(data, &C::token::<M>())?;
     unsafe { store_state::<M, C>(s, core) }
+}
+
+/// `x` as messages print it: shortest round-trip digits, in exponent form when large or small
+/// (`1e308`, not 309 digits).
+fn g(x: f64) -> String {
+    ryu::Buffer::new().format(x).to_owned()
 }

@@ -201,7 +201,7 @@ pub const D_LOOK_DEFAULT: f64 = 0.1;
 pub enum CarControllerError {
     #[error("estimate: {0}")]
     Params(#[from] CarParamError),
-    #[error("parameter {field} = {value} is refused: {reason}")]
+    #[error("parameter {field} = {} is refused: {reason}", ryu::Buffer::new().format(*.value))]
     Setting {
         field: &'static str,
         value: f64,

@@ -73,7 +73,7 @@ impl Default for CarParams {
 pub enum CarParamError {
     #[error(transparent)]
     Base(#[from] crate::ParamError),
-    #[error("parameter {field} = {value} must be finite and > 0 ({why})")]
+    #[error("parameter {field} = {} must be finite and > 0 ({why})", ryu::Buffer::new().format(*.value))]
     NotPositive {
         field: &'static str,
         value: f64,

@@ -75,7 +75,7 @@ pub fn split_inputs<T: Real>(u: &[T; 27]) -> (Measurement<T>, Reference<T>) {
 pub enum ControllerError {
     #[error(transparent)]
     Params(#[from] ParamError),
-    #[error("controller setting {field} = {value} is out of range ({reason})")]
+    #[error("controller setting {field} = {} is out of range ({reason})", ryu::Buffer::new().format(*.value))]
     Setting {
         field: &'static str,
         value: f64,

@@ -227,7 +227,7 @@ pub enum DynamicsError {
         limit: usize,
     },
     /// A substep bound outside `[min, inf)` (the integrator's smallest bound) or not finite.
-    #[error("max_step = {max_step} s is not a finite step >= {min} s")]
+    #[error("max_step = {} s is not a finite step >= {} s", ryu::Buffer::new().format(*.max_step), ryu::Buffer::new().format(*.min))]
     BadMaxStep { max_step: f64, min: f64 },
 }
 

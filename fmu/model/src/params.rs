@@ -43,13 +43,13 @@ pub struct Params {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ParamError {
-    #[error("parameter {field} = {value} is not finite")]
+    #[error("parameter {field} = {} is not finite", ryu::Buffer::new().format(*.value))]
     NotFinite { field: &'static str, value: f64 },
-    #[error("parameter {field} = {value} must be > 0 (a mass, inertia, length or radius)")]
+    #[error("parameter {field} = {} must be > 0 (a mass, inertia, length or radius)", ryu::Buffer::new().format(*.value))]
     NotPositive { field: &'static str, value: f64 },
     #[error("parameter {field} = 0 makes J_a singular (the arm base on the wheel axle, Eq. 3)")]
     Singular { field: &'static str },
-    #[error("parameter {field} = {value} is outside its physical range [{min}, {max}]")]
+    #[error("parameter {field} = {} is outside its physical range [{}, {}]", ryu::Buffer::new().format(*.value), ryu::Buffer::new().format(*.min), ryu::Buffer::new().format(*.max))]
     OutOfRange {
         field: &'static str,
         value: f64,

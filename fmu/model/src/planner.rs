@@ -166,7 +166,7 @@ pub const L_RANGE: (f64, f64) = (crate::params::MIN_LENGTH, crate::params::MAX_L
 pub enum PlanError {
     #[error(transparent)]
     Params(#[from] ParamError),
-    #[error("scenario {field} = {value} {reason}")]
+    #[error("scenario {field} = {} {reason}", ryu::Buffer::new().format(*.value))]
     Scenario {
         field: &'static str,
         value: f64,

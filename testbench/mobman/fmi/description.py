@@ -4,6 +4,7 @@ values a user sets.
 """
 
 import os
+import re
 from pathlib import Path
 
 from fmpy import read_model_description
@@ -12,8 +13,10 @@ from mobman.core.docstrings import FMUS, PLATFORM, parameters
 
 
 def read_description(path):
-    """The model description of the ``.fmu`` (or XML) at ``path``; a file that is not one is a
-    ``ValueError`` naming it (not zipfile's or lxml's exception).
+    """The model description of the ``.fmu`` (or XML) at ``path``, read as fmpy reads it; a file
+    that is not one is a one-line ``ValueError`` naming the file and the part at fault: not a
+    zip archive, no ``modelDescription.xml``, XML that breaks (at which line and column), an FMI
+    version this test-bench does not run, or the first of the schema's objections.
 
     Parameters
     ----------
@@ -24,12 +27,52 @@ def read_description(path):
     -------
     fmpy.model_description.ModelDescription
     """
-    import zipfile
+    from fmpy.model_description import ValidationError
 
+    where, xml = _description_bytes(Path(path))
+    version = _declared_version(where, xml)
     try:
         return read_model_description(str(path))
+    except ValidationError as exc:
+        more = f" (and {len(exc.problems) - 1} more)" if len(exc.problems) > 1 else ""
+        first = exc.problems[0] if exc.problems else "no reason given"
+        raise ValueError(f"{where} breaks the FMI {version} schema: {first}{more}") from None
+
+
+_REBUILD = "rebuild it with `make fmus`"
+
+
+def _description_bytes(path):
+    """``(where, bytes)`` of the model description at ``path``: ``where`` names it in messages."""
+    import zipfile
+
+    if path.suffix.lower() != ".fmu" and path.is_file() and not zipfile.is_zipfile(path):
+        return str(path), path.read_bytes()
+    try:
+        with zipfile.ZipFile(path) as archive:
+            return f"{path}: modelDescription.xml", archive.read("modelDescription.xml")
     except (zipfile.BadZipFile, KeyError) as exc:
-        raise ValueError(f"{path} is not a valid .fmu ({exc}); rebuild it with `make fmus`") from exc
+        why = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        raise ValueError(f"{path} is not a valid .fmu ({why}); {_REBUILD}") from None
+
+
+def _declared_version(where, xml):
+    """The ``fmiVersion`` the XML declares, after checking that it parses and is one of 2.0, 3.x."""
+    from lxml import etree
+
+    try:
+        root = etree.fromstring(xml)
+    except etree.XMLSyntaxError as exc:
+        line, column = exc.position
+        why = re.sub(r", line \d+, column \d+$", "", exc.msg)  # lxml repeats the position
+        raise ValueError(f"{where} breaks at line {line}, column {column} ({why}); {_REBUILD}") from None
+    if root.tag != "fmiModelDescription":
+        raise ValueError(f"{where} is not an FMI model description (its root is <{root.tag}>)")
+    version = root.get("fmiVersion")
+    if version != "2.0" and not (version or "").startswith("3."):
+        declared = f'declares fmiVersion="{version}"' if version else "declares no fmiVersion"
+        raise ValueError(f"{where} {declared}: this test-bench runs FMI 2.0 and 3.0 FMUs")
+    return version
 
 
 #: Where a wheel carries the FMUs (`make wheel`), as package data.

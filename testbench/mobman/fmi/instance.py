@@ -21,10 +21,9 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
 from fmpy.logging import addLoggerProxy
 
+from mobman.fmi.binary import check_binary, member
 from mobman.fmi.description import read_description
-
-_STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
-
+from mobman.fmi.status import FmuError, Message, result
 
 # fmpy's native proxy formats the "%s" messages, but it keeps one Python logger for the whole
 # process; so there is one logger, and each instance's componentEnvironment routes its messages.
@@ -32,26 +31,6 @@ _ROUTES = {}
 
 
 _KEYS = itertools.count(1)
-
-
-class Message:
-    """One message an FMU logged: its status (0 OK ... 4 Fatal), category and text."""
-
-    __slots__ = ("category", "status", "text")
-
-    def __init__(self, status, category, text):
-        self.status, self.category, self.text = status, category, text
-
-    @property
-    def level(self):
-        """``"OK"``, ``"Warning"``, ``"Discard"``, ``"Error"``, ``"Fatal"`` or ``"Pending"``."""
-        return _STATUS[self.status] if 0 <= self.status < len(_STATUS) else str(self.status)
-
-    def __str__(self):
-        return f"[{self.level}|{self.category}] {self.text}"
-
-    def __repr__(self):
-        return f"Message({self})"
 
 
 def _route(env, _instance, status, category, message):
@@ -87,55 +66,13 @@ SYMBOLS = {
 }
 
 
-class FmuError(RuntimeError):
-    """An FMU call failed: which FMU, which call, at what time, and what the FMU logged."""
-
-    def __init__(self, fmu, call, time, status, messages):
-        self.fmu, self.call, self.time, self.status, self.messages = fmu, call, time, status, messages
-        logged = "; ".join(str(m) for m in messages) if messages else "(nothing logged)"
-        label = _STATUS[status] if 0 <= status < len(_STATUS) else f"status {status}"
-        super().__init__(f"{fmu}: {call} at t = {time:g} s returned {label}: {logged}")
-
-
-def result(status, fmu, call, time, messages):
-    """The one place an FMI status becomes a result: OK and Warning are returned (a warning's
-    message stays with the instance), anything worse raises :class:`FmuError` with ``messages()``,
-    the messages the FMU logged.
-
-    Parameters
-    ----------
-    status : int
-        The FMI status the call returned (0 OK ... 4 Fatal).
-    fmu : str
-        The instance's name, for the message.
-    call : str
-        The C function, for the message.
-    time : float
-        The simulation time of the call.
-    messages : callable
-        Returns the messages the FMU logged since the last call.
-
-    Returns
-    -------
-    int
-        ``status`` when it is OK or Warning.
-
-    Raises
-    ------
-    FmuError
-        For Discard, Error and Fatal.
-    """
-    if 0 <= status <= 1:
-        return status
-    raise FmuError(fmu, call, time, status, messages())
-
-
 class _Fmi2:
     """What the FMI 2.0 edition's calls look like through fmpy."""
 
     version = 2
     slave = FMU2Slave
     token = "guid"
+    instantiate_call = "fmi2Instantiate"
     symbols = SYMBOLS[2]
     set_integer = ("setInteger", "fmi2SetInteger")
     set_real = ("setReal", "fmi2SetReal")
@@ -152,7 +89,11 @@ class _Fmi2:
         callbacks.logger = _LOGGER
         callbacks.componentEnvironment = key
         addLoggerProxy(ctypes.byref(callbacks))
-        fmu.instantiate(callbacks=callbacks)
+        try:
+            fmu.instantiate(callbacks=callbacks)
+        finally:
+            if fmu.component is None:
+                _ROUTES.pop(key, None)
         return key, callbacks
 
     @staticmethod
@@ -178,6 +119,7 @@ class _Fmi3:
     version = 3
     slave = FMU3Slave
     token = "instantiationToken"
+    instantiate_call = "fmi3InstantiateCoSimulation"
     symbols = SYMBOLS[3]
     set_integer = ("setInt32", "fmi3SetInt32")
     set_real = ("setFloat64", "fmi3SetFloat64")
@@ -236,14 +178,31 @@ class FmuInstance:
         self.messages = []
         self._keep = []
         self._stepper = None
+        model_identifier = md.coSimulation.modelIdentifier
+        check_binary(self.path, self.fmi_version, model_identifier)
         self._unzipdir = extract(str(self.path), unzipdir=tempfile.mkdtemp(prefix=f"mobman_{name}_"))
-        self._fmu = self.edition.slave(
-            guid=getattr(md, self.edition.token),
-            unzipDirectory=self._unzipdir,
-            modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=name,
-        )
-        self._key, self._callbacks = self.edition.instantiate(self._fmu, self.messages)
+        try:
+            self._fmu = self.edition.slave(
+                guid=getattr(md, self.edition.token),
+                unzipDirectory=self._unzipdir,
+                modelIdentifier=model_identifier,
+                instanceName=name,
+            )
+        except Exception as exc:  # fmpy raises a bare Exception with the loader's reason
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            binary = member(self.fmi_version, model_identifier)
+            why = str(exc).split(". ", 1)[-1] if "Failed to load" in str(exc) else str(exc)
+            why = why.replace(f"{Path(self._unzipdir) / binary}: ", "")  # the loader names the copy
+            raise ValueError(
+                f"{self.path}: {binary} does not load ({why}): rebuild it with `make fmus`"
+            ) from exc
+        try:
+            self._key, self._callbacks = self.edition.instantiate(self._fmu, self.messages)
+        except Exception as exc:  # fmpy's "Failed to instantiate model": the FMU returned NULL
+            self._fmu.freeLibrary()
+            shutil.rmtree(self._unzipdir, ignore_errors=True)
+            call = self.edition.instantiate_call
+            raise FmuError(f"{name} ({self.path})", call, None, None, self.take_messages()) from exc
         self._live = True
         self.component = self._fmu.component
         self._lib = self._fmu.dll

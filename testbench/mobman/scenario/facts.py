@@ -10,10 +10,9 @@ drive, spec §2) or ``"car"`` (the car-like platform, spec §8: the file's ``car
 """
 
 import functools
-import json
-from pathlib import Path
 
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
+from mobman.core.files import expect, read_json
 from mobman.fmi.description import find_fmus, fmu_dir, read_description
 
 SCENARIO_FILE = "mobman_scenario.json"
@@ -21,13 +20,17 @@ SCENARIO_FILE = "mobman_scenario.json"
 
 @functools.cache
 def _read(path):
-    try:
-        doc = json.loads(Path(path).read_text())
-    except FileNotFoundError:
-        raise FileNotFoundError(f"{path} is missing: build the FMUs with `make fmus`") from None
+    holds = "the scenario the FMUs beside it were built for (`make fmus` writes it)"
+    doc = read_json(path, holds)
+    expect(doc, {"format": int}, path, holds)
     if doc.get("format") != 1:
         raise ValueError(f"{path}: format {doc.get('format')!r}, this test-bench reads format 1")
+    expect(doc, {**_SECTION, "car?": _SECTION}, path, holds)
     return doc
+
+
+# What each platform's section of the scenario file holds (see mobman.core.files.expect).
+_SECTION = {"configuration": list, "initial_offset": list, "parameter_error": dict, "parameters": list}
 
 
 def scenario(fmus=None):

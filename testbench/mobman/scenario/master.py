@@ -14,12 +14,30 @@ import time as _time
 
 import numpy as np
 
-from mobman.fmi.description import find_fmus
+from mobman.core.memory import refuse_unless_room
+from mobman.fmi.description import find_fmus, read_description
 from mobman.fmi.instance import FmuInstance
 from mobman.scenario.facts import PLATFORMS, configuration_names, initial_offset, plant_start_names
 from mobman.scenario.result import Result, _collect
 
 ROLES = ("trajectory", "controller", "plant")
+
+
+def signals(paths):
+    """How many columns a result of the loop of ``paths`` has: time and every output.
+
+    Parameters
+    ----------
+    paths : dict
+        ``{role: path}`` of the three FMUs.
+
+    Returns
+    -------
+    int
+    """
+    return 1 + sum(
+        sum(v.causality == "output" for v in read_description(p).modelVariables) for p in paths.values()
+    )
 
 
 #: The trajectory FMU's ``platform`` code of each platform.
@@ -337,6 +355,7 @@ class ClosedLoop:
         columns, who, calls, order, stepping = self.schedule(fmus)
         n = round((stop_time - t0) / self.step)
         h = self.step
+        refuse_unless_room(stop_time, h, len(columns), start_time=t0)
         rows = np.zeros((n + 1, len(columns)))
         rows[:, 0] = t0 + np.arange(n + 1) * h
         (g1, c1, v1, n1, o1, x1), (g2, c2, v2, n2, o2, x2), (g3, c3, v3, n3, o3, x3) = calls[:3]

@@ -19,7 +19,7 @@ import numpy as np
 from mobman.core.docstrings import STUDY_RESULT, parameters
 from mobman.scenario.facts import nominal_parameters, parameter_names
 from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.runner import exact_run
+from mobman.studies.runner import exact_run, refuse_unless_runs_fit
 
 #: The half-width of the box of relative errors.
 BOX = 0.05
@@ -78,6 +78,9 @@ def sample(method, samples, seed, names, second_order=False):
     from SALib.sample import morris as morris_sample
     from SALib.sample import sobol as sobol_sample
 
+    k = len(names)
+    per_sample = {"sobol": 2 * k + 2 if second_order else k + 2, "morris": k + 1}.get(method, 1)
+    refuse_unless_runs_fit(samples, per_sample, f"--method {method} --samples {samples}")
     if method == "sobol":
         return sobol_sample.sample(problem(names), samples, calc_second_order=second_order, seed=seed)
     if method == "morris":

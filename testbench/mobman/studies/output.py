@@ -4,7 +4,6 @@ with the same output runs only the tasks not already there; and the progress bar
 
 import json
 import os
-import sys
 from pathlib import Path
 
 
@@ -59,7 +58,6 @@ class _Output:
 
 
 def _bar(total, progress):
-    from tqdm import tqdm
+    from mobman.present.progress import Runs
 
-    stream = progress if progress is not None else sys.stderr
-    return tqdm(total=total, unit="run", file=stream, disable=not getattr(stream, "isatty", lambda: False)())
+    return Runs(total, progress)

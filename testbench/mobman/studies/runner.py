@@ -13,7 +13,8 @@ import socket
 import time
 
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
-from mobman.fmi.instance import FmuError
+from mobman.core.memory import refuse_unless_fits
+from mobman.fmi.status import FmuError
 from mobman.scenario.facts import parameter_error_set
 from mobman.scenario.master import ROLES, ClosedLoop
 from mobman.scenario.result import summarize
@@ -83,6 +84,35 @@ class Runner:
             for fmu in self.instances.values():
                 fmu.free()
             self.instances = None
+
+
+#: What one run holds in a study (measured, 2026-12-24): its task, about 1 KiB (13 relative
+#: errors by name), and its record, about 2.5 KiB (the errors again, the figures, the stage
+#: times), doubled for their copies on the way to and from a worker.
+RUN_BYTES = 8 << 10
+
+
+def refuse_unless_runs_fit(samples, per_sample, what, extra=0):
+    """That a study of ``samples * per_sample + extra`` runs fits in the free memory, before its
+    design is drawn (a :class:`mobman.core.memory.TooLarge` naming the largest ``--samples``).
+
+    Parameters
+    ----------
+    samples : int
+        The ``--samples`` asked for.
+    per_sample : int
+        Runs per sample (Sobol: ``k + 2``, Morris: ``k + 1``, Monte Carlo: 1).
+    what : str
+        The request, for the message (``"--method sobol --samples 1e+09"``).
+    extra : int
+        Runs besides the samples' (the vertices of a robustness search).
+    """
+    runs = samples * per_sample + extra
+
+    def largest(n):
+        return f"--samples {max((n - extra) // per_sample, 0)} is the largest that fits"
+
+    refuse_unless_fits(runs, RUN_BYTES + 8 * per_sample, f"{what} ({runs:.3g} runs)", largest)
 
 
 def run_task(runner, task, nominal, options):

@@ -7,9 +7,18 @@ import json
 from pathlib import Path
 
 from mobman.core.docstrings import STUDY_RESULT, parameters
+from mobman.core.files import expect, read_json
 from mobman.studies.robustness.search import CRITERIA
 from mobman.studies.robustness.study import study
 from mobman.studies.sensitivity.baseline import BASELINE, band
+
+#: What a baseline file holds, for the messages that refuse one.
+HOLDS = (
+    "a baseline with a robustness section (what `mobman robustness --update-baseline --baseline FILE` writes)"
+)
+
+# The parts of a stored study the check reads (see mobman.core.files.expect).
+_STORED = {"settings": dict, "figures": dict, "bands": {"relative": float, "absolute": float}}
 
 #: What a study's result depends on besides the FMUs: a check compares only like with like.
 SETTINGS = ("box", "varying", "samples", "seed", "max_error", "end_error", "tolerance", "with_margin")
@@ -100,12 +109,12 @@ def load_baseline(path=None, platform="diff"):
     -------
     dict
     """
-    doc = json.loads(Path(path or BASELINE).read_text())
+    path = path or BASELINE
+    doc = read_json(path, HOLDS)
+    expect(doc, {"robustness?": {f"{platform}?": _STORED}}, path, HOLDS)
     stored = doc.get("robustness", {}).get(platform)
     if stored is None:
-        raise ValueError(
-            f"{path or BASELINE} holds no {platform} robustness study (store one with --update-baseline)"
-        )
+        raise ValueError(f"{path} holds no {platform} robustness study (store one with --update-baseline)")
     return stored
 
 
@@ -120,7 +129,8 @@ def write_baseline(result, path):
         The baseline file (its other platform's section and its bands stay).
     """
     path = Path(path)
-    doc = json.loads(path.read_text()) if path.exists() else {}
+    doc = read_json(path, HOLDS) if path.exists() else {}
+    expect(doc, dict, path, HOLDS)
     section = dict(doc.get("robustness", {}))
     section[result["platform"]] = {
         "settings": _stored_settings(result),

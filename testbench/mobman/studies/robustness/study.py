@@ -14,7 +14,7 @@ from mobman.scenario.facts import nominal_parameters, parameter_error_set, param
 from mobman.scenario.result import FIGURES
 from mobman.studies.robustness.margin import margin
 from mobman.studies.robustness.search import END_ERROR, MAX_ERROR, Evaluator, worst_case
-from mobman.studies.runner import exact_run
+from mobman.studies.runner import exact_run, refuse_unless_runs_fit
 
 
 @parameters(FMUS, PLATFORM)
@@ -86,6 +86,7 @@ def study(
             f"no estimate named {', '.join(unknown)} on the {platform} platform (it has {', '.join(names)})"
         )
     samples = 2 ** len(varying) if samples is None else samples
+    refuse_unless_runs_fit(samples, 1, f"--samples {samples}", extra=2 ** len(varying))
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
     require_fmi2(paths)  # the frozen-time part linearizes the FMI 2.0 editions
     exact_figs, torques = exact_run(fmus, step, platform)

@@ -6,7 +6,52 @@ lines and their JUnit cases.
 import json
 from pathlib import Path
 
+from mobman.core.files import expect, read_json
+
 BASELINE = Path(__file__).resolve().parents[1] / "baseline.json"
+
+#: What a baseline file holds, for the messages that refuse one.
+HOLDS = "a sensitivity baseline (the figures and tolerances `mobman sensitivity --update-baseline` writes)"
+
+_STUDY = {"samples": int, "seed": int}
+_FIGURES = {
+    "exact": dict,
+    "paper_set": dict,
+    "one_at_a_time": dict,
+    "monte_carlo": {**_STUDY, "distribution": dict},
+}
+_GLOBAL = {"sobol?": {**_STUDY, "indices": dict}, "morris?": {**_STUDY, "indices": dict}}
+
+#: The parts of a baseline the checks read (see :func:`mobman.core.files.expect`).
+SHAPE = {
+    "tolerances": {"relative": float, "absolute": float},
+    "figures?": _FIGURES,
+    "global?": _GLOBAL,
+    "car?": {"figures?": _FIGURES, "global?": _GLOBAL},
+    "robustness?": dict,
+}
+
+
+def read_baseline(path):
+    """The baseline file at ``path``, checked to hold what a baseline holds (:data:`SHAPE`):
+    a one-line error naming the file and where it breaks otherwise.
+
+    Parameters
+    ----------
+    path : str or path-like
+
+    Returns
+    -------
+    dict
+    """
+    doc = read_json(path, HOLDS)
+    expect(doc, SHAPE, path, HOLDS)
+    return doc
+
+
+def _existing(path):
+    """The baseline a write adds to (none yet: empty)."""
+    return read_baseline(path) if Path(path).exists() else {}
 
 
 def load_baseline(path=BASELINE, platform="diff"):
@@ -24,7 +69,7 @@ def load_baseline(path=BASELINE, platform="diff"):
     dict
         ``{"figures": ..., "tolerances": ..., ...}``.
     """
-    doc = json.loads(Path(path).read_text())
+    doc = read_baseline(path)
     if platform == "diff":
         return doc
     if platform not in doc:
@@ -44,7 +89,7 @@ def write_baseline(figures, path=BASELINE, platform="diff"):
         The baseline file to write.
     platform : {"diff", "car"}
     """
-    old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
+    old = _existing(path)
     data = {**old, "tolerances": old.get("tolerances", DEFAULT_TOLERANCES)}
     if platform == "diff":
         data["figures"] = figures
@@ -67,7 +112,7 @@ def write_global_baseline(result, why, path=BASELINE, platform="diff"):
         The baseline file to write.
     platform : {"diff", "car"}
     """
-    old = json.loads(Path(path).read_text()) if Path(path).exists() else {}
+    old = _existing(path)
     home = old if platform == "diff" else dict(old.get(platform, {}))
     section = dict(home.get("global", {}))
     section[result["method"]] = result

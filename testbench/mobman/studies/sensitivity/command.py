@@ -68,9 +68,14 @@ def baseline_study(method, check=False, update=False, baseline=None, samples=Non
     if not check:
         return path, samples or DEFAULT_SAMPLES[method], None
     doc = load_baseline(path, platform)
-    stored = doc["figures"]["monte_carlo"] if method == "regression" else doc.get("global", {}).get(method)
+    stored = (
+        doc.get("figures", {}).get("monte_carlo")
+        if method == "regression"
+        else doc.get("global", {}).get(method)
+    )
     if stored is None:
-        raise ValueError(f"{path} holds no {method} indices (store them with --update-baseline)")
+        what = "figures" if method == "regression" else "indices"
+        raise ValueError(f"{path} holds no {method} {what} (store them with --update-baseline)")
     if samples not in (None, stored["samples"]) or seed != stored["seed"]:
         raise ValueError(
             f"--check compares with the baseline's {method} study ({stored['samples']} samples, seed "

@@ -20,7 +20,7 @@ import numpy as np
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.scenario.facts import nominal_parameters, paper_relative_errors, parameter_names
 from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.runner import exact_run
+from mobman.studies.runner import exact_run, refuse_unless_runs_fit
 
 LEVELS = (-0.05, -0.03, 0.03, 0.05)
 
@@ -54,6 +54,7 @@ def tasks_monte_carlo(samples, seed, fmus=None, platform="diff"):
     list of (str, dict)
         ``(label, {parameter: relative error})``.
     """
+    refuse_unless_runs_fit(samples, 1, f"--samples {samples}")
     rng = np.random.default_rng(seed)
     names = parameter_names(fmus, platform)
     tasks = []
