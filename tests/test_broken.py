@@ -176,6 +176,15 @@ def test_a_run_that_would_not_fit_in_memory_is_refused_with_the_largest_that_doe
     assert 0 < largest < 1e12 and "is the largest that fits" in line
 
 
+def test_a_run_whose_csv_would_not_fit_on_the_disk_is_refused(tmp_path, capsys, monkeypatch):
+    # 100 s at 1 ms: 1e5 points of 55 signals, about 90 MB of CSV; the disk here says 1 MB free.
+    usage = shutil.disk_usage(tmp_path)
+    monkeypatch.setattr(shutil, "disk_usage", lambda path: usage._replace(free=2**20))
+    line = refused(tmp_path, capsys, "run", "--stop", "100")
+    assert "would need" in line and f"on the disk of {tmp_path / 'out'}" in line, line
+    assert "1 MiB is free there: --stop " in line and "is the largest that fits" in line, line
+
+
 @pytest.mark.parametrize(
     "args",
     [

@@ -413,6 +413,10 @@ def _outputs(args):
     return folders + [(option, Path(f).parent) for option, f in files.items() if f]
 
 
+#: The commands that write their runs' CSV files into ``--out``.
+_WRITES_CSV = ("run", "demo", "report")
+
+
 def _check(args):
     """Checks of the arguments that need several of them: one clear line, no traceback."""
     from mobman.core.memory import refuse_unless_room
@@ -438,7 +442,8 @@ def _check(args):
         if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
             raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, spec §2)")
         # A run with errors is drawn beside the exact one: two results are held at once.
-        refuse_unless_room(stop, args.step, signals(loop), runs=2, option="--stop")
+        out = args.out if args.command in _WRITES_CSV else None
+        refuse_unless_room(stop, args.step, signals(loop), runs=2, option="--stop", out=out)
 
 
 def main(argv=None):

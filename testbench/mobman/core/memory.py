@@ -40,8 +40,8 @@ def size(n):
     return f"{n:.3g} {_UNITS[unit]}"
 
 
-def refuse_unless_fits(count, each, what, largest, free=None):
-    """``count`` items of ``each`` bytes must fit in the free memory.
+def refuse_unless_fits(count, each, what, largest, free=None, where=None):
+    """``count`` items of ``each`` bytes must fit in the free memory (or on a disk).
 
     Parameters
     ----------
@@ -56,6 +56,8 @@ def refuse_unless_fits(count, each, what, largest, free=None):
         largest ``count`` that fits.
     free : int, optional
         The free bytes (default: :func:`free_memory`).
+    where : str, optional
+        The disk's folder, when the bytes are to be written there (default: memory).
 
     Raises
     ------
@@ -65,14 +67,20 @@ def refuse_unless_fits(count, each, what, largest, free=None):
     need = count * each
     free = free_memory() if free is None else free
     if need > free:
-        raise TooLarge(
-            f"{what} would need {size(need)} of memory; {size(free)} is free here: {largest(free // each)}"
-        )
+        room = f"on the disk of {where}" if where else "of memory"
+        here = f"{size(free)} is free there" if where else f"{size(free)} is free here"
+        raise TooLarge(f"{what} would need {size(need)} {room}; {here}: {largest(free // each)}")
 
 
-def refuse_unless_room(stop_time, step, columns, runs=1, start_time=0.0, option=None):
-    """That ``runs`` results of a run to ``stop_time`` fit in the free memory: before any work,
-    a :class:`TooLarge` with what they would need and the longest run that fits.
+#: Bytes of one value in a result's CSV (shortest round-trip digits and a comma: 14.7 measured
+#: on the paper's scenario, 2026-12-24).
+CSV_BYTES = 16
+
+
+def refuse_unless_room(stop_time, step, columns, runs=1, start_time=0.0, option=None, out=None):
+    """That ``runs`` results of a run to ``stop_time`` fit in the free memory, and with ``out``
+    their CSV files on its disk: before any work, a :class:`TooLarge` with what they would need
+    and the longest run that fits.
 
     Parameters
     ----------
@@ -81,15 +89,17 @@ def refuse_unless_room(stop_time, step, columns, runs=1, start_time=0.0, option=
     columns : int
         The result's signals (with time).
     runs : int
-        How many such results are held at once.
+        How many such results are held at once (and written).
     start_time : float
     option : str, optional
         The option that sets the stop time (``"--stop"``), to name the largest that fits by it.
+    out : path-like, optional
+        The folder the CSV files go to (an existing one).
     """
     points = round((stop_time - start_time) / step) + 1
-    if points * columns * 8 * runs <= _SMALL:
+    if points * columns * CSV_BYTES * runs <= _SMALL:
         return
-    held = f", {runs} runs held at once" if runs > 1 else ""
+    held = f", {runs} runs" if runs > 1 else ""
     what = (
         f"a run to {stop_time:g} s at a step of {step:g} s ({points:.3g} points of {columns} signals{held})"
     )
@@ -101,3 +111,8 @@ def refuse_unless_room(stop_time, step, columns, runs=1, start_time=0.0, option=
         return f"{option} {end:.12g} is the largest that fits" if option else f"runs to {end:.12g} s fit"
 
     refuse_unless_fits(points * runs, columns * 8, what, longest)
+    if out is not None:
+        import shutil
+
+        free = shutil.disk_usage(out).free
+        refuse_unless_fits(points * runs, columns * CSV_BYTES, what, longest, free=free, where=out)

@@ -215,6 +215,32 @@ def report_messages(result, verbose=False, stream=None):
             print(f"{fmu} at t = {t:g} s: {m.level}: {m.text}", file=stream)
 
 
+#: A run of this many points says what it is doing (its CSV alone takes tens of seconds).
+LONG_RUN = 10**6
+
+
+class _Quiet:
+    """The stages of a short run: nothing to say."""
+
+    def __call__(self, what):
+        pass
+
+    def close(self):
+        pass
+
+
+def _stages(stop, step, param_error, csv_path):
+    """What a long run says it is doing (:class:`mobman.present.progress.Stages`), stage by stage."""
+    points = round(stop / step) + 1
+    if points < LONG_RUN:
+        return _Quiet()
+    from mobman.present.progress import Stages
+
+    stage = Stages("run", 4 if param_error else 3)
+    stage(f"a run of {points:.3g} points to {stop:g} s")
+    return stage
+
+
 @parameters(STOP_AND_OUT, SETUP)
 def run_case(setup, param_error, stop, out):
     """One run of the scenario, exact or with the 3-5 % set; writes its CSV and figures into
@@ -236,18 +262,24 @@ def run_case(setup, param_error, stop, out):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     loop = setup.loop(param_error)
+    name = "param_error" if param_error else "exact"
+    csv_path = out / f"{'car_' if car else ''}{name}.csv"
+    stage = _stages(stop, setup.step, param_error, csv_path)
     start = time.perf_counter()
     result = loop.run(stop)
     wall = time.perf_counter() - start
     if not setup.quiet:
         report_messages(result, setup.verbose)
-    name = "param_error" if param_error else "exact"
-    csv_path = out / f"{'car_' if car else ''}{name}.csv"
+    stage(f"writing {csv_path}")
     result.to_csv(csv_path)
     # The exact run beside the one with errors, so the figures show what the errors change.
+    if param_error:
+        stage("the exact run, to draw beside it")
     exact = setup.loop(False).run(stop) if param_error else None
+    stage("drawing the figures")
     draw = car_figures if car else paper_figures
     made = [csv_path, *draw(result, exact, paths, loop, out)]
+    stage.close()
     line = (
         summary_line(name, result) + f"   ({result.timing['steps']} steps of {loop.step:g} s, {wall:.2f} s)"
     )
