@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: docs all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -154,7 +154,7 @@ venv: $(VENV)/.installed
 $(VENV)/.installed: testbench/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q --upgrade pip
-	$(VPY) -m pip install -q -e "testbench[test]"
+	$(VPY) -m pip install -q -e "testbench[test,docs]"
 	touch $@
 
 ## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Two
@@ -176,9 +176,17 @@ lint-rust:
 
 ## ruff, and the test-bench's layers (import-linter's contracts in testbench/pyproject.toml).
 lint-python: venv
-	$(VENV)/bin/ruff check tests testbench
-	$(VENV)/bin/ruff format --check tests testbench
+	$(VENV)/bin/ruff check tests testbench docs examples
+	$(VENV)/bin/ruff format --check tests testbench docs examples
 	cd testbench && ../$(VENV)/bin/lint-imports --no-cache
+	$(VPY) docs/_ext/docstrings.py
+
+## The documentation site: Sphinx from docs/ (the reference generated from the code), warnings as
+## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/.
+docs: venv
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps --workspace -q
+	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
+	rm -rf site/rust && cp -r target/doc site/rust
 
 # The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
 cargo-test: build
@@ -187,7 +195,7 @@ cargo-test: build
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
 ## fixtures).
 PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope
-pytest: ssp wine-tools arm-tools importer-tools wheel
+pytest: ssp wine-tools arm-tools importer-tools wheel docs
 	$(PYTEST) .
 
 pytest-quick: ssp

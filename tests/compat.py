@@ -203,7 +203,38 @@ def render(outcome, found_versions):
                 f"| `{package.split(' ')[0]}` {package.split(' ', 1)[1]} | {engine} | {_cell(tests, outcome)} |"
             )
     lines.append("")
+    lines += [
+        "## Reported by hand",
+        "",
+        REPORTED_NOTE,
+        "",
+        "| package | engine | result |",
+        "|---|---|---|",
+    ]
+    lines += [f"| `{package}` | {engine} | {result} |" for package, engine, result in REPORTED]
+    lines.append("")
     return "\n".join(lines)
+
+
+#: What the suite cannot run (the tool cannot be installed from a package registry), as reported.
+REPORTED_NOTE = (
+    "Tools CI cannot install, as tried by hand on 2026-12-23 (OMSimulator built from its public\n"
+    "sources; its PyPI package downloads its binaries at install time). Not decided by any test."
+)
+REPORTED = [
+    (
+        "dist/mobman_closed_loop.ssp",
+        "OMSimulator v3.0.0.post114",
+        "runs; matches the paper's loop to 3e-14 m",
+    ),
+    (
+        "dist/fmi3/mobman_closed_loop.ssp",
+        "OMSimulator v3.0.0.post114",
+        "stops in OMSimulator's initialization: it reads FMI 3.0 `dependencies` as FMI 2.0 "
+        "one-based indices, sees an algebraic loop between plant and controller, and looks for "
+        "the FMI 2.0 attribute `providesDirectionalDerivative` to solve it",
+    ),
+]
 
 
 def main(argv):

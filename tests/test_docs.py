@@ -14,7 +14,8 @@ PAGES = sorted(
     p
     for p in ROOT.rglob("*.md")
     if not any(
-        part.startswith(".") or part in ("target", "dist", "out") for part in p.relative_to(ROOT).parts
+        part.startswith(".") or part in ("target", "dist", "out", "site")
+        for part in p.relative_to(ROOT).parts
     )
 )
 LINK = re.compile(r"(?<!!)\[(?:[^\]\[]|\[[^\]]*\])*\]\(([^)\s]+)\)")

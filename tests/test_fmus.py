@@ -209,15 +209,15 @@ def test_drawing_and_icon(fmu_path, tmp_path):
 
 
 def test_the_readme_quotes_the_shipped_sizes():
-    # Issue 20: the sizes the README gives are what `make fmus` ships (and `mobman bench` prints).
+    # Issue 20: the sizes the platforms page gives are what `make fmus` ships (and `mobman bench` prints).
     from conftest import ROOT
     from mobman.fmi.artifacts import format_sizes, sizes
 
-    text = " ".join((ROOT / "README.md").read_text().split())
+    text = " ".join((ROOT / "docs" / "explanation" / "platforms.md").read_text().split())
     for edition, kinds in ((2, 3), (3, 4)):
         measured = format_sizes(sizes(DIST if edition == 2 else DIST / "fmi3"))
         assert measured.count("MB") == kinds, measured
-        assert measured in text, f"the README should say (FMI {edition}.0): {measured}"
+        assert measured in text, f"docs/explanation/platforms.md should say (FMI {edition}.0): {measured}"
 
 
 def _units(fmu_path):

@@ -377,6 +377,13 @@ _COMMANDS = {
 
 
 def parser():
+    """The argument parser of the ``mobman`` command (what ``--help`` prints and the reference
+    page lists).
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     from importlib.metadata import PackageNotFoundError, version
 
     try:

@@ -29,7 +29,19 @@ with_errors : mobman.scenario.result.Result
 
 
 class Check:
-    """One spec §5 check: what it asks, whether it holds, the measured figure, the image."""
+    """One spec §5 check: what it asks, whether it holds, the measured figure, the image.
+
+    Parameters
+    ----------
+    name : str
+        What the check asks.
+    passed : bool
+        Whether it holds.
+    detail : str
+        The measured figure, in words.
+    figure : str, optional
+        The image that shows it.
+    """
 
     def __init__(self, name, passed, detail, figure=None):
         self.name, self.passed, self.detail, self.figure = name, bool(passed), detail, figure

@@ -1,6 +1,6 @@
 //! The exported C functions whose signatures both standards share (up to their type names:
 //! every instance and FMU state is a `void*`, every real a `double`): each front-end's export
-//! macro calls [`export_shared!`] with its own names for them.
+//! macro calls [`export_shared!`](crate::export_shared) with its own names for them.
 
 /// Exports, for the model `$m` and the edition's `Call` enum and status type, the shared
 /// functions under the edition's names: the life-cycle transitions (`name = Call => op`), the

@@ -150,10 +150,10 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T]>
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
 }
 
-/// As [`slice`], for writing.
+/// As [`slice()`], for writing.
 ///
 /// # Safety
-/// As for [`slice`].
+/// As for [`slice()`].
 pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
@@ -190,7 +190,7 @@ pub unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
 /// The C strings of an array (`fmi*SetDebugLogging`'s categories), each checked.
 ///
 /// # Safety
-/// As for [`slice`] and [`c_str`].
+/// As for [`slice()`] and [`c_str`].
 pub unsafe fn c_strs<'a>(p: *const *const c_char, n: usize, what: &str) -> Result<Vec<&'a str>> {
     let ptrs = unsafe { slice(p, n, what)? };
     ptrs.iter()

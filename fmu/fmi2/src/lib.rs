@@ -15,9 +15,9 @@ pub use xml::model_description;
 #[doc(hidden)]
 pub use mobman_fmi as core;
 
-/// Exports the FMI 2.0 API for the [`Model`] type `$m` from this cdylib: every Co-Simulation
+/// Exports the FMI 2.0 API for the [`Model`](mobman_fmi::Model) type `$m` from this cdylib: every Co-Simulation
 /// function, and the Model Exchange ones (which refuse, as `fmi2Instantiate` does, unless the
-/// model opts in with [`Model::N_STATES`] > 0).
+/// model opts in with [`Model::N_STATES`](mobman_fmi::Model::N_STATES) > 0).
 #[macro_export]
 macro_rules! export_fmu {
     ($m:ty) => {

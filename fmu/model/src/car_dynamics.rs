@@ -10,7 +10,7 @@
 //! differential drive's kinetic energy in `[x_F, y_F, phi, theta_1, theta_2]`
 //! ([`dynamics::mass_matrix`], [`dynamics::v_vector`], with `l_G` from F back to the platform's
 //! centre of mass); the steering fork adds `1/2 J_s (phi_dot + gamma_dot)^2`, whose rate row is
-//! constant and so adds nothing to `V`. `DYNAMICS.md` has the derivation.
+//! constant and so adds nothing to `V`. `docs/explanation/dynamics.md` has the derivation.
 
 use crate::dynamics;
 use crate::math::{c, sin_cos, Real};
@@ -336,7 +336,7 @@ pub enum CarDynamicsError {
     Singular,
 }
 
-/// `M*` and `V*` together from the bodies' reduced Jacobians (Kane's form, `DYNAMICS.md`): the
+/// `M*` and `V*` together from the bodies' reduced Jacobians (Kane's form, `docs/explanation/dynamics.md`): the
 /// velocity of each centre of mass is `X_i v` (2x4) and its acceleration at `v_dot = 0` is
 /// `c_i`; each body turns at `a_i v` with `a_i_dot v = phi_ddot` at `v_dot = 0` (only the
 /// heading's row depends on `q`). Then `M* = sum m_i X_i^T X_i + J_i a_i^T a_i` and

@@ -1,7 +1,7 @@
 //! Reduced nonholonomic dynamics of the differential-drive mobile manipulator (section 4).
 //!
-//! The derivation of `M(q)` and `V(q, q_dot)` is in `DYNAMICS.md` beside this crate's
-//! `Cargo.toml`. In short: each body's centre of mass `P_i(q)` has the velocity
+//! The derivation of `M(q)` and `V(q, q_dot)` is in the repository's
+//! `docs/explanation/dynamics.md`. In short: each body's centre of mass `P_i(q)` has the velocity
 //! `J_i(q) q_dot` with `J_i = dP_i/dq` (2x5), and its absolute angle has the rate `w_i . q_dot`;
 //! then `M = sum m_i J_i^T J_i + J_i w_i w_i^T` and, because `J_i` is a true Jacobian,
 //! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
@@ -160,7 +160,7 @@ pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
     m_star_v_star(q, v_dot, p).1
 }
 
-/// `M*` and `V*` together, from the reduced Jacobians of the bodies (`DYNAMICS.md`, section
+/// `M*` and `V*` together, from the reduced Jacobians of the bodies (`docs/explanation/dynamics.md`, section
 /// "Reduced form"): the same values as `S^T M S` and `S^T (M S_dot v_dot + V)`, which the tests
 /// check, at a third of the cost, since the 5x5 `M` is never formed.
 ///

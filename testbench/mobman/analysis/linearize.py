@@ -272,6 +272,7 @@ class Linearizer:
         return look_ahead(self.paths, self.controller_parameters)
 
     def free(self):
+        """Frees the FMU instances the linearizer made."""
         for fmu in (self._me, self._ctl):
             fmu.terminate()
             fmu.freeInstance()

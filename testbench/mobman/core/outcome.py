@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 class Outcome:
     """One command's result.
 
-    Attributes
+    Parameters
     ----------
     figures : dict
         The study's figures (what its JSON holds).

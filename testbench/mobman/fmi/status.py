@@ -6,7 +6,17 @@ _STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 
 
 class Message:
-    """One message an FMU logged: its status (0 OK ... 4 Fatal), category and text."""
+    """One message an FMU logged.
+
+    Parameters
+    ----------
+    status : int
+        Its FMI status, 0 OK ... 4 Fatal.
+    category : str
+        Its log category.
+    text : str
+        The message.
+    """
 
     __slots__ = ("category", "status", "text")
 
@@ -26,8 +36,21 @@ class Message:
 
 
 class FmuError(RuntimeError):
-    """An FMU call failed: which FMU, which call, at what time, and what the FMU logged (for an
-    instantiation that made no instance, ``status`` and ``time`` are None)."""
+    """An FMU call failed: which FMU, which call, at what time, and what the FMU logged.
+
+    Parameters
+    ----------
+    fmu : str
+        The instance's name (and for an instantiation, its file).
+    call : str
+        The C function.
+    time : float or None
+        The simulation time of the call (None for an instantiation).
+    status : int or None
+        The status it returned (None for an instantiation that made no instance).
+    messages : list of Message
+        What the FMU logged before it failed.
+    """
 
     def __init__(self, fmu, call, time, status, messages):
         self.fmu, self.call, self.time, self.status, self.messages = fmu, call, time, status, messages

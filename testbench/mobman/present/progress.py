@@ -18,10 +18,17 @@ _FIRST, _LONG = 2.0, 10.0
 
 class Stages:
     """What a long command is doing: a tqdm bar of its stages on a terminal, else one line per
-    stage on stderr, so that a minute of work is never silent."""
+    stage on stderr, so that a minute of work is never silent.
+
+    Parameters
+    ----------
+    command : str
+        The command, for the lines (``"report"``).
+    total : int
+        How many stages it has.
+    """
 
     def __init__(self, command, total):
-        """``total`` stages of ``command``, shown on stderr."""
         from tqdm import tqdm
 
         self.command, self.total, self.done = command, total, 0

@@ -26,15 +26,17 @@ def _collect(fmus, t, log):
 class Result:
     """Signals of a run: ``data`` is a structured array with ``time`` and ``<fmu>.<name>`` fields.
 
-    Attributes
+    Parameters
     ----------
     data : numpy.ndarray
         One row per communication point.
-    timing : dict
+    timing : dict, optional
         ``loop``: wall-clock seconds of the stepping loop; ``steps``: communication steps.
-    messages : list of (float, str, mobman.fmi.instance.Message)
+    messages : list of (float, str, mobman.fmi.status.Message), optional
         Every message an FMU logged during the run (spec §4): the communication point it came
         at, the FMU and the message.
+    platform : {"diff", "car"}
+        The platform that ran.
     """
 
     def __init__(self, data, timing=None, messages=None, platform="diff"):
@@ -49,6 +51,7 @@ class Result:
 
     @property
     def time(self):
+        """The communication points (s)."""
         return self.data["time"]
 
     def __getitem__(self, name):
@@ -56,6 +59,7 @@ class Result:
 
     @property
     def names(self):
+        """Every signal's name: ``time``, then ``<fmu>.<name>``."""
         return self.data.dtype.names
 
     def stack(self, fmu, names):

@@ -304,7 +304,7 @@ def window_maxima(t, values, window):
 
 @parameters(IMAGE)
 def fig_constraint(exact, with_errors, path):
-    """The nonholonomic constraint's residual |A(q) q_dot| in both runs, against 1e-12 m/s.
+    """The nonholonomic constraint's residual ``|A(q) q_dot|`` in both runs, against 1e-12 m/s.
 
     Parameters
     ----------
