@@ -13,11 +13,25 @@ from conftest import ROOT
 PAGES = sorted(
     p
     for p in ROOT.rglob("*.md")
-    if not any(
+    if not p.is_relative_to(ROOT / "docs" / "reference" / "generated")
+    and not any(
         part.startswith(".") or part in ("target", "dist", "out", "site")
         for part in p.relative_to(ROOT).parts
     )
 )
+GENERATED = ROOT / "docs" / "reference" / "generated"
+
+
+def generated_pages():
+    """The reference pages a docs build generates (their names, from the generator)."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "docs" / "_ext"))
+    from reference import PAGES
+
+    return PAGES
+
+
 LINK = re.compile(r"(?<!!)\[(?:[^\]\[]|\[[^\]]*\])*\]\(([^)\s]+)\)")
 
 
@@ -55,6 +69,8 @@ def test_every_link_resolves_inside_the_repository(page):
             bad.append(f"{target}: leaves the repository")
             continue
         dest = (page.parent / path).resolve() if path else page
+        if dest.parent == GENERATED and dest.name in generated_pages():
+            continue  # written by every docs build (docs/_ext/reference.py), not in a checkout
         if not dest.is_relative_to(ROOT):
             bad.append(f"{target}: outside the repository")
         elif not dest.exists():

@@ -102,3 +102,17 @@ def test_every_link_of_the_site_resolves(built):
             elif anchor and f'id="{anchor}"' not in dest.read_text():
                 bad.append(f"{page.relative_to(built)}: {path}#{anchor}")
     assert not bad, bad[:20]
+
+
+def test_every_command_with_json_names_the_function_whose_result_it_writes(built):
+    from reference import JSON
+
+    from mobman import cli
+
+    parser = cli.parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    with_json = {n for n, c in sub.choices.items() if any("--json" in a.option_strings for a in c._actions)}
+    assert with_json == set(JSON), with_json ^ set(JSON)
+    page = (built / "reference" / "generated" / "files.html").read_text()
+    for function in [*JSON.values(), "mobman.studies.global_sensitivity.study"]:
+        assert f'#{function}"' in page, f"no link to {function}"  # a cross-reference that resolved

@@ -29,6 +29,9 @@ KEPT = (
 # Packages present only in a wheel (the FMUs and the executor as package data).
 DATA = ("mobman.fmus", "mobman.lib")
 
+#: The pages written into ``docs/reference/generated/`` besides the API's module pages.
+PAGES = ("cli.md", "api.md", "fmus.md", "files.md")
+
 FMU_IDS = (
     "mobman_plant",
     "mobman_controller",
@@ -132,9 +135,7 @@ def api_pages():
                     home = getattr(obj, "__module__", name)
                     body.append(f"- ``{n}``: from :mod:`{home}`" if home != name else f"- ``{n}``")
         pages[f"{name}.rst"] = "\n".join(body) + "\n"
-    kept = "\n".join(
-        f"- `{k}`: {(importlib.import_module(k).__doc__ or '').strip().splitlines()[0]}" for k in KEPT
-    )
+    kept = "\n".join(f"- `{k}`: {' '.join((importlib.import_module(k).__doc__ or '').split())}" for k in KEPT)
     index = [
         "# The Python API",
         "",
@@ -245,11 +246,36 @@ def files_page():
     return "\n".join(text) + "\n"
 
 
+#: The function whose result each command's ``--json`` writes (its Returns section says the keys).
+JSON = {
+    "run": "mobman.scenario.runs.run_summary",
+    "poles": "mobman.analysis.poles.command",
+    "sensitivity": "mobman.studies.sensitivity.study.study",
+    "robustness": "mobman.studies.robustness.study.study",
+    "plan": "mobman.scenario.planning.command",
+}
+
+
+def json_section():
+    """What each command's ``--json`` holds: the function that makes it."""
+    rows = [(f"`mobman {c} --json FILE`", f"{{py:func}}`{f}`") for c, f in JSON.items()]
+    intro = [
+        "",
+        "## The JSON files",
+        "",
+        "`--json FILE` writes the figures a command printed; each is the result of a function of the",
+        "API, whose documentation lists its keys (`mobman sensitivity --method sobol` and `morris`:",
+        "{py:func}`mobman.studies.global_sensitivity.study`).",
+        "",
+    ]
+    return "\n".join(intro) + _table(("command", "what it holds"), rows) + "\n"
+
+
 def write_reference(_app=None):
     """Writes every generated page into ``docs/reference/generated/``."""
     (OUT / "api").mkdir(parents=True, exist_ok=True)
     index, pages = api_pages()
-    written = {"cli.md": cli_page(), "api.md": index, "fmus.md": fmus_page(), "files.md": files_page()}
+    written = dict(zip(PAGES, (cli_page(), index, fmus_page(), files_page() + json_section()), strict=True))
     written |= {f"api/{name}": text for name, text in pages.items()}
     for name, text in written.items():
         path = OUT / name
