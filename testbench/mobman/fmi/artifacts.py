@@ -1,8 +1,7 @@
 """Sizes of what a user downloads: each ``.fmu`` and the binaries inside it.
 
 ``mobman bench`` prints them and a test compares them with the figures the platforms page
-(``docs/explanation/platforms.md``) quotes, so
-the two cannot drift apart.
+(``docs/explanation/platforms.md``) quotes, so the two cannot drift apart.
 
 """
 
