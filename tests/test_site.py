@@ -116,3 +116,22 @@ def test_every_command_with_json_names_the_function_whose_result_it_writes(built
     page = (built / "reference" / "generated" / "files.html").read_text()
     for function in [*JSON.values(), "mobman.studies.global_sensitivity.study"]:
         assert f'#{function}"' in page, f"no link to {function}"  # a cross-reference that resolved
+
+
+def test_the_keys_of_a_runs_json_are_documented(built, tmp_path):
+    import json
+    import subprocess
+
+    out = tmp_path / "run.json"
+    mobman = str(ROOT / ".venv" / "bin" / "mobman")
+    for extra in ([], ["--platform", "car"]):
+        r = subprocess.run(
+            [mobman, "run", *extra, "--stop", "0.1", "--out", str(tmp_path), "--json", str(out)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        assert r.returncode == 0, r.stderr
+        page = text(built / "reference" / "generated" / "api" / "mobman.scenario.runs.html")
+        missing = [key for key in json.loads(out.read_text()) if key not in page]
+        assert not missing, missing

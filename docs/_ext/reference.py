@@ -248,7 +248,7 @@ def files_page():
 
 #: The function whose result each command's ``--json`` writes (its Returns section says the keys).
 JSON = {
-    "run": "mobman.scenario.runs.run_summary",
+    "run": "mobman.scenario.runs.scenario",
     "poles": "mobman.analysis.poles.command",
     "sensitivity": "mobman.studies.sensitivity.study.study",
     "robustness": "mobman.studies.robustness.study.study",

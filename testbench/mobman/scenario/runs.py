@@ -128,6 +128,11 @@ def run_summary(result):
     Returns
     -------
     dict
+        ``stop_time`` (s); ``max_error_after_1_5_s`` and ``error_at_end`` (m), as
+        :func:`mobman.scenario.result.summarize` gives them; ``max_wheel_torque`` and
+        ``max_joint_torque`` (N m); ``max_constraint_residual`` (m/s); ``warnings`` (how many
+        the FMUs logged); on the car also ``platform``, ``max_base_error_after_2_s`` and
+        ``base_error_at_end`` (m).
     """
     tau = np.abs(result.torques())
     doc = {
@@ -426,7 +431,8 @@ def writable_folders(folders):
 @parameters(SETUP, PARAM_ERROR, STOP_AND_OUT)
 def scenario(setup, param_error, stop, out):
     """What ``mobman run`` does: one run of the scenario (:func:`run_case`), its summary table
-    and what its JSON holds.
+    and what its JSON holds: ``case`` (``"exact"`` or ``"param_error"``), ``platform``, ``step``
+    (s), ``parameters`` (what was set, by FMU), and the figures of :func:`run_summary`.
 
 
     Returns
