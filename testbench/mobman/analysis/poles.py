@@ -332,6 +332,9 @@ def command(setup, method, param_error, out):
     Returns
     -------
     mobman.core.outcome.Outcome
+        Its figures (what ``--json`` writes): ``param_error``, ``platform``, and ``measured``
+        (the poles measured from the loop and their comparison with the design) and/or
+        ``jacobian`` (the exact linearization's report), as ``method`` asks.
     """
     from pathlib import Path
 

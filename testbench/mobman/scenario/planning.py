@@ -87,6 +87,9 @@ def command(setup, stop, out):
     Returns
     -------
     mobman.core.outcome.Outcome
+        Its figures (what ``--json`` writes): ``platform``, ``end_effector_end`` and
+        ``arm_base_end`` (m), ``min_abs_det_J`` (the smallest ``|det J|`` along the plan) and
+        ``max_wheel_rate`` (rad/s).
     """
     doc, made = plan_report(setup, stop, out)
     lines = [f"plan, {setup.platform} platform, 0 to {stop:g} s every {setup.step:g} s:"]
