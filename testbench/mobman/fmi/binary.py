@@ -118,9 +118,10 @@ def check_loadable(paths):
     for path in paths.values():
         md = read_description(path)
         version = 3 if md.fmiVersion.startswith("3") else 2
-        for kind in (md.coSimulation, md.modelExchange):
-            if kind is not None:
-                check_binary(path, version, kind.modelIdentifier)
+        # Co-Simulation and Model Exchange usually share one binary: each is checked once.
+        kinds = (md.coSimulation, md.modelExchange)
+        for model_identifier in {k.modelIdentifier for k in kinds if k is not None}:
+            check_binary(path, version, model_identifier)
 
 
 def library_fault(data, name, machine=None):
