@@ -234,7 +234,7 @@ class _Quiet:
         pass
 
 
-def _stages(stop, step, param_error, csv_path):
+def _stages(stop, step, param_error):
     """What a long run says it is doing (:class:`mobman.present.progress.Stages`), stage by stage."""
     points = round(stop / step) + 1
     if points < LONG_RUN:
@@ -269,7 +269,7 @@ def run_case(setup, param_error, stop, out):
     loop = setup.loop(param_error)
     name = "param_error" if param_error else "exact"
     csv_path = out / f"{'car_' if car else ''}{name}.csv"
-    stage = _stages(stop, setup.step, param_error, csv_path)
+    stage = _stages(stop, setup.step, param_error)
     start = time.perf_counter()
     result = loop.run(stop)
     wall = time.perf_counter() - start
