@@ -348,33 +348,16 @@ pub fn m_star_v_star<T: Real>(
     p: &CarParams,
 ) -> (Matrix4<T>, Vector4<T>) {
     let b = &p.base;
-    let z = T::zero();
-    let (phi, gamma) = (q[2], q[3]);
-    let (a1, a2, beta) = (phi + q[4], phi + q[4] + q[5], phi + gamma);
-    let (sg, cg) = sin_cos(gamma);
-    let (r, l) = (c::<T>(b.r), c::<T>(p.l));
-    let turn = r * sg / l; // phi_dot per omega
-    let rate = |k: [f64; 3]| RowVector4::new(turn, c::<T>(k[0]), c::<T>(k[1]), c::<T>(k[2]));
-    // Rate rows of the heading, the links' absolute angles and the fork's (phi + gamma).
-    let (a0, r1, r2, rf) = (
-        rate([0.0; 3]),
-        rate([0.0, 1.0, 0.0]),
-        rate([0.0, 1.0, 1.0]),
-        rate([1.0, 0.0, 0.0]),
-    );
-    let (omega, gamma_dot) = (v[0], v[1]);
-    let phi_dot = turn * omega;
-    let phi_ddot = r * omega * cg * gamma_dot / l;
-    let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
-    let beta_dot = phi_dot + gamma_dot;
-    let (u_b, n_b) = (unit_of(beta), normal_of(beta));
-    let (u0, n0) = (unit_of(phi), normal_of(phi));
-    let (u1, n1) = (unit_of(a1), normal_of(a1));
-    let (u2, n2) = (unit_of(a2), normal_of(a2));
+    let CarFrame {
+        a: [a0, r1, r2, rf],
+        x_f: xf,
+        c_f: cf,
+        u: [u0, u1, u2],
+        n: [n0, n1, n2],
+        w: [phi_dot, w1, w2],
+        phi_ddot,
+    } = car_frame(q, v, p);
     let (l_g, l_1, l_c1, l_c2) = (c::<T>(b.l_g), c::<T>(b.l_1), c::<T>(b.l_c1), c::<T>(b.l_c2));
-    // F rolls along beta.
-    let xf = Matrix2x4::new(r * u_b[0], z, z, z, r * u_b[1], z, z, z);
-    let cf = n_b * (r * omega * beta_dot);
     // G = F - l_G u(phi); the links' centres from F along the arm.
     let xg = xf - n0 * a0 * l_g;
     let cg_ = cf - (n0 * phi_ddot - u0 * (phi_dot * phi_dot)) * l_g;
@@ -399,6 +382,55 @@ pub fn m_star_v_star<T: Real>(
         + xb.transpose() * cb * m_2
         + turning;
     (m_star, v_star)
+}
+
+/// The world-frame kinematics the car's reduced dynamics are built from, at `(q, v)`: the rate
+/// rows of the heading, the links' absolute angles and the fork's (`a`), F's velocity map
+/// `X_f` and acceleration `c_f` at `v_dot = 0`, the unit vectors `u`, normals `n` and rates `w`
+/// of the heading and the links, and `phi_ddot` at `v_dot = 0` (the only rate row that depends
+/// on `q` is the heading's). [`m_star_v_star`] sums the bodies' terms with their masses;
+/// [`crate::identification`] keeps them apart.
+pub(crate) struct CarFrame<T: Real> {
+    pub a: [RowVector4<T>; 4],
+    pub x_f: Matrix2x4<T>,
+    pub c_f: Vector2<T>,
+    pub u: [Vector2<T>; 3],
+    pub n: [Vector2<T>; 3],
+    pub w: [T; 3],
+    pub phi_ddot: T,
+}
+
+/// [`CarFrame`] of the car-like platform.
+pub(crate) fn car_frame<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> CarFrame<T> {
+    let z = T::zero();
+    let (phi, gamma) = (q[2], q[3]);
+    let (a1, a2, beta) = (phi + q[4], phi + q[4] + q[5], phi + gamma);
+    let (sg, cg) = sin_cos(gamma);
+    let (r, l) = (c::<T>(p.base.r), c::<T>(p.l));
+    let turn = r * sg / l; // phi_dot per omega
+    let rate = |k: [f64; 3]| RowVector4::new(turn, c::<T>(k[0]), c::<T>(k[1]), c::<T>(k[2]));
+    let (omega, gamma_dot) = (v[0], v[1]);
+    let phi_dot = turn * omega;
+    let phi_ddot = r * omega * cg * gamma_dot / l;
+    let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
+    let beta_dot = phi_dot + gamma_dot;
+    let (u_b, n_b) = (unit_of(beta), normal_of(beta));
+    CarFrame {
+        // The heading, the links' absolute angles and the fork's (phi + gamma).
+        a: [
+            rate([0.0; 3]),
+            rate([0.0, 1.0, 0.0]),
+            rate([0.0, 1.0, 1.0]),
+            rate([1.0, 0.0, 0.0]),
+        ],
+        // F rolls along beta.
+        x_f: Matrix2x4::new(r * u_b[0], z, z, z, r * u_b[1], z, z, z),
+        c_f: n_b * (r * omega * beta_dot),
+        u: [unit_of(phi), unit_of(a1), unit_of(a2)],
+        n: [normal_of(phi), normal_of(a1), normal_of(a2)],
+        w: [phi_dot, w1, w2],
+        phi_ddot,
+    }
 }
 
 fn unit_of<T: Real>(a: T) -> Vector2<T> {

@@ -160,6 +160,52 @@ pub fn v_star(q: &Q, v_dot: &V4, p: &Params) -> V4 {
     m_star_v_star(q, v_dot, p).1
 }
 
+/// The platform-frame kinematics of the bodies at `(q, v_dot)` that the reduced dynamics are
+/// built from: the rate rows `a_i` of the absolute angles (`phi_dot = a0 v_dot`, ...), the
+/// velocity maps `X_g`, `X_f` of G and F (`2x4`, in the platform frame) and their accelerations
+/// `c_g`, `c_f` at `v_ddot = 0`, and each link's unit vector `u_i`, normal `n_i` and absolute
+/// rate `w_i`. [`m_star_v_star`] sums the bodies' terms with their masses;
+/// [`crate::identification`] keeps them apart, one per inertial parameter.
+pub(crate) struct Frame<T: Real> {
+    pub a: [RowVector4<T>; 3],
+    pub x_g: Matrix2x4<T>,
+    pub x_f: Matrix2x4<T>,
+    pub c_g: Vector2<T>,
+    pub c_f: Vector2<T>,
+    pub u: [Vector2<T>; 2],
+    pub n: [Vector2<T>; 2],
+    pub w: [T; 2],
+}
+
+/// [`Frame`] of the differential drive (`M*` depends on `theta_1`, `theta_2` only).
+pub(crate) fn frame<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Frame<T> {
+    let k = p.r / p.b;
+    let (h, g) = (c::<T>(p.r / 2.0), c::<T>(p.l_g * k));
+    let (s1, c1) = sin_cos(q[3]);
+    let (s12, c12) = sin_cos(q[3] + q[4]);
+    // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
+    let a0 = RowVector4::new(-k, k, 0.0, 0.0).map(c::<T>);
+    let a1 = RowVector4::new(-k, k, 1.0, 0.0).map(c::<T>);
+    let a2 = RowVector4::new(-k, k, 1.0, 1.0).map(c::<T>);
+    // G moves along the heading only; F adds the lateral l_G phi_dot.
+    let z = T::zero();
+    let x_g = Matrix2x4::new(h, h, z, z, z, z, z, z);
+    let x_f = Matrix2x4::new(h, h, z, z, -g, g, z, z);
+    let l_g = c::<T>(p.l_g);
+    let (w0, w1, w2) = ((a0 * v_dot)[0], (a1 * v_dot)[0], (a2 * v_dot)[0]);
+    let v_g = h * (v_dot[0] + v_dot[1]);
+    Frame {
+        a: [a0, a1, a2],
+        x_g,
+        x_f,
+        c_g: Vector2::new(z, v_g * w0),
+        c_f: Vector2::new(-l_g * w0 * w0, v_g * w0),
+        u: [Vector2::new(c1, s1), Vector2::new(c12, s12)],
+        n: [Vector2::new(-s1, c1), Vector2::new(-s12, c12)],
+        w: [w1, w2],
+    }
+}
+
 /// `M*` and `V*` together, from the reduced Jacobians of the bodies (`docs/explanation/dynamics.md`, section
 /// "Reduced form"): the same values as `S^T M S` and `S^T (M S_dot v_dot + V)`, which the tests
 /// check, at a third of the cost, since the 5x5 `M` is never formed.
@@ -172,27 +218,19 @@ pub fn m_star_v_star<T: Real>(
     v_dot: &Vector4<T>,
     p: &Params,
 ) -> (Matrix4<T>, Vector4<T>) {
-    let k = p.r / p.b;
-    let (h, g) = (c::<T>(p.r / 2.0), c::<T>(p.l_g * k));
-    let (s1, c1) = sin_cos(q[3]);
-    let (s12, c12) = sin_cos(q[3] + q[4]);
-    // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
-    let a0 = RowVector4::new(-k, k, 0.0, 0.0).map(c::<T>);
-    let a1 = RowVector4::new(-k, k, 1.0, 0.0).map(c::<T>);
-    let a2 = RowVector4::new(-k, k, 1.0, 1.0).map(c::<T>);
-    // G moves along the heading only; F adds the lateral l_G phi_dot.
-    let z = T::zero();
-    let xg = Matrix2x4::new(h, h, z, z, z, z, z, z);
-    let xf = Matrix2x4::new(h, h, z, z, -g, g, z, z);
-    let (n1, n2) = (Vector2::new(-s1, c1), Vector2::new(-s12, c12));
-    let (l_g, l_1, l_c1, l_c2) = (c::<T>(p.l_g), c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
+    let Frame {
+        a: [a0, a1, a2],
+        x_g: xg,
+        x_f: xf,
+        c_g: cg,
+        c_f: cf,
+        u: [u1, u2],
+        n: [n1, n2],
+        w: [w1, w2],
+    } = frame(q, v_dot, p);
+    let (l_1, l_c1, l_c2) = (c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
     let xa = xf + n1 * a1 * l_c1;
     let xb = xf + n1 * a1 * l_1 + n2 * a2 * l_c2;
-    let (w0, w1, w2) = ((a0 * v_dot)[0], (a1 * v_dot)[0], (a2 * v_dot)[0]);
-    let v_g = h * (v_dot[0] + v_dot[1]);
-    let (u1, u2) = (Vector2::new(c1, s1), Vector2::new(c12, s12));
-    let cf = Vector2::new(-l_g * w0 * w0, v_g * w0);
-    let cg = Vector2::new(z, v_g * w0);
     let ca = cf - u1 * (l_c1 * w1 * w1);
     let cb = cf - u1 * (l_1 * w1 * w1) - u2 * (l_c2 * w2 * w2);
     let (m_0, m_1, m_2) = (c::<T>(p.m_0), c::<T>(p.m_1), c::<T>(p.m_2));

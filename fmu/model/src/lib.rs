@@ -24,6 +24,7 @@
 //! | Eq. (22): `M_bar`, `V_bar` | [`operational::m_bar`], [`operational::v_bar`] |
 //! | Eq. (23)-(24), (26) | [`controller::Controller::control`] |
 //! | Eq. (25), (27)-(28) | [`controller::error_disturbance`] |
+//! | linear-in-parameters form of Eq. (21) and Eq. (2), (8) (identification) | [`identification`] |
 
 pub mod arm;
 pub mod car_control;
@@ -34,6 +35,7 @@ pub mod closed_loop;
 pub mod controller;
 pub mod diff_drive;
 pub mod dynamics;
+pub mod identification;
 pub mod integrator;
 pub mod math;
 pub mod operational;
