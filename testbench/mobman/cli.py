@@ -19,7 +19,13 @@ from mobman.scenario.runs import Setup
 
 
 def _setup(args):
-    return Setup(args.fmus, args.platform, args.step, tuple(args.settings), args.quiet, args.verbose)
+    estimates = ()
+    if getattr(args, "estimates", None):
+        from mobman.analysis.identification.result import read_estimates
+
+        estimates = tuple(read_estimates(args.estimates, args.platform).items())
+    settings = tuple(args.settings)
+    return Setup(args.fmus, args.platform, args.step, settings, args.quiet, args.verbose, estimates)
 
 
 def _wrote(*paths):
@@ -130,7 +136,32 @@ def _cmd_plan(args):
 def _cmd_ssp(args):
     from mobman.scenario import ssp
 
-    return _show(ssp.command(args.out, args.fmus, args.platform), args)
+    estimates = dict(_setup(args).estimates) or None
+    return _show(ssp.command(args.out, args.fmus, args.platform, estimates), args)
+
+
+def _cmd_identify(args):
+    """The plant's parameters from a logged motion (a CSV of `mobman run`'s columns)."""
+    from mobman.analysis.identification import identify
+
+    found = identify(
+        args.data,
+        args.platform,
+        args.columns,
+        args.hold,
+        args.window,
+        args.noise,
+        args.seed,
+        fmus=args.fmus,
+    )
+    print(found.report())
+    if args.json:
+        Path(args.json).write_text(json.dumps(found.to_json(), indent=2) + "\n")
+        _wrote(args.json)
+    if args.ssv:
+        Path(args.ssv).write_text(found.ssv_text())
+        _wrote(args.ssv)
+    return 0
 
 
 def _positive(kind):
@@ -154,6 +185,35 @@ def _names(text):
     if not names or len(set(names)) != len(names):
         raise argparse.ArgumentTypeError(f"{text!r} is not a list of distinct names (e.g. m_0,J_0)")
     return names
+
+
+def _noise(text):
+    """``--noise q=1e-4,v=1e-3,tau=0.01``: ``{"q": 1e-4, ...}``."""
+    out = {}
+    for pair in filter(None, (p.strip() for p in text.split(","))):
+        key, sep, value = pair.partition("=")
+        if key not in ("q", "v", "tau") or not sep:
+            raise argparse.ArgumentTypeError(f"{pair!r} is not q=, v= or tau=SIGMA (e.g. q=1e-4,v=1e-3)")
+        try:
+            sigma = float(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{value!r} (for {key}) is not a number") from None
+        if not (sigma >= 0 and math.isfinite(sigma)):
+            raise argparse.ArgumentTypeError(f"{key}={value}: a standard deviation is a finite number >= 0")
+        out[key] = sigma
+    if not out:
+        raise argparse.ArgumentTypeError(f"{text!r} names no noise (e.g. q=1e-4,v=1e-3,tau=0.01)")
+    return out
+
+
+def _columns(text):
+    """``--columns plant.x_F=x,...``: the mapping."""
+    from mobman.analysis.identification.log import parse_columns
+
+    try:
+        return parse_columns(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def _setting(text):
@@ -232,6 +292,11 @@ def _common(defaults):
 _PARAM_ERROR = _option("--param-error", **_FLAG, help="the controller's estimates off by spec §2's 3-5 %%")
 
 
+_ESTIMATES = _option(
+    "--estimates", metavar="FILE", help="the controller's estimates from `mobman identify --json FILE`"
+)
+
+
 _STOP = _option("--stop", type=_positive(float), default=8.0, help="stop time, s (default: 8)")
 
 
@@ -267,6 +332,7 @@ _NO_SETTINGS = {
     "sensitivity": "a study sets the controller's estimates of each run itself",
     "robustness": "a study sets the controller's estimates of each run itself",
     "ssp": "the package wires the FMUs with their own defaults",
+    "identify": "the identification reads a logged motion, it runs no FMU",
 }
 
 
@@ -275,12 +341,17 @@ _JUNIT = _option("--junit", metavar="FILE", help="with --check: the checks as JU
 
 #: Each command: its function, its help and its options.
 _COMMANDS = {
-    "run": (_cmd_run, "the paper's scenario: results and figures", [_PARAM_ERROR, _OUT, _STOP, _JSON]),
+    "run": (
+        _cmd_run,
+        "the paper's scenario: results and figures",
+        [_PARAM_ERROR, _ESTIMATES, _OUT, _STOP, _JSON],
+    ),
     "poles": (
         _cmd_poles,
         "closed-loop error poles against python-control",
         [
             _PARAM_ERROR,
+            _ESTIMATES,
             _OUT,
             _JSON,
             _option("--method", choices=("both", "measured", "jacobian"), default="both"),
@@ -349,6 +420,7 @@ _COMMANDS = {
         "the simulated robot of the paper's scenario as a GIF",
         [
             _PARAM_ERROR,
+            _ESTIMATES,
             _STOP,
             _OUT,
             _option("--fps", type=_positive(int), default=10, help="frames per second"),
@@ -362,7 +434,26 @@ _COMMANDS = {
     "ssp": (
         _cmd_ssp,
         "the closed loop as an SSP 1.0 package",
-        [_option("--out", help="the .ssp (default: dist/)")],
+        [_option("--out", help="the .ssp (default: dist/)"), _ESTIMATES],
+    ),
+    "identify": (
+        _cmd_identify,
+        "the plant's parameters from a logged motion: estimates, what is identified, errors",
+        [
+            _option("data", metavar="DATA.csv", help="the log: `mobman run`'s CSV, or any with --columns"),
+            _option("--columns", type=_columns, metavar="MAP", help="e.g. plant.x_F=x,plant.y_F=y"),
+            _option(
+                "--hold",
+                choices=("auto", "same", "previous"),
+                default="auto",
+                help="where the held torques were logged: same point, the one before, or auto (the fit)",
+            ),
+            _option("--window", type=_positive(float), default=0.05, help="fit window, s (default: 0.05)"),
+            _option("--noise", type=_noise, metavar="q=S,v=S,tau=S", help="add Gaussian noise first"),
+            _option("--seed", type=int, default=1, help="the noise's seed (default: 1)"),
+            _JSON,
+            _option("--ssv", metavar="FILE", help="also write the controller's estimates as SSP 1.0 SSV"),
+        ],
     ),
     "bench": (
         _cmd_bench,
@@ -410,12 +501,13 @@ def parser():
 def _outputs(args):
     """``(option, folder)`` of every folder the command writes into (``--out``, the folders of
     ``--json``, ``--output`` and a written ``--baseline``); ``--out`` gets its default."""
-    if args.command != "ssp" and getattr(args, "out", "") is None:
+    if args.command not in ("ssp", "identify") and getattr(args, "out", "") is None:
         args.out = str(Path("out") / args.command)
     out = getattr(args, "out", None)
     folders = [("--out", Path(out).parent if args.command == "ssp" else Path(out))] if out else []
     files = {"--json": getattr(args, "json", None), "--output": getattr(args, "output", None)}
     files["--junit"] = getattr(args, "junit", None)
+    files["--ssv"] = getattr(args, "ssv", None)
     files["--baseline"] = args.baseline if getattr(args, "update_baseline", False) else None
     return folders + [(option, Path(f).parent) for option, f in files.items() if f]
 
@@ -433,12 +525,16 @@ def _check(args):
     from mobman.scenario.runs import writable_folders
 
     args.fmus = str(edition_dir(args.fmus, args.fmi))
-    loop = find_fmus(args.fmus, args.fmi, args.platform)
-    check_loadable(loop)
-    check_settings(args.settings, args.fmus, args.fmi, args.platform)
     writable_folders(_outputs(args))
     if args.settings and args.command in _NO_SETTINGS:
         raise ValueError(f"--set does not apply here: {_NO_SETTINGS[args.command]}")
+    if getattr(args, "estimates", None) and getattr(args, "param_error", False):
+        raise ValueError("--estimates and --param-error both set the controller's estimates: give one")
+    if args.command == "identify":
+        return
+    loop = find_fmus(args.fmus, args.fmi, args.platform)
+    check_loadable(loop)
+    check_settings(args.settings, args.fmus, args.fmi, args.platform)
     if getattr(args, "junit", None) and not args.check:
         raise ValueError("--junit writes what --check finds: add --check")
     if getattr(args, "update_baseline", False) and not args.baseline and args.command == "robustness":

@@ -16,12 +16,8 @@ loop runs.
 
 import ctypes
 import functools
-import os
-import sys
-from pathlib import Path
 
-_NAME = "mobman_executor.dll" if sys.platform == "win32" else "libmobman_executor.so"
-
+from mobman.core import native
 
 _P = ctypes.c_void_p
 
@@ -47,13 +43,8 @@ class _Stopped(ctypes.Structure):
 
 
 def library_path():
-    """Where the executor library is, or None."""
-    env = os.environ.get("MOBMAN_EXECUTOR")
-    candidates = [Path(env)] if env else []
-    package = Path(__file__).resolve().parents[1]
-    target = package.parents[1] / "target"
-    candidates += [package / "lib" / _NAME, target / "release" / _NAME, target / "dist" / _NAME]
-    return next((p for p in candidates if p.is_file()), None)
+    """Where the executor library is, or None (:func:`mobman.core.native.library_path`)."""
+    return native.library_path("executor")
 
 
 @functools.cache

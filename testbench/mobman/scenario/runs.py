@@ -44,6 +44,9 @@ class Setup:
         Parameters set by name, after the case's own (``--set``).
     quiet, verbose : bool
         Print no FMU warnings; print every message the FMUs log.
+    estimates : tuple of (name, value)
+        The controller's estimates, e.g. identified (``--estimates``): the case ``estimates``,
+        set before the settings.
     """
 
     fmus: str | None = None
@@ -52,6 +55,7 @@ class Setup:
     settings: tuple = field(default_factory=tuple)
     quiet: bool = False
     verbose: bool = False
+    estimates: tuple = field(default_factory=tuple)
 
     def on(self, platform):
         """The same setup on another platform.
@@ -89,9 +93,25 @@ class Setup:
             parameters["controller"] = parameter_error_set(
                 nominal_parameters(self.fmus, self.platform), paper_relative_errors(self.fmus, self.platform)
             )
+        for name, value in self.estimates:
+            parameters.setdefault("controller", {})[name] = value
         for role, name, value in self.settings:
             parameters.setdefault(role, {})[name] = value
         return parameters
+
+    def case(self, param_error=False):
+        """The case's name: ``param_error``, ``estimates`` (with :attr:`estimates`) or ``exact``.
+
+        Parameters
+        ----------
+        param_error : bool
+            As for :meth:`parameters`.
+
+        Returns
+        -------
+        str
+        """
+        return "param_error" if param_error else "estimates" if self.estimates else "exact"
 
     def loop(self, param_error=False, **options):
         """The closed loop of this setup (``options`` go to :class:`ClosedLoop`).
@@ -267,7 +287,7 @@ def run_case(setup, param_error, stop, out):
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     loop = setup.loop(param_error)
-    name = "param_error" if param_error else "exact"
+    name = setup.case(param_error)
     csv_path = out / f"{'car_' if car else ''}{name}.csv"
     stage = _stages(stop, setup.step, param_error)
     start = time.perf_counter()
@@ -431,7 +451,7 @@ def writable_folders(folders):
 @parameters(SETUP, PARAM_ERROR, STOP_AND_OUT)
 def scenario(setup, param_error, stop, out):
     """What ``mobman run`` does: one run of the scenario (:func:`run_case`), its summary table
-    and what its JSON holds: ``case`` (``"exact"`` or ``"param_error"``), ``platform``, ``step``
+    and what its JSON holds: ``case`` (``"exact"``, ``"param_error"`` or ``"estimates"``), ``platform``, ``step``
     (s), ``parameters`` (what was set, by FMU), and the figures of :func:`run_summary`.
 
 
@@ -441,7 +461,7 @@ def scenario(setup, param_error, stop, out):
     """
     line, made, result = run_case(setup, param_error, stop, out)
     doc = {
-        "case": "param_error" if param_error else "exact",
+        "case": setup.case(param_error),
         "platform": setup.platform,
         "step": setup.step,
         "parameters": setup.parameters(param_error),
@@ -486,5 +506,5 @@ def animate(setup, param_error, stop, out, fps=10):
     mobman.core.outcome.Outcome
     """
     result = setup.loop(param_error).run(stop)
-    name = "param_error" if param_error else "exact"
+    name = setup.case(param_error)
     return Outcome({}, "", [animation(setup, result, out, name, fps=fps)])

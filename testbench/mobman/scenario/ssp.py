@@ -59,6 +59,9 @@ NS = {
 #: The system description of each case: the default system, and its variant.
 SSDS = {"paper": "SystemStructure.ssd", "param_error": "param_error.ssd"}
 
+#: The variant of a package that binds identified estimates (``mobman ssp --estimates``).
+IDENTIFIED = {"identified": "identified.ssd"}
+
 
 SETS = tuple(SSDS)
 
@@ -108,8 +111,9 @@ def plant_start(paths, platform="diff"):
     return {n: q + dq for n, q, dq in zip(names, q_d0, loop.plant_offset, strict=True)}
 
 
-def parameter_sets(paths, mds, platform="diff"):
-    """``{set: {role: {name: value}}}`` of the two parameter sets.
+def parameter_sets(paths, mds, platform="diff", estimates=None):
+    """``{set: {role: {name: value}}}`` of the two parameter sets, and of ``identified`` with
+    ``estimates``.
 
     Parameters
     ----------
@@ -118,6 +122,8 @@ def parameter_sets(paths, mds, platform="diff"):
     mds : dict
         The model descriptions by role.
     platform : {"diff", "car"}
+    estimates : dict, optional
+        The controller's estimates of the ``identified`` set (``mobman identify``'s).
 
     Returns
     -------
@@ -129,10 +135,16 @@ def parameter_sets(paths, mds, platform="diff"):
     truth = nominal_parameters(paths, platform)
     estimate = parameter_error_set(truth, paper_relative_errors(paths, platform))
     plan = _plan_binding(platform)
-    return {
+    sets = {
         "paper": {"trajectory": plan, "plant": start, "controller": truth},
         "param_error": {"trajectory": plan, "plant": start, "controller": estimate},
     }
+    if estimates:
+        unknown = sorted(set(estimates) - set(truth))
+        if unknown:
+            raise ValueError(f"the estimates name {unknown[0]}, which the controller has no parameter for")
+        sets["identified"] = {"trajectory": plan, "plant": start, "controller": {**truth, **estimates}}
+    return sets
 
 
 #: SSP 1.0's connector and parameter types of the FMI types (FMI 3.0 names them by width).
@@ -279,7 +291,7 @@ def ssv_text(mds, values, set_name):
 
 
 @parameters(FMUS, PLATFORM)
-def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
+def write_ssp(out, fmus=None, unpacked=None, platform="diff", estimates=None):
     """Writes the ``.ssp``: a zip of the SSDs of :data:`SSDS`, ``resources/*.ssv`` and
     ``resources/*.fmu``.
 
@@ -289,6 +301,8 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
         The ``.ssp`` file to write.
     unpacked : path-like, optional
         Also lay the package out unzipped in this directory (libcosim reads that form).
+    estimates : dict, optional
+        The controller's estimates of a third variant, ``identified.ssd``.
 
     Returns
     -------
@@ -297,11 +311,11 @@ def write_ssp(out, fmus=None, unpacked=None, platform="diff"):
     """
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
     mds = _descriptions(paths)
-    sets = parameter_sets(paths, mds, platform)
+    sets = parameter_sets(paths, mds, platform, estimates)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as z:
-        for set_name, ssd in SSDS.items():
+        for set_name, ssd in ({**SSDS, **IDENTIFIED} if "identified" in sets else SSDS).items():
             z.writestr(ssd, ssd_text(mds, sets[set_name], set_name))
             z.writestr(f"resources/{set_name}.ssv", ssv_text(mds, sets[set_name], set_name))
         for role in ROLES:
@@ -365,7 +379,7 @@ def temporary_unpacked(ssp):
 
 
 @parameters(FMUS, PLATFORM)
-def command(out=None, fmus=None, platform="diff"):
+def command(out=None, fmus=None, platform="diff", estimates=None):
     """What ``mobman ssp`` does: the package of ``platform``'s closed loop (:func:`write_ssp`,
     by default ``dist/mobman_closed_loop.ssp`` or ``dist/mobman_car_closed_loop.ssp``) checked
     against the SSP 1.0 schemas (:func:`validate`); fails on any problem.
@@ -374,13 +388,15 @@ def command(out=None, fmus=None, platform="diff"):
     ----------
     out : str or path-like, optional
         The ``.ssp`` to write.
+    estimates : dict, optional
+        The controller's identified estimates, bound in a third variant ``identified.ssd``.
 
     Returns
     -------
     mobman.core.outcome.Outcome
     """
     name = "mobman_car_closed_loop.ssp" if platform == "car" else "mobman_closed_loop.ssp"
-    path = write_ssp(out or Path("dist") / name, fmus=fmus, platform=platform)
+    path = write_ssp(out or Path("dist") / name, fmus=fmus, platform=platform, estimates=estimates)
     problems = validate(path)
     lines = [f"SSP 1.0 schema: {p}" for p in problems]
     lines.append(f"wrote {path} (SSP 1.0 schema check: {'passed' if not problems else 'FAILED'})")
