@@ -114,22 +114,25 @@ pub unsafe extern "C" fn mobman_identify_sizes(platform: u32, sizes: *mut usize)
     dispatch(platform, Sizes(sizes))
 }
 
-/// The base (`which = 0`) or kinematic (`which = 1`) parameters' names, comma-separated, NUL
-/// terminated, static; null for an unknown platform or `which`.
+/// The base (`which = 0`), kinematic (`which = 1`) or the plant's own (`which = 2`, in its
+/// FMU's order) parameters' names, comma-separated, NUL terminated, static; null for an unknown
+/// platform or `which`.
 #[unsafe(no_mangle)]
 pub extern "C" fn mobman_identify_names(platform: u32, which: u32) -> *const c_char {
-    static NAMES: OnceLock<[CString; 4]> = OnceLock::new();
+    static NAMES: OnceLock<[CString; 6]> = OnceLock::new();
     let names = NAMES.get_or_init(|| {
         let joined = |n: &[&str]| CString::new(n.join(",")).unwrap_or_default();
         [
             joined(Params::BASE),
             joined(Params::KINEMATIC),
+            joined(&Params::NAMES),
             joined(CarParams::BASE),
             joined(CarParams::KINEMATIC),
+            joined(&CarParams::NAMES),
         ]
     });
     match (platform, which) {
-        (1 | 2, 0 | 1) => names[2 * (platform as usize - 1) + which as usize].as_ptr(),
+        (1 | 2, 0..=2) => names[3 * (platform as usize - 1) + which as usize].as_ptr(),
         _ => std::ptr::null(),
     }
 }

@@ -118,9 +118,8 @@ def identify_motion(motion, prior, hold="auto", window=WINDOW):
     found = parameters.geometry(motion.platform, kinematics)
     found |= {"l_1": _own(arm, "l_1"), "l_2": _own(arm, "l_2")}
     dynamics, chosen, other = None, None, None
-    geometry = {n: v for n, (v, _) in found.items()}
-    if all(v is not None for v in geometry.values()):
-        dynamics, chosen, other = _dynamics(motion, regressors, geometry, w, hold)
+    if all(v is not None for v, _ in found.values()):
+        dynamics, chosen, other = _dynamics(motion, regressors, kinematics, arm, w, hold)
         found |= parameters.inertial(motion.platform, dynamics)
     if dynamics is None or dynamics.rank == 0:
         moved = "the platform and the arm" if dynamics is not None else "the platform"
@@ -158,18 +157,39 @@ def _own(f, name):
     return (value, float(np.sqrt(f.covariance[i, i])) if value is not None else None)
 
 
-def _dynamics(motion, regressors, geometry, w, hold):
-    """The dynamics fit with the hold asked for, or the better of the two (and what decided)."""
-    params = np.array([geometry.get(n, 1.0) for n in regressors.names])
-    momentum, rest = regressors.momentum(params, motion.q, motion.v)
+def _geometry(platform, kappa, reach):
+    """The geometry the dynamics' regressor needs, of the kinematic parameters and the reach."""
+    names, f = parameters.GEOMETRY[platform]
+    values = f(np.asarray(kappa), [True] * len(kappa))[0]
+    return {**dict(zip(names, values, strict=True)), "l_1": reach[0], "l_2": reach[1]}
 
-    def one(h):
-        return stages.dynamics(motion, momentum, rest, regressors.base_names, w, h)
 
+def _dynamics(motion, regressors, kinematics, arm, w, hold):
+    """The dynamics fit with the hold asked for, or the better of the two (and what decided),
+    its covariance with the geometry's errors carried over."""
+
+    def fits(geometry, holds):
+        params = np.array([geometry.get(n, 1.0) for n in regressors.names])
+        momentum, rest = regressors.momentum(params, motion.q, motion.v)
+        return {h: stages.dynamics(motion, momentum, rest, regressors.base_names, w, h) for h in holds}
+
+    geometry = _geometry(motion.platform, kinematics.estimate, arm.estimate)
     if hold != "auto":
-        return one(hold), f"{hold}: {HOLDS[hold]} (as asked)", None
-    fits = {h: one(h) for h in HOLDS}
-    rms = {h: np.sqrt(np.mean(np.square(list(f.residual_rms.values())))) / (w * motion.h) for h, f in fits.items()}
-    best, other = sorted(HOLDS, key=lambda h: rms[h])
-    how = f"{best}: {HOLDS[best]}; chosen by the fit, residual {rms[best]:.3g} N m against {rms[other]:.3g} the other way"
-    return fits[best], how, float(rms[other])
+        found = fits(geometry, [hold])[hold]
+        how, other = f"{hold}: {HOLDS[hold]} (as asked)", None
+    else:
+        both = fits(geometry, list(HOLDS))
+        rms = {h: np.sqrt(np.mean(np.square(list(f.residual_rms.values())))) / (w * motion.h) for h, f in both.items()}
+        hold, second = sorted(HOLDS, key=lambda h: rms[h])
+        found, other = both[hold], float(rms[second])
+        how = (
+            f"{hold}: {HOLDS[hold]}; chosen by the fit, residual {rms[hold]:.3g} N m against "
+            f"{rms[second]:.3g} the other way"
+        )
+
+    def refit(kappa, reach):
+        return fits(_geometry(motion.platform, kappa, reach), [hold])[hold].estimate
+
+    return stages.with_geometry_errors(found, refit, kinematics, arm), how, other
+
+

@@ -6,11 +6,12 @@ The equations come in clusters (a window of the log: its equations share samples
 errors; windows share none) and in groups (the kind of equation: a wheel's, a joint's, a
 coordinate's, each with its own error size). The fit is weighted by each group's residual size
 (two passes, feasible generalized least squares) and the covariance is the cluster-robust
-sandwich, so that neither the groups' sizes nor the correlation inside a window is assumed away.
+sandwich (jackknife form), so that neither the groups' sizes nor the correlation inside a window
+is assumed away.
 
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -62,6 +63,24 @@ class Fit:
     residual_rms: dict
     equations: int
     null: np.ndarray
+
+    def with_covariance(self, covariance):
+        """The same fit with another covariance (the combinations' errors follow).
+
+        Parameters
+        ----------
+        covariance : numpy.ndarray
+            ``(p, p)``.
+
+        Returns
+        -------
+        Fit
+        """
+        combos = []
+        for c in self.combinations:
+            v = np.array([c["terms"].get(n, 0.0) for n in self.names])
+            combos.append({**c, "standard_error": float(np.sqrt(max(v @ covariance @ v, 0.0)))})
+        return replace(self, covariance=covariance, combinations=combos)
 
     def value(self, name):
         """The estimate of ``name``, or None when it is not identified.
@@ -124,25 +143,30 @@ def fit(x, y, clusters, groups, names):
         beta, s, v = _solve(xs * used[:, None], y * used, rank_of)
         residual = y - xs @ beta
         rms = {int(g): float(np.sqrt(np.mean(residual[groups == g] ** 2))) for g in group_ids}
-        floor = max(max(rms.values()), np.finfo(float).tiny) * 1e-6
+        floor = max(*rms.values(), np.finfo(float).tiny) * 1e-6
         weights = 1.0 / np.array([max(rms[int(g)], floor) for g in groups])
     rank = v.shape[1]
     # e_j lies in the row space when its part outside, |e_j - V V^T e_j|, vanishes.
     outside = np.sqrt(np.clip(1.0 - np.sum(v**2, axis=1), 0.0, None))
     identified = (outside < NULL_TOLERANCE) & ~zero
-    # The cluster-robust sandwich over the weighted equations, with the usual small-sample factor.
+    # The cluster-robust sandwich over the weighted equations, in its jackknife form (each
+    # cluster's residuals as they would be were it left out): a cluster of high leverage does not
+    # make the errors look smaller than they are.
     xw, ew = xs * used[:, None], residual * used
     bread = (v / s**2) @ v.T if rank else np.zeros((p, p))
-    scores = np.zeros((0, p))
     ids = np.unique(clusters)
+    meat = np.zeros((p, p))
     if rank:
         order = np.argsort(clusters, kind="stable")
-        starts = np.searchsorted(clusters[order], ids)
-        scores = np.add.reduceat(xw[order] * ew[order, None], starts, axis=0)
-    meat = scores.T @ scores
+        bounds = np.append(np.searchsorted(clusters[order], ids), m)
+        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+            rows = order[lo:hi]
+            xg, eg = xw[rows], ew[rows]
+            leverage = xg @ bread @ xg.T
+            score = xg.T @ np.linalg.solve(np.eye(len(rows)) - leverage, eg)
+            meat += np.outer(score, score)
     n_c = len(ids)
-    factor = n_c / (n_c - 1) * (m - 1) / (m - rank) if n_c > 1 and m > rank else np.inf
-    cov_s = bread @ meat @ bread * factor
+    cov_s = bread @ meat @ bread * ((n_c - 1) / n_c if n_c > 1 else np.inf)
     estimate = beta / scale
     covariance = cov_s / np.outer(scale, scale)
     smallest = s[-1] if rank == p and not zero.any() else 0.0
@@ -203,7 +227,8 @@ def _text(terms):
     parts = []
     for name, c in terms.items():
         sign = "-" if c < 0 else "+"
-        magnitude = "" if abs(abs(c) - 1.0) < 1e-12 else f"{abs(c):.6g}*"
-        parts.append(f"{sign} {magnitude}{name}")
+        magnitude = f"{abs(c):.6g}"
+        shown = f"({name})" if "+" in name else name
+        parts.append(f"{sign} {'' if magnitude == '1' else magnitude + '*'}{shown}")
     text = " ".join(parts)
     return text[2:] if text.startswith("+ ") else text

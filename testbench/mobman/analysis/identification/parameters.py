@@ -127,14 +127,14 @@ def geometry(platform, fit):
 
 def _mapped(maps, fit):
     out = {}
-    for names, idx, f in maps:
-        idx = list(idx)
+    for names, indices, f in maps:
+        idx = list(indices)
         ok_in = fit.identified[idx]
         with np.errstate(divide="ignore", invalid="ignore"):
             values, jac, ok = f(fit.estimate[idx], ok_in)
         cov = jac @ fit.covariance[np.ix_(idx, idx)] @ jac.T
-        for name, value, var, good in zip(names, values, np.diag(cov), ok, strict=True):
-            good = bool(good) and np.isfinite(value)
+        for name, value, var, determined in zip(names, values, np.diag(cov), ok, strict=True):
+            good = bool(determined) and np.isfinite(value)
             se = float(np.sqrt(var)) if good and np.isfinite(var) and var >= 0 else None
             out[name] = (float(value) if good else None, se if good else None)
     return out

@@ -134,3 +134,37 @@ def dynamics(motion, momentum, rest, names, w, hold):
     impulse[1:] = np.cumsum(motion.held(hold) * motion.h, axis=0)
     y = (impulse[b] - impulse[a]).reshape(-1)
     return fit(x, y, np.repeat(np.arange(len(a)), 4), np.tile([0, 1, 2, 3], len(a)), names)
+
+
+def with_geometry_errors(dynamics, refit, kinematics, arm):
+    """The dynamics fit with the geometry's errors carried into its covariance: the dynamics'
+    regressor is built on the estimated geometry, so its errors move the base parameters by
+    ``J cov J^T`` (``J`` by central differences of a refit, one standard error each way).
+
+    Parameters
+    ----------
+    dynamics : mobman.analysis.identification.fit.Fit
+        Fit 3.
+    refit : callable
+        ``refit(kappa, reach)``: fit 3's estimate on another geometry.
+    kinematics, arm : mobman.analysis.identification.fit.Fit
+        Fits 2 and 1.
+
+    Returns
+    -------
+    mobman.analysis.identification.fit.Fit
+    """
+    cov = dynamics.covariance.copy()
+    for which, source in enumerate((kinematics, arm)):
+        jac = np.zeros((len(dynamics.names), len(source.names)))
+        for i in range(len(source.names)):
+            step = max(np.sqrt(max(source.covariance[i, i], 0.0)), 1e-9 * abs(source.estimate[i]))
+            ends = []
+            for sign in (1.0, -1.0):
+                moved = source.estimate.copy()
+                moved[i] += sign * step
+                pair = (moved, arm.estimate) if which == 0 else (kinematics.estimate, moved)
+                ends.append(refit(*pair))
+            jac[:, i] = (ends[0] - ends[1]) / (2.0 * step)
+        cov += jac @ source.covariance @ jac.T
+    return dynamics.with_covariance(cov)
