@@ -15,10 +15,11 @@ import zipfile
 from pathlib import Path
 
 from mobman.fmi.status import FmuError
-from mobman.scenario.runs import Setup
 
 
 def _setup(args):
+    from mobman.scenario.runs import Setup
+
     estimates = ()
     if getattr(args, "estimates", None):
         from mobman.analysis.identification.result import read_estimates
@@ -518,11 +519,11 @@ _WRITES_CSV = ("run", "demo", "report")
 
 def _check(args):
     """Checks of the arguments that need several of them: one clear line, no traceback."""
+    from mobman.core.files import writable_folders
     from mobman.core.memory import refuse_unless_room
     from mobman.fmi.binary import check_loadable
     from mobman.fmi.description import check_settings, edition_dir, find_fmus
     from mobman.scenario.master import signals
-    from mobman.scenario.runs import writable_folders
 
     args.fmus = str(edition_dir(args.fmus, args.fmi))
     writable_folders(_outputs(args))

@@ -4,6 +4,7 @@ the file, what it should hold and where it breaks, not with the parser's bare me
 """
 
 import json
+import os
 from pathlib import Path
 
 #: The kinds a shape names, as the messages say them.
@@ -114,3 +115,25 @@ def expect(doc, shape, path, holds, at=""):
             expect(doc[key], inner, path, holds, f"{at}/{key}")
         elif not spelled.endswith("?"):
             raise ValueError(f"{path}: {at or 'the document'} has no {key!r}: it should hold {holds}")
+
+
+def writable_folders(folders):
+    """Makes each ``(option, folder)`` of ``folders`` and checks it can be written, before any
+    work: a ``ValueError`` naming the option for the first that cannot.
+
+    Parameters
+    ----------
+    folders : iterable of (str, path-like or None)
+        ``(option, folder)``; a None folder is skipped.
+
+    Raises
+    ------
+    ValueError
+    """
+    for option, folder in folders:
+        try:
+            Path(folder).mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise ValueError(f"{option}: cannot make the folder {folder} ({exc.strerror})") from None
+        if not os.access(folder, os.W_OK):
+            raise ValueError(f"{option}: the folder {folder} is not writable")

@@ -424,30 +424,6 @@ def animation(setup, result, out, name="exact", fps=10):
     return figures.animate(result, planning.plan(code, paths), geometry(paths), path, fps=fps)
 
 
-def writable_folders(folders):
-    """Makes each ``(option, folder)`` of ``folders`` and checks it can be written, before any
-    work: a ``ValueError`` naming the option for the first that cannot.
-
-    Parameters
-    ----------
-    folders : iterable of (str, path-like or None)
-        ``(option, folder)``; a None folder is skipped.
-
-    Raises
-    ------
-    ValueError
-    """
-    import os
-
-    for option, folder in folders:
-        try:
-            Path(folder).mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise ValueError(f"{option}: cannot make the folder {folder} ({exc.strerror})") from None
-        if not os.access(folder, os.W_OK):
-            raise ValueError(f"{option}: the folder {folder} is not writable")
-
-
 @parameters(SETUP, PARAM_ERROR, STOP_AND_OUT)
 def scenario(setup, param_error, stop, out):
     """What ``mobman run`` does: one run of the scenario (:func:`run_case`), its summary table

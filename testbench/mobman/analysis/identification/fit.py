@@ -159,12 +159,15 @@ def fit(x, y, clusters, groups, names):
     if rank:
         order = np.argsort(clusters, kind="stable")
         bounds = np.append(np.searchsorted(clusters[order], ids), m)
-        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
-            rows = order[lo:hi]
+        for size in np.unique(np.diff(bounds)):
+            # The clusters of one size at once: (clusters, size, p) and batched solves.
+            starts = bounds[:-1][np.diff(bounds) == size]
+            rows = order[starts[:, None] + np.arange(size)]
             xg, eg = xw[rows], ew[rows]
-            leverage = xg @ bread @ xg.T
-            score = xg.T @ np.linalg.solve(np.eye(len(rows)) - leverage, eg)
-            meat += np.outer(score, score)
+            leverage = xg @ bread @ xg.transpose(0, 2, 1)
+            loo = np.linalg.solve(np.eye(size) - leverage, eg[..., None])[..., 0]
+            scores = np.einsum("gkp,gk->gp", xg, loo)
+            meat += scores.T @ scores
     n_c = len(ids)
     cov_s = bread @ meat @ bread * ((n_c - 1) / n_c if n_c > 1 else np.inf)
     estimate = beta / scale

@@ -143,7 +143,9 @@ class Identification:
             )
         lines.append(f"torques: {self.hold}")
         for c in self.combinations():
-            lines.append(f"identified only in combination: {c['text']} = {c['value']:.8g} ± {c['standard_error']:.2g}")
+            lines.append(
+                f"identified only in combination: {c['text']} = {c['value']:.8g} ± {c['standard_error']:.2g}"
+            )
         return "\n".join(lines)
 
     def ssv_text(self, base=None):
@@ -213,5 +215,7 @@ def read_estimates(path, platform):
         )
     for name, value in doc["controller"].items():
         if not (isinstance(value, (int, float)) and not isinstance(value, bool)):
-            raise ValueError(f"{path}: /controller/{name} is {kind(value)}, not a number: it should hold {ESTIMATES}")
+            raise ValueError(
+                f"{path}: /controller/{name} is {kind(value)}, not a number: it should hold {ESTIMATES}"
+            )
     return {n: float(v) for n, v in doc["controller"].items()}

@@ -139,7 +139,7 @@ def dynamics(motion, momentum, rest, names, w, hold):
 def with_geometry_errors(dynamics, refit, kinematics, arm):
     """The dynamics fit with the geometry's errors carried into its covariance: the dynamics'
     regressor is built on the estimated geometry, so its errors move the base parameters by
-    ``J cov J^T`` (``J`` by central differences of a refit, one standard error each way).
+    ``J cov J^T`` (``J`` by a difference of refits one standard error apart).
 
     Parameters
     ----------
@@ -159,12 +159,9 @@ def with_geometry_errors(dynamics, refit, kinematics, arm):
         jac = np.zeros((len(dynamics.names), len(source.names)))
         for i in range(len(source.names)):
             step = max(np.sqrt(max(source.covariance[i, i], 0.0)), 1e-9 * abs(source.estimate[i]))
-            ends = []
-            for sign in (1.0, -1.0):
-                moved = source.estimate.copy()
-                moved[i] += sign * step
-                pair = (moved, arm.estimate) if which == 0 else (kinematics.estimate, moved)
-                ends.append(refit(*pair))
-            jac[:, i] = (ends[0] - ends[1]) / (2.0 * step)
+            moved = source.estimate.copy()
+            moved[i] += step
+            pair = (moved, arm.estimate) if which == 0 else (kinematics.estimate, moved)
+            jac[:, i] = (refit(*pair) - dynamics.estimate) / step
         cov += jac @ source.covariance @ jac.T
     return dynamics.with_covariance(cov)
