@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: docs all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -18,12 +18,12 @@ all: demo
 demo: demo-fmus venv
 	$(VENV)/bin/mobman report
 
-## The demo's part of `make fmus`: the shipping libraries for linux64 only, their packagers and
-## the compiled executor, all in the one `dist` profile (the win64 cross-build, the test tools
+## The demo's part of `make fmus`: the shipping libraries for linux64 only, their packagers, the
+## compiled executor and the identification's library, all in the one `dist` profile (the win64 cross-build, the test tools
 ## and the SSPs are left to `make fmus`, `make ssp` and `make test`).
 DIST_BIN := target/dist
 demo-fmus:
-	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager -p mobman-executor
+	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager -p mobman-executor -p mobman-identify
 	@for id in $(FMU_IDS); do $(DIST_BIN)/package-$$id fmu --lib-dir $(DIST_BIN) --out dist || exit 1; \
 	  $(DIST_BIN)/package-$$id fmu --fmi 3 --lib-dir $(DIST_BIN) --out dist/fmi3 || exit 1; done
 	@$(DIST_BIN)/mobman-scenario --out dist
@@ -43,13 +43,14 @@ WIN := x86_64-pc-windows-gnu
 ARM := aarch64-unknown-linux-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
 ## The libraries alone (`--no-default-features`: without the packager their `package-<id>`
-## binary needs), and with the Linux ones the compiled executor (`make wheel` ships it).
+## binary needs), and with the Linux ones the compiled executor and the identification's library
+## (`make wheel` ships them).
 ## Each platform's build is a target of its own, so that `make -j2` runs two beside each other
 ## (each ends in single-threaded link-time optimization) and starts them before the release
 ## build has finished; the packaging needs the release build's packagers.
 SHIP_LIBS := --profile dist --lib --no-default-features $(FMU_PKGS)
 fmus-linux:
-	$(CARGO) build $(SHIP_LIBS) -p mobman-executor
+	$(CARGO) build $(SHIP_LIBS) -p mobman-executor -p mobman-identify
 fmus-win: windows-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(WIN)
 fmus-arm: arm-toolchain
@@ -122,11 +123,12 @@ model-descriptions: build
 ## mobman_scenario.json as package data, so that `pip install` of it works anywhere the FMUs
 ## run; built from a copy of testbench/. One wheel per platform, tagged for it: Linux x86-64
 ## (manylinux, the glibc the shipped libraries need) with the compiled executor, and Windows
-## x86-64 without it (the Python loop runs there: the executor is not tested on Windows).
+## x86-64 without it (the Python loop runs there: the executor is not tested on Windows), nor the
+## identification's library (`mobman identify` says so there).
 GLIBC_NEEDED = $(shell objdump -T target/dist/libmobman_*.so | grep -o 'GLIBC_2\.[0-9]*' | sort -uV | tail -1 | sed 's/GLIBC_2\./2_/')
 WHEEL_SRC := target/wheel/testbench
 wheel: ssp venv
-	$(CARGO) build --profile dist --lib -p mobman-executor
+	$(CARGO) build --profile dist --lib -p mobman-executor -p mobman-identify
 	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
 	rm -rf $(WHEEL_SRC)/*.egg-info $(WHEEL_SRC)/build dist/mobman_testbench-*.whl
 	mkdir -p $(WHEEL_SRC)/mobman/fmus/fmi3
@@ -135,7 +137,7 @@ wheel: ssp venv
 	touch $(WHEEL_SRC)/mobman/fmus/__init__.py $(WHEEL_SRC)/mobman/fmus/fmi3/__init__.py
 	$(VPY) -m pip wheel -q --no-deps -w dist -C--build-option=--plat-name=win_amd64 $(WHEEL_SRC)
 	rm -rf $(WHEEL_SRC)/build && mkdir -p $(WHEEL_SRC)/mobman/lib && touch $(WHEEL_SRC)/mobman/lib/__init__.py
-	cp target/dist/libmobman_executor.so $(WHEEL_SRC)/mobman/lib/
+	cp target/dist/libmobman_executor.so target/dist/libmobman_identify.so $(WHEEL_SRC)/mobman/lib/
 	$(VPY) -m pip wheel -q --no-deps -w dist \
 	  -C--build-option=--plat-name=manylinux_$(GLIBC_NEEDED)_x86_64 $(WHEEL_SRC)
 
@@ -143,6 +145,12 @@ wheel: ssp venv
 ## (fmu/common/assets/frames.svg, model.png; then commit them).
 drawings: venv
 	$(VENV)/bin/python -m mobman.present.drawing --out fmu/common/assets
+
+## Regenerate the identification's noise figure of the docs (docs/_static/identification_noise.png
+## and its table, then commit them): the closed loop with estimates identified from logs with
+## sensor noise of growing size.
+identification-figure: demo-fmus venv
+	$(VENV)/bin/python -m mobman.studies.identification --out docs/_static
 
 ## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
 ## computed independently of the Rust code by mobman.scenario.reference (then commit them).

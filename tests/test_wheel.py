@@ -36,6 +36,7 @@ def test_one_wheel_per_platform_tagged_for_it():
             assert f"Tag: py3-none-{tag}" in z.read(meta).decode()
         assert {"mobman/fmus/mobman_plant.fmu", "mobman/fmus/fmi3/mobman_car_plant.fmu"} <= names
         assert ("mobman/lib/libmobman_executor.so" in names) == (tag != "win_amd64"), tag
+        assert ("mobman/lib/libmobman_identify.so" in names) == (tag != "win_amd64"), tag
         assert not any(n.endswith(".dll") for n in names), tag  # the executor is not shipped untested
 
 
@@ -82,3 +83,6 @@ def test_the_wheel_installs_into_a_fresh_venv_and_runs_the_demo(tmp_path):
     # Issue 15: the FMI 3.0 editions travel in the wheel too.
     installed("mobman", "run", "--fmi", "3", "--stop", "1", "--out", "out3")
     assert (work / "out3" / "fig7_wheel_torques.png").exists()
+    # Issue 34: the identification's library travels in the Linux wheel: identify the demo's log.
+    found = installed("mobman", "identify", "out/param_error.csv", "--json", "id.json")
+    assert "not identified" in found.stdout and (work / "id.json").exists()

@@ -7,6 +7,9 @@ The usual entry point is :class:`mobman.scenario.master.ClosedLoop`::
     result = loop.run(stop_time=8.0)     # NumPy structured array, one field per signal
     car = ClosedLoop(platform="car")     # the car-like platform's loop (spec §8)
 
+and :func:`mobman.analysis.identification.identify` estimates the plant's parameters from a
+logged run (``from mobman import identify``).
+
 The package is in layers, each importing only those below it (``make lint`` checks this):
 :mod:`mobman.cli` parses the command line; :mod:`mobman.report` puts everything on one page;
 :mod:`mobman.studies` runs many closed loops (sensitivity, global sensitivity, robustness);
@@ -18,6 +21,7 @@ loads and calls FMUs and :mod:`mobman.present` draws, both on :mod:`mobman.core`
 ``docs/specification.md`` in the repository.
 """
 
+from mobman.analysis.identification import identify
 from mobman.fmi.description import find_fmus
 from mobman.fmi.instance import FmuError, FmuInstance
 from mobman.scenario.facts import initial_offset, paper_relative_errors, parameter_error_set, parameter_names
@@ -30,6 +34,7 @@ __all__ = [
     "FmuInstance",
     "Result",
     "find_fmus",
+    "identify",
     "initial_offset",
     "paper_relative_errors",
     "parameter_error_set",

@@ -246,7 +246,9 @@ impl Scalar for i32 {
 /// the row after the table).
 pub type TimeVr = Option<u32>;
 
-/// Reads `vrs` into `out` (checked to be as long) after bringing the outputs up to date.
+/// Reads `vrs` into `out` (checked to be as long) after bringing the outputs up to date, and the
+/// `der(...)` rows, when asked for, to the derivatives at the current states and inputs (FMI 2.0
+/// section 3.2.2 and FMI 3.0 section 3.2.1 let an importer read them with `Get*` as well).
 pub fn get_values<M: Model, T: Scalar>(
     inst: &mut Instance<M>,
     call: &str,
@@ -260,7 +262,24 @@ pub fn get_values<M: Model, T: Scalar>(
         }
         variable::<M>(r, T::REAL, call)?;
     }
-    let trial = fresh_values(inst, vrs)?;
+    let mut trial = fresh_values(inst, vrs)?;
+    let table = M::variables();
+    let is_der = |r: u32| {
+        table
+            .get(r as usize)
+            .is_some_and(|v| v.derivative_of.is_some())
+    };
+    if T::REAL && vrs.iter().any(|&r| is_der(r)) {
+        let mut dx = vec![0.0; M::N_STATES];
+        get_derivatives(inst, &mut dx)?;
+        let values = trial.get_or_insert_with(|| inst.core.values.clone());
+        // The states' order is the order of the `der(...)` rows in the table (the model
+        // description's Derivatives list).
+        let rows = table.iter().filter(|v| v.derivative_of.is_some());
+        for (v, d) in rows.zip(&dx) {
+            f64::write(values, v.vr, *d);
+        }
+    }
     let values = trial.as_ref().unwrap_or(&inst.core.values);
     for (o, &r) in out.iter_mut().zip(vrs) {
         *o = match T::time(inst.core.time) {

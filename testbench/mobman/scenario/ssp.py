@@ -186,7 +186,7 @@ def system_name(car, set_name):
     str
     """
     base = "mobman_car_closed_loop" if car else "mobman_closed_loop"
-    return base if SSDS[set_name] == "SystemStructure.ssd" else f"{base}_{set_name}"
+    return base if SSDS.get(set_name) == "SystemStructure.ssd" else f"{base}_{set_name}"
 
 
 @parameters(CASE)

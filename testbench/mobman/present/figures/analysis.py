@@ -85,3 +85,42 @@ def fig_robustness(result, traces, path):
     right.set_title("Frozen-time error dynamics along the motion")
     right.legend(fontsize=7)
     return _save(fig, path)
+
+
+def fig_identification_noise(study, path):
+    """The closed-loop error with identified estimates against the measurement noise, beside
+    the exact estimates' and the paper's 3-5 % set's.
+
+    Parameters
+    ----------
+    study : dict
+        A :func:`mobman.studies.identification.noise_study` result.
+    path : str or path-like
+        The PNG to write.
+
+    Returns
+    -------
+    path
+    """
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    scale = np.array(study["scales"], dtype=float)
+    errors = np.array(study["max_error"], dtype=float) * 1e3  # (scales, seeds), mm
+    shown = np.where(scale > 0, scale, scale[scale > 0].min() / 3)
+    ax.plot(
+        np.repeat(shown, errors.shape[1]), errors.ravel(), ".", color="C0", alpha=0.5, label="one noise seed"
+    )
+    ax.plot(shown, np.median(errors, axis=1), "-o", color="C0", label="median")
+    ax.axhline(study["exact"] * 1e3, color="k", ls="--", lw=1, label="exact estimates")
+    ax.axhline(study["paper_set"] * 1e3, color="C3", ls=":", lw=1.2, label="the paper's 3-5 % set")
+    base = study["noise"]
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set(
+        xlabel=f"noise, multiple of q {base['q']:g} m|rad, v {base['v']:g} rad/s, tau {base['tau']:g} N m"
+        + " (left: none)",
+        ylabel="max |e| after 1.5 s (mm)",
+        title="Identified estimates: closed-loop error against sensor noise",
+    )
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, path)
