@@ -50,8 +50,8 @@ def noise_study(platform="diff", scales=SCALES, seeds=5, noise=None, fmus=None):
     Returns
     -------
     dict
-        ``noise``, ``scales``, ``max_error`` (m, scales x seeds), ``exact`` and ``paper_set``
-        (m, the exact estimates' and the 3-5 % set's).
+        ``noise``, ``scales``, ``max_error`` (m, scales x seeds; None where the estimates were
+        not physical), ``exact`` and ``paper_set`` (m, the exact estimates' and the 3-5 % set's).
     """
     noise = dict(noise or NOISE)
     truth = nominal_parameters(fmus, platform)
@@ -67,7 +67,12 @@ def noise_study(platform="diff", scales=SCALES, seeds=5, noise=None, fmus=None):
         row = []
         for seed in range(seeds):
             noisy = motion.with_noise({k: scale * s for k, s in noise.items()}, seed) if scale else motion
-            found = identify_motion(noisy, truth)
+            try:
+                found = identify_motion(noisy, truth)
+            except ValueError:
+                # Noise so large that no physical set keeps the estimated combinations.
+                row.append(None)
+                continue
             row.append(_max_error(platform, found.controller, fmus))
         table.append(row)
     return {
@@ -99,12 +104,11 @@ def main(argv=None):
     study = noise_study(seeds=args.seeds)
     (out / "identification_noise.json").write_text(json.dumps(study, indent=2) + "\n")
     fig_identification_noise(study, out / "identification_noise.png")
-    errors = np.array(study["max_error"]) * 1e3
-    for scale, row in zip(study["scales"], errors, strict=True):
-        print(
-            f"noise x{scale:<5g} max |e| after 1.5 s: median {np.median(row):.4f} mm, worst {row.max():.4f} mm"
-        )
-
+    for scale, row in zip(study["scales"], study["max_error"], strict=True):
+        ok = np.array([e for e in row if e is not None]) * 1e3
+        failed = f" ({len(row) - len(ok)} of {len(row)} not physical)" if len(ok) < len(row) else ""
+        shown = f"median {np.median(ok):.4f} mm, worst {ok.max():.4f} mm" if len(ok) else "no physical estimates"
+        print(f"noise x{scale:<5g} max |e| after 1.5 s: {shown}{failed}")
 
 if __name__ == "__main__":
     main()

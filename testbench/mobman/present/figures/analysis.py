@@ -104,12 +104,13 @@ def fig_identification_noise(study, path):
     """
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     scale = np.array(study["scales"], dtype=float)
-    errors = np.array(study["max_error"], dtype=float) * 1e3  # (scales, seeds), mm
+    # (scales, seeds), mm; NaN (not drawn) where the estimates were not physical.
+    errors = np.array([[np.nan if e is None else e for e in row] for row in study["max_error"]]) * 1e3
     shown = np.where(scale > 0, scale, scale[scale > 0].min() / 3)
     ax.plot(
         np.repeat(shown, errors.shape[1]), errors.ravel(), ".", color="C0", alpha=0.5, label="one noise seed"
     )
-    ax.plot(shown, np.median(errors, axis=1), "-o", color="C0", label="median")
+    ax.plot(shown, np.nanmedian(errors, axis=1), "-o", color="C0", label="median")
     ax.axhline(study["exact"] * 1e3, color="k", ls="--", lw=1, label="exact estimates")
     ax.axhline(study["paper_set"] * 1e3, color="C3", ls=":", lw=1.2, label="the paper's 3-5 % set")
     base = study["noise"]
