@@ -253,6 +253,7 @@ JSON = {
     "sensitivity": "mobman.studies.sensitivity.study.study",
     "robustness": "mobman.studies.robustness.study.study",
     "plan": "mobman.scenario.planning.command",
+    "identify": "mobman.analysis.identification.result.Identification.to_json",
 }
 
 

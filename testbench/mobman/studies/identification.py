@@ -107,8 +107,11 @@ def main(argv=None):
     for scale, row in zip(study["scales"], study["max_error"], strict=True):
         ok = np.array([e for e in row if e is not None]) * 1e3
         failed = f" ({len(row) - len(ok)} of {len(row)} not physical)" if len(ok) < len(row) else ""
-        shown = f"median {np.median(ok):.4f} mm, worst {ok.max():.4f} mm" if len(ok) else "no physical estimates"
+        shown = (
+            f"median {np.median(ok):.4f} mm, worst {ok.max():.4f} mm" if len(ok) else "no physical estimates"
+        )
         print(f"noise x{scale:<5g} max |e| after 1.5 s: {shown}{failed}")
+
 
 if __name__ == "__main__":
     main()

@@ -93,11 +93,22 @@ class Identification:
         return [c for f in fits if f is not None for c in f.combinations]
 
     def to_json(self):
-        """The JSON document of ``--json``.
+        """The JSON document of ``mobman identify --json``.
 
         Returns
         -------
         dict
+            ``platform``; ``estimates`` and ``standard_errors`` (parameter -> value, null where
+            the motion does not determine it); ``identified`` (names); ``not_identified``
+            (``names``, and ``combinations``: each ``terms`` (base parameter -> coefficient),
+            ``text``, ``value``, ``standard_error``); the dynamics' ``rank`` and
+            ``condition_number`` (null when singular); ``residual_rms`` (N m, the momentum
+            balance's residual as a mean torque over a window); ``samples``, ``step`` and
+            ``window`` (s); ``hold`` (how the torques were held, and how that was decided);
+            ``noise`` (what was added, and the seed); ``base_parameters`` and
+            ``kinematic_parameters`` (each fit's ``names``, ``estimates``, ``rank``,
+            ``condition_number``); ``controller`` (the estimates ``--estimates`` sets: the
+            identified values, the rest completed from the prior).
         """
         d = self.dynamics
         return {
