@@ -1,6 +1,6 @@
 //! `mobman_plant` through the C ABI: FMI conformance (issue 3) and agreement with the model crate.
 
-use mobman_fmi2::sys::fmi2Status::{fmi2Error, fmi2OK};
+use mobman_fmi2::sys::fmi2Status::{fmi2Discard, fmi2Error, fmi2OK};
 use mobman_model::integrator::{self, DEFAULT_MAX_STEP};
 use mobman_model::{Params, PlantOutputs, PlantState, Q, V4};
 use mobman_testkit::Fmu;
@@ -57,7 +57,21 @@ fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
     assert_eq!(i.do_step(0.0, 1e-3), fmi2Error);
     let msgs = i.take_messages();
     assert!(msgs.iter().any(|m| m.text.contains("overflow")), "{msgs:?}");
-    assert!(i.all_reals().iter().all(|v| v.is_finite()));
+    // Every value but the derivatives (which the torques make infinite) reads finite; those
+    // are refused with Discard, never read as NaN.
+    let names: Vec<String> = i
+        .fmu
+        .variables
+        .iter()
+        .filter(|v| v.real)
+        .map(|v| v.name.clone())
+        .collect();
+    let (ders, rest): (Vec<&str>, Vec<&str>) = names
+        .iter()
+        .map(String::as_str)
+        .partition(|n| n.starts_with("der("));
+    assert!(i.reals(&rest).iter().all(|v| v.is_finite()));
+    assert_eq!(i.try_reals(&ders).0, fmi2Discard);
     assert_eq!(
         i.do_step(1e-3, 1e-3),
         fmi2Error,

@@ -1,168 +1,23 @@
-"""The command line of the mobman test-bench: the FMUs' closed loop, its figures and studies.
-
-Every command reads the .fmu files of dist/ (or --fmus DIR), runs the paper's scenario or a
-study of it through fmpy, and writes what it made under out/<command>/ (or --out DIR).
-`mobman <command> --help` lists a command's options; a bad argument gets one line and exit
-status 2.
-
-"""
+"""The ``mobman`` command line's options: their types (each refusing a bad value in one line),
+the options every command shares, and each command's own, as :func:`parser` puts them
+together."""
 
 import argparse
-import json
 import math
-import sys
-import zipfile
-from pathlib import Path
 
-from mobman.fmi.status import FmuError
-
-
-def _setup(args):
-    from mobman.scenario.runs import Setup
-
-    estimates = ()
-    if getattr(args, "estimates", None):
-        from mobman.analysis.identification.result import read_estimates
-
-        estimates = tuple(read_estimates(args.estimates, args.platform).items())
-    settings = tuple(args.settings)
-    return Setup(args.fmus, args.platform, args.step, settings, args.quiet, args.verbose, estimates)
-
-
-def _wrote(*paths):
-    for path in paths:
-        print(f"wrote {path}")
-
-
-def _cmd_run(args):
-    from mobman.scenario.runs import scenario
-
-    return _show(scenario(_setup(args), args.param_error, args.stop, args.out), args)
-
-
-def _cmd_demo(args):
-    """The paper's scenario with exact parameters and with the 3-5 % errors: one table."""
-    from mobman.scenario.runs import demo
-
-    return _show(demo(_setup(args), args.stop, args.out), args)
-
-
-def _cmd_poles(args):
-    from mobman.analysis import poles
-
-    return _show(poles.command(_setup(args), args.method, args.param_error, args.out), args)
-
-
-def _cmd_sensitivity(args):
-    from mobman.studies import sensitivity
-
-    run = {"jobs": args.jobs, "step": args.step, "fmus": args.fmus, "scheduler": args.scheduler}
-    run |= {"output": args.output, "platform": args.platform, "progress": sys.stderr}
-    given = {"samples": args.samples, "seed": args.seed, "check": args.check, "baseline": args.baseline}
-    given["second_order"] = args.second_order
-    done = sensitivity.command(args.method, args.out, update_baseline=args.update_baseline, **given, **run)
-    return _show(done, args)
-
-
-def _cmd_robustness(args):
-    from mobman.studies import robustness
-
-    given = {"box": args.box, "samples": args.samples, "seed": args.seed, "max_error": args.max_error}
-    given |= {"end_error": args.end_error, "tolerance": args.tolerance, "varying": args.vary}
-    given["with_margin"] = False if args.no_margin else None
-    run = {"jobs": args.jobs, "scheduler": args.scheduler, "output": args.output, "fmus": args.fmus}
-    done = robustness.command(
-        args.platform, args.out, given, args.check, args.update_baseline, args.baseline, args.step, **run
-    )
-    return _show(done, args)
-
-
-def _show(done, args):
-    """Prints a command's :class:`mobman.core.outcome.Outcome` and writes its files; its exit
-    status."""
-    if done.text:
-        print(done.text)
-    _wrote(*done.files)
-    for path in (done.json, getattr(args, "json", None)) if done.figures else ():
-        if path:
-            Path(path).write_text(json.dumps(done.figures, indent=2) + "\n")
-            _wrote(path)
-    if done.updated:
-        print(f"updated {done.updated}")
-    if done.check is not None:
-        print("\n".join(done.check))
-        if args.junit:
-            from mobman.present import junit
-
-            junit.write(args.junit, done.suite, done.cases)
-            _wrote(args.junit)
-    return 1 if done.failed else 0
-
-
-def _cmd_bench(args):
-    """The paper scenario end to end, and its two shares, each measured on its own; the
-    stepping loop by the Python master and by the compiled executor of the same schedule."""
-    from mobman.studies.bench import bench, format_bench
-    from mobman.studies.scaling import format_throughput, throughput
-
-    setup = _setup(args)
-    print(format_bench(bench(setup, args.repeat, args.fmi), args.fmi))
-    if args.studies > 0:
-        print(format_throughput(throughput(setup, args.studies, scheduler=args.scheduler)), flush=True)
-    return 0
-
-
-def _cmd_report(args):
-    """The demo, the animation, the poles and the sensitivity study on one HTML page with the
-    spec §5 and §8 checks marked passed or failed."""
-    from mobman import report
-
-    return _show(report.command(_setup(args), args.out, args.stop, args.jobs, args.robustness), args)
-
-
-def _cmd_animate(args):
-    """The paper's scenario (exact, or with --param-error) as a GIF of the simulated robot."""
-    from mobman.scenario.runs import animate
-
-    return _show(animate(_setup(args), args.param_error, args.stop, args.out, args.fps), args)
-
-
-def _cmd_plan(args):
-    """The planner alone (the trajectory FMU) for either platform: CSV, paths and snapshots."""
-    from mobman.scenario.planning import command
-
-    return _show(command(_setup(args), args.stop, args.out), args)
-
-
-def _cmd_ssp(args):
-    from mobman.scenario import ssp
-
-    estimates = dict(_setup(args).estimates) or None
-    return _show(ssp.command(args.out, args.fmus, args.platform, estimates), args)
-
-
-def _cmd_identify(args):
-    """The plant's parameters from a logged motion (a CSV of `mobman run`'s columns)."""
-    from mobman.analysis.identification import identify
-
-    found = identify(
-        args.data,
-        args.platform,
-        args.columns,
-        args.hold,
-        args.window,
-        args.noise,
-        args.seed,
-        fmus=args.fmus,
-    )
-    print(found.report())
-    if args.json:
-        Path(args.json).write_text(json.dumps(found.to_json(), indent=2) + "\n")
-        _wrote(args.json)
-    if args.ssv:
-        Path(args.ssv).write_text(found.ssv_text())
-        _wrote(args.ssv)
-    return 0
+from mobman.cli.commands import (
+    _cmd_animate,
+    _cmd_bench,
+    _cmd_demo,
+    _cmd_identify,
+    _cmd_plan,
+    _cmd_poles,
+    _cmd_report,
+    _cmd_robustness,
+    _cmd_run,
+    _cmd_sensitivity,
+    _cmd_ssp,
+)
 
 
 def _positive(kind):
@@ -478,13 +333,15 @@ def parser():
     """
     from importlib.metadata import PackageNotFoundError, version
 
+    import mobman.cli  # the command's description is its package's docstring
+
     try:
         release = version("mobman-testbench")
     except PackageNotFoundError:
         release = "unknown"
     p = _Parser(
         prog="mobman",
-        description=__doc__,
+        description=mobman.cli.__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
         parents=[_common(True)],
     )
@@ -497,85 +354,3 @@ def parser():
             c.add_argument(*flags, **kw)
         c.set_defaults(func=func)
     return p
-
-
-def _outputs(args):
-    """``(option, folder)`` of every folder the command writes into (``--out``, the folders of
-    ``--json``, ``--output`` and a written ``--baseline``); ``--out`` gets its default."""
-    if args.command not in ("ssp", "identify") and getattr(args, "out", "") is None:
-        args.out = str(Path("out") / args.command)
-    out = getattr(args, "out", None)
-    folders = [("--out", Path(out).parent if args.command == "ssp" else Path(out))] if out else []
-    files = {"--json": getattr(args, "json", None), "--output": getattr(args, "output", None)}
-    files["--junit"] = getattr(args, "junit", None)
-    files["--ssv"] = getattr(args, "ssv", None)
-    files["--baseline"] = args.baseline if getattr(args, "update_baseline", False) else None
-    return folders + [(option, Path(f).parent) for option, f in files.items() if f]
-
-
-#: The commands that write their runs' CSV files into ``--out``.
-_WRITES_CSV = ("run", "demo", "report")
-
-
-def _check(args):
-    """Checks of the arguments that need several of them: one clear line, no traceback."""
-    from mobman.core.files import writable_folders
-    from mobman.core.memory import refuse_unless_room
-    from mobman.fmi.binary import check_loadable
-    from mobman.fmi.description import check_settings, edition_dir, find_fmus
-    from mobman.scenario.master import signals
-
-    args.fmus = str(edition_dir(args.fmus, args.fmi))
-    writable_folders(_outputs(args))
-    if args.settings and args.command in _NO_SETTINGS:
-        raise ValueError(f"--set does not apply here: {_NO_SETTINGS[args.command]}")
-    if getattr(args, "estimates", None) and getattr(args, "param_error", False):
-        raise ValueError("--estimates and --param-error both set the controller's estimates: give one")
-    if args.command == "identify":
-        return
-    loop = find_fmus(args.fmus, args.fmi, args.platform)
-    check_loadable(loop)
-    check_settings(args.settings, args.fmus, args.fmi, args.platform)
-    if getattr(args, "junit", None) and not args.check:
-        raise ValueError("--junit writes what --check finds: add --check")
-    if getattr(args, "update_baseline", False) and not args.baseline and args.command == "robustness":
-        raise ValueError("--update-baseline writes where you say: add --baseline FILE")
-    stop = getattr(args, "stop", None)
-    if stop is not None:
-        steps = stop / args.step
-        if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
-            raise ValueError(f"--stop {stop:g} is not a whole number of --step {args.step:g} (k h, spec §2)")
-        # A run with errors is drawn beside the exact one: two results are held at once.
-        out = args.out if args.command in _WRITES_CSV else None
-        refuse_unless_room(stop, args.step, signals(loop), runs=2, option="--stop", out=out)
-
-
-def main(argv=None):
-    """The ``mobman`` command: parses ``argv``, runs the command, prints.
-
-    Parameters
-    ----------
-    argv : list of str, optional
-        The arguments (default: ``sys.argv[1:]``).
-
-    Returns
-    -------
-    int
-        The exit status: 0, 1 for a failed check, 2 for bad input (one line on standard error).
-    """
-    args = parser().parse_args(argv)
-    try:
-        _check(args)
-        return args.func(args)
-    except (FmuError, FileNotFoundError, KeyError, ValueError, zipfile.BadZipFile, OSError) as exc:
-        if args.debug:
-            raise
-        why = f"{exc.args[0] if isinstance(exc, KeyError) and exc.args else exc}"
-        if isinstance(exc, zipfile.BadZipFile):
-            why = f"an .fmu is not a readable zip archive ({exc}); rebuild it with `make fmus`"
-        print(f"mobman {args.command}: {why}", file=sys.stderr)
-        return 2
-
-
-if __name__ == "__main__":
-    sys.exit(main())
