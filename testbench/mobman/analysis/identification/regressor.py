@@ -32,8 +32,9 @@ def _library():
     path = native.library_path("identify")
     if path is None:
         raise FileNotFoundError(
-            f"the identification library {native.file_name('identify')} is not here: build it with "
-            "`make build` (or `make demo`), or point $MOBMAN_IDENTIFY at it"
+            f"the identification library {native.file_name('identify')} is not here: the Linux wheel "
+            "carries it (not yet the Windows one), a checkout builds it with `make build` or `make "
+            "demo`, and $MOBMAN_IDENTIFY may name one elsewhere"
         )
     lib = ctypes.CDLL(str(path))
     lib.mobman_identify_names.restype = ctypes.c_char_p

@@ -1,0 +1,7 @@
+"""``python -m mobman.cli``: the ``mobman`` command."""
+
+import sys
+
+from mobman.cli.main import main
+
+sys.exit(main())
