@@ -113,10 +113,36 @@ def serial(setup):
     return _records(setup)
 
 
-def test_local_cluster_gives_the_serial_records(setup, serial):
+@pytest.fixture
+def processes(monkeypatch):
+    """Local workers as dask's worker processes (threads are the default with the executor)."""
+    monkeypatch.setenv(study_cluster.WORKERS, "processes")
+
+
+def test_local_cluster_gives_the_serial_records(setup, serial, processes):
     on_cluster = _records(setup, jobs=2)
     assert _figures(on_cluster) == _figures(serial)
     assert len({r["worker"] for r in on_cluster.values()}) == 2
+
+
+def test_local_threads_give_the_serial_records(setup, serial, monkeypatch):
+    # Issue 35: two threads of this process, each with its own instances, the compiled
+    # executor's loops side by side outside the GIL.
+    monkeypatch.setenv(study_cluster.WORKERS, "threads")
+    assert study_cluster.threaded()
+    on_threads = _records(setup, jobs=2)
+    assert _figures(on_threads) == _figures(serial)
+    workers = {r["worker"] for r in on_threads.values()}
+    assert len(workers) == 2 and all(w.startswith(f"{_host()}:{psutil.Process().pid}/") for w in workers)
+    monkeypatch.setenv(study_cluster.WORKERS, "fibres")
+    with pytest.raises(ValueError, match="threads or processes"):
+        study_cluster.threaded()
+
+
+def _host():
+    import socket
+
+    return socket.gethostname()
 
 
 def test_batches_cover_every_task_once_in_order_and_end_with_single_runs():
@@ -130,7 +156,7 @@ def test_batches_cover_every_task_once_in_order_and_end_with_single_runs():
     assert studies.batches([], 2) == [] and studies.batches([1], 4) == [[1]]
 
 
-def test_batched_runs_on_two_workers_give_the_serial_records(setup):
+def test_batched_runs_on_two_workers_give_the_serial_records(setup, processes):
     # Issue 22: with enough tasks the first dask tasks hold several runs each.
     nominal, options, tasks = setup
     tasks = tasks + sensitivity.tasks_monte_carlo(9, 11)[5:]
@@ -143,7 +169,7 @@ def test_batched_runs_on_two_workers_give_the_serial_records(setup):
     assert all(set(r["stages"]) == {"setup", "loop", "summary"} for r in batched.values())
 
 
-def test_studies_of_both_platforms_share_one_local_cluster():
+def test_studies_of_both_platforms_share_one_local_cluster(processes):
     # Issue 22: the cluster, its client and what it has sent stay for the process's next study;
     # the car's study after the differential drive's must run the car's FMUs (a dict scattered
     # as it is was keyed by its entries' names, so the second study found the first's files).
@@ -163,7 +189,7 @@ def test_studies_of_both_platforms_share_one_local_cluster():
     assert sent[1] == sent[0]
 
 
-def test_many_short_studies_in_a_row_on_one_cluster():
+def test_many_short_studies_in_a_row_on_one_cluster(processes):
     # A search asks for a few runs at a time, hundreds of times, with the same context: each
     # study's scatter of it gave a future of the same content key, and dropping the last
     # study's future released the data the next study's tasks waited for ("lost dependencies").

@@ -172,7 +172,11 @@ def _studies(check):
     """The options of a study's runs and of its baseline (``check``: what ``--check`` does)."""
     return [
         _option(
-            "--jobs", type=_positive(int), default=1, help="local dask workers; 1: this process (default)"
+            "--jobs",
+            type=_positive(int),
+            default=1,
+            help="local workers: threads with the compiled executor, else dask processes "
+            "($MOBMAN_WORKERS=threads|processes); 1: this process alone (default)",
         ),
         _SCHEDULER,
         _option("--output", metavar="FILE.jsonl", help="every run appended as it ends; a rerun resumes"),

@@ -1,12 +1,17 @@
-"""Running a study's tasks: in this process (``jobs=1``), on a ``dask.distributed.LocalCluster``
-of ``jobs`` worker processes bound to loopback (one per process, reused by its studies, closed
-when it ends) or on an existing cluster (``scheduler="tcp://host:port"``), with every finished
-run appended to the output as it arrives (spec §6).
+"""Running a study's tasks: in this process (``jobs=1``); with ``jobs`` more, on that many
+threads of this process when the compiled executor runs the loops (its stepping loop is one C
+call, outside the GIL: the runs go on side by side, and nothing starts but the threads), else on
+a ``dask.distributed.LocalCluster`` of ``jobs`` worker processes bound to loopback (one per
+process, reused by its studies, closed when it ends); or on an existing cluster
+(``scheduler="tcp://host:port"``). Every finished run is appended to the output as it arrives
+(spec §6).
 """
 
 import atexit
 import functools
 import logging
+import os
+import threading
 
 from mobman.studies.output import _bar, _Output, read_output
 from mobman.studies.runner import local_runner, run_task
@@ -76,8 +81,12 @@ def _close_at_exit():
 
 
 def close_clusters():
-    """Closes this process's clients (of its local clusters and of existing clusters) and its
-    local clusters (:func:`local_cluster`)."""
+    """Closes this process's clients (of its local clusters and of existing clusters), its
+    local clusters (:func:`local_cluster`) and its threads' idle runners."""
+    with _IDLE_LOCK:
+        while _IDLE:
+            for runner in _IDLE.popitem()[1]:
+                runner.close()
     while _CLIENTS:
         _CLIENTS.popitem()[1].close(timeout=10)
     while _CLUSTERS:
@@ -148,12 +157,97 @@ def run_tasks(
             finally:
                 if own:
                     runner.close()
+        elif scheduler is None and threaded():
+            _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar)
         else:
             _run_on_dask(todo, nominal, options, jobs, scheduler, fmus, done, out, bar)
     finally:
         bar.close()
         out.close()
     return {label: done[label] for label in labels}
+
+
+#: ``$MOBMAN_WORKERS``: ``threads`` or ``processes`` for a study's local workers; unset, threads
+#: when the compiled executor is here.
+WORKERS = "MOBMAN_WORKERS"
+
+
+def threaded():
+    """Whether local workers are threads of this process: when the compiled executor's library
+    is here, so that the loops run in it outside the GIL (the Python loop would hold it:
+    processes then), unless ``$MOBMAN_WORKERS`` says ``processes``.
+
+    Returns
+    -------
+    bool
+    """
+    from mobman.fmi.executor import library_path
+
+    asked = os.environ.get(WORKERS, "")
+    if asked not in ("", "threads", "processes"):
+        raise ValueError(f"${WORKERS} is {asked!r}: threads or processes")
+    return asked != "processes" and library_path() is not None
+
+
+#: Idle runners of this process's threads, by what they run (FMUs, step, edition, platform):
+#: taken by a study, given back when it ends, so that a search's many small studies load the
+#: FMUs once (as a dask worker keeps its runners).
+_IDLE = {}
+
+
+_IDLE_LOCK = threading.Lock()
+
+
+def _runner_key(fmus, options):
+    where = tuple(sorted((k, str(v)) for k, v in fmus.items())) if isinstance(fmus, dict) else str(fmus)
+    keys = ("step", "fmi_version", "platform")
+    return where, tuple(options.get(k) for k in keys)
+
+
+def _take_runner(fmus, options):
+    with _IDLE_LOCK:
+        idle = _IDLE.get(_runner_key(fmus, options))
+        if idle:
+            return idle.pop()
+    _close_at_exit()
+    return local_runner(fmus, options)
+
+
+def _give_back(runner, fmus, options):
+    with _IDLE_LOCK:
+        _IDLE.setdefault(_runner_key(fmus, options), []).append(runner)
+
+
+def _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar):
+    """``todo`` on ``jobs`` threads, each with its own instances, taking the next task as it
+    finishes one; the records kept in order of arrival, one at a time."""
+    tasks, lock, failures = iter(todo), threading.Lock(), []
+
+    def work():
+        runner = None
+        try:
+            runner = _take_runner(fmus, options)
+            while not failures:
+                with lock:
+                    task = next(tasks, None)
+                if task is None:
+                    break
+                record = run_task(runner, task, nominal, options)
+                record["worker"] += f"/{threading.current_thread().name}"
+                with lock:
+                    out.keep(record, done, bar)
+        except BaseException as exc:  # a failure outside a run (loading): the study stops
+            failures.append(exc)
+        if runner is not None:
+            _give_back(runner, fmus, options)
+
+    threads = [threading.Thread(target=work, name=f"mobman-run-{k}") for k in range(min(jobs, len(todo)))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    if failures:
+        raise failures[0]
 
 
 def _new_client(target):
