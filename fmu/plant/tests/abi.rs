@@ -59,16 +59,9 @@ fn issue_14_outputs_that_overflow_fail_the_step_instead_of_reading_nan() {
     assert!(msgs.iter().any(|m| m.text.contains("overflow")), "{msgs:?}");
     // Every value but the derivatives (which the torques make infinite) reads finite; those
     // are refused with Discard, never read as NaN.
-    let names: Vec<String> = i
-        .fmu
-        .variables
-        .iter()
-        .filter(|v| v.real)
-        .map(|v| v.name.clone())
-        .collect();
-    let (ders, rest): (Vec<&str>, Vec<&str>) = names
-        .iter()
-        .map(String::as_str)
+    let (ders, rest): (Vec<&str>, Vec<&str>) = i
+        .real_names()
+        .into_iter()
         .partition(|n| n.starts_with("der("));
     assert!(i.reals(&rest).iter().all(|v| v.is_finite()));
     assert_eq!(i.try_reals(&ders).0, fmi2Discard);

@@ -618,17 +618,15 @@ impl Instance<'_> {
         out
     }
 
+    /// The names of every real variable, in model-description order.
+    pub fn real_names(&self) -> Vec<&str> {
+        let real = self.fmu.variables.iter().filter(|v| v.real);
+        real.map(|v| v.name.as_str()).collect()
+    }
+
     /// Every real variable, in model-description order (a fingerprint of the instance).
     pub fn all_reals(&self) -> Vec<f64> {
-        let names: Vec<String> = self
-            .fmu
-            .variables
-            .iter()
-            .filter(|v| v.real)
-            .map(|v| v.name.clone())
-            .collect();
-        let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-        self.reals(&refs)
+        self.reals(&self.real_names())
     }
 
     pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {

@@ -15,7 +15,7 @@ import threading
 
 from mobman.studies.output import _bar, _Output, read_output
 from mobman.studies.runner import local_runner, run_task
-from mobman.studies.workers import _bundle_once, batches, remote_batch
+from mobman.studies.workers import _bundle_once, batches, files_key, remote_batch
 
 #: This process's local clusters and their clients, by the number of workers: started once,
 #: reused by every study of the process (a command's several studies, a script's), closed when
@@ -189,7 +189,7 @@ def threaded():
     return asked != "processes" and library_path() is not None
 
 
-#: Idle runners of this process's threads, by what they run (FMUs, step, edition, platform):
+#: Idle runners of this process's threads, by what they run (the FMU files, the step):
 #: taken by a study, given back when it ends, so that a search's many small studies load the
 #: FMUs once (as a dask worker keeps its runners).
 _IDLE = {}
@@ -199,9 +199,9 @@ _IDLE_LOCK = threading.Lock()
 
 
 def _runner_key(fmus, options):
-    where = tuple(sorted((k, str(v)) for k, v in fmus.items())) if isinstance(fmus, dict) else str(fmus)
-    keys = ("step", "fmi_version", "platform")
-    return where, tuple(options.get(k) for k in keys)
+    """The FMU files as they are now (a rebuilt one is not run from an old runner) and the step."""
+    edition, platform = options.get("fmi_version", 2), options.get("platform", "diff")
+    return files_key(fmus, edition, platform), options.get("step", 1e-3)
 
 
 def _take_runner(fmus, options):

@@ -45,15 +45,35 @@ def bundle(fmus=None, fmi_version=2, platform="diff"):
 _BUNDLES = {}
 
 
-def _bundle_once(fmus, fmi_version, platform):
-    """:func:`bundle`, read again only when one of its files changed."""
+def files_key(fmus, fmi_version, platform):
+    """What names the closed loop's files as they are now: their paths, modification times and
+    sizes (a rebuilt FMU gives another key).
+
+    Parameters
+    ----------
+    fmus : str, path-like, dict or None
+        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
+    fmi_version : {2, 3}
+        The edition.
+    platform : {"diff", "car"}
+        The loop.
+
+    Returns
+    -------
+    tuple
+    """
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, fmi_version, platform)
     files = [Path(paths[role]) for role in ROLES] + [Path(paths["plant"]).with_name(SCENARIO_FILE)]
-    key = (platform, *((str(f.resolve()), f.stat().st_mtime_ns, f.stat().st_size) for f in files))
+    return (platform, *((str(f.resolve()), f.stat().st_mtime_ns, f.stat().st_size) for f in files))
+
+
+def _bundle_once(fmus, fmi_version, platform):
+    """:func:`bundle`, read again only when one of its files changed."""
+    key = files_key(fmus, fmi_version, platform)
     if key not in _BUNDLES:
         if len(_BUNDLES) >= 4:
             _BUNDLES.clear()
-        _BUNDLES[key] = bundle(paths, fmi_version, platform)
+        _BUNDLES[key] = bundle(fmus, fmi_version, platform)
     return _BUNDLES[key]
 
 

@@ -165,10 +165,7 @@ def _dynamics(motion, regressors, kinematics, arm, w, hold):
         how, other = f"{hold}: {HOLDS[hold]} (as asked)", None
     else:
         both = fits(geometry, list(HOLDS))
-        rms = {
-            h: np.sqrt(np.mean(np.square(list(f.residual_rms.values())))) / (w * motion.h)
-            for h, f in both.items()
-        }
+        rms = {h: f.overall_rms() / (w * motion.h) for h, f in both.items()}
         hold, second = sorted(HOLDS, key=lambda h: rms[h])
         found, other = both[hold], float(rms[second])
         how = (

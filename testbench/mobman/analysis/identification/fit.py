@@ -64,6 +64,15 @@ class Fit:
     equations: int
     null: np.ndarray
 
+    def overall_rms(self):
+        """The root-mean-square residual over every equation's group.
+
+        Returns
+        -------
+        float
+        """
+        return float(np.sqrt(np.mean(np.square(list(self.residual_rms.values())))))
+
     def with_covariance(self, covariance):
         """The same fit with another covariance (the combinations' errors follow).
 

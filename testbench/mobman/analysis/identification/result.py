@@ -82,10 +82,7 @@ class Identification:
     def residual_rms(self):
         """The momentum balance's root-mean-square residual over all windows, as a mean
         torque over a window (N m); None without a dynamics fit."""
-        if self.dynamics is None:
-            return None
-        rms = list(self.dynamics.residual_rms.values())
-        return (sum(r * r for r in rms) / len(rms)) ** 0.5 / self.window
+        return None if self.dynamics is None else self.dynamics.overall_rms() / self.window
 
     def combinations(self):
         """The combinations the unidentified parameters are determined in, over all fits."""
