@@ -152,10 +152,18 @@ drawings: venv
 identification-figure: demo-fmus venv
 	$(VENV)/bin/python -m mobman.studies.identification --out docs/_static
 
-## Regenerate the reference results fmu/<crate>/<id>_ref.csv of the default experiments,
-## computed independently of the Rust code by mobman.scenario.reference (then commit them).
+## Regenerate the reference files every .fmu carries (then commit them): the default
+## experiments' results fmu/<crate>/<id>_ref.csv, computed independently of the Rust code by
+## mobman.scenario.reference, and the FMI-LS-REF experiments' inputs and results
+## fmu/<crate>/references/, from runs of draft .fmu files (the experiments without results)
+## through the code `mobman verify` uses (mobman.evidence.references).
 references: venv
 	$(VENV)/bin/python -m mobman.scenario.reference --xml modelDescription --out fmu
+	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager
+	@for id in $(FMU_IDS); do $(DIST_BIN)/package-$$id fmu --draft --lib-dir $(DIST_BIN) \
+	  --out target/references || exit 1; done
+	@$(DIST_BIN)/mobman-scenario --out target/references
+	$(VENV)/bin/python -m mobman.evidence.references --fmus target/references --out fmu
 
 ## The Python environment: the test-bench (editable) with its test tools.
 venv: $(VENV)/.installed

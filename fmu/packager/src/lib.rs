@@ -2,6 +2,8 @@
 //! FMI 2.0 or 3.0 dialect), an HTML page of documentation, and the `.fmu` zip with the release
 //! binaries (one library serves both editions; only the folder names differ).
 
+pub mod evidence;
+
 use mobman_fmi::{Causality, Model, Start, Variable};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -89,13 +91,35 @@ pub const CAR_LIKE: Drawing = Drawing {
     icon_png: include_bytes!("../../common/assets/car_model.png"),
 };
 
-/// What an FMU crate ships besides its library: its readme (the documentation page) and the
+/// The paper's relative errors of the differential drive's estimates (spec §2), by name.
+pub fn diff_errors() -> Vec<(&'static str, f64)> {
+    use mobman_model::params::PAPER_RELATIVE_ERRORS;
+    mobman_model::Params::NAMES
+        .into_iter()
+        .zip(PAPER_RELATIVE_ERRORS)
+        .collect()
+}
+
+/// The car-like platform's (spec §8).
+pub fn car_errors() -> Vec<(&'static str, f64)> {
+    use mobman_model::car_dynamics::CarParams;
+    CarParams::NAMES
+        .into_iter()
+        .zip(CarParams::PAPER_RELATIVE_ERRORS)
+        .collect()
+}
+
+/// What an FMU crate ships besides its library: its readme (the documentation page), the
 /// reference result of its default experiment (`documentation/<id>_ref.csv`, computed
-/// independently by `mobman.scenario.reference`).
+/// independently by `mobman.scenario.reference`), the folder of its experiments' inputs and
+/// results (`references/`, written by `make references`) and, for a controller, the paper's
+/// errors of its estimates (an FMI-LS-REF parameter set).
 pub struct Docs {
     pub readme: &'static str,
     pub reference_csv: &'static str,
     pub drawing: Drawing,
+    pub references: &'static str,
+    pub estimates: Option<fn() -> Vec<(&'static str, f64)>>,
 }
 
 /// Which standard an `.fmu` is made for.
@@ -187,9 +211,12 @@ pub fn package<M: Model>(
     edition: Edition,
     libraries: &[(Platform, &Path)],
     out: &Path,
+    draft: bool,
 ) -> std::io::Result<PathBuf> {
     let id = M::INFO.model_identifier;
     let xml = edition.model_description::<M>();
+    let errors = docs.estimates.map(|f| f());
+    let evidence = evidence::files::<M>(Path::new(docs.references), errors.as_deref(), draft)?;
     let mut binaries = Vec::new();
     for &(platform, dir) in libraries {
         let folder = edition.folder(platform).ok_or_else(|| {
@@ -235,6 +262,7 @@ pub fn package<M: Model>(
             docs.drawing.icon_png.to_vec(),
         ));
     }
+    entries.extend(evidence);
     for (name, data) in entries {
         zip.start_file(name, opts).map_err(std::io::Error::other)?;
         zip.write_all(&data)?;
@@ -279,6 +307,10 @@ enum What {
         /// The FMI edition: 2 (FMI 2.0) or 3 (FMI 3.0).
         #[arg(long, default_value = "2")]
         fmi: Edition,
+        /// Leave the experiments' results out (`make references` runs the experiments of
+        /// such a draft to write them).
+        #[arg(long)]
+        draft: bool,
     },
     /// Write OUT/<modelIdentifier>.xml (the checked-in copies: `make model-descriptions`).
     Xml {
@@ -303,6 +335,7 @@ pub fn main<M: Model>(docs: &Docs) {
             arm_lib_dir,
             out,
             fmi,
+            draft,
         } => {
             let mut libraries = vec![(Platform::Linux64, lib_dir.as_path())];
             if let Some(dir) = &win_lib_dir {
@@ -311,7 +344,7 @@ pub fn main<M: Model>(docs: &Docs) {
             if let Some(dir) = &arm_lib_dir {
                 libraries.push((Platform::Aarch64Linux, dir.as_path()));
             }
-            package::<M>(docs, fmi, &libraries, &out)
+            package::<M>(docs, fmi, &libraries, &out, draft)
         }
         What::Xml { out, fmi } => write_xml::<M>(fmi, &out),
     };
@@ -325,15 +358,21 @@ pub fn main<M: Model>(docs: &Docs) {
 }
 
 /// An FMU crate's `src/bin/package.rs`: `package_main! { model, readme, reference CSV,
-/// drawing }` is the whole binary (its `main` calls [`main`] with those documents).
+/// drawing [, estimates] }` is the whole binary (its `main` calls [`main`] with those
+/// documents; `estimates`, a controller's, is [`diff_errors`] or [`car_errors`]). The
+/// experiments' files are the crate's `references/`.
 #[macro_export]
 macro_rules! package_main {
-    ($model:ty, $readme:expr, $csv:expr, $drawing:ident) => {
+    ($model:ty, $readme:expr, $csv:expr, $drawing:ident $(, $errors:ident)?) => {
         fn main() {
+            let estimates: Option<fn() -> Vec<(&'static str, f64)>> = None;
+            $(let estimates: Option<fn() -> Vec<(&'static str, f64)>> = Some($crate::$errors);)?
             let docs = $crate::Docs {
                 readme: $readme,
                 reference_csv: $csv,
                 drawing: $crate::$drawing,
+                references: concat!(env!("CARGO_MANIFEST_DIR"), "/references"),
+                estimates,
             };
             $crate::main::<$model>(&docs);
         }

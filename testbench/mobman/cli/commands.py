@@ -152,3 +152,18 @@ def _cmd_identify(args):
         Path(args.ssv).write_text(found.ssv_text())
         _wrote(args.ssv)
     return 0
+
+
+def _cmd_verify(args):
+    """Every experiment of the FMUs' FMI-LS-REF manifests, one line each."""
+    from mobman.evidence.verify import verify, write_junit
+
+    done = verify(args.paths, args.tolerance, echo=print)
+    if args.junit:
+        write_junit(args.junit, done)
+        _wrote(args.junit)
+    for line in done.refused + done.empty:
+        print(f"mobman verify: {line}", file=sys.stderr)
+    passed = sum(o.passed for o in done.outcomes)
+    print(f"{passed} of {len(done.outcomes)} passed, {len(done.warnings)} warnings")
+    return done.code

@@ -12,7 +12,7 @@ from mobman.fmi.status import FmuError
 def _outputs(args):
     """``(option, folder)`` of every folder the command writes into (``--out``, the folders of
     ``--json``, ``--output`` and a written ``--baseline``); ``--out`` gets its default."""
-    if args.command not in ("ssp", "identify") and getattr(args, "out", "") is None:
+    if args.command not in ("ssp", "identify", "verify") and getattr(args, "out", "") is None:
         args.out = str(Path("out") / args.command)
     out = getattr(args, "out", None)
     folders = [("--out", Path(out).parent if args.command == "ssp" else Path(out))] if out else []
@@ -41,7 +41,7 @@ def _check(args):
         raise ValueError(f"--set does not apply here: {_NO_SETTINGS[args.command]}")
     if getattr(args, "estimates", None) and getattr(args, "param_error", False):
         raise ValueError("--estimates and --param-error both set the controller's estimates: give one")
-    if args.command == "identify":
+    if args.command in ("identify", "verify"):
         return
     loop = find_fmus(args.fmus, args.fmi, args.platform)
     check_loadable(loop)

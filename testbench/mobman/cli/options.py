@@ -17,6 +17,7 @@ from mobman.cli.commands import (
     _cmd_run,
     _cmd_sensitivity,
     _cmd_ssp,
+    _cmd_verify,
 )
 
 
@@ -193,6 +194,7 @@ _NO_SETTINGS = {
     "robustness": "a study sets the controller's estimates of each run itself",
     "ssp": "the package wires the FMUs with their own defaults",
     "identify": "the identification reads a logged motion, it runs no FMU",
+    "verify": "an FMU's experiments name their own parameter sets",
 }
 
 
@@ -313,6 +315,19 @@ _COMMANDS = {
             _option("--seed", type=int, default=1, help="the noise's seed (default: 1)"),
             _JSON,
             _option("--ssv", metavar="FILE", help="also write the controller's estimates as SSP 1.0 SSV"),
+        ],
+    ),
+    "verify": (
+        _cmd_verify,
+        "run the experiments an FMU carries (FMI-LS-REF) against its reference results",
+        [
+            _option("paths", nargs="+", metavar="FMU", help="the .fmu files (ours or anyone's)"),
+            _option(
+                "--tolerance",
+                type=_positive(float),
+                help="every comparison's relative tolerance (default: each experiment's own; 1e-06)",
+            ),
+            _option("--junit", metavar="FILE", help="the outcomes as JUnit XML for CI servers"),
         ],
     ),
     "bench": (
