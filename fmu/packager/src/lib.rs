@@ -109,6 +109,9 @@ pub fn car_errors() -> Vec<(&'static str, f64)> {
         .collect()
 }
 
+/// The paper's relative errors of a platform's estimates, by parameter name.
+pub type Errors = fn() -> Vec<(&'static str, f64)>;
+
 /// What an FMU crate ships besides its library: its readme (the documentation page), the
 /// reference result of its default experiment (`documentation/<id>_ref.csv`, computed
 /// independently by `mobman.scenario.reference`), the folder of its experiments' inputs and
@@ -119,7 +122,7 @@ pub struct Docs {
     pub reference_csv: &'static str,
     pub drawing: Drawing,
     pub references: &'static str,
-    pub estimates: Option<fn() -> Vec<(&'static str, f64)>>,
+    pub estimates: Option<Errors>,
 }
 
 /// Which standard an `.fmu` is made for.
@@ -365,8 +368,8 @@ pub fn main<M: Model>(docs: &Docs) {
 macro_rules! package_main {
     ($model:ty, $readme:expr, $csv:expr, $drawing:ident $(, $errors:ident)?) => {
         fn main() {
-            let estimates: Option<fn() -> Vec<(&'static str, f64)>> = None;
-            $(let estimates: Option<fn() -> Vec<(&'static str, f64)>> = Some($crate::$errors);)?
+            let estimates: Option<$crate::Errors> = None;
+            $(let estimates: Option<$crate::Errors> = Some($crate::$errors);)?
             let docs = $crate::Docs {
                 readme: $readme,
                 reference_csv: $csv,

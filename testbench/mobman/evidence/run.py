@@ -23,7 +23,8 @@ def run(unpacked, description, experiment, start_values, inputs, outputs):
     experiment : mobman.evidence.experiment.Experiment
         What to run.
     start_values : dict
-        The parameter sets' values, by variable name.
+        The parameter sets' values, by variable name, set over the model description's start
+        values (which are set first, as an importer that reads them does).
     inputs : numpy.ndarray or None
         ``time`` and one field per input variable.
     outputs : sequence of str
@@ -50,12 +51,53 @@ def run(unpacked, description, experiment, start_values, inputs, outputs):
         start_time=experiment.start,
         stop_time=experiment.stop,
         output_interval=experiment.step,
-        start_values=dict(start_values),
+        start_values={**description_starts(description), **start_values},
         input=inputs,
         output=list(outputs),
         model_description=description,
         **{k: v for k, v in options.items() if v is not None},
     )
+
+
+_CASTS = {
+    **dict.fromkeys(("Real", "Float64", "Float32"), float),
+    **dict.fromkeys(
+        ("Integer", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64"), int
+    ),
+    "Enumeration": int,
+    "Boolean": lambda s: s in ("true", "1"),
+    "String": str,
+}
+
+
+def description_starts(description):
+    """The start values the model description declares for its scalar parameters and inputs:
+    what an importer that reads them sets (fmpy leaves them to the FMU), so that a start value
+    changed in the XML but not in the binary shows.
+
+    Parameters
+    ----------
+    description : fmpy.model_description.ModelDescription
+
+    Returns
+    -------
+    dict of str to float, int, bool or str
+    """
+    out = {}
+    for v in description.modelVariables:
+        settable = v.causality in ("parameter", "input") and v.variability != "constant"
+        if (
+            settable
+            and v.start is not None
+            and not v.dimensions
+            and v.initial != "calculated"
+            and v.type in _CASTS
+        ):
+            try:
+                out[v.name] = _CASTS[v.type](v.start)
+            except ValueError:
+                continue
+    return out
 
 
 def sample(result, times):

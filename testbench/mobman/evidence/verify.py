@@ -215,7 +215,8 @@ def verify_fmu(path, verification, tolerance=None, echo=None, workdir=None):
     tolerance : float, optional
         Every comparison's relative tolerance instead of the experiments' own.
     echo : callable, optional
-        Called with each line as it comes (e.g. ``print``).
+        Called with each outcome's and warning's line as it comes (e.g. ``print``); the
+        refusals are in ``verification``.
     workdir : str, optional
         Where the FMU is unpacked (a temporary folder by default).
     """
@@ -226,12 +227,10 @@ def verify_fmu(path, verification, tolerance=None, echo=None, workdir=None):
         manifest = read_manifest(fmu.archive)
     except NoManifest as exc:
         verification.empty.append(f"{name}: {exc}")
-        echo(verification.empty[-1])
         return
     except (BadManifest, OSError, zipfile.BadZipFile, ValueError, KeyError) as exc:
         what = "not a readable zip archive" if isinstance(exc, zipfile.BadZipFile) else exc
         verification.refused.append(f"{name}: {what}")
-        echo(verification.refused[-1])
         return
     for warning in manifest.warnings:
         verification.warnings.append(f"warning  {name}: {warning}")
@@ -253,7 +252,6 @@ def verify_fmu(path, verification, tolerance=None, echo=None, workdir=None):
         echo(outcome.line())
     if not ran:
         verification.empty.append(f"{name}: its manifest lists nothing this can run")
-        echo(verification.empty[-1])
 
 
 def verify(paths, tolerance=None, echo=None):
@@ -277,7 +275,6 @@ def verify(paths, tolerance=None, echo=None):
         for path in paths:
             if not Path(path).is_file():
                 verification.refused.append(f"{Path(path).name}: no such file")
-                (echo or (lambda _line: None))(verification.refused[-1])
                 continue
             verify_fmu(path, verification, tolerance, echo, workdir)
     return verification
