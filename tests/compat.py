@@ -28,6 +28,7 @@ FILES = [
     "test_arm.py",
     "test_ssp.py",
     "test_fmi3.py",
+    "test_verify.py",
 ]
 PLANTS = {"mobman_plant", "mobman_car_plant"}
 CAR = {"mobman_car_plant", "mobman_car_controller"}
@@ -35,6 +36,19 @@ CAR = {"mobman_car_plant", "mobman_car_controller"}
 
 def _per_fmu(test, fmu_id, edition):
     return f"test_fmus.py::{test}[{fmu_id}-fmi{edition}]"
+
+
+def _evidence(fmu_id, edition):
+    """The tests of an .fmu's FMI-LS-REF evidence, and `mobman verify` of every FMU."""
+    folder = "dist" if edition == 2 else "fmi3"
+    return [
+        f"test_verify.py::{name}[{fmu_id}-{folder}]"
+        for name in (
+            "test_the_manifest_follows_the_layered_standard",
+            "test_the_parameter_sets_are_the_tables_and_the_papers_estimates",
+            "test_the_experiments_are_what_the_fmu_offers",
+        )
+    ] + ["test_verify.py::test_verify_passes_every_shipped_fmu_of_both_editions"]
 
 
 def _fmi_sim(fmu_id, edition, interface):
@@ -56,6 +70,7 @@ COLUMNS = [
         ),
     ),
     ("fmpy validate", lambda f, e: [_per_fmu("test_fmpy_validation_reports_nothing", f, e)]),
+    ("FMI-LS-REF, `mobman verify`", _evidence),
     ("fmi-sim, Co-Simulation", lambda f, e: [_fmi_sim(f, e, "co-simulation")]),
     ("fmi-sim, Model Exchange", lambda f, e: [_fmi_sim(f, e, "model-exchange")] if f in PLANTS else None),
     ("fmutool -check", lambda f, e: [f"test_importers.py::test_fmutool_finds_no_problem[{f}-fmi{e}]"]),
@@ -180,7 +195,9 @@ def render(outcome, found_versions):
         "the plants offer Model Exchange; FMI 2.0 names no ARM platform). fmpy, fmi-sim, fmutool,",
         "ecos and libcosim run the x86-64 Linux binaries; the win64 binaries run in a Windows",
         "process under Wine, the aarch64-linux ones in an ARM process under qemu (the testkit's",
-        "conformance checks and the closed loop, bit for bit the x86-64 run).",
+        "conformance checks, the smoke test each .fmu carries and the closed loop, bit for bit the",
+        "x86-64 run). *FMI-LS-REF*: the manifest follows the layered standard, the parameter sets",
+        "are the FMU's, and `mobman verify` (fmpy) passes every experiment the FMU carries.",
         "",
         "Importers and versions:",
         "",

@@ -136,12 +136,16 @@ def run_platform(command, env):
 
 
 def check_report(proc):
-    """The checks ``fmu-platform`` prints for every FMU, the guard probe and both loops."""
+    """The checks ``fmu-platform`` prints for every FMU (with the smoke test its FMI-LS-REF
+    manifest lists, in both editions), the guard probe and both loops."""
     assert proc.returncode == 0, proc.stdout + proc.stderr[-3000:]
     for fmu_id in FMU_IDS:
         assert f"{fmu_id}: conformance ok (FMI 2.0 and 3.0" in proc.stdout, proc.stdout
     for fmu_id in ("mobman_plant", "mobman_car_plant"):
         assert f"{fmu_id}: conformance ok (FMI 2.0 and 3.0, Model Exchange" in proc.stdout, proc.stdout
+    for fmu_id in FMU_IDS:  # issue 36: the smoke test each .fmu carries, both editions
+        for edition in ("2.0", "3.0"):
+            assert f"{fmu_id}: smoke test passed (FMI {edition})" in proc.stdout, proc.stdout
     assert "a panic in the model became fmi2Fatal with a message: ok" in proc.stdout
     assert proc.stdout.count("closed loop: 8001 points") == 2, proc.stdout
 

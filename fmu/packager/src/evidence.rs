@@ -362,8 +362,10 @@ fn guide<M: Model>(experiments: &[Experiment], estimates: bool) -> String {
         format!(
             "\nThe inputs ({INPUTS}) are the signals this FMU received in the paper's closed loop\n\
              (the plant, controller and trajectory FMUs at 1 ms steps, exact parameters), every\n\
-             {OUTPUT_INTERVAL} s; between rows they are interpolated linearly and set at each\n\
-             communication point (Co-Simulation) or output point (Model Exchange), as fmpy does.\n"
+             {OUTPUT_INTERVAL} s; between rows they are interpolated linearly. In Co-Simulation the\n\
+             inputs of t are set before the step from t and the outputs read after it (at t + h,\n\
+             computed with the inputs held over the step), as fmpy does; in Model Exchange the\n\
+             inputs of t are set at the start of each Euler step.\n"
         )
     } else {
         String::new()

@@ -6,6 +6,7 @@
 
 pub mod conformance;
 pub mod conformance3;
+pub mod experiment;
 pub mod fmi3;
 pub mod fuzz;
 pub mod fuzz2me;

@@ -29,7 +29,11 @@ pub trait Importer: Sized {
     fn names(&self, causality: &str) -> Vec<String>;
     fn vr(&self, name: &str) -> u32;
     /// An instance through initialization from its defaults.
-    fn start(&self, name: &str) -> Self::Instance<'_>;
+    fn start(&self, name: &str) -> Self::Instance<'_> {
+        self.initialized_with(name, &[])
+    }
+    /// An instance through initialization with `reals` set in initialization mode.
+    fn initialized_with(&self, name: &str, reals: &[(&str, f64)]) -> Self::Instance<'_>;
     /// The instance reset and initialized from its defaults again (a study's next run).
     fn restart(i: &Self::Instance<'_>);
     /// Reads `out.len()` reals of `vrs`; whether the status was OK.
@@ -50,9 +54,9 @@ impl Importer for Fmu {
     fn vr(&self, name: &str) -> u32 {
         Fmu::vr(self, name)
     }
-    fn start(&self, name: &str) -> Instance<'_> {
+    fn initialized_with(&self, name: &str, reals: &[(&str, f64)]) -> Instance<'_> {
         let i = self.instantiate(name);
-        i.initialize(&[]);
+        i.initialize(reals);
         i
     }
     fn restart(i: &Instance<'_>) {
@@ -90,9 +94,9 @@ impl Importer for Fmu3 {
     fn vr(&self, name: &str) -> u32 {
         Fmu3::vr(self, name)
     }
-    fn start(&self, name: &str) -> Instance3<'_> {
+    fn initialized_with(&self, name: &str, reals: &[(&str, f64)]) -> Instance3<'_> {
         let i = self.instantiate(name);
-        i.initialize(&[]);
+        i.initialize(reals);
         i
     }
     fn restart(i: &Instance3<'_>) {

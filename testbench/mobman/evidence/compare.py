@@ -25,7 +25,7 @@ class Comparison:
     ratio : float
         The deviation over what the tolerance allows there (``<= 1`` passes).
     missing : tuple of str
-        Reference signals the run does not have.
+        Reference signals the run does not have (failing, or left out when ``lenient``).
     """
 
     passed: bool
@@ -37,12 +37,13 @@ class Comparison:
 
     def where(self):
         """``"<signal> at t = <time> s"``, or which signals are missing."""
-        if self.missing:
-            return f"{', '.join(self.missing)} not in the FMU"
-        return f"{self.signal} at t = {self.time:.6g} s" if self.signal else "no signal compared"
+        if self.signal is None:
+            return f"{', '.join(self.missing)} not in the FMU" if self.missing else "no signal compared"
+        left_out = f"; not in the FMU, not compared: {', '.join(self.missing)}" if self.missing else ""
+        return f"{self.signal} at t = {self.time:.6g} s{left_out}"
 
 
-def compare(result, reference, tolerance):
+def compare(result, reference, tolerance, lenient=False):
     """Holds ``result`` against ``reference``.
 
     Parameters
@@ -52,6 +53,9 @@ def compare(result, reference, tolerance):
     reference : numpy.ndarray
         The reference result (``time`` and the signals compared).
     tolerance : mobman.evidence.experiment.Tolerance
+    lenient : bool
+        A reference signal the run lacks is left out (and named) instead of failing, as long as
+        one is compared: for a result that comes with no experiment saying what it holds.
 
     Returns
     -------
@@ -59,8 +63,9 @@ def compare(result, reference, tolerance):
     """
     names = [n for n in reference.dtype.names if n != "time"]
     missing = tuple(n for n in names if n not in result.dtype.names)
-    if missing:
+    if missing and not (lenient and len(missing) < len(names)):
         return Comparison(False, None, 0.0, float("inf"), float("inf"), missing)
+    names = [n for n in names if n not in missing]
     times = np.asarray(reference["time"], dtype=float)
     simulated = sample(result, times)
     worst = Comparison(True, None, 0.0, 0.0, 0.0)
@@ -74,4 +79,4 @@ def compare(result, reference, tolerance):
         i = int(np.argmax(ratio))
         if ratio[i] > worst.ratio or worst.signal is None:
             worst = Comparison(True, name, float(times[i]), float(diff[i]), float(ratio[i]))
-    return Comparison(worst.ratio <= 1.0, worst.signal, worst.time, worst.deviation, worst.ratio)
+    return Comparison(worst.ratio <= 1.0, worst.signal, worst.time, worst.deviation, worst.ratio, missing)

@@ -167,7 +167,18 @@ def parse_experiment(doc, member):
     )
 
 
-def read_csv(data, what):
+def _column(values):
+    """A column of numbers (``true``/``false`` as 1 and 0), or None for text."""
+    try:
+        return [float(x) for x in values]
+    except ValueError:
+        flags = {"true": 1.0, "false": 0.0}
+        if all(x.strip().lower() in flags for x in values):
+            return [flags[x.strip().lower()] for x in values]
+        return None
+
+
+def read_csv(data, what, text=None):
     """A CSV of signals: the header names them, the first column is ``time``.
 
     Parameters
@@ -176,34 +187,42 @@ def read_csv(data, what):
         The file.
     what : str
         Its name, for the errors.
+    text : list, optional
+        Where to put the names of columns that are neither numbers nor Booleans (strings,
+        binaries), which are then left out; without it such a column is an error.
 
     Returns
     -------
     numpy.ndarray
-        A structured array, one float field per column.
+        A structured array, one float field per column (Booleans as 1 and 0).
 
     Raises
     ------
     ValueError
-        Not a table of numbers whose first column is time, increasing.
+        Not a table whose first column is time, increasing.
     """
-    rows = list(csv.reader(io.StringIO(data.decode("utf-8-sig"))))
-    rows = [r for r in rows if r]
+    rows = [r for r in csv.reader(io.StringIO(data.decode("utf-8-sig"))) if r]
     if len(rows) < 2:
         raise ValueError(f"{what}: no data rows")
     header = [h.strip().strip('"') for h in rows[0]]
     if header[0].lower() != "time" or len(set(header)) != len(header):
         raise ValueError(f"{what}: the header must start with time and name each column once")
-    try:
-        values = np.array([[float(x) for x in r] for r in rows[1:]])
-    except ValueError as exc:
-        raise ValueError(f"{what}: {exc}") from None
-    if values.shape[1] != len(header):
-        raise ValueError(f"{what}: rows of {values.shape[1]} values under {len(header)} names")
+    if any(len(r) != len(header) for r in rows[1:]):
+        raise ValueError(f"{what}: a row's values do not match the {len(header)} names")
+    columns = {}
+    for k, name in enumerate(header):
+        values = _column([r[k] for r in rows[1:]])
+        if values is None:
+            if text is None or k == 0:
+                raise ValueError(f"{what}: column {name} is not numbers")
+            text.append(name)
+            continue
+        columns["time" if k == 0 else name] = values
+    values = np.array(list(columns.values())).T
     if not np.all(np.isfinite(values)) or np.any(np.diff(values[:, 0]) < 0):
         raise ValueError(f"{what}: not finite, or time decreases")
-    out = np.zeros(len(values), dtype=[("time" if i == 0 else n, "f8") for i, n in enumerate(header)])
-    for i, name in enumerate(out.dtype.names):
+    out = np.zeros(len(values), dtype=[(n, "f8") for n in columns])
+    for i, name in enumerate(columns):
         out[name] = values[:, i]
     return out
 

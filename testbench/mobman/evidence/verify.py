@@ -96,12 +96,16 @@ class Verification:
         return 3 if self.empty or not self.outcomes else 0
 
 
-def _describe(comparison):
-    if comparison.missing:
+def _describe(comparison, text=()):
+    if comparison.signal is None:
         return comparison.where()
+    left_out = f"; not numbers, not compared: {', '.join(text)}" if text else ""
+    if comparison.deviation == 0:
+        where = comparison.where().partition(" at t = ")[2].partition(";")[2]
+        return f"every value exact{';' + where if where else ''}{left_out}"
     return (
         f"largest deviation {comparison.deviation:.3g} ({comparison.ratio:.3g} of the tolerance) "
-        f"at {comparison.where()}"
+        f"at {comparison.where()}{left_out}"
     )
 
 
@@ -121,16 +125,18 @@ def _experiment(fmu, related, tolerance):
         if unknown:
             raise ValueError(f"{experiment.inputs}: {', '.join(unknown)} are not variables of the FMU")
         inputs = table
-    reference = read_csv(fmu.member(experiment.result, "the result"), experiment.result)
+    text = []
+    reference = read_csv(fmu.member(experiment.result, "the result"), experiment.result, text)
     if tolerance is not None:
         experiment = replace(experiment, tolerance=replace(experiment.tolerance, relative=tolerance))
     comparison = compare(fmu.run(experiment, values, inputs, reference), reference, experiment.tolerance)
-    return (related.source, kind, comparison.passed, _describe(comparison)), None
+    return (related.source, kind, comparison.passed, _describe(comparison, text)), None
 
 
 def _default_experiment(fmu, related, tolerance):
     """Runs the default experiment for a result that no experiment names."""
-    reference = read_csv(fmu.member(related.member, "the result"), related.member)
+    text = []
+    reference = read_csv(fmu.member(related.member, "the result"), related.member, text)
     times = reference["time"]
     steps = np.diff(times)
     steps = steps[steps > 1e-12 * max(1.0, float(times[-1]))]
@@ -154,9 +160,11 @@ def _default_experiment(fmu, related, tolerance):
     )
     if tolerance is not None:
         experiment = replace(experiment, tolerance=replace(DEFAULT_TOLERANCE, relative=tolerance))
-    comparison = compare(fmu.run(experiment, {}, None, reference), reference, experiment.tolerance)
+    comparison = compare(
+        fmu.run(experiment, {}, None, reference), reference, experiment.tolerance, lenient=True
+    )
     kind = f"{related.role}: the default experiment, {interface}"
-    return related.source, kind, comparison.passed, _describe(comparison)
+    return related.source, kind, comparison.passed, _describe(comparison, text)
 
 
 def _parameter_set(fmu, related):

@@ -10,7 +10,7 @@
 //! state-machine tables, every bad input, interleaved and threaded instances, FMU state and
 //! serialization continuing bit for bit, the checked state format, bounded calls, declared
 //! ranges, variable dependencies; Model Exchange for the plants) and a few hundred fuzzed call
-//! sequences; then a panic in a model becoming `fmi2Fatal`; then the paper's closed loop, 8 s at
+//! sequences; the smoke test each `.fmu` carries (FMI-LS-REF, both editions, issue 36); then a panic in a model becoming `fmi2Fatal`; then the paper's closed loop, 8 s at
 //! 1 ms, through each edition, with e(t) and tau(t) written (full precision) to
 //! `<out dir>/closed_loop_fmi2.csv` and `closed_loop_fmi3.csv` for comparison with the x86-64
 //! Linux run. Any failure panics: a non-zero exit code.
@@ -18,7 +18,7 @@
 use mobman_testkit::conformance::Flips;
 use mobman_testkit::fmi3::Fmu3;
 use mobman_testkit::master::{Importer, Loop};
-use mobman_testkit::{conformance, conformance3, fuzz, specs, Fmu, PLATFORM};
+use mobman_testkit::{conformance, conformance3, experiment, fuzz, specs, Fmu, PLATFORM};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -82,6 +82,23 @@ fn main() {
             timed!(conformance::refuses_model_exchange(&fmu));
             String::new()
         };
+        let smoke = [
+            experiment::smoke_test(&fmu, &dir.join(spec.id)),
+            experiment::smoke_test(&Fmu3::load(spec.id), &Path::new(&args[2]).join(spec.id)),
+        ];
+        for (edition, verdict) in ["2.0", "3.0"].iter().zip(smoke) {
+            let v =
+                verdict.unwrap_or_else(|e| panic!("{}: smoke test (FMI {edition}): {e}", spec.id));
+            assert!(
+                v.ratio <= 1.0,
+                "{}: smoke test (FMI {edition}) failed: {v:?}",
+                spec.id
+            );
+            println!(
+                "{}: smoke test passed (FMI {edition}): largest deviation {:.3} of the tolerance at {} at t = {} s",
+                spec.id, v.ratio, v.signal, v.time
+            );
+        }
         times.sort_by(|a, b| b.1.total_cmp(&a.1));
         let slowest: Vec<String> = times
             .iter()
