@@ -83,9 +83,13 @@ def test_bench_prints_runs_per_minute_for_one_and_two_workers():
     # Issue 22: figures only (they depend on the machine's load); every study's runs all ran.
     r = run("bench", "--repeat", "1", "--studies", "12")
     assert r.returncode == 0, r.stderr
-    rows = [line for line in r.stdout.splitlines() if "runs/min" in line]
+    rows = [line for line in r.stdout.splitlines() if "runs/min" in line and "whole command" not in line]
     assert len(rows) == 2 and "1 local (1 worker)" in rows[0] and "2 local (2 workers)" in rows[1], r.stdout
     assert "x one worker" in rows[1] and "studies of 12 runs" in r.stdout
+    # Issue 35: beside the runs' own figure, the whole command's for the same study.
+    whole = [line for line in r.stdout.splitlines() if "the whole command" in line]
+    assert len(whole) == 2 and "--samples 12 --jobs 1" in whole[0] and "--jobs 2" in whole[1], r.stdout
+    assert all("runs/min" in line for line in whole)
     assert r.stdout.count("a run:") == 2 and "loop" in r.stdout
 
 

@@ -9,12 +9,15 @@ the records' way back) and the client's.
 
 """
 
+import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
 
 from mobman.scenario.facts import nominal_parameters
-from mobman.studies.cluster import local_cluster, run_tasks
+from mobman.studies.cluster import local_cluster, run_tasks, threaded
 from mobman.studies.runner import exact_run
 from mobman.studies.sensitivity.study import tasks_monte_carlo
 
@@ -56,6 +59,33 @@ def _profile(seconds, records, workers):
     }
 
 
+def command_seconds(setup, runs, jobs):
+    """Wall-clock seconds of the whole command a user runs for the same study,
+    ``mobman sensitivity --method monte-carlo --samples RUNS --jobs JOBS``, in a process of its
+    own: its start, the exact run, the runs, the summaries and the files it writes.
+
+    Parameters
+    ----------
+    setup : mobman.scenario.runs.Setup
+        The FMUs and platform.
+    runs : int
+        The samples.
+    jobs : int
+        The workers.
+
+    Returns
+    -------
+    float
+    """
+    with tempfile.TemporaryDirectory(prefix="mobman-bench-") as out:
+        command = [sys.executable, "-m", "mobman.cli", "sensitivity", "--method", "monte-carlo"]
+        command += ["--samples", str(runs), "--jobs", str(jobs), "--platform", setup.platform, "--out", out]
+        command += ["--fmus", str(setup.fmus)] if setup.fmus else []
+        start = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True)
+        return time.perf_counter() - start
+
+
 def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
     """Runs per minute of a study of ``runs`` tasks for each number of local workers in
     ``jobs`` (1: this process, no dask), and on the cluster at ``scheduler`` if given.
@@ -77,12 +107,13 @@ def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
         One per study: ``workers``, ``runs``, ``seconds``, ``runs_per_minute``, the median
         ``stages`` and ``run`` seconds, ``outside_runs`` (seconds per run), and for local
         clusters ``start`` (the cluster's start-up and each worker's first run, paid once by
-        a command, not in ``seconds``).
+        a command, not in ``seconds``; 0 on threads) and ``command``, the seconds of the whole
+        command for the same study (:func:`command_seconds`).
     """
     out, scenario = [], _scenario(setup)
     for n in jobs:
         start = 0.0
-        if n > 1:
+        if n > 1 and not threaded():
             # The cluster started, and each worker's FMUs unpacked and instantiated by a first
             # run: what a command's first study pays once, and its later studies reuse.
             began = time.perf_counter()
@@ -90,7 +121,8 @@ def throughput(setup, runs=400, jobs=(1, 2), scheduler=None):
             _study(setup, scenario, n, jobs=n)
             start = time.perf_counter() - began
         seconds, records = _study(setup, scenario, runs, jobs=n)
-        out.append({**_profile(seconds, records, n), "start": start, "where": f"{n} local"})
+        whole = command_seconds(setup, runs, n)
+        out.append({**_profile(seconds, records, n), "start": start, "where": f"{n} local", "command": whole})
     if scheduler:
         from distributed import Client
 
@@ -127,6 +159,11 @@ def format_throughput(studies):
             f"{s['runs_per_minute']:6.0f} runs/min{ratio}"
             + (f" (cluster start and first runs {s['start']:.1f} s, once)" if s["start"] else "")
         )
+        if s.get("command"):
+            lines.append(
+                f"      the whole command (mobman sensitivity --method monte-carlo --samples {s['runs']} "
+                f"--jobs {s['workers']}): {s['command']:6.1f} s, {60.0 * s['runs'] / s['command']:6.0f} runs/min"
+            )
         lines.append(
             f"      a run: {s['run'] * 1e3:5.1f} ms = setup {st['setup'] * 1e3:.1f} + loop {st['loop'] * 1e3:.1f}"
             f" + summary {st['summary'] * 1e3:.1f} ms; outside runs {s['outside_runs'] * 1e3:.1f} ms per run"
