@@ -21,12 +21,22 @@ loads and calls FMUs and :mod:`mobman.present` draws, both on :mod:`mobman.core`
 ``docs/specification.md`` in the repository.
 """
 
-from mobman.analysis.identification import identify
 from mobman.fmi.description import find_fmus
 from mobman.fmi.instance import FmuError, FmuInstance
 from mobman.scenario.facts import initial_offset, paper_relative_errors, parameter_error_set, parameter_names
 from mobman.scenario.master import ClosedLoop
 from mobman.scenario.result import Result
+
+
+def __getattr__(name):
+    # ``identify`` is loaded when first asked for: its modules (the fits, the SSV writer) cost a
+    # command that does not identify a fifth of a second of start-up.
+    if name == "identify":
+        from mobman.analysis.identification import identify
+
+        return identify
+    raise AttributeError(f"module 'mobman' has no attribute {name!r}")
+
 
 __all__ = [
     "ClosedLoop",

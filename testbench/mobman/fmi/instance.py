@@ -13,9 +13,9 @@ import ctypes
 import itertools
 import shutil
 import tempfile
+import zipfile
 from pathlib import Path
 
-from fmpy import extract
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.fmi3 import FMU3Slave
@@ -155,6 +155,22 @@ class _Fmi3:
 EDITIONS = {2: _Fmi2, 3: _Fmi3}
 
 
+#: What an instance does not load: the other platforms' binaries, the documentation, the sources
+#: and the layered standards' files (unpacking them took half of an instance's start).
+_NOT_LOADED = ("binaries/", "documentation/", "sources/", "extra/")
+
+
+def _extract(path, binary, name):
+    """The parts of the ``.fmu`` an instance loads, unpacked in a new temporary folder: the
+    model description, this platform's binaries (``binary``'s folder) and the resources."""
+    folder = tempfile.mkdtemp(prefix=f"mobman_{name}_")
+    here = binary.rsplit("/", 1)[0] + "/"
+    with zipfile.ZipFile(path) as z:
+        wanted = [n for n in z.namelist() if n.startswith(here) or not n.startswith(_NOT_LOADED)]
+        z.extractall(folder, members=wanted)
+    return folder
+
+
 class FmuInstance:
     """One instance of one FMU.
 
@@ -180,7 +196,7 @@ class FmuInstance:
         self._stepper = None
         model_identifier = md.coSimulation.modelIdentifier
         check_binary(self.path, self.fmi_version, model_identifier)
-        self._unzipdir = extract(str(self.path), unzipdir=tempfile.mkdtemp(prefix=f"mobman_{name}_"))
+        self._unzipdir = _extract(self.path, member(self.fmi_version, model_identifier), name)
         try:
             self._fmu = self.edition.slave(
                 guid=getattr(md, self.edition.token),

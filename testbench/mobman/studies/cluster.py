@@ -14,8 +14,9 @@ import os
 import threading
 
 from mobman.studies.output import _bar, _Output, read_output
+from mobman.studies.pool import close_idle, give_back, take_runner
 from mobman.studies.runner import local_runner, run_task
-from mobman.studies.workers import _bundle_once, batches, files_key, remote_batch
+from mobman.studies.workers import _bundle_once, batches, remote_batch
 
 #: This process's local clusters and their clients, by the number of workers: started once,
 #: reused by every study of the process (a command's several studies, a script's), closed when
@@ -83,10 +84,7 @@ def _close_at_exit():
 def close_clusters():
     """Closes this process's clients (of its local clusters and of existing clusters), its
     local clusters (:func:`local_cluster`) and its threads' idle runners."""
-    with _IDLE_LOCK:
-        while _IDLE:
-            for runner in _IDLE.popitem()[1]:
-                runner.close()
+    close_idle()
     while _CLIENTS:
         _CLIENTS.popitem()[1].close(timeout=10)
     while _CLUSTERS:
@@ -189,35 +187,6 @@ def threaded():
     return asked != "processes" and library_path() is not None
 
 
-#: Idle runners of this process's threads, by what they run (the FMU files, the step):
-#: taken by a study, given back when it ends, so that a search's many small studies load the
-#: FMUs once (as a dask worker keeps its runners).
-_IDLE = {}
-
-
-_IDLE_LOCK = threading.Lock()
-
-
-def _runner_key(fmus, options):
-    """The FMU files as they are now (a rebuilt one is not run from an old runner) and the step."""
-    edition, platform = options.get("fmi_version", 2), options.get("platform", "diff")
-    return files_key(fmus, edition, platform), options.get("step", 1e-3)
-
-
-def _take_runner(fmus, options):
-    with _IDLE_LOCK:
-        idle = _IDLE.get(_runner_key(fmus, options))
-        if idle:
-            return idle.pop()
-    _close_at_exit()
-    return local_runner(fmus, options)
-
-
-def _give_back(runner, fmus, options):
-    with _IDLE_LOCK:
-        _IDLE.setdefault(_runner_key(fmus, options), []).append(runner)
-
-
 def _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar):
     """``todo`` on ``jobs`` threads, each with its own instances, taking the next task as it
     finishes one; the records kept in order of arrival, one at a time."""
@@ -226,7 +195,7 @@ def _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar):
     def work():
         runner = None
         try:
-            runner = _take_runner(fmus, options)
+            runner = take_runner(fmus, options)
             while not failures:
                 with lock:
                     task = next(tasks, None)
@@ -239,7 +208,7 @@ def _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar):
         except BaseException as exc:  # a failure outside a run (loading): the study stops
             failures.append(exc)
         if runner is not None:
-            _give_back(runner, fmus, options)
+            give_back(runner, fmus, options)
 
     threads = [threading.Thread(target=work, name=f"mobman-run-{k}") for k in range(min(jobs, len(todo)))]
     for t in threads:

@@ -19,7 +19,8 @@ import numpy as np
 from mobman.core.docstrings import STUDY_RESULT, parameters
 from mobman.scenario.facts import nominal_parameters, parameter_names
 from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.runner import exact_run, refuse_unless_runs_fit
+from mobman.studies.pool import exact_run
+from mobman.studies.runner import refuse_unless_runs_fit
 
 #: The half-width of the box of relative errors.
 BOX = 0.05

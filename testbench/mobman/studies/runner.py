@@ -180,13 +180,15 @@ def local_runner(fmus, options):
 
 
 @parameters(FMUS, PLATFORM)
-def exact_run(fmus=None, step=1e-3, platform="diff"):
+def exact_run(fmus=None, step=1e-3, platform="diff", runner=None):
     """The exact-parameter run's figures and torques (what the torque changes are against).
 
     Parameters
     ----------
     step : float
         The communication step (s).
+    runner : Runner, optional
+        Instances to run on (reset first; the same bits as new ones), instead of new ones.
 
     Returns
     -------
@@ -195,6 +197,10 @@ def exact_run(fmus=None, step=1e-3, platform="diff"):
     torques : numpy.ndarray
         The exact run's torques, shape ``(n, 4)``.
     """
-    exact = ClosedLoop(fmus=fmus, step=step, platform=platform).run(8.0)
+    exact = (
+        runner.run({}, 8.0)
+        if runner is not None
+        else ClosedLoop(fmus=fmus, step=step, platform=platform).run(8.0)
+    )
     torques = exact.torques()
     return summarize(exact, torques), torques

@@ -18,7 +18,7 @@ import numpy as np
 
 from mobman.scenario.facts import nominal_parameters
 from mobman.studies.cluster import local_cluster, run_tasks, threaded
-from mobman.studies.runner import exact_run
+from mobman.studies.pool import exact_run
 from mobman.studies.sensitivity.study import tasks_monte_carlo
 
 #: The seed of the bench's tasks.

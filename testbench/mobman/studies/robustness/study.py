@@ -12,9 +12,10 @@ from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.fmi.description import find_fmus
 from mobman.scenario.facts import nominal_parameters, parameter_error_set, parameter_names
 from mobman.scenario.result import FIGURES
+from mobman.studies.pool import exact_run
 from mobman.studies.robustness.margin import margin
 from mobman.studies.robustness.search import END_ERROR, MAX_ERROR, Evaluator, worst_case
-from mobman.studies.runner import exact_run, refuse_unless_runs_fit
+from mobman.studies.runner import refuse_unless_runs_fit
 
 
 @parameters(FMUS, PLATFORM)

@@ -20,7 +20,8 @@ import numpy as np
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.scenario.facts import nominal_parameters, paper_relative_errors, parameter_names
 from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.runner import exact_run, refuse_unless_runs_fit
+from mobman.studies.pool import exact_run
+from mobman.studies.runner import refuse_unless_runs_fit
 
 LEVELS = (-0.05, -0.03, 0.03, 0.05)
 
