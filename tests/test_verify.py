@@ -353,7 +353,7 @@ def test_bad_input_gets_exit_2(tmp_path):
 
 def test_the_tolerance_option_is_the_one_applied(tmp_path):
     """--tolerance replaces every experiment's own: far below the runs' last bits, the plant's
-    experiments fail (the trajectory's default result, bit for bit, still passes)."""
+    validation fails where its own tolerance passes it."""
     done = verify([DIST / "mobman_plant.fmu"], tolerance=1e-300)
     verdicts = {o.name: o.passed for o in done.outcomes if o.kind != "parameter"}
     assert not verdicts["validation.json"] and done.code == 1

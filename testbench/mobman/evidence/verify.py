@@ -109,9 +109,8 @@ def _describe(comparison, text=()):
     )
 
 
-def _experiment(fmu, related, tolerance):
-    """Runs one of our experiment files: ``(name, kind, passed, detail)``."""
-    experiment = parse_experiment(json.loads(fmu.member(related.member, "the experiment")), related.member)
+def _experiment(fmu, related, experiment, tolerance):
+    """Runs one of our experiment files (``experiment``, parsed): ``(name, kind, passed, detail)``."""
     kind = f"{related.role}, {experiment.interface}"
     if experiment.interface not in fmu.interfaces():
         return None, f"{related.source}: the FMU offers no {experiment.interface}: not run"
@@ -175,23 +174,22 @@ def _parameter_set(fmu, related):
     return related.source, related.role, True, f"applies: {len(values)} values, each a variable of the FMU"
 
 
-def _named(manifest, fmu):
-    """The results our experiments name (the rest are default experiments' outputs)."""
-    named = set()
-    for related in manifest.with_role("experiment"):
-        if related.type == TYPE and related.member:
-            try:
-                named.add(
-                    parse_experiment(json.loads(fmu.archive.read(related.member)), related.member).result
-                )
-            except (ValueError, KeyError):
-                pass
-    return named
+def _parsed(fmu, related):
+    """Our experiment file parsed, or the ValueError saying why it cannot be."""
+    try:
+        return parse_experiment(json.loads(fmu.member(related.member, "the experiment")), related.member)
+    except ValueError as exc:  # json.JSONDecodeError is one
+        return exc
 
 
 def _checks(manifest, fmu, tolerance):
-    """Every check the manifest allows: ``(kind of entry, callable)`` in manifest order."""
-    named = _named(manifest, fmu)
+    """Every check the manifest allows: ``(entry, callable)`` in manifest order. Our
+    experiments are parsed once; the results they name are theirs, the other results are
+    default experiments' outputs."""
+    ours = {
+        r.member: _parsed(fmu, r) for r in manifest.with_role("experiment") if r.type == TYPE and r.member
+    }
+    named = {e.result for e in ours.values() if isinstance(e, Experiment)}
     for related in manifest.related:
         if related.member is None:
             continue
@@ -204,11 +202,17 @@ def _checks(manifest, fmu, tolerance):
                     lambda r=related: (None, f"{r.source}: experiments of type {r.type} cannot be run here"),
                 )
             else:
-                yield related, lambda r=related: _experiment(fmu, r, tolerance)
+                yield related, lambda r=related: _experiment(fmu, r, _raise(ours[r.member]), tolerance)
         elif (
             related.main_role == "result" and related.member.endswith(".csv") and related.member not in named
         ):
             yield related, lambda r=related: (_default_experiment(fmu, r, tolerance), None)
+
+
+def _raise(parsed):
+    if isinstance(parsed, Exception):
+        raise parsed
+    return parsed
 
 
 def verify_fmu(path, verification, tolerance=None, echo=None, workdir=None):
