@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-linux fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -18,48 +18,42 @@ all: demo
 demo: demo-fmus venv
 	$(VENV)/bin/mobman report
 
-## The demo's part of `make fmus`: the shipping libraries for linux64 only, their packagers, the
-## compiled executor and the identification's library, all in the one `dist` profile (the win64 cross-build, the test tools
-## and the SSPs are left to `make fmus`, `make ssp` and `make test`).
-DIST_BIN := target/dist
-demo-fmus:
-	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager -p mobman-executor -p mobman-identify
-	@for id in $(FMU_IDS); do $(DIST_BIN)/package-$$id fmu --lib-dir $(DIST_BIN) --out dist || exit 1; \
-	  $(DIST_BIN)/package-$$id fmu --fmi 3 --lib-dir $(DIST_BIN) --out dist/fmi3 || exit 1; done
-	@$(DIST_BIN)/mobman-scenario --out dist
-	@$(DIST_BIN)/mobman-scenario --out dist/fmi3
+## The demo's part of `make fmus`: the workspace's one release build (the linux64 libraries,
+## their packagers, the compiled executor and the identification's library; `make test` builds
+## nothing of it again), packed for linux64 only (the win64 and aarch64 cross-builds and the SSPs
+## are left to `make fmus`, `make ssp` and `make test`).
+demo-fmus: build
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) --out dist || exit 1; \
+	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir $(RELEASE) --out dist/fmi3 || exit 1; done
+	@$(RELEASE)/mobman-scenario --out dist
+	@$(RELEASE)/mobman-scenario --out dist/fmi3
 
-## Every crate, release mode (the FMUs' cdylibs, the packagers, the test tools).
+## Every crate, release mode: the FMUs' linux64 libraries as shipped (the one release profile:
+## optimized, no debug info, symbols stripped), the packagers, the test tools.
 build:
 	$(CARGO) build --release --workspace
 
 ## dist/<modelIdentifier>.fmu (FMI 2.0) and dist/fmi3/<modelIdentifier>.fmu (FMI 3.0, the
 ## same library) for the five FMUs with linux64 and win64 binaries, and aarch64-linux in the
-## FMI 3.0 editions (FMI 2.0 names no ARM platform). The shipping profile `dist`: optimized, no
-## debug info, stripped; win64 cross-compiled with MinGW-w64, aarch64 with Debian's cross gcc.
-## mobman_scenario.json beside each set (spec §2's error set and start offset, from the model
-## crate, for the test-bench).
+## FMI 3.0 editions (FMI 2.0 names no ARM platform), all from the release profile; win64
+## cross-compiled with MinGW-w64, aarch64 with Debian's cross gcc. mobman_scenario.json beside
+## each set (spec §2's error set and start offset, from the model crate, for the test-bench).
 WIN := x86_64-pc-windows-gnu
 ARM := aarch64-unknown-linux-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
-## The libraries alone (`--no-default-features`: without the packager their `package-<id>`
-## binary needs), and with the Linux ones the compiled executor and the identification's library
-## (`make wheel` ships them).
-## Each platform's build is a target of its own, so that `make -j2` runs two beside each other
-## (each ends in single-threaded link-time optimization) and starts them before the release
-## build has finished; the packaging needs the release build's packagers.
-SHIP_LIBS := --profile dist --lib --no-default-features $(FMU_PKGS)
-fmus-linux:
-	$(CARGO) build $(SHIP_LIBS) -p mobman-executor -p mobman-identify
+## The cross-built libraries alone (`--no-default-features`: without the packager their
+## `package-<id>` binary needs). Each platform's build is a target of its own, so that `make -j2`
+## runs two beside each other; the packaging needs the release build's packagers.
+SHIP_LIBS := --release --lib --no-default-features $(FMU_PKGS)
 fmus-win: windows-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(WIN)
 fmus-arm: arm-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(ARM)
-fmus: build fmus-linux fmus-win fmus-arm
-	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir target/dist \
-	  --win-lib-dir target/$(WIN)/dist --out dist || exit 1; \
-	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir target/dist \
-	  --win-lib-dir target/$(WIN)/dist --arm-lib-dir target/$(ARM)/dist --out dist/fmi3 || exit 1; done
+fmus: build fmus-win fmus-arm
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) \
+	  --win-lib-dir target/$(WIN)/release --out dist || exit 1; \
+	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir $(RELEASE) \
+	  --win-lib-dir target/$(WIN)/release --arm-lib-dir target/$(ARM)/release --out dist/fmi3 || exit 1; done
 	@$(RELEASE)/mobman-scenario --out dist
 	@$(RELEASE)/mobman-scenario --out dist/fmi3
 
@@ -125,10 +119,9 @@ model-descriptions: build
 ## (manylinux, the glibc the shipped libraries need) with the compiled executor, and Windows
 ## x86-64 without it (the Python loop runs there: the executor is not tested on Windows), nor the
 ## identification's library (`mobman identify` says so there).
-GLIBC_NEEDED = $(shell objdump -T target/dist/libmobman_*.so | grep -o 'GLIBC_2\.[0-9]*' | sort -uV | tail -1 | sed 's/GLIBC_2\./2_/')
+GLIBC_NEEDED = $(shell objdump -T $(RELEASE)/libmobman_*.so | grep -o 'GLIBC_2\.[0-9]*' | sort -uV | tail -1 | sed 's/GLIBC_2\./2_/')
 WHEEL_SRC := target/wheel/testbench
 wheel: ssp venv
-	$(CARGO) build --profile dist --lib -p mobman-executor -p mobman-identify
 	rm -rf target/wheel && mkdir -p target/wheel && cp -r testbench target/wheel/
 	rm -rf $(WHEEL_SRC)/*.egg-info $(WHEEL_SRC)/build dist/mobman_testbench-*.whl
 	mkdir -p $(WHEEL_SRC)/mobman/fmus/fmi3
@@ -137,7 +130,7 @@ wheel: ssp venv
 	touch $(WHEEL_SRC)/mobman/fmus/__init__.py $(WHEEL_SRC)/mobman/fmus/fmi3/__init__.py
 	$(VPY) -m pip wheel -q --no-deps -w dist -C--build-option=--plat-name=win_amd64 $(WHEEL_SRC)
 	rm -rf $(WHEEL_SRC)/build && mkdir -p $(WHEEL_SRC)/mobman/lib && touch $(WHEEL_SRC)/mobman/lib/__init__.py
-	cp target/dist/libmobman_executor.so target/dist/libmobman_identify.so $(WHEEL_SRC)/mobman/lib/
+	cp $(RELEASE)/libmobman_executor.so $(RELEASE)/libmobman_identify.so $(WHEEL_SRC)/mobman/lib/
 	$(VPY) -m pip wheel -q --no-deps -w dist \
 	  -C--build-option=--plat-name=manylinux_$(GLIBC_NEEDED)_x86_64 $(WHEEL_SRC)
 
@@ -157,12 +150,11 @@ identification-figure: demo-fmus venv
 ## mobman.scenario.reference, and the FMI-LS-REF experiments' inputs and results
 ## fmu/<crate>/references/, from runs of draft .fmu files (the experiments without results)
 ## through the code `mobman verify` uses (mobman.evidence.references).
-references: venv
+references: build venv
 	$(VENV)/bin/python -m mobman.scenario.reference --xml modelDescription --out fmu
-	$(CARGO) build --profile dist $(FMU_PKGS) -p mobman-packager
-	@for id in $(FMU_IDS); do $(DIST_BIN)/package-$$id fmu --draft --lib-dir $(DIST_BIN) \
+	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --draft --lib-dir $(RELEASE) \
 	  --out target/references || exit 1; done
-	@$(DIST_BIN)/mobman-scenario --out target/references
+	@$(RELEASE)/mobman-scenario --out target/references
 	$(VENV)/bin/python -m mobman.evidence.references --fmus target/references --out fmu
 
 ## The Python environment: the test-bench (editable) with its test tools.

@@ -295,7 +295,7 @@ enum What {
     /// Zip OUT/<modelIdentifier>.fmu from the built libraries.
     Fmu {
         /// Directory of the linux64 cdylib (lib<id>.so).
-        #[arg(long, default_value = "target/dist")]
+        #[arg(long, default_value = "target/release")]
         lib_dir: PathBuf,
         /// Directory of the win64 DLL (<id>.dll); without it the .fmu has no Windows binary.
         #[arg(long)]

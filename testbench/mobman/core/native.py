@@ -3,7 +3,7 @@
 
 A library ``mobman_<name>`` is looked for in ``$MOBMAN_<NAME>`` (a file), beside the package in
 ``mobman/lib/`` (a wheel carries it there), then in the checkout's ``target/release`` (``make
-build``) and ``target/dist`` (``make demo``).
+build``, ``make demo``).
 
 """
 
@@ -44,5 +44,5 @@ def library_path(name):
     package = Path(__file__).resolve().parents[1]
     target = package.parents[1] / "target"
     file = file_name(name)
-    candidates += [package / "lib" / file, target / "release" / file, target / "dist" / file]
+    candidates += [package / "lib" / file, target / "release" / file]
     return next((p for p in candidates if p.is_file()), None)

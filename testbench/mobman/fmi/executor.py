@@ -9,8 +9,7 @@ interpreter's time between the calls.
 
 The library is ``libmobman_executor.so`` (``mobman_executor.dll`` on Windows): from
 ``$MOBMAN_EXECUTOR``, beside this package (a wheel carries it), or the checkout's
-``target/release`` (``make build``) or ``target/dist`` (``make demo``). Without it the Python
-loop runs.
+``target/release`` (``make build``, ``make demo``). Without it the Python loop runs.
 
 """
 
