@@ -201,10 +201,10 @@ cargo-test: build
 	$(CARGO) test --workspace --release
 
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
-## fixtures).
+## fixtures); `make test` lists its 25 slowest tests, where the time goes.
 PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope
 pytest: ssp wine-tools arm-tools importer-tools wheel docs
-	$(PYTEST) .
+	$(PYTEST) --durations=25 .
 
 pytest-quick: ssp
 	$(PYTEST) -m "not slow" .

@@ -339,7 +339,8 @@ def test_animate_writes_the_simulated_robot_moving_then_at_rest(tmp_path):
         rgb = np.asarray(im.convert("RGB"), dtype=int)
         frames.append(rgb[rgb.shape[0] // 10 :])  # below the title
     change = [np.abs(a - b).sum() for a, b in itertools.pairwise(frames)]
-    # At rest only the GIF palette's rounding differs from frame to frame (measured: 1/19).
+    # At rest the drawing barely changes from frame to frame (measured: 1/25 of the change while
+    # moving; 1/19 when each frame had a palette of its own).
     moving, resting = np.mean(change[5:55]), np.mean(change[66:])
     assert moving > 0 and resting < moving / 10, (moving, resting)
 
