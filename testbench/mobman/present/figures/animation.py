@@ -1,6 +1,5 @@
 """The animation of a run (GIF): the robot along its planned and simulated paths."""
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from mobman.core.docstrings import parameters
@@ -25,12 +24,17 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
     every : float
         Simulated seconds per frame.
     """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
     from PIL import Image
 
     platform = 2 if getattr(result, "platform", "diff") == "car" else 1
-    # The canvas at the GIF's own resolution: each frame is the canvas's pixels as drawn.
+    # An Agg canvas of its own (whatever pyplot's backend), at the GIF's resolution: each frame
+    # is the canvas's pixels as drawn.
     size = ANIMATION_PIXELS / ANIMATION_DPI
-    fig, ax = plt.subplots(figsize=(size, size), dpi=ANIMATION_DPI)
+    fig = Figure(figsize=(size, size), dpi=ANIMATION_DPI)
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
     h = result.time[1] - result.time[0]
     stride = max(1, round(every / h))
     frames = list(range(0, len(result.time), stride))
@@ -66,7 +70,6 @@ def animate(result, plan_p, geometry, path, fps=10, every=0.1):
         )
         for artist in robot:
             artist.remove()
-    plt.close(fig)
     # One palette for the whole GIF, chosen from the first frame as Pillow chooses one for each
     # frame (every frame has the same colours): mapping each frame onto it is a tenth of the
     # time of choosing a palette per frame.
