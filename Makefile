@@ -80,13 +80,14 @@ arm-tools: arm-toolchain
 ## fmi-sim (crates.io, the rust-fmi project's FMI 2.0 and 3.0 simulator) for
 ## tests/test_importers.py, in target/tools; bindgen makes its FMI bindings and needs Debian's
 ## libclang-dev. A debug build without debug info: it only drives the FMUs, and builds in a
-## third of a release build's time.
+## third of a release build's time. Its zip reader links Debian's libzstd (libzstd-dev) instead
+## of compiling zstd's C sources (40 s of CPU time).
 FMI_SIM_VERSION := 0.7.0
 importer-tools:
 	@target/tools/bin/fmi-sim --version 2>&1 | grep -q "fmi-sim $(FMI_SIM_VERSION)$$" || { \
-	  dpkg -s libclang-dev >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev); }; \
-	  CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim --version $(FMI_SIM_VERSION) --locked --debug \
-	    --root target/tools; }
+	  dpkg -s libclang-dev libzstd-dev pkg-config >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev libzstd-dev pkg-config); }; \
+	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim \
+	    --version $(FMI_SIM_VERSION) --locked --debug --root target/tools; }
 
 ## The Windows test importer (fmu-platform.exe), the guard probe's DLL and the stand-in
 ## bcryptprimitives.dll that Wine 8.0 lacks, for tests/test_windows.py.
@@ -178,9 +179,10 @@ check:
 
 lint: lint-rust lint-python
 
+## Every feature: the benchmarks (`bench`) are linted too.
 lint-rust:
 	$(CARGO) fmt --all -- --check
-	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+	$(CARGO) clippy --workspace --all-targets --all-features --release -- -D warnings
 
 ## ruff, and the test-bench's layers (import-linter's contracts in testbench/pyproject.toml).
 lint-python: venv
@@ -190,9 +192,11 @@ lint-python: venv
 	$(VPY) docs/_ext/docstrings.py
 
 ## The documentation site: Sphinx from docs/ (the reference generated from the code), warnings as
-## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/.
+## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/. In
+## the release profile: rustdoc then reads the dependencies' metadata that clippy's release run
+## made, instead of checking them all once more (a third of the CPU time).
 docs: venv
-	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps --workspace -q
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
 	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
 	rm -rf site/rust && cp -r target/doc site/rust
 
@@ -236,7 +240,7 @@ compat: ssp wine-tools arm-tools importer-tools
 
 ## Benchmarks (figures only, no assertions): criterion for the model crate, the co-simulation.
 bench: fmus venv
-	$(CARGO) bench -p mobman-model
+	$(CARGO) bench -p mobman-model --features bench
 	$(VENV)/bin/mobman bench
 
 clean:

@@ -204,14 +204,3 @@ pub unsafe fn c_strs<'a>(p: *const *const c_char, n: usize, what: &str) -> Resul
         })
         .collect()
 }
-
-/// Decodes `file:///path`, `file:/path` and `file://localhost/path` (percent-escapes included).
-pub fn resource_path(uri: &str) -> std::result::Result<std::path::PathBuf, String> {
-    let url = url::Url::parse(uri)
-        .map_err(|e| format!("fmuResourceLocation \"{uri}\" is not a URI ({e})"))?;
-    if url.scheme() != "file" {
-        return Err(format!("fmuResourceLocation \"{uri}\" is not a file URI"));
-    }
-    url.to_file_path()
-        .map_err(|_| format!("fmuResourceLocation \"{uri}\" names no local path"))
-}

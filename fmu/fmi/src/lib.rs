@@ -17,6 +17,7 @@ pub mod model;
 pub mod ops;
 pub mod serialize;
 pub mod state;
+pub mod uri;
 pub mod variables;
 pub mod xml;
 

@@ -79,7 +79,7 @@ pub unsafe fn instantiate<M: Model>(
     let name = unsafe { c_str(instance_name) }.unwrap_or("");
     let resources = || match unsafe { c_str(resource_location) } {
         None => Ok(None),
-        Some(uri) => guard::resource_path(uri).map(Some),
+        Some(uri) => mobman_fmi::uri::resource_path(uri).map(Some),
     };
     unsafe {
         mobman_fmi::api::instantiate::<M, Call>(Request {

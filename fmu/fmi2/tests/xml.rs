@@ -117,19 +117,65 @@ fn the_guid_is_stable_and_changes_with_the_interface() {
 
 #[test]
 fn resource_locations_are_decoded() {
-    use mobman_fmi::guard::resource_path;
+    use mobman_fmi::uri::resource_path;
+    use std::path::PathBuf;
+    let decoded = |uri: &str| resource_path(uri).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(
-        resource_path("file:///tmp/a%20b/res").unwrap(),
-        std::path::PathBuf::from("/tmp/a b/res")
+        decoded("file:///tmp/a%20b/res"),
+        PathBuf::from("/tmp/a b/res")
     );
+    assert_eq!(decoded("file:/tmp/x"), PathBuf::from("/tmp/x"));
+    assert_eq!(decoded("file://localhost/tmp/x"), PathBuf::from("/tmp/x"));
+    assert_eq!(decoded("FILE://LocalHost/tmp/x/"), PathBuf::from("/tmp/x/"));
+    // A query or a fragment is not part of the path; an escaped `#` is.
+    assert_eq!(decoded("file:///tmp/x?y#z"), PathBuf::from("/tmp/x"));
+    assert_eq!(decoded("file:///tmp/%23x%3F"), PathBuf::from("/tmp/#x?"));
     assert_eq!(
-        resource_path("file:/tmp/x").unwrap(),
-        std::path::PathBuf::from("/tmp/x")
+        decoded("file:///tmp/%C3%A9t%C3%A9"),
+        PathBuf::from("/tmp/été")
     );
+    for bad in [
+        "http://example.org/x",
+        "not a uri",
+        "file:",
+        "file://",
+        "file://other.host/tmp/x",
+        "file:relative/x",
+        "",
+    ] {
+        assert!(resource_path(bad).is_err(), "{bad:?} was accepted");
+    }
+}
+
+#[test]
+fn a_directory_uri_decodes_to_its_directory() {
+    use mobman_fmi::uri::{directory_uri, resource_path};
+    use std::path::Path;
+    for dir in ["/tmp", "/tmp/a b/c", "/tmp/100%/#1?x", "/tmp/été/ü", "/"] {
+        let uri = directory_uri(Path::new(dir));
+        assert!(uri.starts_with("file:///") && uri.ends_with('/'), "{uri}");
+        assert!(!uri[7..].contains(['#', '?', ' ']), "{uri}");
+        assert!(uri.is_ascii(), "{uri}");
+        let back = resource_path(&uri).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(back, Path::new(dir).join(""), "{uri}");
+    }
+    assert_eq!(directory_uri(Path::new("/tmp/a b")), "file:///tmp/a%20b/");
+    assert_eq!(directory_uri(Path::new("/")), "file:///");
+}
+
+#[test]
+fn windows_paths_come_from_drive_letters_and_hosts() {
+    use mobman_fmi::uri::windows_path;
+    let win = |host, path| windows_path(host, path);
+    assert_eq!(win(None, "/C:/dir/res").as_deref(), Some("C:\\dir\\res"));
+    assert_eq!(win(None, "C:/dir").as_deref(), Some("C:\\dir"));
+    assert_eq!(win(None, "/z|/a b/").as_deref(), Some("z:\\a b\\"));
+    assert_eq!(win(None, "/C:").as_deref(), Some("C:\\"));
     assert_eq!(
-        resource_path("file://localhost/tmp/x").unwrap(),
-        std::path::PathBuf::from("/tmp/x")
+        win(Some("server"), "/share/res").as_deref(),
+        Some("\\\\server\\share\\res")
     );
-    assert!(resource_path("http://example.org/x").is_err());
-    assert!(resource_path("not a uri").is_err());
+    for no_file in ["/tmp/x", "/", "/CC:/x", "/C:x", "/1:/x"] {
+        assert_eq!(win(None, no_file), None, "{no_file}");
+    }
 }

@@ -1,5 +1,5 @@
 //! Criterion benchmarks of the model crate: they print figures and assert nothing.
-//! `cargo bench -p mobman-model` (README lists the figures measured).
+//! `cargo bench -p mobman-model --features bench` (README lists the figures measured).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use mobman_model::closed_loop::ClosedLoop;

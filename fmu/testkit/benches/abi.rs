@@ -1,6 +1,6 @@
 //! Criterion benchmarks at the C ABI: what one FMI call of the closed loop costs, through the
 //! built libraries, as an importer calls them. They print figures and assert nothing.
-//! `cargo bench -p mobman-testkit --bench abi` (the README's "Speed" paragraph lists them).
+//! `cargo bench -p mobman-testkit --bench abi --features bench` (the README's "Speed" paragraph lists them).
 //!
 //! The layer's share of a call is read by difference: `fmi2GetReal` of no value is the guard,
 //! the instance lookup and the state check alone; of `n` values it adds the lookups and copies;

@@ -341,9 +341,7 @@ impl Fmu {
         let api = unsafe { Api::load(&library) }.unwrap_or_else(|e| panic!("missing symbol {e}"));
         let by_name = by_name(&variables);
         let absolute = std::path::absolute(resources).unwrap_or_else(|_| resources.to_path_buf());
-        let resource_uri = url::Url::from_directory_path(&absolute)
-            .map(String::from)
-            .unwrap_or_else(|_| panic!("{} as a file URI", absolute.display()));
+        let resource_uri = mobman_fmi::uri::directory_uri(&absolute);
         Fmu {
             id: id.to_string(),
             api,
