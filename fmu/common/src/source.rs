@@ -6,22 +6,28 @@
 //! Since the outputs are a pure function, the instance keeps what it computed (the plan, and
 //! the outputs by time) across resets: a study's runs reset and initialize the same plan again
 //! and again, and then read the bits computed the first time instead of sampling the plan again.
+//! Instances of one process with the same inputs share one plan ([`Plans`]): a thousand live
+//! trajectories, or a study's workers on threads, make it once.
 
 use mobman_fmi::{Causality, Error, Logger, Model, ModelInfo, Result, Values, Variable};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::fmt::Debug;
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, Weak};
 
 /// What a source FMU states: its table, what a plan is made of and how outputs come from it.
 pub trait SourceTable: Debug + Clone + Default + 'static {
     /// What the plan is made of, read from the parameters (kept in FMU states).
     type Inputs: Debug + Clone + Serialize + DeserializeOwned;
     /// The plan (rebuilt from the inputs, never serialized).
-    type Plan: Debug + Clone + Send;
+    type Plan: Debug + Clone + Send + Sync + 'static;
     const INFO: &'static ModelInfo;
     const VARIABLES: &'static [Variable];
+
+    /// The process's plans of this table by inputs (a `static` of the table's own: Rust has no
+    /// generic statics).
+    fn plans() -> &'static Plans<Self::Plan>;
 
     /// The inputs from the parameters, or why they are refused.
     fn read(v: &Values) -> Result<Self::Inputs>;
@@ -29,6 +35,41 @@ pub trait SourceTable: Debug + Clone + Default + 'static {
     fn plan(inputs: &Self::Inputs) -> Result<Self::Plan>;
     /// The outputs at time `t`.
     fn write(plan: &Self::Plan, v: &mut Values, t: f64);
+}
+
+/// The plans the live instances of a process use, by their inputs' serialized bytes: a plan is
+/// a pure function of them, so instances with the same inputs share one, and it goes when the
+/// last of them does.
+#[derive(Debug)]
+pub struct Plans<P>(Mutex<Vec<(Vec<u8>, Weak<P>)>>);
+
+impl<P> Plans<P> {
+    pub const fn new() -> Self {
+        Plans(Mutex::new(Vec::new()))
+    }
+
+    /// The plan of the inputs `key`: a live instance's, or made by `make` (the lock held, so two
+    /// threads asking at once make it once).
+    pub fn get(&self, key: &[u8], make: impl FnOnce() -> Result<P>) -> Result<Arc<P>> {
+        let mut plans = self.0.lock().unwrap_or_else(|p| p.into_inner());
+        plans.retain(|(_, plan)| plan.strong_count() > 0);
+        if let Some(plan) = plans
+            .iter()
+            .find(|(k, _)| k == key)
+            .and_then(|(_, p)| p.upgrade())
+        {
+            return Ok(plan);
+        }
+        let plan = Arc::new(make()?);
+        plans.push((key.to_vec(), Arc::downgrade(&plan)));
+        Ok(plan)
+    }
+}
+
+impl<P> Default for Plans<P> {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// How many points of outputs a memo keeps (16 s at 1 ms steps; about 3.5 MB for the
@@ -40,7 +81,7 @@ const MEMO_POINTS: usize = 16384;
 #[derive(Debug)]
 struct Memo<P> {
     key: Vec<u8>,
-    plan: Option<P>,
+    plan: Option<Arc<P>>,
     outputs: Vec<u32>,
     at: HashMap<u64, usize>,
     rows: Vec<f64>,
@@ -148,7 +189,7 @@ impl<T: SourceTable> SourceFmu<T> {
             return Ok(());
         }
         if memo.plan.is_none() {
-            memo.plan = Some(T::plan(inputs)?);
+            memo.plan = Some(T::plans().get(&self.key, || T::plan(inputs))?);
         }
         T::write(memo.plan.as_ref().expect("made above"), v, t);
         memo.keep(v, t);

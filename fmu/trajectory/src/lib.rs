@@ -5,7 +5,7 @@
 
 use mobman_fmi::{variables, Deps, Error, ModelInfo, Result, Values, Variable};
 use mobman_fmu_common::rows;
-use mobman_fmu_common::source::{SourceFmu, SourceTable};
+use mobman_fmu_common::source::{Plans, SourceFmu, SourceTable};
 use mobman_model::params::LENGTH_RANGE as LEN;
 use mobman_model::planner::{L_RANGE, MOTION_TIME_RANGE};
 use mobman_model::{Params, Plan, Platform, Scenario};
@@ -116,6 +116,11 @@ impl SourceTable for Table {
 
     fn read(v: &Values) -> Result<(Scenario, Params)> {
         read(v)
+    }
+
+    fn plans() -> &'static Plans<Plan> {
+        static PLANS: Plans<Plan> = Plans::new();
+        &PLANS
     }
 
     fn plan((scenario, geometry): &(Scenario, Params)) -> Result<Plan> {
