@@ -39,20 +39,55 @@ pub trait SourceTable: Debug + Clone + Default + 'static {
 
 /// The plans the live instances of a process use, by their inputs' serialized bytes: a plan is
 /// a pure function of them, so instances with the same inputs share one, and it goes when the
-/// last of them does.
+/// last of them does (its entry too: an unloaded library leaves nothing allocated).
 #[derive(Debug)]
-pub struct Plans<P>(Mutex<Vec<(Vec<u8>, Weak<P>)>>);
+pub struct Plans<P: 'static>(Mutex<Entries<P>>);
+
+/// Each plan's inputs and the plan, held weakly: the instances hold it.
+type Entries<P> = Vec<(Vec<u8>, Weak<Shared<P>>)>;
+
+/// A plan of [`Plans`], shared by the instances with its inputs.
+#[derive(Debug)]
+pub struct Shared<P: 'static> {
+    plan: P,
+    key: Vec<u8>,
+    plans: &'static Plans<P>,
+}
+
+impl<P> std::ops::Deref for Shared<P> {
+    type Target = P;
+    fn deref(&self) -> &P {
+        &self.plan
+    }
+}
+
+impl<P> Drop for Shared<P> {
+    fn drop(&mut self) {
+        let mut plans = self.plans.lock();
+        plans.retain(|(key, plan)| key != &self.key || plan.strong_count() > 0);
+        if plans.is_empty() {
+            *plans = Vec::new();
+        }
+    }
+}
 
 impl<P> Plans<P> {
     pub const fn new() -> Self {
         Plans(Mutex::new(Vec::new()))
     }
 
+    fn lock(&self) -> std::sync::MutexGuard<'_, Entries<P>> {
+        self.0.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
     /// The plan of the inputs `key`: a live instance's, or made by `make` (the lock held, so two
     /// threads asking at once make it once).
-    pub fn get(&self, key: &[u8], make: impl FnOnce() -> Result<P>) -> Result<Arc<P>> {
-        let mut plans = self.0.lock().unwrap_or_else(|p| p.into_inner());
-        plans.retain(|(_, plan)| plan.strong_count() > 0);
+    pub fn get(
+        &'static self,
+        key: &[u8],
+        make: impl FnOnce() -> Result<P>,
+    ) -> Result<Arc<Shared<P>>> {
+        let mut plans = self.lock();
         if let Some(plan) = plans
             .iter()
             .find(|(k, _)| k == key)
@@ -60,9 +95,21 @@ impl<P> Plans<P> {
         {
             return Ok(plan);
         }
-        let plan = Arc::new(make()?);
+        let plan = Arc::new(Shared {
+            plan: make()?,
+            key: key.to_vec(),
+            plans: self,
+        });
         plans.push((key.to_vec(), Arc::downgrade(&plan)));
         Ok(plan)
+    }
+
+    /// How many plans live instances hold.
+    pub fn live(&self) -> usize {
+        self.lock()
+            .iter()
+            .filter(|(_, p)| p.strong_count() > 0)
+            .count()
     }
 }
 
@@ -79,9 +126,9 @@ const MEMO_POINTS: usize = 16384;
 /// What an instance computed for the inputs `key` (their serialized bytes): the plan, and the
 /// outputs at each time met (by the time's bits), `outputs.len()` numbers a point.
 #[derive(Debug)]
-struct Memo<P> {
+struct Memo<P: 'static> {
     key: Vec<u8>,
-    plan: Option<Arc<P>>,
+    plan: Option<Arc<Shared<P>>>,
     outputs: Vec<u32>,
     at: HashMap<u64, usize>,
     rows: Vec<f64>,
@@ -92,7 +139,7 @@ struct Memo<P> {
     next: usize,
 }
 
-impl<P> Default for Memo<P> {
+impl<P: 'static> Default for Memo<P> {
     fn default() -> Self {
         Memo {
             key: Vec::new(),
@@ -106,7 +153,7 @@ impl<P> Default for Memo<P> {
     }
 }
 
-impl<P> Memo<P> {
+impl<P: 'static> Memo<P> {
     /// Forgets everything unless it is for `key`.
     fn keep_only(&mut self, key: &[u8], table: &[Variable]) {
         if self.key != key {
@@ -191,7 +238,7 @@ impl<T: SourceTable> SourceFmu<T> {
         if memo.plan.is_none() {
             memo.plan = Some(T::plans().get(&self.key, || T::plan(inputs))?);
         }
-        T::write(memo.plan.as_ref().expect("made above"), v, t);
+        T::write(memo.plan.as_deref().expect("made above"), v, t);
         memo.keep(v, t);
         Ok(())
     }
