@@ -50,7 +50,6 @@ type Entries<P> = Vec<(Vec<u8>, Weak<Shared<P>>)>;
 #[derive(Debug)]
 pub struct Shared<P: 'static> {
     plan: P,
-    key: Vec<u8>,
     plans: &'static Plans<P>,
 }
 
@@ -63,8 +62,10 @@ impl<P> std::ops::Deref for Shared<P> {
 
 impl<P> Drop for Shared<P> {
     fn drop(&mut self) {
+        // Its entry, found by address (a dead plan's `Weak` still points at it; the inputs are
+        // kept in the entry alone).
         let mut plans = self.plans.lock();
-        plans.retain(|(key, plan)| key != &self.key || plan.strong_count() > 0);
+        plans.retain(|(_, plan)| !std::ptr::eq(plan.as_ptr(), self));
         if plans.is_empty() {
             *plans = Vec::new();
         }
@@ -97,7 +98,6 @@ impl<P> Plans<P> {
         }
         let plan = Arc::new(Shared {
             plan: make()?,
-            key: key.to_vec(),
             plans: self,
         });
         plans.push((key.to_vec(), Arc::downgrade(&plan)));

@@ -2,7 +2,7 @@
 //! finite differences of the same functions, and against the hand-derived pieces (`S`, `M*^-1`
 //! of the definition `S^T M S`, `J`) that are a second way to the same numbers.
 
-mod common;
+use crate::common;
 
 use common::{assert_reduced_blocks, central, rel, unit, unit_derivatives};
 use mobman_model::car_control::{split_inputs, CarController};

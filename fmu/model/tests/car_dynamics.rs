@@ -4,7 +4,7 @@
 //! solution of the 6-dof system whose `V` comes from finite differences of the Lagrangian, and
 //! energy conservation and the work of the torques over 8 s.
 
-mod common;
+use crate::common;
 
 use common::{assert_constraints_and_projection, rate};
 use mobman_model::car_control as cc;

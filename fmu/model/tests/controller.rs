@@ -1,7 +1,7 @@
 //! The model-based controller (Eqs. 22-28): both formulations, the error dynamics it imposes,
 //! and its behaviour at the arm singularity.
 
-mod common;
+use crate::common;
 
 use common::{params, Rng};
 use mobman_model::controller::{error_disturbance, DAMPING_THRESHOLD};

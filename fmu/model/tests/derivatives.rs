@@ -2,7 +2,7 @@
 //! differences of the same functions over a sweep of step sizes, and against the hand-derived
 //! pieces (`S`, `M*^-1`, `S_dot`, `J1`) that are a second, independent way to the same numbers.
 
-mod common;
+use crate::common;
 
 use common::{assert_reduced_blocks, central, params, rel, unit, unit_derivatives, Rng};
 use mobman_model::math::{directional, Dual};

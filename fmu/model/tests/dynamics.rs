@@ -1,6 +1,6 @@
 //! Reduced dynamics of section 4 against independent derivations.
 
-mod common;
+use crate::common;
 
 use common::{configurations, motions, params, rate, rel_err, Rng};
 use mobman_model::integrator::{self, PlantState};

@@ -3,7 +3,7 @@
 //! `W = V* - M*_dot v` against a central difference of `M*` along the motion, and the
 //! kinematic columns against `S(q) v`.
 
-mod common;
+use crate::common;
 
 use common::Rng;
 use mobman_model::car_dynamics::{self as car, CarParams, Q6};

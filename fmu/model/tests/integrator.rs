@@ -1,6 +1,6 @@
 //! The plant integrator: accuracy against a much finer reference, order, step independence.
 
-mod common;
+use crate::common;
 
 use common::params;
 use mobman_model::integrator::{self, substeps, PlantState, DEFAULT_MAX_STEP};

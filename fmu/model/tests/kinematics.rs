@@ -1,6 +1,6 @@
 //! Differential kinematics of both platforms (Eqs. 2-13) against independent derivations.
 
-mod common;
+use crate::common;
 
 use common::{
     assert_constraints_and_projection, configurations, motions, params, rate, rel_err, Rng,

@@ -1,6 +1,6 @@
 //! The planner of section 3 on both platforms, against spec §2's numbers and the kinematics.
 
-mod common;
+use crate::common;
 
 use common::params;
 use mobman_model::car_like;

@@ -1,6 +1,6 @@
 //! The fixed-size Cholesky solve against nalgebra's: the same bits, the same refusals.
 
-mod common;
+use crate::common;
 
 use common::{params, Rng};
 use mobman_model::car_dynamics::{self, CarParams};
