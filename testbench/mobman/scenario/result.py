@@ -148,7 +148,12 @@ def summarize(result, reference_torques=None, settled_after=1.5):
 
     e = np.abs(result.errors())
     after = result.time >= settled_after
-    settled = float(e[after].max()) if after.any() else None
+    # A run's points increase, so "after" is a suffix: its slice is a view where a mask would
+    # copy (a third of the summary's time in a study).
+    first = int(after.argmax())
+    settled = None
+    if after[first]:
+        settled = float((e[first:] if after[first:].all() else e[after]).max())
     out = {settled_key(settled_after): settled, "error_at_end": float(e[-1].max())}
     if reference_torques is not None:
         out["max_torque_change"] = float(np.abs(result.torques() - reference_torques).max())
