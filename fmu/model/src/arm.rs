@@ -11,10 +11,33 @@ pub fn tip<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Vector2<T> {
     Vector2::new(l_1 * c1 + l_2 * c12, l_1 * s1 + l_2 * s12)
 }
 
+/// The sines and cosines of the links' angles in the platform frame, `theta_1` and `theta_1 +
+/// theta_2`: computed once where several functions of one configuration need them (the
+/// controller's law needed each three times: a third of its time went to `sincos`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkAngles<T> {
+    pub s1: T,
+    pub c1: T,
+    pub s12: T,
+    pub c12: T,
+}
+
+impl<T: Real> LinkAngles<T> {
+    pub fn new(theta_1: T, theta_2: T) -> Self {
+        let (s1, c1) = sin_cos(theta_1);
+        let (s12, c12) = sin_cos(theta_1 + theta_2);
+        LinkAngles { s1, c1, s12, c12 }
+    }
+}
+
 /// Fixed-base arm Jacobian `[[J11, J12], [J21, J22]]` of Eq. (5); `det = l_1 l_2 sin(theta_2)`.
 pub fn jacobian<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Matrix2<T> {
-    let (s1, c1) = sin_cos(theta_1);
-    let (s12, c12) = sin_cos(theta_1 + theta_2);
+    jacobian_at(&LinkAngles::new(theta_1, theta_2), l_1, l_2)
+}
+
+/// [`jacobian`] from the links' angles.
+pub fn jacobian_at<T: Real>(a: &LinkAngles<T>, l_1: f64, l_2: f64) -> Matrix2<T> {
+    let LinkAngles { s1, c1, s12, c12 } = *a;
     let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     Matrix2::new(
         -l_1 * s1 - l_2 * s12,
@@ -33,8 +56,19 @@ pub fn jacobian_dot<T: Real>(
     l_1: f64,
     l_2: f64,
 ) -> Matrix2<T> {
-    let (s1, c1) = sin_cos(theta_1);
-    let (s12, c12) = sin_cos(theta_1 + theta_2);
+    let a = LinkAngles::new(theta_1, theta_2);
+    jacobian_dot_at(&a, theta_1_dot, theta_2_dot, l_1, l_2)
+}
+
+/// [`jacobian_dot`] from the links' angles.
+pub fn jacobian_dot_at<T: Real>(
+    a: &LinkAngles<T>,
+    theta_1_dot: T,
+    theta_2_dot: T,
+    l_1: f64,
+    l_2: f64,
+) -> Matrix2<T> {
+    let LinkAngles { s1, c1, s12, c12 } = *a;
     let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     let w12 = theta_1_dot + theta_2_dot;
     Matrix2::new(

@@ -5,9 +5,10 @@
 //! `tau = M* J1^-1 (x_ddot* - J1_dot v_dot) + V*`: one 4x4 solve, no inverse of `M*`, and the
 //! same value (a test checks it against the `M_bar`, `V_bar` form).
 
+use crate::arm::LinkAngles;
 use crate::math::{c, sin, Real};
 use crate::{diff_drive, dynamics, operational, ParamError, Params, M4, Q, V4};
-use nalgebra::{Matrix4, SVector, Vector4};
+use nalgebra::{Matrix4, Vector4};
 use serde::{Deserialize, Serialize};
 
 /// What the controller measures of the plant (spec §3: the controller's measurement inputs).
@@ -180,11 +181,14 @@ impl Controller {
     pub fn control<T: Real>(&self, m: &Measurement<T>, r: &Reference<T>) -> ControlOutput<T> {
         let p = &self.params;
         let (x_star, e) = self.x_ddot_star(m, r);
-        let q = SVector::<T, 5>::new(m.x[2], m.x[3], m.phi, m.theta_1, m.theta_2);
-        let j1_dot = diff_drive::j1_dot(&q, &m.v_dot, p);
-        let body = diff_drive::r_matrix(m.phi).transpose() * (x_star - j1_dot * m.v_dot);
-        let (u, damped) = self.solve_j_a(m.theta_1, m.theta_2, &body);
-        let (ms, vs) = dynamics::m_star_v_star(&q, &m.v_dot, p);
+        // `R`, `J_a` and the links' angles once: `J1_dot`, the solve and `M*` share them.
+        let angles = LinkAngles::new(m.theta_1, m.theta_2);
+        let r = diff_drive::r_matrix(m.phi);
+        let ja = diff_drive::j_a_at(&angles, p);
+        let j1_dot = diff_drive::j1_dot_at(&r, &ja, &angles, &m.v_dot, p);
+        let body = r.transpose() * (x_star - j1_dot * m.v_dot);
+        let (u, damped) = self.solve_j_a(&ja, m.theta_2, &body);
+        let (ms, vs) = dynamics::m_star_v_star_at(&angles, &m.v_dot, p);
         ControlOutput {
             tau: ms * u + vs,
             e,
@@ -194,8 +198,12 @@ impl Controller {
     }
 
     /// `J_a^-1 y`, damped below the threshold; the flag says whether damping was used.
-    fn solve_j_a<T: Real>(&self, theta_1: T, theta_2: T, y: &Vector4<T>) -> (Vector4<T>, bool) {
-        let ja = diff_drive::j_a(theta_1, theta_2, &self.params);
+    fn solve_j_a<T: Real>(
+        &self,
+        ja: &Matrix4<T>,
+        theta_2: T,
+        y: &Vector4<T>,
+    ) -> (Vector4<T>, bool) {
         let s = sin(theta_2).abs();
         if s.value() >= self.damping_threshold {
             if let Some(u) = ja.lu().solve(y) {
@@ -208,7 +216,7 @@ impl Controller {
             T::one()
         };
         let mu2 = fade * c::<T>(self.damping_max * self.damping_max);
-        (damped_solve(&ja, y, mu2), true)
+        (damped_solve(ja, y, mu2), true)
     }
 }
 

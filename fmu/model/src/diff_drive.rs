@@ -4,8 +4,9 @@
 //! coordinates `x = [x_E, y_E, x_F, y_F]`. The left wheel is at `+b/2` along the axle, so
 //! `phi_dot = r (theta_r_dot - theta_l_dot) / b` (third row of Eq. 2).
 
+use crate::arm::{self, LinkAngles};
 use crate::math::{c, cos, sin, sin_cos, Real};
-use crate::{arm, Params, Q};
+use crate::{Params, Q};
 use nalgebra::{Matrix2, Matrix3x2, Matrix4, SVector, Vector2, Vector4};
 
 /// Planar rotation by `phi`.
@@ -35,7 +36,12 @@ pub fn phi_dot<T: Real>(v_dot: &Vector4<T>, p: &Params) -> T {
 
 /// `J_a` of Eq. (6b): body-frame operational velocities from the actuator rates.
 pub fn j_a<T: Real>(theta_1: T, theta_2: T, p: &Params) -> Matrix4<T> {
-    let j = arm::jacobian(theta_1, theta_2, p.l_1, p.l_2);
+    j_a_at(&LinkAngles::new(theta_1, theta_2), p)
+}
+
+/// [`j_a`] from the links' angles.
+pub fn j_a_at<T: Real>(a: &LinkAngles<T>, p: &Params) -> Matrix4<T> {
+    let j = arm::jacobian_at(a, p.l_1, p.l_2);
     let k = c::<T>(p.r / p.b);
     let h = c::<T>(p.r / 2.0);
     let l_g = c::<T>(p.l_g);
@@ -68,7 +74,18 @@ pub fn j_a_dot<T: Real>(
     theta_2_dot: T,
     p: &Params,
 ) -> Matrix4<T> {
-    let jd = arm::jacobian_dot(theta_1, theta_2, theta_1_dot, theta_2_dot, p.l_1, p.l_2);
+    let a = LinkAngles::new(theta_1, theta_2);
+    j_a_dot_at(&a, theta_1_dot, theta_2_dot, p)
+}
+
+/// [`j_a_dot`] from the links' angles.
+pub fn j_a_dot_at<T: Real>(
+    a: &LinkAngles<T>,
+    theta_1_dot: T,
+    theta_2_dot: T,
+    p: &Params,
+) -> Matrix4<T> {
+    let jd = arm::jacobian_dot_at(a, theta_1_dot, theta_2_dot, p.l_1, p.l_2);
     let k = c::<T>(p.r / p.b);
     let mut m = Matrix4::zeros();
     m[(0, 0)] = -jd[(0, 0)] * k;
@@ -98,8 +115,19 @@ pub fn j1<T: Real>(q: &SVector<T, 5>, p: &Params) -> Matrix4<T> {
 
 /// `J1_dot = R_dot J_a + R J_a_dot`, so that `x_ddot = J1 v_ddot + J1_dot v_dot`.
 pub fn j1_dot<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Matrix4<T> {
+    let a = LinkAngles::new(q[3], q[4]);
+    j1_dot_at(&r_matrix(q[2]), &j_a_at(&a, p), &a, v_dot, p)
+}
+
+/// [`j1_dot`] from `R`, `J_a` and the links' angles of the configuration.
+pub fn j1_dot_at<T: Real>(
+    r: &Matrix4<T>,
+    j_a: &Matrix4<T>,
+    a: &LinkAngles<T>,
+    v_dot: &Vector4<T>,
+    p: &Params,
+) -> Matrix4<T> {
     let w = phi_dot(v_dot, p);
-    let r = r_matrix(q[2]);
     // d/dt rot(phi) = phi_dot rot(phi) [[0, -1], [1, 0]], block by block.
     let quarter = Matrix4::new(
         0.0, -1.0, 0.0, 0.0, //
@@ -109,7 +137,7 @@ pub fn j1_dot<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Mat
     )
     .map(c::<T>);
     let r_dot = r * quarter * w;
-    r_dot * j_a(q[3], q[4], p) + r * j_a_dot(q[3], q[4], v_dot[2], v_dot[3], p)
+    r_dot * j_a + r * j_a_dot_at(a, v_dot[2], v_dot[3], p)
 }
 
 /// Eq. (12): `det J_a = l_G l_1 l_2 r^2 sin(theta_2) / b` (m^4).

@@ -6,6 +6,7 @@
 //! then `M = sum m_i J_i^T J_i + J_i w_i w_i^T` and, because `J_i` is a true Jacobian,
 //! `V = sum m_i J_i^T (J_i_dot q_dot)` with `J_i_dot q_dot` the centripetal acceleration of P_i.
 
+use crate::arm::LinkAngles;
 use crate::math::{c, cos, sin, sin_cos, Real};
 use crate::{Params, Q, V4};
 use nalgebra::{
@@ -179,10 +180,14 @@ pub(crate) struct Frame<T: Real> {
 
 /// [`Frame`] of the differential drive (`M*` depends on `theta_1`, `theta_2` only).
 pub(crate) fn frame<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Frame<T> {
+    frame_at(&LinkAngles::new(q[3], q[4]), v_dot, p)
+}
+
+/// [`frame`] from the links' angles.
+fn frame_at<T: Real>(angles: &LinkAngles<T>, v_dot: &Vector4<T>, p: &Params) -> Frame<T> {
     let k = p.r / p.b;
     let (h, g) = (c::<T>(p.r / 2.0), c::<T>(p.l_g * k));
-    let (s1, c1) = sin_cos(q[3]);
-    let (s12, c12) = sin_cos(q[3] + q[4]);
+    let LinkAngles { s1, c1, s12, c12 } = *angles;
     // Rate rows: phi_dot = a0 v, (phi + theta_1)_dot = a1 v, (phi + theta_1 + theta_2)_dot = a2 v.
     let a0 = RowVector4::new(-k, k, 0.0, 0.0).map(c::<T>);
     let a1 = RowVector4::new(-k, k, 1.0, 0.0).map(c::<T>);
@@ -218,6 +223,15 @@ pub fn m_star_v_star<T: Real>(
     v_dot: &Vector4<T>,
     p: &Params,
 ) -> (Matrix4<T>, Vector4<T>) {
+    m_star_v_star_at(&LinkAngles::new(q[3], q[4]), v_dot, p)
+}
+
+/// [`m_star_v_star`] from the links' angles of the configuration.
+pub fn m_star_v_star_at<T: Real>(
+    angles: &LinkAngles<T>,
+    v_dot: &Vector4<T>,
+    p: &Params,
+) -> (Matrix4<T>, Vector4<T>) {
     let Frame {
         a: [a0, a1, a2],
         x_g: xg,
@@ -227,7 +241,7 @@ pub fn m_star_v_star<T: Real>(
         u: [u1, u2],
         n: [n1, n2],
         w: [w1, w2],
-    } = frame(q, v_dot, p);
+    } = frame_at(angles, v_dot, p);
     let (l_1, l_c1, l_c2) = (c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
     let xa = xf + n1 * a1 * l_c1;
     let xb = xf + n1 * a1 * l_1 + n2 * a2 * l_c2;
