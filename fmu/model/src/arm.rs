@@ -5,17 +5,21 @@ use nalgebra::{Matrix2, Vector2};
 
 /// Position of E relative to F in the platform frame: `[l_1 c_1 + l_2 c_12, l_1 s_1 + l_2 s_12]`.
 pub fn tip<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Vector2<T> {
-    let (s1, c1) = sin_cos(theta_1);
-    let (s12, c12) = sin_cos(theta_1 + theta_2);
+    tip_at(&LinkAngles::new(theta_1, theta_2), l_1, l_2)
+}
+
+/// [`tip`] from the links' angles.
+pub(crate) fn tip_at<T: Real>(a: &LinkAngles<T>, l_1: f64, l_2: f64) -> Vector2<T> {
+    let LinkAngles { s1, c1, s12, c12 } = *a;
     let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     Vector2::new(l_1 * c1 + l_2 * c12, l_1 * s1 + l_2 * s12)
 }
 
 /// The sines and cosines of the links' angles in the platform frame, `theta_1` and `theta_1 +
 /// theta_2`: computed once where several functions of one configuration need them (the
-/// controller's law needed each three times: a third of its time went to `sincos`).
+/// controller's law needed each three times, the plant's outputs each three times).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LinkAngles<T> {
+pub(crate) struct LinkAngles<T> {
     pub s1: T,
     pub c1: T,
     pub s12: T,
@@ -23,7 +27,7 @@ pub struct LinkAngles<T> {
 }
 
 impl<T: Real> LinkAngles<T> {
-    pub fn new(theta_1: T, theta_2: T) -> Self {
+    pub(crate) fn new(theta_1: T, theta_2: T) -> Self {
         let (s1, c1) = sin_cos(theta_1);
         let (s12, c12) = sin_cos(theta_1 + theta_2);
         LinkAngles { s1, c1, s12, c12 }
@@ -36,7 +40,7 @@ pub fn jacobian<T: Real>(theta_1: T, theta_2: T, l_1: f64, l_2: f64) -> Matrix2<
 }
 
 /// [`jacobian`] from the links' angles.
-pub fn jacobian_at<T: Real>(a: &LinkAngles<T>, l_1: f64, l_2: f64) -> Matrix2<T> {
+pub(crate) fn jacobian_at<T: Real>(a: &LinkAngles<T>, l_1: f64, l_2: f64) -> Matrix2<T> {
     let LinkAngles { s1, c1, s12, c12 } = *a;
     let (l_1, l_2) = (c::<T>(l_1), c::<T>(l_2));
     Matrix2::new(
@@ -61,7 +65,7 @@ pub fn jacobian_dot<T: Real>(
 }
 
 /// [`jacobian_dot`] from the links' angles.
-pub fn jacobian_dot_at<T: Real>(
+pub(crate) fn jacobian_dot_at<T: Real>(
     a: &LinkAngles<T>,
     theta_1_dot: T,
     theta_2_dot: T,

@@ -11,7 +11,11 @@ use nalgebra::{Matrix2, Matrix3x2, Matrix4, SVector, Vector2, Vector4};
 
 /// Planar rotation by `phi`.
 pub fn rot<T: Real>(phi: T) -> Matrix2<T> {
-    let (s, c) = sin_cos(phi);
+    rot_at(sin_cos(phi))
+}
+
+/// [`rot`] from `(sin phi, cos phi)`.
+pub(crate) fn rot_at<T: Real>((s, c): (T, T)) -> Matrix2<T> {
     Matrix2::new(c, -s, s, c)
 }
 
@@ -40,7 +44,7 @@ pub fn j_a<T: Real>(theta_1: T, theta_2: T, p: &Params) -> Matrix4<T> {
 }
 
 /// [`j_a`] from the links' angles.
-pub fn j_a_at<T: Real>(a: &LinkAngles<T>, p: &Params) -> Matrix4<T> {
+pub(crate) fn j_a_at<T: Real>(a: &LinkAngles<T>, p: &Params) -> Matrix4<T> {
     let j = arm::jacobian_at(a, p.l_1, p.l_2);
     let k = c::<T>(p.r / p.b);
     let h = c::<T>(p.r / 2.0);
@@ -79,7 +83,7 @@ pub fn j_a_dot<T: Real>(
 }
 
 /// [`j_a_dot`] from the links' angles.
-pub fn j_a_dot_at<T: Real>(
+pub(crate) fn j_a_dot_at<T: Real>(
     a: &LinkAngles<T>,
     theta_1_dot: T,
     theta_2_dot: T,
@@ -101,10 +105,14 @@ pub fn j_a_dot_at<T: Real>(
 
 /// `R` of Eq. (6a): `diag(rot(phi), rot(phi))`.
 pub fn r_matrix<T: Real>(phi: T) -> Matrix4<T> {
+    r_matrix_at(&rot(phi))
+}
+
+/// [`r_matrix`] from [`rot`].
+pub(crate) fn r_matrix_at<T: Real>(r: &Matrix2<T>) -> Matrix4<T> {
     let mut m = Matrix4::zeros();
-    let r = rot(phi);
-    m.fixed_view_mut::<2, 2>(0, 0).copy_from(&r);
-    m.fixed_view_mut::<2, 2>(2, 2).copy_from(&r);
+    m.fixed_view_mut::<2, 2>(0, 0).copy_from(r);
+    m.fixed_view_mut::<2, 2>(2, 2).copy_from(r);
     m
 }
 
@@ -120,7 +128,7 @@ pub fn j1_dot<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Mat
 }
 
 /// [`j1_dot`] from `R`, `J_a` and the links' angles of the configuration.
-pub fn j1_dot_at<T: Real>(
+pub(crate) fn j1_dot_at<T: Real>(
     r: &Matrix4<T>,
     j_a: &Matrix4<T>,
     a: &LinkAngles<T>,
@@ -147,7 +155,17 @@ pub fn det_j_a<T: Real>(theta_2: T, p: &Params) -> T {
 
 /// Operational coordinates `x = [x_E, y_E, x_F, y_F]` of configuration `q`.
 pub fn forward_kinematics<T: Real>(q: &SVector<T, 5>, p: &Params) -> Vector4<T> {
-    let e = Vector2::new(q[0], q[1]) + rot(q[2]) * arm::tip(q[3], q[4], p.l_1, p.l_2);
+    forward_kinematics_at(q, &rot(q[2]), &LinkAngles::new(q[3], q[4]), p)
+}
+
+/// [`forward_kinematics`] from [`rot`] and the links' angles of `q`.
+pub(crate) fn forward_kinematics_at<T: Real>(
+    q: &SVector<T, 5>,
+    rot: &Matrix2<T>,
+    links: &LinkAngles<T>,
+    p: &Params,
+) -> Vector4<T> {
+    let e = Vector2::new(q[0], q[1]) + rot * arm::tip_at(links, p.l_1, p.l_2);
     Vector4::new(e.x, e.y, q[0], q[1])
 }
 

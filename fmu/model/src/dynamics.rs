@@ -16,7 +16,11 @@ use nalgebra::{
 
 /// 1x5 constraint matrix `A(q) = [sin phi, -cos phi, l_G, 0, 0]` of Eq. (14).
 pub fn a_matrix<T: Real>(q: &SVector<T, 5>, p: &Params) -> RowVector5<T> {
-    let (s, co) = sin_cos(q[2]);
+    a_matrix_at(sin_cos(q[2]), p)
+}
+
+/// [`a_matrix`] from `(sin phi, cos phi)`.
+pub(crate) fn a_matrix_at<T: Real>((s, co): (T, T), p: &Params) -> RowVector5<T> {
     RowVector5::new(s, -co, c(p.l_g), T::zero(), T::zero())
 }
 
@@ -27,7 +31,11 @@ pub fn constraint_residual<T: Real>(q: &SVector<T, 5>, q_dot: &SVector<T, 5>, p:
 
 /// Null-space basis `S(q)` of Eq. (19): `q_dot = S(q) v_dot`.
 pub fn s_matrix<T: Real>(q: &SVector<T, 5>, p: &Params) -> Matrix5x4<T> {
-    let (s, co) = sin_cos(q[2]);
+    s_matrix_at(sin_cos(q[2]), p)
+}
+
+/// [`s_matrix`] from `(sin phi, cos phi)`.
+pub(crate) fn s_matrix_at<T: Real>((s, co): (T, T), p: &Params) -> Matrix5x4<T> {
     let (h, g, k) = (
         c::<T>(p.r / 2.0),
         c::<T>(p.l_g * p.r / p.b),
@@ -227,7 +235,7 @@ pub fn m_star_v_star<T: Real>(
 }
 
 /// [`m_star_v_star`] from the links' angles of the configuration.
-pub fn m_star_v_star_at<T: Real>(
+pub(crate) fn m_star_v_star_at<T: Real>(
     angles: &LinkAngles<T>,
     v_dot: &Vector4<T>,
     p: &Params,
@@ -296,7 +304,16 @@ pub fn forward_dynamics<T: Real>(
 
 /// Kinetic energy `1/2 v_dot^T M* v_dot` (J).
 pub fn kinetic_energy<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> T {
-    let m_star = m_star_v_star(q, &Vector4::zeros(), p).0;
+    kinetic_energy_at(&LinkAngles::new(q[3], q[4]), v_dot, p)
+}
+
+/// [`kinetic_energy`] from the links' angles of the configuration.
+pub(crate) fn kinetic_energy_at<T: Real>(
+    links: &LinkAngles<T>,
+    v_dot: &Vector4<T>,
+    p: &Params,
+) -> T {
+    let m_star = m_star_v_star_at(links, &Vector4::zeros(), p).0;
     v_dot.dot(&(m_star * v_dot)) * c::<T>(0.5)
 }
 

@@ -1,8 +1,9 @@
 //! What the plant shows of its state (spec §3, `mobman_plant` outputs).
 
+use crate::arm::LinkAngles;
 use crate::controller::Measurement;
 use crate::dynamics::DynamicsError;
-use crate::math::Real;
+use crate::math::{sin_cos, Real};
 use crate::{diff_drive, dynamics, integrator, Params, PlantState};
 use nalgebra::{SVector, Vector4};
 
@@ -34,17 +35,21 @@ impl PlantOutputs {
 impl<T: Real> PlantOutputs<T> {
     /// The outputs in state `(q, v_dot)`, for any scalar (dual numbers give their derivatives).
     pub fn of(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) -> Self {
-        let q_dot = dynamics::s_matrix(q, p) * v_dot;
+        // Each angle's sine and cosine once: the functions below took ten `sincos` for three.
+        let heading = sin_cos(q[2]);
+        let links = LinkAngles::new(q[3], q[4]);
+        let rot = diff_drive::rot_at(heading);
+        let q_dot = dynamics::s_matrix_at(heading, p) * v_dot;
         PlantOutputs {
-            x: diff_drive::forward_kinematics(q, p),
-            x_dot: diff_drive::j1(q, p) * v_dot,
+            x: diff_drive::forward_kinematics_at(q, &rot, &links, p),
+            x_dot: diff_drive::r_matrix_at(&rot) * diff_drive::j_a_at(&links, p) * v_dot,
             phi: q[2],
             theta_1: q[3],
             theta_2: q[4],
             phi_dot: q_dot[2],
             v_dot: *v_dot,
-            kinetic_energy: dynamics::kinetic_energy(q, v_dot, p),
-            constraint_residual: dynamics::constraint_residual(q, &q_dot, p),
+            kinetic_energy: dynamics::kinetic_energy_at(&links, v_dot, p),
+            constraint_residual: (dynamics::a_matrix_at(heading, p) * q_dot)[0],
         }
     }
 
