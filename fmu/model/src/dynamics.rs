@@ -26,7 +26,16 @@ pub(crate) fn a_matrix_at<T: Real>((s, co): (T, T), p: &Params) -> RowVector5<T>
 
 /// Constraint residual `A(q) q_dot` (m/s): the lateral slip velocity of the wheel axle.
 pub fn constraint_residual<T: Real>(q: &SVector<T, 5>, q_dot: &SVector<T, 5>, p: &Params) -> T {
-    (a_matrix(q, p) * q_dot)[0]
+    constraint_residual_at(sin_cos(q[2]), q_dot, p)
+}
+
+/// [`constraint_residual`] from `(sin phi, cos phi)`.
+pub(crate) fn constraint_residual_at<T: Real>(
+    heading: (T, T),
+    q_dot: &SVector<T, 5>,
+    p: &Params,
+) -> T {
+    (a_matrix_at(heading, p) * q_dot)[0]
 }
 
 /// Null-space basis `S(q)` of Eq. (19): `q_dot = S(q) v_dot`.

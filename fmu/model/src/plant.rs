@@ -49,7 +49,7 @@ impl<T: Real> PlantOutputs<T> {
             phi_dot: q_dot[2],
             v_dot: *v_dot,
             kinetic_energy: dynamics::kinetic_energy_at(&links, v_dot, p),
-            constraint_residual: (dynamics::a_matrix_at(heading, p) * q_dot)[0],
+            constraint_residual: dynamics::constraint_residual_at(heading, &q_dot, p),
         }
     }
 
