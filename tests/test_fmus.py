@@ -215,7 +215,8 @@ def test_the_readme_quotes_the_shipped_sizes():
 
     text = " ".join((ROOT / "docs" / "explanation" / "platforms.md").read_text().split())
     for edition, kinds in ((2, 3), (3, 4)):
-        measured = format_sizes(sizes(DIST if edition == 2 else DIST / "fmi3"))
+        # One decimal: the page stays true through changes of a few kilobytes.
+        measured = format_sizes(sizes(DIST if edition == 2 else DIST / "fmi3"), digits=1)
         assert measured.count("MB") == kinds, measured
         assert measured in text, f"docs/explanation/platforms.md should say (FMI {edition}.0): {measured}"
 

@@ -187,8 +187,10 @@ impl Controller {
         let ja = diff_drive::j_a_at(&angles, p);
         let j1_dot = diff_drive::j1_dot_at(&r, &ja, &angles, &m.v_dot, p);
         let body = r.transpose() * (x_star - j1_dot * m.v_dot);
-        let (u, damped) = self.solve_j_a(&ja, m.theta_2, &body);
+        // M* and V* before the solve (they do not wait for it): the processor computes them
+        // while the solve's divisions wait on each other.
         let (ms, vs) = dynamics::m_star_v_star_at(&angles, &m.v_dot, p);
+        let (u, damped) = self.solve_j_a(&ja, m.theta_2, &body);
         ControlOutput {
             tau: ms * u + vs,
             e,

@@ -8,6 +8,7 @@
 
 use crate::arm::LinkAngles;
 use crate::math::{c, cos, sin, sin_cos, Real};
+use crate::spd::Cholesky;
 use crate::{Params, Q, V4};
 use nalgebra::{
     Matrix2x4, Matrix2x5, Matrix4, Matrix5, Matrix5x4, RowVector4, RowVector5, SVector, Vector2,
@@ -202,6 +203,32 @@ pub(crate) fn frame<T: Real>(q: &SVector<T, 5>, v_dot: &Vector4<T>, p: &Params) 
 
 /// [`frame`] from the links' angles.
 fn frame_at<T: Real>(angles: &LinkAngles<T>, v_dot: &Vector4<T>, p: &Params) -> Frame<T> {
+    let Geometry { a, x_g, x_f, u, n } = geometry_at(angles, p);
+    let (c_g, c_f, w) = rates(&a, v_dot, p);
+    Frame {
+        a,
+        x_g,
+        x_f,
+        c_g,
+        c_f,
+        u,
+        n,
+        w,
+    }
+}
+
+/// The part of [`Frame`] that depends on the configuration only.
+#[derive(Debug, Clone, Copy)]
+struct Geometry<T: Real> {
+    a: [RowVector4<T>; 3],
+    x_g: Matrix2x4<T>,
+    x_f: Matrix2x4<T>,
+    u: [Vector2<T>; 2],
+    n: [Vector2<T>; 2],
+}
+
+#[inline(always)]
+fn geometry_at<T: Real>(angles: &LinkAngles<T>, p: &Params) -> Geometry<T> {
     let k = p.r / p.b;
     let (h, g) = (c::<T>(p.r / 2.0), c::<T>(p.l_g * k));
     let LinkAngles { s1, c1, s12, c12 } = *angles;
@@ -211,21 +238,31 @@ fn frame_at<T: Real>(angles: &LinkAngles<T>, v_dot: &Vector4<T>, p: &Params) -> 
     let a2 = RowVector4::new(-k, k, 1.0, 1.0).map(c::<T>);
     // G moves along the heading only; F adds the lateral l_G phi_dot.
     let z = T::zero();
-    let x_g = Matrix2x4::new(h, h, z, z, z, z, z, z);
-    let x_f = Matrix2x4::new(h, h, z, z, -g, g, z, z);
+    Geometry {
+        a: [a0, a1, a2],
+        x_g: Matrix2x4::new(h, h, z, z, z, z, z, z),
+        x_f: Matrix2x4::new(h, h, z, z, -g, g, z, z),
+        u: [Vector2::new(c1, s1), Vector2::new(c12, s12)],
+        n: [Vector2::new(-s1, c1), Vector2::new(-s12, c12)],
+    }
+}
+
+/// The part of [`Frame`] that depends on the velocities: `c_g`, `c_f` and the links' rates.
+#[inline(always)]
+fn rates<T: Real>(
+    [a0, a1, a2]: &[RowVector4<T>; 3],
+    v_dot: &Vector4<T>,
+    p: &Params,
+) -> (Vector2<T>, Vector2<T>, [T; 2]) {
+    let h = c::<T>(p.r / 2.0);
     let l_g = c::<T>(p.l_g);
     let (w0, w1, w2) = ((a0 * v_dot)[0], (a1 * v_dot)[0], (a2 * v_dot)[0]);
     let v_g = h * (v_dot[0] + v_dot[1]);
-    Frame {
-        a: [a0, a1, a2],
-        x_g,
-        x_f,
-        c_g: Vector2::new(z, v_g * w0),
-        c_f: Vector2::new(-l_g * w0 * w0, v_g * w0),
-        u: [Vector2::new(c1, s1), Vector2::new(c12, s12)],
-        n: [Vector2::new(-s1, c1), Vector2::new(-s12, c12)],
-        w: [w1, w2],
-    }
+    (
+        Vector2::new(T::zero(), v_g * w0),
+        Vector2::new(-l_g * w0 * w0, v_g * w0),
+        [w1, w2],
+    )
 }
 
 /// `M*` and `V*` together, from the reduced Jacobians of the bodies (`docs/explanation/dynamics.md`, section
@@ -244,35 +281,114 @@ pub fn m_star_v_star<T: Real>(
 }
 
 /// [`m_star_v_star`] from the links' angles of the configuration.
+#[inline(always)]
 pub(crate) fn m_star_v_star_at<T: Real>(
     angles: &LinkAngles<T>,
     v_dot: &Vector4<T>,
     p: &Params,
 ) -> (Matrix4<T>, Vector4<T>) {
-    let Frame {
-        a: [a0, a1, a2],
-        x_g: xg,
-        x_f: xf,
-        c_g: cg,
-        c_f: cf,
-        u: [u1, u2],
-        n: [n1, n2],
-        w: [w1, w2],
-    } = frame_at(angles, v_dot, p);
-    let (l_1, l_c1, l_c2) = (c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
-    let xa = xf + n1 * a1 * l_c1;
-    let xb = xf + n1 * a1 * l_1 + n2 * a2 * l_c2;
-    let ca = cf - u1 * (l_c1 * w1 * w1);
-    let cb = cf - u1 * (l_1 * w1 * w1) - u2 * (l_c2 * w2 * w2);
-    let (m_0, m_1, m_2) = (c::<T>(p.m_0), c::<T>(p.m_1), c::<T>(p.m_2));
-    let m_star = xg.transpose() * xg * m_0
-        + xa.transpose() * xa * m_1
-        + xb.transpose() * xb * m_2
-        + a0.transpose() * a0 * c::<T>(p.J_0)
-        + a1.transpose() * a1 * c::<T>(p.J_1)
-        + a2.transpose() * a2 * c::<T>(p.J_2);
-    let v_star = xg.transpose() * cg * m_0 + xa.transpose() * ca * m_1 + xb.transpose() * cb * m_2;
-    (m_star, v_star)
+    let inertia = Inertia::at(angles, p);
+    (inertia.m_star, inertia.v_star(v_dot, p))
+}
+
+/// `M*` of a configuration with what `V*` needs of it: the configuration's half of
+/// [`m_star_v_star`], computed before the velocities are known.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Inertia<T: Real> {
+    pub m_star: Matrix4<T>,
+    geometry: Geometry<T>,
+    /// `X_g`, `X_a`, `X_b`: the velocity maps of the platform's and the links' centres of mass.
+    x: [Matrix2x4<T>; 3],
+}
+
+impl<T: Real> Inertia<T> {
+    #[inline(always)]
+    pub(crate) fn at(angles: &LinkAngles<T>, p: &Params) -> Self {
+        let geometry = geometry_at(angles, p);
+        let Geometry {
+            a: [a0, a1, a2],
+            x_g: xg,
+            x_f: xf,
+            n: [n1, n2],
+            ..
+        } = geometry;
+        let (l_1, l_c1, l_c2) = (c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
+        let xa = xf + n1 * a1 * l_c1;
+        let xb = xf + n1 * a1 * l_1 + n2 * a2 * l_c2;
+        let (m_0, m_1, m_2) = (c::<T>(p.m_0), c::<T>(p.m_1), c::<T>(p.m_2));
+        let m_star = xg.transpose() * xg * m_0
+            + xa.transpose() * xa * m_1
+            + xb.transpose() * xb * m_2
+            + a0.transpose() * a0 * c::<T>(p.J_0)
+            + a1.transpose() * a1 * c::<T>(p.J_1)
+            + a2.transpose() * a2 * c::<T>(p.J_2);
+        Inertia {
+            m_star,
+            geometry,
+            x: [xg, xa, xb],
+        }
+    }
+
+    /// `V*` at the velocities `v_dot`.
+    #[inline(always)]
+    pub(crate) fn v_star(&self, v_dot: &Vector4<T>, p: &Params) -> Vector4<T> {
+        let [xg, xa, xb] = &self.x;
+        let [u1, u2] = self.geometry.u;
+        let (cg, cf, [w1, w2]) = rates(&self.geometry.a, v_dot, p);
+        let (l_1, l_c1, l_c2) = (c::<T>(p.l_1), c::<T>(p.l_c1), c::<T>(p.l_c2));
+        let ca = cf - u1 * (l_c1 * w1 * w1);
+        let cb = cf - u1 * (l_1 * w1 * w1) - u2 * (l_c2 * w2 * w2);
+        let (m_0, m_1, m_2) = (c::<T>(p.m_0), c::<T>(p.m_1), c::<T>(p.m_2));
+        xg.transpose() * cg * m_0 + xa.transpose() * ca * m_1 + xb.transpose() * cb * m_2
+    }
+}
+
+/// `M*` of a configuration factored, with what `V*` needs of it: `v_ddot` once the velocities
+/// are known.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Factored<T: Real> {
+    inertia: Inertia<T>,
+    factor: Cholesky<T, 4>,
+}
+
+impl<T: Real> Factored<T> {
+    #[inline(always)]
+    pub(crate) fn at(angles: &LinkAngles<T>, p: &Params) -> Result<Self, DynamicsError> {
+        let inertia = Inertia::at(angles, p);
+        let factor = Cholesky::new(&inertia.m_star).ok_or(DynamicsError::NotPositiveDefinite)?;
+        Ok(Factored { inertia, factor })
+    }
+
+    /// `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`).
+    #[inline(always)]
+    pub(crate) fn v_ddot(&self, v_dot: &Vector4<T>, tau: &Vector4<T>, p: &Params) -> Vector4<T> {
+        self.factor.solve(&(tau - self.inertia.v_star(v_dot, p)))
+    }
+}
+
+/// What the right-hand side needs of one configuration `q`, before its velocities: `S(q)`,
+/// `M*(q)` and its Cholesky factor. The plant's integrator takes the next stage's while this
+/// stage's solve waits for its velocities (see [`crate::integrator`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Configuration<T: Real> {
+    s: Matrix5x4<T>,
+    pub dynamics: Factored<T>,
+}
+
+impl<T: Real> Configuration<T> {
+    #[inline(always)]
+    pub(crate) fn at(q: &SVector<T, 5>, p: &Params) -> Result<Self, DynamicsError> {
+        Ok(Configuration {
+            s: s_matrix(q, p),
+            dynamics: Factored::at(&LinkAngles::new(q[3], q[4]), p)?,
+        })
+    }
+
+    /// `q_dot = S(q) v_dot` (Eq. 19).
+    #[inline(always)]
+    pub(crate) fn q_dot(&self, v_dot: &Vector4<T>) -> SVector<T, 5> {
+        self.s * v_dot
+    }
 }
 
 /// Why the reduced dynamics have no answer.
@@ -307,8 +423,7 @@ pub fn forward_dynamics<T: Real>(
     tau: &Vector4<T>,
     p: &Params,
 ) -> Result<Vector4<T>, DynamicsError> {
-    let (ms, vs) = m_star_v_star(q, v_dot, p);
-    crate::spd::cholesky_solve(&ms, &(tau - vs)).ok_or(DynamicsError::NotPositiveDefinite)
+    Ok(Factored::at(&LinkAngles::new(q[3], q[4]), p)?.v_ddot(v_dot, tau, p))
 }
 
 /// Kinetic energy `1/2 v_dot^T M* v_dot` (J).
@@ -322,7 +437,7 @@ pub(crate) fn kinetic_energy_at<T: Real>(
     v_dot: &Vector4<T>,
     p: &Params,
 ) -> T {
-    let m_star = m_star_v_star_at(links, &Vector4::zeros(), p).0;
+    let m_star = Inertia::at(links, p).m_star;
     v_dot.dot(&(m_star * v_dot)) * c::<T>(0.5)
 }
 

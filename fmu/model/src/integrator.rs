@@ -16,7 +16,7 @@
 //!
 //! The constraint `A(q) q_dot = 0` holds by construction: `q_dot = S(q) v_dot` for any state.
 
-use crate::dynamics::{self, DynamicsError};
+use crate::dynamics::{Configuration, DynamicsError};
 use crate::math::Real;
 use crate::{Params, Q, V4};
 use nalgebra::{SVector, Vector4};
@@ -68,9 +68,8 @@ pub fn derivatives<T: Real>(
     tau: &Vector4<T>,
     p: &Params,
 ) -> Result<(SVector<T, 5>, Vector4<T>), DynamicsError> {
-    let q_dot = dynamics::s_matrix(q, p) * v_dot;
-    let v_ddot = dynamics::forward_dynamics(q, v_dot, tau, p)?;
-    Ok((q_dot, v_ddot))
+    let at = Configuration::at(q, p)?;
+    Ok((at.q_dot(v_dot), at.dynamics.v_ddot(v_dot, tau, p)))
 }
 
 // Butcher (1964), 7 stages, order 6; the order conditions are checked by `tests/integrator.rs`
@@ -155,6 +154,12 @@ where
 }
 
 /// One step of length `h` of the plant from `(t, x)`; `tau(t, x)` gives the torques.
+///
+/// [`rk6_step`] on [`rhs`], the same operations in the same order (the same bits), with the
+/// stages pipelined: a stage's configuration needs only the earlier stages' `q_dot`, so its
+/// `sin`/`cos`, `M*` and Cholesky factor are computed while the stage before solves for its
+/// accelerations, and the processor overlaps the two chains of square roots and divisions
+/// (a stage otherwise waits for the one before at every step).
 pub fn plant_step<F>(
     x: &PlantState,
     t: f64,
@@ -165,12 +170,52 @@ pub fn plant_step<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
-    let out = rk6_step(x, t, h, &mut |ti, xi: &PlantState| rhs(xi, &tau(ti, xi), p))?;
+    let mut k_q = [Q::zeros(); 7];
+    let mut k_v = [V4::zeros(); 7];
+    let mut stage = *x;
+    let mut at = Configuration::at(&stage.q, p)?;
+    k_q[0] = at.q_dot(&stage.v_dot);
+    for i in 0..7 {
+        let torques = tau(t + C[i] * h, &stage);
+        k_v[i] = at.dynamics.v_ddot(&stage.v_dot, &torques, p);
+        if i == 6 {
+            break;
+        }
+        let next_q = combine(&x.q, &A[i + 1], &k_q[..=i], h);
+        let next = Configuration::at(&next_q, p)?;
+        stage = PlantState {
+            q: next_q,
+            v_dot: combine(&x.v_dot, &A[i + 1], &k_v[..=i], h),
+        };
+        k_q[i + 1] = next.q_dot(&stage.v_dot);
+        at = next;
+    }
+    let out = PlantState {
+        q: combine(&x.q, &B, &k_q, h),
+        v_dot: combine(&x.v_dot, &B, &k_v, h),
+    };
     if out.is_finite() {
         Ok(out)
     } else {
         Err(DynamicsError::NonFinite)
     }
+}
+
+/// `y + sum_j (h a_j) k_j` over the nonzero `a_j`, in order: what [`rk6_step`]'s `axpy` calls
+/// form, one component at a time.
+fn combine<const N: usize>(
+    y: &SVector<f64, N>,
+    a: &[f64],
+    k: &[SVector<f64, N>],
+    h: f64,
+) -> SVector<f64, N> {
+    let mut out = *y;
+    for (kj, &aj) in k.iter().zip(a) {
+        if aj != 0.0 {
+            out = OdeState::axpy(&out, h * aj, kj);
+        }
+    }
+    out
 }
 
 /// Smallest allowed `max_step` (s): 1 µs, a thousand substeps in the paper's 1 ms step.

@@ -17,29 +17,52 @@ pub fn cholesky_solve<T: Real, const N: usize>(
     m: &SMatrix<T, N, N>,
     b: &SVector<T, N>,
 ) -> Option<SVector<T, N>> {
-    let l = factor(*m)?;
-    let mut x = *b;
-    // L y = b, column by column.
-    for i in 0..N {
-        let coeff = x[i] / l[(i, i)];
-        x[i] = coeff;
-        for r in i + 1..N {
-            x[r] = axpy(-coeff, l[(r, i)], x[r]);
-        }
+    Some(Cholesky::new(m)?.solve(b))
+}
+
+/// The factor `L` of `L L^T = m`, kept to solve with it later: the plant's integrator factors
+/// the next stage's `M*` (its configuration is known) while this stage's solve waits for its
+/// velocities, so the two chains of divisions and square roots overlap.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Cholesky<T: Real, const N: usize> {
+    l: SMatrix<T, N, N>,
+}
+
+impl<T: Real, const N: usize> Cholesky<T, N> {
+    /// `None` when a pivot is not positive (`m` not positive definite, or not finite).
+    #[inline(always)]
+    pub(crate) fn new(m: &SMatrix<T, N, N>) -> Option<Self> {
+        Some(Cholesky { l: factor(*m)? })
     }
-    // L^T x = y, from the last row up, each row's sum accumulated from zero.
-    for i in (0..N).rev() {
-        let mut dot = T::zero();
-        for r in i + 1..N {
-            dot += l[(r, i)] * x[r];
+
+    /// `x` with `m x = b`.
+    #[inline(always)]
+    pub(crate) fn solve(&self, b: &SVector<T, N>) -> SVector<T, N> {
+        let l = &self.l;
+        let mut x = *b;
+        // L y = b, column by column.
+        for i in 0..N {
+            let coeff = x[i] / l[(i, i)];
+            x[i] = coeff;
+            for r in i + 1..N {
+                x[r] = axpy(-coeff, l[(r, i)], x[r]);
+            }
         }
-        x[i] = (x[i] - dot) / l[(i, i)];
+        // L^T x = y, from the last row up, each row's sum accumulated from zero.
+        for i in (0..N).rev() {
+            let mut dot = T::zero();
+            for r in i + 1..N {
+                dot += l[(r, i)] * x[r];
+            }
+            x[i] = (x[i] - dot) / l[(i, i)];
+        }
+        x
     }
-    Some(x)
 }
 
 /// The lower-triangular factor, left-looking, in place (the upper triangle keeps `m`'s values
 /// and is never read).
+#[inline(always)]
 fn factor<T: Real, const N: usize>(mut l: SMatrix<T, N, N>) -> Option<SMatrix<T, N, N>> {
     for j in 0..N {
         for k in 0..j {

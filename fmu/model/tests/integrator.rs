@@ -147,3 +147,39 @@ fn a_non_finite_torque_or_state_is_an_error_not_a_nan() {
     };
     assert!(integrator::advance_held(&bad, 1e-3, DEFAULT_MAX_STEP, &tau(), &p).is_err());
 }
+
+#[test]
+fn the_pipelined_step_is_the_generic_method_bit_for_bit() {
+    // `plant_step` computes each stage's configuration ahead of the stage before's solve; the
+    // generic `rk6_step` on `rhs` is the method written plainly. Held torques and torques that
+    // depend on the state (continuous-time control), random states and steps.
+    let p = params();
+    let mut rng = common::Rng::new(35);
+    for case in 0..200 {
+        let x = PlantState {
+            q: rng.q(),
+            v_dot: rng.v_dot(),
+        };
+        let (t, h) = (rng.uniform(0.0, 8.0), rng.uniform(1e-4, 5e-3));
+        let held = rng.v4(20.0);
+        let gain = rng.uniform(-50.0, 50.0);
+        let feedback = |_: f64, y: &PlantState| held + y.v_dot * gain;
+        for tau in [
+            &(|_: f64, _: &PlantState| held) as &dyn Fn(f64, &PlantState) -> V4,
+            &feedback,
+        ] {
+            let pipelined = integrator::plant_step(&x, t, h, &p, &mut |ti, y| tau(ti, y)).unwrap();
+            let generic = integrator::rk6_step(&x, t, h, &mut |ti, y: &PlantState| {
+                integrator::rhs(y, &tau(ti, y), &p)
+            })
+            .unwrap();
+            let bits = |s: &PlantState| {
+                s.q.iter()
+                    .chain(s.v_dot.iter())
+                    .map(|v| v.to_bits())
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&pipelined), bits(&generic), "case {case}");
+        }
+    }
+}

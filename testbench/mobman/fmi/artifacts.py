@@ -43,13 +43,16 @@ def sizes(fmus=None, fmi_version=2):
     return out
 
 
-def format_sizes(found):
+def format_sizes(found, digits=2):
     """One line: the range of each kind in MB (1e6 bytes).
 
     Parameters
     ----------
     found : dict
         ``{kind: [bytes, ...]}`` (:func:`sizes`).
+    digits : int, optional
+        Decimals of the megabytes (the documentation quotes one, which a change of a few
+        kilobytes leaves as it is; ``mobman bench`` prints two).
 
     Returns
     -------
@@ -57,8 +60,8 @@ def format_sizes(found):
     """
 
     def span(values):
-        low, high = min(values) / 1e6, max(values) / 1e6
-        return f"{low:.2f} MB" if f"{low:.2f}" == f"{high:.2f}" else f"{low:.2f}-{high:.2f} MB"
+        low, high = (f"{v / 1e6:.{digits}f}" for v in (min(values), max(values)))
+        return f"{low} MB" if low == high else f"{low}-{high} MB"
 
     kinds = [*dict.fromkeys(KINDS.values()), "fmu"]
     parts = [f"each {'`.fmu`' if k == 'fmu' else k} {span(found[k])}" for k in kinds if found[k]]
