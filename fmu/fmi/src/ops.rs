@@ -154,11 +154,7 @@ fn unknown(vr: u32, row: Option<&Variable>, call: &str) -> Error {
 
 /// Brings the outputs up to date before they are read; in initialization mode, the initial
 /// values from a trial initialization on copies.
-fn fresh_values<M: Model>(inst: &mut Instance<M>, vrs: &[u32]) -> Result<Option<Values>> {
-    let table = M::variables();
-    let wants_output = vrs
-        .iter()
-        .any(|&vr| table.get(vr as usize).is_some_and(Variable::is_computed));
+fn fresh_values<M: Model>(inst: &mut Instance<M>, wants_output: bool) -> Result<Option<Values>> {
     if !wants_output {
         return Ok(None);
     }
@@ -256,20 +252,20 @@ pub fn get_values<M: Model, T: Scalar>(
     out: &mut [T],
     time_vr: TimeVr,
 ) -> Result {
+    // One pass over the references: each known and of this type, and whether any is an
+    // output (to bring up to date) or a derivative (to compute).
+    let (mut wants_output, mut wants_der) = (false, false);
     for &r in vrs {
         if Some(r) == time_vr && T::REAL {
             continue;
         }
-        variable::<M>(r, T::REAL, call)?;
+        let var = variable::<M>(r, T::REAL, call)?;
+        wants_output |= var.is_computed();
+        wants_der |= var.derivative_of.is_some();
     }
-    let mut trial = fresh_values(inst, vrs)?;
+    let mut trial = fresh_values(inst, wants_output)?;
     let table = M::variables();
-    let is_der = |r: u32| {
-        table
-            .get(r as usize)
-            .is_some_and(|v| v.derivative_of.is_some())
-    };
-    if T::REAL && vrs.iter().any(|&r| is_der(r)) {
+    if T::REAL && wants_der {
         let mut dx = vec![0.0; M::N_STATES];
         get_derivatives(inst, &mut dx)?;
         let values = trial.get_or_insert_with(|| inst.core.values.clone());
