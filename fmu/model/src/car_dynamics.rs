@@ -14,6 +14,7 @@
 
 use crate::dynamics;
 use crate::math::{c, sin_cos, Real};
+use crate::spd::Cholesky;
 use crate::{Params, Q, V4};
 use nalgebra::{
     Matrix2x4, Matrix2x6, Matrix4, Matrix6, Matrix6x4, RowVector4, SVector, Vector2, Vector4,
@@ -347,41 +348,103 @@ pub fn m_star_v_star<T: Real>(
     v: &Vector4<T>,
     p: &CarParams,
 ) -> (Matrix4<T>, Vector4<T>) {
-    let b = &p.base;
-    let CarFrame {
-        a: [a0, r1, r2, rf],
-        x_f: xf,
-        c_f: cf,
-        u: [u0, u1, u2],
-        n: [n0, n1, n2],
-        w: [phi_dot, w1, w2],
-        phi_ddot,
-    } = car_frame(q, v, p);
-    let (l_g, l_1, l_c1, l_c2) = (c::<T>(b.l_g), c::<T>(b.l_1), c::<T>(b.l_c1), c::<T>(b.l_c2));
-    // G = F - l_G u(phi); the links' centres from F along the arm.
-    let xg = xf - n0 * a0 * l_g;
-    let cg_ = cf - (n0 * phi_ddot - u0 * (phi_dot * phi_dot)) * l_g;
-    let xa = xf + n1 * r1 * l_c1;
-    let ca = cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_c1;
-    let xb = xf + n1 * r1 * l_1 + n2 * r2 * l_c2;
-    let cb = cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_1 + (n2 * phi_ddot - u2 * (w2 * w2)) * l_c2;
-    let (m_0, m_1, m_2) = (c::<T>(b.m_0), c::<T>(b.m_1), c::<T>(b.m_2));
-    let (j_0, j_1, j_2, j_s) = (c::<T>(b.J_0), c::<T>(b.J_1), c::<T>(b.J_2), c::<T>(p.J_s));
-    let m_star = xg.transpose() * xg * m_0
-        + xa.transpose() * xa * m_1
-        + xb.transpose() * xb * m_2
-        + a0.transpose() * a0 * j_0
-        + r1.transpose() * r1 * j_1
-        + r2.transpose() * r2 * j_2
-        + rf.transpose() * rf * j_s;
-    let turning =
-        (a0.transpose() * j_0 + r1.transpose() * j_1 + r2.transpose() * j_2 + rf.transpose() * j_s)
-            * phi_ddot;
-    let v_star = xg.transpose() * cg_ * m_0
-        + xa.transpose() * ca * m_1
-        + xb.transpose() * cb * m_2
-        + turning;
-    (m_star, v_star)
+    let inertia = CarInertia::at(q, p);
+    (inertia.m_star, inertia.v_star(v, p))
+}
+
+/// `M*` of a configuration with what `V*` needs of it: the configuration's half of
+/// [`m_star_v_star`], computed before the velocities are known.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CarInertia<T: Real> {
+    pub m_star: Matrix4<T>,
+    geometry: CarGeometry<T>,
+    /// `X_g`, `X_a`, `X_b`: the velocity maps of the platform's and the links' centres of mass.
+    x: [Matrix2x4<T>; 3],
+    /// `sum J_i a_i^T`: the turning forces per unit `phi_ddot`.
+    turning: Vector4<T>,
+}
+
+impl<T: Real> CarInertia<T> {
+    #[inline(always)]
+    pub(crate) fn at(q: &SVector<T, 6>, p: &CarParams) -> Self {
+        let b = &p.base;
+        let geometry = car_geometry(q, p);
+        let CarGeometry {
+            a: [a0, r1, r2, rf],
+            x_f: xf,
+            n: [n0, n1, n2],
+            ..
+        } = geometry;
+        let (l_g, l_1, l_c1, l_c2) = (c::<T>(b.l_g), c::<T>(b.l_1), c::<T>(b.l_c1), c::<T>(b.l_c2));
+        // G = F - l_G u(phi); the links' centres from F along the arm.
+        let xg = xf - n0 * a0 * l_g;
+        let xa = xf + n1 * r1 * l_c1;
+        let xb = xf + n1 * r1 * l_1 + n2 * r2 * l_c2;
+        let (m_0, m_1, m_2) = (c::<T>(b.m_0), c::<T>(b.m_1), c::<T>(b.m_2));
+        let (j_0, j_1, j_2, j_s) = (c::<T>(b.J_0), c::<T>(b.J_1), c::<T>(b.J_2), c::<T>(p.J_s));
+        let m_star = xg.transpose() * xg * m_0
+            + xa.transpose() * xa * m_1
+            + xb.transpose() * xb * m_2
+            + a0.transpose() * a0 * j_0
+            + r1.transpose() * r1 * j_1
+            + r2.transpose() * r2 * j_2
+            + rf.transpose() * rf * j_s;
+        let turning = a0.transpose() * j_0
+            + r1.transpose() * j_1
+            + r2.transpose() * j_2
+            + rf.transpose() * j_s;
+        CarInertia {
+            m_star,
+            geometry,
+            x: [xg, xa, xb],
+            turning,
+        }
+    }
+
+    /// `V*` at the velocities `v`.
+    #[inline(always)]
+    pub(crate) fn v_star(&self, v: &Vector4<T>, p: &CarParams) -> Vector4<T> {
+        let b = &p.base;
+        let [xg, xa, xb] = &self.x;
+        let CarGeometry {
+            u: [u0, u1, u2],
+            n: [n0, n1, n2],
+            ..
+        } = self.geometry;
+        let (cf, [phi_dot, w1, w2], phi_ddot) = car_rates(&self.geometry, v, p);
+        let (l_g, l_1, l_c1, l_c2) = (c::<T>(b.l_g), c::<T>(b.l_1), c::<T>(b.l_c1), c::<T>(b.l_c2));
+        let cg_ = cf - (n0 * phi_ddot - u0 * (phi_dot * phi_dot)) * l_g;
+        let ca = cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_c1;
+        let cb =
+            cf + (n1 * phi_ddot - u1 * (w1 * w1)) * l_1 + (n2 * phi_ddot - u2 * (w2 * w2)) * l_c2;
+        let (m_0, m_1, m_2) = (c::<T>(b.m_0), c::<T>(b.m_1), c::<T>(b.m_2));
+        xg.transpose() * cg_ * m_0
+            + xa.transpose() * ca * m_1
+            + xb.transpose() * cb * m_2
+            + self.turning * phi_ddot
+    }
+}
+
+/// `M*` of a configuration factored, with what `V*` needs of it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CarFactored<T: Real> {
+    inertia: CarInertia<T>,
+    factor: Cholesky<T, 4>,
+}
+
+impl<T: Real> CarFactored<T> {
+    #[inline(always)]
+    pub(crate) fn at(q: &SVector<T, 6>, p: &CarParams) -> Result<Self, CarDynamicsError> {
+        let inertia = CarInertia::at(q, p);
+        let factor = Cholesky::new(&inertia.m_star).ok_or(CarDynamicsError::Singular)?;
+        Ok(CarFactored { inertia, factor })
+    }
+
+    /// `v_dot = M*^-1 (tau - V*)`.
+    #[inline(always)]
+    pub(crate) fn v_dot(&self, v: &Vector4<T>, tau: &Vector4<T>, p: &CarParams) -> Vector4<T> {
+        self.factor.solve(&(tau - self.inertia.v_star(v, p)))
+    }
 }
 
 /// The world-frame kinematics the car's reduced dynamics are built from, at `(q, v)`: the rate
@@ -402,6 +465,33 @@ pub(crate) struct CarFrame<T: Real> {
 
 /// [`CarFrame`] of the car-like platform.
 pub(crate) fn car_frame<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> CarFrame<T> {
+    let g = car_geometry(q, p);
+    let (c_f, w, phi_ddot) = car_rates(&g, v, p);
+    CarFrame {
+        a: g.a,
+        x_f: g.x_f,
+        c_f,
+        u: g.u,
+        n: g.n,
+        w,
+        phi_ddot,
+    }
+}
+
+/// The part of [`CarFrame`] that depends on the configuration only.
+#[derive(Debug, Clone, Copy)]
+struct CarGeometry<T: Real> {
+    a: [RowVector4<T>; 4],
+    x_f: Matrix2x4<T>,
+    /// The fork's normal (F's acceleration at `v_dot = 0` is along it).
+    n_b: Vector2<T>,
+    u: [Vector2<T>; 3],
+    n: [Vector2<T>; 3],
+    cos_gamma: T,
+}
+
+#[inline(always)]
+fn car_geometry<T: Real>(q: &SVector<T, 6>, p: &CarParams) -> CarGeometry<T> {
     let z = T::zero();
     let (phi, gamma) = (q[2], q[3]);
     let (a1, a2, beta) = (phi + q[4], phi + q[4] + q[5], phi + gamma);
@@ -409,13 +499,9 @@ pub(crate) fn car_frame<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParam
     let (r, l) = (c::<T>(p.base.r), c::<T>(p.l));
     let turn = r * sg / l; // phi_dot per omega
     let rate = |k: [f64; 3]| RowVector4::new(turn, c::<T>(k[0]), c::<T>(k[1]), c::<T>(k[2]));
-    let (omega, gamma_dot) = (v[0], v[1]);
-    let phi_dot = turn * omega;
-    let phi_ddot = r * omega * cg * gamma_dot / l;
-    let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
-    let beta_dot = phi_dot + gamma_dot;
-    let (u_b, n_b) = (unit_of(beta), normal_of(beta));
-    CarFrame {
+    // Each angle's sine and cosine once: its unit vector and its normal share them.
+    let [(u_b, n_b), (u0, n0), (u1, n1), (u2, n2)] = [beta, phi, a1, a2].map(unit_and_normal);
+    CarGeometry {
         // The heading, the links' absolute angles and the fork's (phi + gamma).
         a: [
             rate([0.0; 3]),
@@ -425,22 +511,34 @@ pub(crate) fn car_frame<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParam
         ],
         // F rolls along beta.
         x_f: Matrix2x4::new(r * u_b[0], z, z, z, r * u_b[1], z, z, z),
-        c_f: n_b * (r * omega * beta_dot),
-        u: [unit_of(phi), unit_of(a1), unit_of(a2)],
-        n: [normal_of(phi), normal_of(a1), normal_of(a2)],
-        w: [phi_dot, w1, w2],
-        phi_ddot,
+        n_b,
+        u: [u0, u1, u2],
+        n: [n0, n1, n2],
+        cos_gamma: cg,
     }
 }
 
-fn unit_of<T: Real>(a: T) -> Vector2<T> {
-    let (s, c) = sin_cos(a);
-    Vector2::new(c, s)
+/// The part of [`CarFrame`] that depends on the velocities: `c_f`, the rates `w` and `phi_ddot`.
+#[inline(always)]
+fn car_rates<T: Real>(
+    g: &CarGeometry<T>,
+    v: &Vector4<T>,
+    p: &CarParams,
+) -> (Vector2<T>, [T; 3], T) {
+    let (r, l) = (c::<T>(p.base.r), c::<T>(p.l));
+    let turn = g.a[0][0];
+    let (omega, gamma_dot) = (v[0], v[1]);
+    let phi_dot = turn * omega;
+    let phi_ddot = r * omega * g.cos_gamma * gamma_dot / l;
+    let (w1, w2) = (phi_dot + v[2], phi_dot + v[2] + v[3]);
+    let beta_dot = phi_dot + gamma_dot;
+    (g.n_b * (r * omega * beta_dot), [phi_dot, w1, w2], phi_ddot)
 }
 
-fn normal_of<T: Real>(a: T) -> Vector2<T> {
+/// The unit vector `(cos a, sin a)` and its normal `(-sin a, cos a)`.
+fn unit_and_normal<T: Real>(a: T) -> (Vector2<T>, Vector2<T>) {
     let (s, c) = sin_cos(a);
-    Vector2::new(-s, c)
+    (Vector2::new(c, s), Vector2::new(-s, c))
 }
 
 /// `v_dot = M*^-1 (tau - V*)` (Cholesky: `M*` is symmetric positive definite for `J_s > 0`),
@@ -451,12 +549,11 @@ pub fn forward_dynamics<T: Real>(
     tau: &Vector4<T>,
     p: &CarParams,
 ) -> Result<Vector4<T>, CarDynamicsError> {
-    let (ms, vs) = m_star_v_star(q, v, p);
-    crate::spd::cholesky_solve(&ms, &(tau - vs)).ok_or(CarDynamicsError::Singular)
+    Ok(CarFactored::at(q, p)?.v_dot(v, tau, p))
 }
 
 /// Kinetic energy `1/2 v^T M* v` (J), for any scalar.
 pub fn kinetic_energy<T: Real>(q: &SVector<T, 6>, v: &Vector4<T>, p: &CarParams) -> T {
-    let m_star = m_star_v_star(q, &Vector4::zeros(), p).0;
+    let m_star = CarInertia::at(q, p).m_star;
     v.dot(&(m_star * v)) * c::<T>(0.5)
 }

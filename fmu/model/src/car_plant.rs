@@ -55,7 +55,8 @@ pub fn rhs(x: &CarState, tau: &V4, p: &CarParams) -> Result<CarState, DynamicsEr
 }
 
 /// Advances `x` over `h` with torques `tau(t, x)` in [`integrator::substeps`] equal substeps
-/// from `t`; a non-finite result is refused.
+/// from `t`; a non-finite result is refused. Each substep is Butcher's method on [`rhs`], its
+/// stages overlapped as the differential drive's are ([`integrator::plant_step`]): the same bits.
 pub fn advance<F>(
     x: &CarState,
     t: f64,
@@ -71,14 +72,59 @@ where
     let dt = h / n as f64;
     let mut y = *x;
     for i in 0..n {
-        y = integrator::rk6_step(&y, t + i as f64 * dt, dt, &mut |ti, yi: &CarState| {
-            rhs(yi, &tau(ti, yi), p)
-        })?;
+        let (q, v) = integrator::overlapped_step(
+            &Car(p),
+            &y.q,
+            &y.v,
+            t + i as f64 * dt,
+            dt,
+            &mut |ti, q, v| tau(ti, &CarState { q: *q, v: *v }),
+        )?;
+        y = CarState { q, v };
         if !y.is_finite() {
             return Err(DynamicsError::NonFinite);
         }
     }
     Ok(y)
+}
+
+/// The car's right-hand side ([`rhs`]) for the overlapped stages: its checks at the same points
+/// (a non-finite configuration, velocity or torque is refused before the factor).
+struct Car<'a>(&'a CarParams);
+
+/// What [`rhs`] needs of a configuration: `S` and `M*` factored.
+struct CarConfiguration {
+    s: nalgebra::Matrix6x4<f64>,
+    dynamics: car::CarFactored<f64>,
+}
+
+impl integrator::Reduced<6> for Car<'_> {
+    type At = CarConfiguration;
+
+    #[inline(always)]
+    fn at(&self, q: &Q6) -> Result<CarConfiguration, DynamicsError> {
+        if !q.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite);
+        }
+        Ok(CarConfiguration {
+            s: car::s_matrix(q, self.0),
+            dynamics: car::CarFactored::at(q, self.0)
+                .map_err(|_| DynamicsError::NotPositiveDefinite)?,
+        })
+    }
+
+    #[inline(always)]
+    fn q_dot(&self, at: &CarConfiguration, v: &V4) -> Q6 {
+        at.s * v
+    }
+
+    #[inline(always)]
+    fn v_dot(&self, at: &CarConfiguration, v: &V4, tau: &V4) -> Result<V4, DynamicsError> {
+        if !(v.iter().all(|x| x.is_finite()) && tau.iter().all(|x| x.is_finite())) {
+            return Err(DynamicsError::NonFinite);
+        }
+        Ok(at.dynamics.v_dot(v, tau, self.0))
+    }
 }
 
 /// [`advance`] with the torques held over the step (a co-simulation step).

@@ -155,11 +155,8 @@ where
 
 /// One step of length `h` of the plant from `(t, x)`; `tau(t, x)` gives the torques.
 ///
-/// [`rk6_step`] on [`rhs`], the same operations in the same order (the same bits), with the
-/// stages pipelined: a stage's configuration needs only the earlier stages' `q_dot`, so its
-/// `sin`/`cos`, `M*` and Cholesky factor are computed while the stage before solves for its
-/// accelerations, and the processor overlaps the two chains of square roots and divisions
-/// (a stage otherwise waits for the one before at every step).
+/// [`rk6_step`] on [`rhs`], the same operations in the same order (the same bits), its stages
+/// overlapped ([`overlapped_step`]).
 pub fn plant_step<F>(
     x: &PlantState,
     t: f64,
@@ -170,35 +167,81 @@ pub fn plant_step<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
-    let mut k_q = [Q::zeros(); 7];
-    let mut k_v = [V4::zeros(); 7];
-    let mut stage = *x;
-    let mut at = Configuration::at(&stage.q, p)?;
-    k_q[0] = at.q_dot(&stage.v_dot);
-    for i in 0..7 {
-        let torques = tau(t + C[i] * h, &stage);
-        k_v[i] = at.dynamics.v_ddot(&stage.v_dot, &torques, p);
-        if i == 6 {
-            break;
-        }
-        let next_q = combine(&x.q, &A[i + 1], &k_q[..=i], h);
-        let next = Configuration::at(&next_q, p)?;
-        stage = PlantState {
-            q: next_q,
-            v_dot: combine(&x.v_dot, &A[i + 1], &k_v[..=i], h),
-        };
-        k_q[i + 1] = next.q_dot(&stage.v_dot);
-        at = next;
-    }
-    let out = PlantState {
-        q: combine(&x.q, &B, &k_q, h),
-        v_dot: combine(&x.v_dot, &B, &k_v, h),
-    };
+    let (q, v_dot) = overlapped_step(&DiffDrive(p), &x.q, &x.v_dot, t, h, &mut |ti, q, v| {
+        tau(ti, &PlantState { q: *q, v_dot: *v })
+    })?;
+    let out = PlantState { q, v_dot };
     if out.is_finite() {
         Ok(out)
     } else {
         Err(DynamicsError::NonFinite)
     }
+}
+
+/// A plant in the reduced form of both platforms, state `(q, v)`: `q_dot` from `q` and `v`,
+/// `v_dot` from `q`, `v` and the torques; what depends on `q` alone is computed first (`at`).
+pub(crate) trait Reduced<const N: usize> {
+    /// What the right-hand side needs of a configuration (sines and cosines, `S`, `M*` factored).
+    type At;
+    fn at(&self, q: &SVector<f64, N>) -> Result<Self::At, DynamicsError>;
+    fn q_dot(&self, at: &Self::At, v: &V4) -> SVector<f64, N>;
+    fn v_dot(&self, at: &Self::At, v: &V4, tau: &V4) -> Result<V4, DynamicsError>;
+}
+
+/// The differential drive's right-hand side ([`rhs`]).
+struct DiffDrive<'a>(&'a Params);
+
+impl Reduced<5> for DiffDrive<'_> {
+    type At = Configuration<f64>;
+
+    #[inline(always)]
+    fn at(&self, q: &Q) -> Result<Self::At, DynamicsError> {
+        Configuration::at(q, self.0)
+    }
+
+    #[inline(always)]
+    fn q_dot(&self, at: &Self::At, v: &V4) -> Q {
+        at.q_dot(v)
+    }
+
+    #[inline(always)]
+    fn v_dot(&self, at: &Self::At, v: &V4, tau: &V4) -> Result<V4, DynamicsError> {
+        Ok(at.dynamics.v_ddot(v, tau, self.0))
+    }
+}
+
+/// [`rk6_step`] of a [`Reduced`] plant from `(t, q, v)` over `h`, the same operations in the
+/// same order (the same bits), with the stages overlapped: a stage's configuration needs only
+/// the earlier stages' `q_dot`, so its `sin`/`cos`, `M*` and Cholesky factor are computed while
+/// the stage before solves for its accelerations, and the processor overlaps the two chains of
+/// square roots and divisions (a stage otherwise waits for the one before at every step).
+#[inline(always)]
+pub(crate) fn overlapped_step<R: Reduced<N>, const N: usize>(
+    plant: &R,
+    q: &SVector<f64, N>,
+    v: &V4,
+    t: f64,
+    h: f64,
+    tau: &mut impl FnMut(f64, &SVector<f64, N>, &V4) -> V4,
+) -> Result<(SVector<f64, N>, V4), DynamicsError> {
+    let mut k_q = [SVector::<f64, N>::zeros(); 7];
+    let mut k_v = [V4::zeros(); 7];
+    let (mut q_i, mut v_i) = (*q, *v);
+    let mut at = plant.at(&q_i)?;
+    k_q[0] = plant.q_dot(&at, &v_i);
+    for i in 0..7 {
+        let torques = tau(t + C[i] * h, &q_i, &v_i);
+        k_v[i] = plant.v_dot(&at, &v_i, &torques)?;
+        if i == 6 {
+            break;
+        }
+        q_i = combine(q, &A[i + 1], &k_q[..=i], h);
+        let next = plant.at(&q_i)?;
+        v_i = combine(v, &A[i + 1], &k_v[..=i], h);
+        k_q[i + 1] = plant.q_dot(&next, &v_i);
+        at = next;
+    }
+    Ok((combine(q, &B, &k_q, h), combine(v, &B, &k_v, h)))
 }
 
 /// `y + sum_j (h a_j) k_j` over the nonzero `a_j`, in order: what [`rk6_step`]'s `axpy` calls

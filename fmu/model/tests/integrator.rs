@@ -148,9 +148,14 @@ fn a_non_finite_torque_or_state_is_an_error_not_a_nan() {
     assert!(integrator::advance_held(&bad, 1e-3, DEFAULT_MAX_STEP, &tau(), &p).is_err());
 }
 
+/// A state's bits, configuration then velocities.
+fn bits(q: &[f64], v: &[f64]) -> Vec<u64> {
+    q.iter().chain(v).map(|x| x.to_bits()).collect()
+}
+
 #[test]
-fn the_pipelined_step_is_the_generic_method_bit_for_bit() {
-    // `plant_step` computes each stage's configuration ahead of the stage before's solve; the
+fn the_overlapped_step_is_the_generic_method_bit_for_bit() {
+    // `plant_step` computes each stage's configuration while the stage before solves; the
     // generic `rk6_step` on `rhs` is the method written plainly. Held torques and torques that
     // depend on the state (continuous-time control), random states and steps.
     let p = params();
@@ -173,13 +178,49 @@ fn the_pipelined_step_is_the_generic_method_bit_for_bit() {
                 integrator::rhs(y, &tau(ti, y), &p)
             })
             .unwrap();
-            let bits = |s: &PlantState| {
-                s.q.iter()
-                    .chain(s.v_dot.iter())
-                    .map(|v| v.to_bits())
-                    .collect::<Vec<_>>()
-            };
-            assert_eq!(bits(&pipelined), bits(&generic), "case {case}");
+            let (a, b) = (&pipelined, &generic);
+            assert_eq!(
+                bits(a.q.as_slice(), a.v_dot.as_slice()),
+                bits(b.q.as_slice(), b.v_dot.as_slice()),
+                "case {case}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_car_plants_overlapped_substeps_are_the_generic_method_bit_for_bit() {
+    use mobman_model::car_dynamics::{CarParams, Q6};
+    use mobman_model::car_plant::{self, CarState};
+    let p = CarParams::default();
+    let mut rng = common::Rng::new(36);
+    for case in 0..200 {
+        let x = CarState {
+            q: Q6::from_fn(|i, _| rng.uniform(-3.0, 3.0) * if i == 3 { 0.3 } else { 1.0 }),
+            v: rng.v4(2.0),
+        };
+        let (t, h) = (rng.uniform(0.0, 8.0), rng.uniform(1e-4, 1.2e-2));
+        let (held, gain) = (rng.v4(20.0), rng.uniform(-50.0, 50.0));
+        let feedback = |_: f64, y: &CarState| held + y.v * gain;
+        let constant = |_: f64, _: &CarState| held;
+        for tau in [&constant as &dyn Fn(f64, &CarState) -> V4, &feedback] {
+            let got = car_plant::advance(&x, t, h, DEFAULT_MAX_STEP, &p, tau).unwrap();
+            // The method written plainly: equal substeps of `rk6_step` on `rhs`.
+            let n = substeps(h, DEFAULT_MAX_STEP).unwrap();
+            let dt = h / n as f64;
+            let mut plain = x;
+            for i in 0..n {
+                plain =
+                    integrator::rk6_step(&plain, t + i as f64 * dt, dt, &mut |ti, y: &CarState| {
+                        car_plant::rhs(y, &tau(ti, y), &p)
+                    })
+                    .unwrap();
+            }
+            assert_eq!(
+                bits(got.q.as_slice(), got.v.as_slice()),
+                bits(plain.q.as_slice(), plain.v.as_slice()),
+                "case {case}"
+            );
         }
     }
 }
