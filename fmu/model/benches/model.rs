@@ -52,6 +52,28 @@ fn bench(c: &mut Criterion) {
         b.iter(|| integrator::advance_held(black_box(&x), 1e-3, DEFAULT_MAX_STEP, &tau, &p))
     });
 
+    // The car-like plant at a moving state of its paper run.
+    let car = mobman_model::car_dynamics::CarParams::default();
+    let car_plan = Plan::new(&Scenario::paper(Platform::CarLike), &p).unwrap();
+    let cs = car_plan.sample(2.5);
+    let car_x = mobman_model::car_plant::CarState {
+        q: mobman_model::car_dynamics::Q6::new(
+            cs.q[0], cs.q[1], cs.q[2], cs.gamma, cs.q[3], cs.q[4],
+        ),
+        v: cs.rates,
+    };
+    c.bench_function("car plant step of 1 ms", |b| {
+        b.iter(|| {
+            mobman_model::car_plant::advance_held(
+                black_box(&car_x),
+                1e-3,
+                DEFAULT_MAX_STEP,
+                &tau,
+                &car,
+            )
+        })
+    });
+
     c.bench_function("planner sample", |b| b.iter(|| plan.sample(black_box(2.5))));
 
     // The plant's whole Jacobian (9 derivatives and 18 outputs by 9 states and 4 torques):
