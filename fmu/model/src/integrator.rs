@@ -155,8 +155,10 @@ where
 
 /// One step of length `h` of the plant from `(t, x)`; `tau(t, x)` gives the torques.
 ///
-/// [`rk6_step`] on [`rhs`], the same operations in the same order (the same bits), its stages
-/// overlapped ([`overlapped_step`]).
+/// [`rk6_step`] on [`rhs`], the same operations in the same order (the same bits), with the
+/// stages overlapped: a stage's configuration needs only the earlier stages' `q_dot`, so its
+/// `sin`/`cos`, `M*` and Cholesky factor are computed while the stage before solves for its
+/// accelerations.
 pub fn plant_step<F>(
     x: &PlantState,
     t: f64,
