@@ -12,9 +12,8 @@
 //! centre of mass); the steering fork adds `1/2 J_s (phi_dot + gamma_dot)^2`, whose rate row is
 //! constant and so adds nothing to `V`. `docs/explanation/dynamics.md` has the derivation.
 
-use crate::dynamics;
+use crate::dynamics::{self, Factored, InertiaAt};
 use crate::math::{c, sin_cos, Real};
-use crate::spd::Cholesky;
 use crate::{Params, Q, V4};
 use nalgebra::{
     Matrix2x4, Matrix2x6, Matrix4, Matrix6, Matrix6x4, RowVector4, SVector, Vector2, Vector4,
@@ -400,10 +399,18 @@ impl<T: Real> CarInertia<T> {
             turning,
         }
     }
+}
 
-    /// `V*` at the velocities `v`.
+impl<T: Real> InertiaAt<T> for CarInertia<T> {
+    type Params = CarParams;
+
     #[inline(always)]
-    pub(crate) fn v_star(&self, v: &Vector4<T>, p: &CarParams) -> Vector4<T> {
+    fn m_star(&self) -> &Matrix4<T> {
+        &self.m_star
+    }
+
+    #[inline(always)]
+    fn v_star(&self, v: &Vector4<T>, p: &CarParams) -> Vector4<T> {
         let b = &p.base;
         let [xg, xa, xb] = &self.x;
         let CarGeometry {
@@ -425,26 +432,13 @@ impl<T: Real> CarInertia<T> {
     }
 }
 
-/// `M*` of a configuration factored, with what `V*` needs of it.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct CarFactored<T: Real> {
-    inertia: CarInertia<T>,
-    factor: Cholesky<T, 4>,
-}
-
-impl<T: Real> CarFactored<T> {
-    #[inline(always)]
-    pub(crate) fn at(q: &SVector<T, 6>, p: &CarParams) -> Result<Self, CarDynamicsError> {
-        let inertia = CarInertia::at(q, p);
-        let factor = Cholesky::new(&inertia.m_star).ok_or(CarDynamicsError::Singular)?;
-        Ok(CarFactored { inertia, factor })
-    }
-
-    /// `v_dot = M*^-1 (tau - V*)`.
-    #[inline(always)]
-    pub(crate) fn v_dot(&self, v: &Vector4<T>, tau: &Vector4<T>, p: &CarParams) -> Vector4<T> {
-        self.factor.solve(&(tau - self.inertia.v_star(v, p)))
-    }
+/// The car's [`Factored`] inertia in configuration `q`.
+#[inline(always)]
+pub(crate) fn factored<T: Real>(
+    q: &SVector<T, 6>,
+    p: &CarParams,
+) -> Result<Factored<CarInertia<T>, T>, CarDynamicsError> {
+    Factored::new(CarInertia::at(q, p)).ok_or(CarDynamicsError::Singular)
 }
 
 /// The world-frame kinematics the car's reduced dynamics are built from, at `(q, v)`: the rate
@@ -549,7 +543,7 @@ pub fn forward_dynamics<T: Real>(
     tau: &Vector4<T>,
     p: &CarParams,
 ) -> Result<Vector4<T>, CarDynamicsError> {
-    Ok(CarFactored::at(q, p)?.v_dot(v, tau, p))
+    Ok(factored(q, p)?.accelerations(v, tau, p))
 }
 
 /// Kinetic energy `1/2 v^T M* v` (J), for any scalar.

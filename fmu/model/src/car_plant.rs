@@ -4,8 +4,8 @@
 
 use crate::car_control;
 use crate::car_dynamics::{self as car, CarParams, Q6};
-use crate::dynamics::DynamicsError;
-use crate::integrator::{self, OdeState};
+use crate::dynamics::{DynamicsError, Factored};
+use crate::integrator::{self, OdeState, Reduced};
 use crate::math::Real;
 use crate::V4;
 use nalgebra::{SVector, Vector4};
@@ -24,10 +24,6 @@ impl CarState {
     pub fn at_rest(q: Q6) -> Self {
         CarState { q, v: V4::zeros() }
     }
-
-    fn is_finite(&self) -> bool {
-        self.q.iter().chain(self.v.iter()).all(|x| x.is_finite())
-    }
 }
 
 impl OdeState for CarState {
@@ -39,18 +35,14 @@ impl OdeState for CarState {
     }
 }
 
-/// Time derivative `(q_dot, v_dot) = (S v, M*^-1 (tau - V*))` under torques `tau`.
+/// Time derivative `(q_dot, v_dot) = (S v, M*^-1 (tau - V*))` under torques `tau`; a non-finite
+/// state or torque is refused.
 pub fn rhs(x: &CarState, tau: &V4, p: &CarParams) -> Result<CarState, DynamicsError> {
-    // M* is positive definite at every finite state (J_s > 0): a failed factorization means
-    // a state that diverged within the step, and says so.
-    if !(x.is_finite() && tau.iter().all(|v| v.is_finite())) {
-        return Err(DynamicsError::NonFinite);
-    }
-    let v_dot = car::forward_dynamics(&x.q, &x.v, tau, p)
-        .map_err(|_| DynamicsError::NotPositiveDefinite)?;
+    let car = Car(p);
+    let at = car.at(&x.q)?;
     Ok(CarState {
-        q: car::s_matrix(&x.q, p) * x.v,
-        v: v_dot,
+        q: car.q_dot(&at, &x.v),
+        v: car.v_dot(&at, &x.v, tau)?,
     })
 }
 
@@ -68,34 +60,23 @@ pub fn advance<F>(
 where
     F: FnMut(f64, &CarState) -> V4,
 {
-    let n = integrator::substeps(h, max_step)?;
-    let dt = h / n as f64;
-    let mut y = *x;
-    for i in 0..n {
-        let (q, v) = integrator::overlapped_step(
-            &Car(p),
-            &y.q,
-            &y.v,
-            t + i as f64 * dt,
-            dt,
-            &mut |ti, q, v| tau(ti, &CarState { q: *q, v: *v }),
-        )?;
-        y = CarState { q, v };
-        if !y.is_finite() {
-            return Err(DynamicsError::NonFinite);
-        }
-    }
-    Ok(y)
+    let (q, v) =
+        integrator::advance_reduced(&Car(p), &x.q, &x.v, t, h, max_step, &mut |ti, q, v| {
+            tau(ti, &CarState { q: *q, v: *v })
+        })?;
+    Ok(CarState { q, v })
 }
 
-/// The car's right-hand side ([`rhs`]) for the overlapped stages: its checks at the same points
-/// (a non-finite configuration, velocity or torque is refused before the factor).
+/// The car's right-hand side, in the stages [`rhs`] and the overlapped step take: a non-finite
+/// configuration is refused before the factor (`M*` is positive definite at every finite one,
+/// `J_s > 0`, so a failed factor means a state that diverged), a non-finite velocity or torque
+/// before the solve.
 struct Car<'a>(&'a CarParams);
 
 /// What [`rhs`] needs of a configuration: `S` and `M*` factored.
 struct CarConfiguration {
     s: nalgebra::Matrix6x4<f64>,
-    dynamics: car::CarFactored<f64>,
+    dynamics: Factored<car::CarInertia<f64>, f64>,
 }
 
 impl integrator::Reduced<6> for Car<'_> {
@@ -108,8 +89,7 @@ impl integrator::Reduced<6> for Car<'_> {
         }
         Ok(CarConfiguration {
             s: car::s_matrix(q, self.0),
-            dynamics: car::CarFactored::at(q, self.0)
-                .map_err(|_| DynamicsError::NotPositiveDefinite)?,
+            dynamics: car::factored(q, self.0).map_err(|_| DynamicsError::NotPositiveDefinite)?,
         })
     }
 
@@ -123,7 +103,7 @@ impl integrator::Reduced<6> for Car<'_> {
         if !(v.iter().all(|x| x.is_finite()) && tau.iter().all(|x| x.is_finite())) {
             return Err(DynamicsError::NonFinite);
         }
-        Ok(at.dynamics.v_dot(v, tau, self.0))
+        Ok(at.dynamics.accelerations(v, tau, self.0))
     }
 }
 

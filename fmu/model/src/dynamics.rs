@@ -328,10 +328,27 @@ impl<T: Real> Inertia<T> {
             x: [xg, xa, xb],
         }
     }
+}
 
-    /// `V*` at the velocities `v_dot`.
+/// A configuration's half of `M*` and `V*`, for either platform: `M*` and what `V*` needs of the
+/// configuration, known before the velocities.
+pub(crate) trait InertiaAt<T: Real> {
+    type Params;
+    fn m_star(&self) -> &Matrix4<T>;
+    /// `V*` at the velocities `v`.
+    fn v_star(&self, v: &Vector4<T>, p: &Self::Params) -> Vector4<T>;
+}
+
+impl<T: Real> InertiaAt<T> for Inertia<T> {
+    type Params = Params;
+
     #[inline(always)]
-    pub(crate) fn v_star(&self, v_dot: &Vector4<T>, p: &Params) -> Vector4<T> {
+    fn m_star(&self) -> &Matrix4<T> {
+        &self.m_star
+    }
+
+    #[inline(always)]
+    fn v_star(&self, v_dot: &Vector4<T>, p: &Params) -> Vector4<T> {
         let [xg, xa, xb] = &self.x;
         let [u1, u2] = self.geometry.u;
         let (cg, cf, [w1, w2]) = rates(&self.geometry.a, v_dot, p);
@@ -343,27 +360,41 @@ impl<T: Real> Inertia<T> {
     }
 }
 
-/// `M*` of a configuration factored, with what `V*` needs of it: `v_ddot` once the velocities
-/// are known.
+/// A configuration's inertia with `M*` factored: the accelerations once the velocities are
+/// known.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Factored<T: Real> {
-    inertia: Inertia<T>,
+pub(crate) struct Factored<I, T: Real> {
+    inertia: I,
     factor: Cholesky<T, 4>,
 }
 
-impl<T: Real> Factored<T> {
+impl<T: Real, I: InertiaAt<T>> Factored<I, T> {
+    /// `None` when `M*` is not positive definite.
     #[inline(always)]
-    pub(crate) fn at(angles: &LinkAngles<T>, p: &Params) -> Result<Self, DynamicsError> {
-        let inertia = Inertia::at(angles, p);
-        let factor = Cholesky::new(&inertia.m_star).ok_or(DynamicsError::NotPositiveDefinite)?;
-        Ok(Factored { inertia, factor })
+    pub(crate) fn new(inertia: I) -> Option<Self> {
+        let factor = Cholesky::new(inertia.m_star())?;
+        Some(Factored { inertia, factor })
     }
 
-    /// `v_ddot = M*^-1 (tau - V*)` (Eq. 21 with `E* = I`).
+    /// The accelerations `M*^-1 (tau - V*)` at the velocities `v` (Eq. 21 with `E* = I`).
     #[inline(always)]
-    pub(crate) fn v_ddot(&self, v_dot: &Vector4<T>, tau: &Vector4<T>, p: &Params) -> Vector4<T> {
-        self.factor.solve(&(tau - self.inertia.v_star(v_dot, p)))
+    pub(crate) fn accelerations(
+        &self,
+        v: &Vector4<T>,
+        tau: &Vector4<T>,
+        p: &I::Params,
+    ) -> Vector4<T> {
+        self.factor.solve(&(tau - self.inertia.v_star(v, p)))
     }
+}
+
+/// The differential drive's [`Factored`] inertia at the links' angles.
+#[inline(always)]
+fn factored<T: Real>(
+    angles: &LinkAngles<T>,
+    p: &Params,
+) -> Result<Factored<Inertia<T>, T>, DynamicsError> {
+    Factored::new(Inertia::at(angles, p)).ok_or(DynamicsError::NotPositiveDefinite)
 }
 
 /// What the right-hand side needs of one configuration `q`, before its velocities: `S(q)`,
@@ -372,7 +403,7 @@ impl<T: Real> Factored<T> {
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Configuration<T: Real> {
     s: Matrix5x4<T>,
-    pub dynamics: Factored<T>,
+    pub dynamics: Factored<Inertia<T>, T>,
 }
 
 impl<T: Real> Configuration<T> {
@@ -380,7 +411,7 @@ impl<T: Real> Configuration<T> {
     pub(crate) fn at(q: &SVector<T, 5>, p: &Params) -> Result<Self, DynamicsError> {
         Ok(Configuration {
             s: s_matrix(q, p),
-            dynamics: Factored::at(&LinkAngles::new(q[3], q[4]), p)?,
+            dynamics: factored(&LinkAngles::new(q[3], q[4]), p)?,
         })
     }
 
@@ -423,7 +454,7 @@ pub fn forward_dynamics<T: Real>(
     tau: &Vector4<T>,
     p: &Params,
 ) -> Result<Vector4<T>, DynamicsError> {
-    Ok(Factored::at(&LinkAngles::new(q[3], q[4]), p)?.v_ddot(v_dot, tau, p))
+    Ok(factored(&LinkAngles::new(q[3], q[4]), p)?.accelerations(v_dot, tau, p))
 }
 
 /// Kinetic energy `1/2 v_dot^T M* v_dot` (J).

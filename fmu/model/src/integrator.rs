@@ -37,13 +37,6 @@ impl PlantState {
             v_dot: V4::zeros(),
         }
     }
-
-    fn is_finite(&self) -> bool {
-        self.q
-            .iter()
-            .chain(self.v_dot.iter())
-            .all(|v| v.is_finite())
-    }
 }
 
 /// Default largest substep (s): the paper's figures hold with it at any communication step
@@ -69,7 +62,7 @@ pub fn derivatives<T: Real>(
     p: &Params,
 ) -> Result<(SVector<T, 5>, Vector4<T>), DynamicsError> {
     let at = Configuration::at(q, p)?;
-    Ok((at.q_dot(v_dot), at.dynamics.v_ddot(v_dot, tau, p)))
+    Ok((at.q_dot(v_dot), at.dynamics.accelerations(v_dot, tau, p)))
 }
 
 // Butcher (1964), 7 stages, order 6; the order conditions are checked by `tests/integrator.rs`
@@ -169,15 +162,10 @@ pub fn plant_step<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
-    let (q, v_dot) = overlapped_step(&DiffDrive(p), &x.q, &x.v_dot, t, h, &mut |ti, q, v| {
+    let (q, v_dot) = finite_step(&DiffDrive(p), &x.q, &x.v_dot, t, h, &mut |ti, q, v| {
         tau(ti, &PlantState { q: *q, v_dot: *v })
     })?;
-    let out = PlantState { q, v_dot };
-    if out.is_finite() {
-        Ok(out)
-    } else {
-        Err(DynamicsError::NonFinite)
-    }
+    Ok(PlantState { q, v_dot })
 }
 
 /// A plant in the reduced form of both platforms, state `(q, v)`: `q_dot` from `q` and `v`,
@@ -208,7 +196,7 @@ impl Reduced<5> for DiffDrive<'_> {
 
     #[inline(always)]
     fn v_dot(&self, at: &Self::At, v: &V4, tau: &V4) -> Result<V4, DynamicsError> {
-        Ok(at.dynamics.v_ddot(v, tau, self.0))
+        Ok(at.dynamics.accelerations(v, tau, self.0))
     }
 }
 
@@ -218,7 +206,7 @@ impl Reduced<5> for DiffDrive<'_> {
 /// the stage before solves for its accelerations, and the processor overlaps the two chains of
 /// square roots and divisions (a stage otherwise waits for the one before at every step).
 #[inline(always)]
-pub(crate) fn overlapped_step<R: Reduced<N>, const N: usize>(
+fn overlapped_step<R: Reduced<N>, const N: usize>(
     plant: &R,
     q: &SVector<f64, N>,
     v: &V4,
@@ -307,13 +295,55 @@ pub fn advance<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
+    let (q, v_dot) = advance_reduced(
+        &DiffDrive(p),
+        &x.q,
+        &x.v_dot,
+        t,
+        h,
+        max_step,
+        &mut |ti, q, v| tau(ti, &PlantState { q: *q, v_dot: *v }),
+    )?;
+    Ok(PlantState { q, v_dot })
+}
+
+/// A [`Reduced`] plant advanced from `(t, q, v)` over `h` in [`substeps`] equal substeps, each
+/// [`overlapped_step`]; a non-finite result of a substep is refused.
+#[inline(always)]
+pub(crate) fn advance_reduced<R: Reduced<N>, const N: usize>(
+    plant: &R,
+    q: &SVector<f64, N>,
+    v: &V4,
+    t: f64,
+    h: f64,
+    max_step: f64,
+    tau: &mut impl FnMut(f64, &SVector<f64, N>, &V4) -> V4,
+) -> Result<(SVector<f64, N>, V4), DynamicsError> {
     let n = substeps(h, max_step)?;
     let dt = h / n as f64;
-    let mut y = *x;
+    let (mut q, mut v) = (*q, *v);
     for i in 0..n {
-        y = plant_step(&y, t + i as f64 * dt, dt, p, &mut tau)?;
+        (q, v) = finite_step(plant, &q, &v, t + i as f64 * dt, dt, tau)?;
     }
-    Ok(y)
+    Ok((q, v))
+}
+
+/// [`overlapped_step`], refusing a non-finite result.
+#[inline(always)]
+fn finite_step<R: Reduced<N>, const N: usize>(
+    plant: &R,
+    q: &SVector<f64, N>,
+    v: &V4,
+    t: f64,
+    h: f64,
+    tau: &mut impl FnMut(f64, &SVector<f64, N>, &V4) -> V4,
+) -> Result<(SVector<f64, N>, V4), DynamicsError> {
+    let (q, v) = overlapped_step(plant, q, v, t, h, tau)?;
+    if q.iter().chain(v.iter()).all(|x| x.is_finite()) {
+        Ok((q, v))
+    } else {
+        Err(DynamicsError::NonFinite)
+    }
 }
 
 /// [`advance`] with torques held constant over the step (a co-simulation step).
