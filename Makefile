@@ -8,7 +8,7 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 
-.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -42,14 +42,18 @@ WIN := x86_64-pc-windows-gnu
 ARM := aarch64-unknown-linux-gnu
 FMU_PKGS := $(foreach id,$(FMU_IDS),-p $(subst _,-,$(id)))
 ## The cross-built libraries alone (`--no-default-features`: without the packager their
-## `package-<id>` binary needs). Each platform's build is a target of its own, so that `make -j2`
-## runs two beside each other; the packaging needs the release build's packagers.
+## `package-<id>` binary needs), one platform (`make fmus-win`, `make fmus-arm`) or both; the
+## packaging needs the release build's packagers.
 SHIP_LIBS := --release --lib --no-default-features $(FMU_PKGS)
 fmus-win: windows-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(WIN)
 fmus-arm: arm-toolchain
 	$(CARGO) build $(SHIP_LIBS) --target $(ARM)
-fmus: build fmus-win fmus-arm
+## Both cross-builds in one cargo run: cargo runs one build at a time in target/, and one run of
+## both targets keeps both cores busy where each alone ends on one crate at a time.
+fmus-cross: windows-toolchain arm-toolchain
+	$(CARGO) build $(SHIP_LIBS) --target $(WIN) --target $(ARM)
+fmus: build fmus-cross
 	@for id in $(FMU_IDS); do $(RELEASE)/package-$$id fmu --lib-dir $(RELEASE) \
 	  --win-lib-dir target/$(WIN)/release --out dist || exit 1; \
 	  $(RELEASE)/package-$$id fmu --fmi 3 --lib-dir $(RELEASE) \
@@ -166,11 +170,14 @@ $(VENV)/.installed: testbench/pyproject.toml
 	$(VPY) -m pip install -q -e "testbench[test,docs]"
 	touch $@
 
-## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Two
-## jobs at a time: the Python environment and fmi-sim's build (outside the workspace's build
-## directory) go on beside the workspace's builds, valgrind beside pytest.
+## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Three
+## jobs at a time, in this order (cargo runs one build at a time in target/): fmi-sim's build
+## (outside target/) and the Python environment from the start beside the release build; then
+## the cross-builds, and as soon as every .fmu is packed the tests that need nothing else
+## (pytest-core) beside the remaining builds (the ARM tools first: their qemu run is the
+## longest test), the lints last among the builds (nothing waits for them).
 test:
-	$(MAKE) -j2 lint cargo-test pytest valgrind
+	$(MAKE) -j3 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
 ## What a contributor runs before every commit, on a tree built once: formatting, lints, the
 ## Rust tests and the tests not marked slow.
@@ -205,10 +212,18 @@ cargo-test: build
 	$(CARGO) test --workspace --release
 
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
-## fixtures); `make test` lists its 25 slowest tests, where the time goes.
+## fixtures), in three parts by what they need built: the FMUs and SSPs alone (pytest-core),
+## the ARM test tools (pytest-arm: qemu, one process), and the Windows tools, fmi-sim, the
+## wheel and the site (pytest-platform). Each lists its slowest tests, where the time goes.
 PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope
-pytest: ssp wine-tools arm-tools importer-tools wheel docs
-	$(PYTEST) --durations=25 .
+PLATFORM_TESTS := test_windows.py test_importers.py test_wheel.py test_site.py test_compat.py
+pytest: pytest-core pytest-arm pytest-platform
+pytest-core: ssp
+	$(PYTEST) --durations=15 $(addprefix --ignore=,$(PLATFORM_TESTS) test_arm.py) .
+pytest-arm: ssp arm-tools
+	cd tests && ../$(VPY) -m pytest -q --durations=3 test_arm.py
+pytest-platform: ssp wine-tools importer-tools wheel docs
+	$(PYTEST) --durations=10 $(PLATFORM_TESTS)
 
 pytest-quick: ssp
 	$(PYTEST) -m "not slow" .
