@@ -7,6 +7,12 @@ VENV := .venv
 VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
+# `make test`'s order (ORDERED=1, see `test`): cargo's later builds wait for the packed FMUs (and
+# the ARM tools) instead of racing the cross-builds for target/; fmi-sim builds niced, on what
+# the workspace's builds leave of the two cores. Empty otherwise: `make docs` alone packs no FMU.
+AFTER_FMUS = $(if $(ORDERED),| fmus)
+AFTER_ARM = $(if $(ORDERED),| fmus arm-tools)
+NICE = $(if $(ORDERED),nice -n 10)
 
 .PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
@@ -78,7 +84,7 @@ arm-toolchain:
 
 ## The ARM test importer (fmu-platform, run under qemu) and the guard probe's library, for
 ## tests/test_arm.py.
-arm-tools: arm-toolchain
+arm-tools: arm-toolchain $(AFTER_FMUS)
 	$(CARGO) build --release --target $(ARM) -p mobman-testkit --bin fmu-platform -p mobman-guard-probe --lib
 
 ## fmi-sim (crates.io, the rust-fmi project's FMI 2.0 and 3.0 simulator) for
@@ -90,12 +96,12 @@ FMI_SIM_VERSION := 0.7.0
 importer-tools:
 	@target/tools/bin/fmi-sim --version 2>&1 | grep -q "fmi-sim $(FMI_SIM_VERSION)$$" || { \
 	  dpkg -s libclang-dev libzstd-dev pkg-config >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev libzstd-dev pkg-config); }; \
-	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim \
+	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(NICE) $(CARGO) install fmi-sim \
 	    --version $(FMI_SIM_VERSION) --locked --debug --root target/tools; }
 
 ## The Windows test importer (fmu-platform.exe), the guard probe's DLL and the stand-in
 ## bcryptprimitives.dll that Wine 8.0 lacks, for tests/test_windows.py.
-wine-tools: windows-toolchain
+wine-tools: windows-toolchain $(AFTER_ARM)
 	@command -v wine64 >/dev/null || test -x /usr/lib/wine/wine64 || { $(call APT_INSTALL,wine64); }
 	$(CARGO) build --release --target $(WIN) -p mobman-testkit --bin fmu-platform -p mobman-guard-probe --lib
 	@mkdir -p target/wine
@@ -171,13 +177,14 @@ $(VENV)/.installed: testbench/pyproject.toml
 	touch $@
 
 ## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Three
-## jobs at a time, in this order (cargo runs one build at a time in target/): fmi-sim's build
-## (outside target/) and the Python environment from the start beside the release build; then
-## the cross-builds, and as soon as every .fmu is packed the tests that need nothing else
-## (pytest-core) beside the remaining builds (the ARM tools first: their qemu run is the
-## longest test), the lints last among the builds (nothing waits for them).
+## jobs at a time, in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
+## rest back): the release build first, fmi-sim's build (outside target/, niced) and the Python
+## environment beside it; then both cross-builds, and as soon as every .fmu is packed the tests
+## that need nothing else (pytest-core) beside the remaining builds, the ARM tools first (their
+## qemu run is the longest test), the lints among the last (nothing waits for them).
 test:
-	$(MAKE) -j3 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
+	$(MAKE) -j3 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
+
 
 ## What a contributor runs before every commit, on a tree built once: formatting, lints, the
 ## Rust tests and the tests not marked slow.
@@ -187,7 +194,7 @@ check:
 lint: lint-rust lint-python
 
 ## Every feature: the benchmarks (`bench`) are linted too.
-lint-rust:
+lint-rust: $(AFTER_ARM)
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --all-features --release -- -D warnings
 
@@ -202,13 +209,13 @@ lint-python: venv
 ## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/. In
 ## the release profile: rustdoc then reads the dependencies' metadata that clippy's release run
 ## made, instead of checking them all once more (a third of the CPU time).
-docs: venv
+docs: venv $(AFTER_ARM)
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
 	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
 	rm -rf site/rust && cp -r target/doc site/rust
 
 # The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
-cargo-test: build
+cargo-test: build $(AFTER_ARM)
 	$(CARGO) test --workspace --release
 
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
