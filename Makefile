@@ -8,11 +8,11 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 # `make test`'s order (ORDERED=1, see `test`): cargo's later builds wait for the packed FMUs (and
-# the ARM tools) instead of racing the cross-builds for target/; fmi-sim builds niced, on what
-# the workspace's builds leave of the two cores. Empty otherwise: `make docs` alone packs no FMU.
+# the ARM tools) instead of racing the cross-builds for target/, and the docs for clippy, whose
+# check of the dependencies `cargo doc` reuses. Empty otherwise: `make docs` alone packs no FMU.
 AFTER_FMUS = $(if $(ORDERED),| fmus)
 AFTER_ARM = $(if $(ORDERED),| fmus arm-tools)
-NICE = $(if $(ORDERED),nice -n 10)
+AFTER_LINT = $(if $(ORDERED),| fmus arm-tools lint-rust)
 
 .PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
@@ -96,7 +96,7 @@ FMI_SIM_VERSION := 0.7.0
 importer-tools:
 	@target/tools/bin/fmi-sim --version 2>&1 | grep -q "fmi-sim $(FMI_SIM_VERSION)$$" || { \
 	  dpkg -s libclang-dev libzstd-dev pkg-config >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev libzstd-dev pkg-config); }; \
-	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(NICE) $(CARGO) install fmi-sim \
+	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim \
 	    --version $(FMI_SIM_VERSION) --locked --debug --root target/tools; }
 
 ## The Windows test importer (fmu-platform.exe), the guard probe's DLL and the stand-in
@@ -178,10 +178,10 @@ $(VENV)/.installed: testbench/pyproject.toml
 
 ## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Three
 ## jobs at a time, in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
-## rest back): the release build first, fmi-sim's build (outside target/, niced) and the Python
+## rest back): the release build first, fmi-sim's build (outside target/) and the Python
 ## environment beside it; then both cross-builds, and as soon as every .fmu is packed the tests
 ## that need nothing else (pytest-core) beside the remaining builds, the ARM tools first (their
-## qemu run is the longest test), the lints among the last (nothing waits for them).
+## qemu run is the longest test), then clippy, the docs, the test harnesses, the Windows tools.
 test:
 	$(MAKE) -j3 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
@@ -209,7 +209,7 @@ lint-python: venv
 ## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/. In
 ## the release profile: rustdoc then reads the dependencies' metadata that clippy's release run
 ## made, instead of checking them all once more (a third of the CPU time).
-docs: venv $(AFTER_ARM)
+docs: venv $(AFTER_LINT)
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
 	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
 	rm -rf site/rust && cp -r target/doc site/rust
