@@ -8,8 +8,10 @@ VPY := $(VENV)/bin/python
 FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mobman_car_controller
 RELEASE := target/release
 # `make test`'s order (ORDERED=1, see `test`): cargo's later builds wait for the packed FMUs (and
-# the ARM tools) instead of racing the cross-builds for target/, and the docs for clippy, whose
-# check of the dependencies `cargo doc` reuses. Empty otherwise: `make docs` alone packs no FMU.
+# the ARM tools) instead of racing the cross-builds for target/, fmi-sim's build (outside
+# target/) for the FMUs too (beside the release build it made it half as fast), and the docs for
+# clippy, whose check of the dependencies `cargo doc` reuses. Empty otherwise: `make docs` alone
+# packs no FMU.
 AFTER_FMUS = $(if $(ORDERED),| fmus)
 AFTER_ARM = $(if $(ORDERED),| fmus arm-tools)
 AFTER_LINT = $(if $(ORDERED),| fmus arm-tools lint-rust)
@@ -93,7 +95,7 @@ arm-tools: arm-toolchain $(AFTER_FMUS)
 ## third of a release build's time. Its zip reader links Debian's libzstd (libzstd-dev) instead
 ## of compiling zstd's C sources (40 s of CPU time).
 FMI_SIM_VERSION := 0.7.0
-importer-tools:
+importer-tools: $(AFTER_FMUS)
 	@target/tools/bin/fmi-sim --version 2>&1 | grep -q "fmi-sim $(FMI_SIM_VERSION)$$" || { \
 	  dpkg -s libclang-dev libzstd-dev pkg-config >/dev/null 2>&1 || { $(call APT_INSTALL,libclang-dev libzstd-dev pkg-config); }; \
 	  ZSTD_SYS_USE_PKG_CONFIG=1 CARGO_PROFILE_DEV_DEBUG=0 $(CARGO) install fmi-sim \
@@ -178,10 +180,11 @@ $(VENV)/.installed: testbench/pyproject.toml
 
 ## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Three
 ## jobs at a time, in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
-## rest back): the release build first, fmi-sim's build (outside target/) and the Python
-## environment beside it; then both cross-builds, and as soon as every .fmu is packed the tests
-## that need nothing else (pytest-core) beside the remaining builds, the ARM tools first (their
-## qemu run is the longest test), then clippy, the docs, the test harnesses, the Windows tools.
+## rest back): the release build first, the Python environment beside it; then both
+## cross-builds, and as soon as every .fmu is packed the tests that need nothing else
+## (pytest-core) beside the remaining builds: fmi-sim's (outside target/), the ARM tools first
+## (their qemu run is the longest test), then clippy, the docs, the test harnesses, the Windows
+## tools.
 test:
 	$(MAKE) -j3 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
