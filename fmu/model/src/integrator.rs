@@ -162,7 +162,7 @@ pub fn plant_step<F>(
 where
     F: FnMut(f64, &PlantState) -> V4,
 {
-    let (q, v_dot) = finite_step(&DiffDrive(p), &x.q, &x.v_dot, t, h, &mut |ti, q, v| {
+    let (q, v_dot) = overlapped_step(&DiffDrive(p), &x.q, &x.v_dot, t, h, &mut |ti, q, v| {
         tau(ti, &PlantState { q: *q, v_dot: *v })
     })?;
     Ok(PlantState { q, v_dot })
@@ -204,7 +204,8 @@ impl Reduced<5> for DiffDrive<'_> {
 /// same order (the same bits), with the stages overlapped: a stage's configuration needs only
 /// the earlier stages' `q_dot`, so its `sin`/`cos`, `M*` and Cholesky factor are computed while
 /// the stage before solves for its accelerations, and the processor overlaps the two chains of
-/// square roots and divisions (a stage otherwise waits for the one before at every step).
+/// square roots and divisions (a stage otherwise waits for the one before at every step). A
+/// non-finite result is refused.
 #[inline(always)]
 fn overlapped_step<R: Reduced<N>, const N: usize>(
     plant: &R,
@@ -231,7 +232,12 @@ fn overlapped_step<R: Reduced<N>, const N: usize>(
         k_q[i + 1] = plant.q_dot(&next, &v_i);
         at = next;
     }
-    Ok((combine(q, &B, &k_q, h), combine(v, &B, &k_v, h)))
+    let (q, v) = (combine(q, &B, &k_q, h), combine(v, &B, &k_v, h));
+    if q.iter().chain(v.iter()).all(|x| x.is_finite()) {
+        Ok((q, v))
+    } else {
+        Err(DynamicsError::NonFinite)
+    }
 }
 
 /// `y + sum_j (h a_j) k_j` over the nonzero `a_j`, in order: what [`rk6_step`]'s `axpy` calls
@@ -323,27 +329,9 @@ pub(crate) fn advance_reduced<R: Reduced<N>, const N: usize>(
     let dt = h / n as f64;
     let (mut q, mut v) = (*q, *v);
     for i in 0..n {
-        (q, v) = finite_step(plant, &q, &v, t + i as f64 * dt, dt, tau)?;
+        (q, v) = overlapped_step(plant, &q, &v, t + i as f64 * dt, dt, tau)?;
     }
     Ok((q, v))
-}
-
-/// [`overlapped_step`], refusing a non-finite result.
-#[inline(always)]
-fn finite_step<R: Reduced<N>, const N: usize>(
-    plant: &R,
-    q: &SVector<f64, N>,
-    v: &V4,
-    t: f64,
-    h: f64,
-    tau: &mut impl FnMut(f64, &SVector<f64, N>, &V4) -> V4,
-) -> Result<(SVector<f64, N>, V4), DynamicsError> {
-    let (q, v) = overlapped_step(plant, q, v, t, h, tau)?;
-    if q.iter().chain(v.iter()).all(|x| x.is_finite()) {
-        Ok((q, v))
-    } else {
-        Err(DynamicsError::NonFinite)
-    }
 }
 
 /// [`advance`] with torques held constant over the step (a co-simulation step).
