@@ -115,10 +115,8 @@ pub fn advance_held(
     tau: &V4,
     p: &CarParams,
 ) -> Result<CarState, DynamicsError> {
-    if !tau.iter().all(|v| v.is_finite()) {
-        return Err(DynamicsError::NonFinite);
-    }
-    advance(x, 0.0, h, max_step, p, |_, _| *tau)
+    let (q, v) = integrator::advance_reduced_held(&Car(p), &x.q, &x.v, h, max_step, tau)?;
+    Ok(CarState { q, v })
 }
 
 /// Every output of the car plant, from its state and true parameters.

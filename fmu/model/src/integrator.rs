@@ -342,8 +342,23 @@ pub fn advance_held(
     tau: &V4,
     p: &Params,
 ) -> Result<PlantState, DynamicsError> {
+    let (q, v_dot) = advance_reduced_held(&DiffDrive(p), &x.q, &x.v_dot, h, max_step, tau)?;
+    Ok(PlantState { q, v_dot })
+}
+
+/// [`advance_reduced`] from `t = 0` with the torques held over the step; non-finite torques are
+/// refused before the first substep.
+#[inline(always)]
+pub(crate) fn advance_reduced_held<R: Reduced<N>, const N: usize>(
+    plant: &R,
+    q: &SVector<f64, N>,
+    v: &V4,
+    h: f64,
+    max_step: f64,
+    tau: &V4,
+) -> Result<(SVector<f64, N>, V4), DynamicsError> {
     if !tau.iter().all(|v| v.is_finite()) {
         return Err(DynamicsError::NonFinite);
     }
-    advance(x, 0.0, h, max_step, p, |_, _| *tau)
+    advance_reduced(plant, q, v, 0.0, h, max_step, &mut |_, _, _| *tau)
 }
