@@ -119,6 +119,13 @@ def test_a_rerun_with_the_output_runs_nothing_and_gives_the_same(small):
     result, output = small
     again = robustness.study(varying=VARYING, samples=32, seed=3, output=output, progress=None)
     assert sum(again["runs"].values()) == 0
+    # Every point the first study ran is evaluated again, read from the output (the report
+    # counts them; it once printed a negative number of local-search runs here).
+    assert again["evaluated"] == result["evaluated"] == result["runs"]
+    line = next(x for x in robustness.format_study(again).splitlines() if x.startswith("time:"))
+    made = sum(result["runs"].values())
+    assert f"{made} of the {made} runs read from the output" in line
+    assert f"local searches ({result['evaluated']['worst_case'] - 2 ** len(VARYING) - 32} points)" in line
     again = json.loads(json.dumps(again))
     assert again["figures"] == result["figures"] and again["margin"] == result["margin"]
 
@@ -164,7 +171,10 @@ def _cases(path):
 
 def test_robustness_check_passes_against_its_own_baseline_and_fails_a_moved_band(tmp_path):
     baseline = tmp_path / "baseline.json"
+    # The checks read the study's runs from the output the baseline's run kept, as a CI job
+    # that keeps it does: the comparison with the baseline is what is tested here.
     common = ["robustness", "--vary", "m_0,r,l_1", "--samples", "8", "--no-margin", "--out", str(tmp_path)]
+    common += ["--output", str(tmp_path / "runs.jsonl")]
     assert main([*common, "--update-baseline", "--baseline", str(baseline)]) == 0
     junit = tmp_path / "robustness.xml"
     assert main([*common, "--check", "--baseline", str(baseline), "--junit", str(junit)]) == 0

@@ -201,11 +201,12 @@ def test_many_short_studies_in_a_row_on_one_cluster(processes):
         assert records[f"t{i}"]["status"] == "ok"
 
 
-@pytest.fixture
-def cluster(tmp_path):
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
     """A dask scheduler and two workers as separate processes on loopback, each in its own
-    working directory; stopped afterwards. ``--no-dashboard`` alone still leaves an HTTP server
-    (health, metrics) on 0.0.0.0: ``--dashboard-address 127.0.0.1:0`` binds it to loopback."""
+    working directory, shared by the module's tests; stopped afterwards. ``--no-dashboard``
+    alone still leaves an HTTP server (health, metrics) on 0.0.0.0: ``--dashboard-address
+    127.0.0.1:0`` binds it to loopback."""
     procs = []
     loopback = ["--host", "127.0.0.1", "--dashboard-address", "127.0.0.1:0"]
 
@@ -219,6 +220,7 @@ def cluster(tmp_path):
             )
         )
 
+    tmp_path = tmp_path_factory.mktemp("cluster")
     try:
         file = tmp_path / "scheduler.json"
         start(tmp_path, "scheduler", "--port", "0", "--scheduler-file", str(file))
@@ -237,13 +239,16 @@ def cluster(tmp_path):
             client.wait_for_workers(2, timeout=120)
         yield address, [psutil.Process(p.pid) for p in procs]
     finally:
-        for p in procs:
-            p.terminate()
-        for p in procs:
-            try:
-                p.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                p.kill()
+        # The workers before the scheduler: a worker whose scheduler went first retries the
+        # connection for seconds before it stops (8 s against 0.7 s here).
+        for group in (procs[1:], procs[:1]):
+            for p in group:
+                p.terminate()
+            for p in group:
+                try:
+                    p.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    p.kill()
 
 
 def test_a_cluster_of_separate_processes_gives_the_serial_records(setup, serial, cluster):
@@ -359,6 +364,9 @@ def test_the_morris_baseline_check_passes_and_catches_a_changed_index(tmp_path):
                 str(baseline),
                 "--out",
                 str(tmp_path),
+                # The second check reads the first one's runs: the comparison is what it tests.
+                "--output",
+                str(tmp_path / "runs.jsonl"),
             ],
             capture_output=True,
             text=True,

@@ -65,15 +65,18 @@ def format_study(result):
         f"part {top['max_real']:.3f} at t = {top['t']:g} s (design {top['design_max_real']:.3f}; exact estimates "
         f"{max(e['exact_max_real'] for e in ft):.3f})"
     )
-    secs, runs = result["seconds"], result["runs"]
+    secs, runs, points = result["seconds"], result["runs"], result["evaluated"]
     n_vertices, n_mc = first["vertices"], first["monte_carlo_samples"]
-    local = runs["worst_case"] - n_vertices - n_mc
+    local = points["worst_case"] - n_vertices - n_mc
     line = (
-        f"time: {n_vertices} vertices {secs['vertices']:.1f} s, local searches ({local} runs) "
+        f"time: {n_vertices} vertices {secs['vertices']:.1f} s, local searches ({local} points) "
         f"{secs['local_search']:.1f} s, {n_mc} uniform points {secs['monte_carlo']:.1f} s"
     )
     if "margin" in secs:
-        line += f"; margin ({runs['margin']} runs) {secs['margin']:.1f} s"
+        line += f"; margin ({points['margin']} points) {secs['margin']:.1f} s"
+    read = sum(points.values()) - sum(runs.values())
+    if read:
+        line += f"; {read} of the {sum(points.values())} runs read from the output"
     lines.append(line + f"; frozen time {secs['frozen_time']:.1f} s")
     return "\n".join(lines)
 

@@ -132,7 +132,8 @@ class Evaluator:
         self.runner = local_runner(fmus, options) if scheduler is None and jobs <= 1 else None
         if scheduler:
             hold(scheduler)  # one connection for the search's many small batches
-        self.runs = 0
+        # Runs made here, and the distinct points asked for (some may come from ``output``).
+        self.runs, self._asked = 0, set()
 
     def full(self, errors):
         """``errors`` with every estimate named (0 for those that do not vary).
@@ -165,6 +166,7 @@ class Evaluator:
         tasks = {}
         for key, point in zip(keys, points, strict=True):
             tasks.setdefault(key, self.full(point))
+        self._asked.update(tasks)
         todo = [(key, errors) for key, errors in tasks.items() if key not in self.records]
         if todo:
             self.runs += len(todo)
@@ -182,6 +184,11 @@ class Evaluator:
             )
             self.records.update(done)
         return [self.records[key] for key in keys]
+
+    @property
+    def evaluated(self):
+        """The distinct points evaluated so far: the runs made plus those read from the output."""
+        return len(self._asked)
 
     def close(self):
         """Frees this process's instances, or the connection to the existing cluster."""

@@ -72,8 +72,9 @@ def study(
         ``platform``, ``box``, ``figures`` (:func:`worst_case`), ``margin`` (:func:`margin`;
         None without ``with_margin``), ``frozen_time`` (per time ``t``,
         ``max_real`` with the worst estimate of the largest error, ``exact_max_real`` with the
-        exact estimates, ``design_max_real``), ``exact``, ``varying``, ``runs`` and ``seconds``
-        of each part.
+        exact estimates, ``design_max_real``), ``exact``, ``varying``, and of each part
+        ``runs`` (made by this call), ``evaluated`` (the distinct points, those read from
+        ``output`` included) and ``seconds``.
     """
     from mobman.analysis.design import default_gains
     from mobman.analysis.linearize import require_fmi2
@@ -103,7 +104,7 @@ def study(
         )
         figures = worst_case(evaluator, varying, box, samples, seed, seconds=seconds)
         seconds["worst_case"] = time.perf_counter() - clock
-        runs = {"worst_case": evaluator.runs}
+        runs, evaluated = {"worst_case": evaluator.runs}, {"worst_case": evaluator.evaluated}
         found = None
         if with_margin:
             clock = time.perf_counter()
@@ -113,6 +114,7 @@ def study(
             found = margin(evaluator, varying, max_error, end_error, tolerance, start=box)
             seconds["margin"] = time.perf_counter() - clock
             runs["margin"] = evaluator.runs - runs["worst_case"]
+            evaluated["margin"] = evaluator.evaluated - evaluated["worst_case"]
     finally:
         evaluator.close()
     clock = time.perf_counter()
@@ -144,5 +146,6 @@ def study(
         "end_error": end_error,
         "tolerance": tolerance,
         "runs": runs,
+        "evaluated": evaluated,
         "seconds": seconds,
     }
