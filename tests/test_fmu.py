@@ -42,3 +42,22 @@ def test_a_refusal_through_fmpy_and_through_a_bound_call_is_an_fmu_error(dist):
         fmu.step(0.0, 1e-3)
     finally:
         fmu.free()
+
+
+def test_a_description_is_read_once_until_its_file_changes(tmp_path):
+    # A command asks for each description a dozen times; a rebuilt file is read again.
+    import os
+    import shutil
+
+    from mobman.fmi.description import read_description
+
+    copy = tmp_path / "mobman_plant.fmu"
+    shutil.copy(DIST / "mobman_plant.fmu", copy)
+    first = read_description(copy)
+    assert read_description(copy) is first
+    stat = copy.stat()
+    os.utime(copy, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1_000_000_000))
+    again = read_description(copy)
+    assert again is not first and again.guid == first.guid
+    shutil.copy(DIST / "mobman_controller.fmu", copy)
+    assert read_description(copy).modelName != first.modelName

@@ -5,6 +5,7 @@ the cluster is on loopback; the output keeps what finished, resumes, and records
 global methods (Sobol, Morris) and one-at-a-time agree on what drives the error."""
 
 import json
+import shutil
 import subprocess
 import sys
 import time
@@ -14,6 +15,7 @@ import numpy as np
 import psutil
 import pytest
 
+from conftest import ROOT
 from mobman import studies
 from mobman.scenario.facts import (
     nominal_parameters,
@@ -52,6 +54,36 @@ def test_reused_instances_give_the_fresh_runs_bit_for_bit(setup):
         assert len(runner.overhead) == 6
     finally:
         runner.close()
+
+
+def test_runners_loaded_ahead_are_the_ones_the_threads_take(tmp_path):
+    # Issue 35: a study on two threads loads their instances while its exact run goes on; the
+    # threads take those (no third load), and a load that fails leaves the error to the thread.
+    from mobman.studies import pool
+
+    options = {"step": 1e-3, "platform": "diff"}
+    pool.close_idle()
+    pool.load_ahead(None, options, 2)
+    first, second = pool.take_runner(None, options), pool.take_runner(None, options)
+    try:
+        assert first is not second and first.instances is not None and second.instances is not None
+        pool.load_ahead(None, options, 0)  # enough are on their way or idle: nothing more loads
+        assert not pool._LOADING[pool._key(None, options)]
+    finally:
+        pool.give_back(first, None, options)
+        pool.give_back(second, None, options)
+    pool.load_ahead(None, options, 2)  # both idle already: nothing loads
+    assert not pool._LOADING[pool._key(None, options)]
+    pool.close_idle()
+    broken = tmp_path / "broken"
+    broken.mkdir()
+    for name in ("mobman_plant", "mobman_controller", "mobman_trajectory"):
+        (broken / f"{name}.fmu").write_bytes(b"not a zip archive")
+    shutil.copy(ROOT / "dist" / "mobman_scenario.json", broken)
+    pool.load_ahead(broken, options, 1)
+    with pytest.raises(ValueError, match=r"not a valid \.fmu"):
+        pool.take_runner(broken, options).load()
+    assert not pool._LOADING[pool._key(broken, options)]
 
 
 def _listening(processes):

@@ -3,6 +3,7 @@ the closed loop's three ``.fmu`` files by role, the variables' names and the che
 values a user sets.
 """
 
+import functools
 import os
 import re
 from pathlib import Path
@@ -27,12 +28,21 @@ def read_description(path):
     -------
     fmpy.model_description.ModelDescription
     """
+    stat = os.stat(path)
+    return _read_description(os.path.realpath(path), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=64)
+def _read_description(path, _mtime_ns, _size):
+    """:func:`read_description` of a file as it is (a rebuilt file is read again): a command
+    asks for the same three descriptions a dozen times before its first run, each a zip read and
+    a schema check."""
     from fmpy.model_description import ValidationError
 
     where, xml = _description_bytes(Path(path))
     version = _declared_version(where, xml)
     try:
-        return read_model_description(str(path))
+        return read_model_description(path)
     except ValidationError as exc:
         more = f" (and {len(exc.problems) - 1} more)" if len(exc.problems) > 1 else ""
         first = exc.problems[0] if exc.problems else "no reason given"

@@ -13,9 +13,10 @@ import logging
 import os
 import threading
 
+from mobman.studies import pool
 from mobman.studies.output import _bar, _Output, read_output
 from mobman.studies.pool import close_idle, give_back, take_runner
-from mobman.studies.runner import local_runner, run_task
+from mobman.studies.runner import run_task
 from mobman.studies.workers import _bundle_once, batches, remote_batch
 
 #: This process's local clusters and their clients, by the number of workers: started once,
@@ -131,7 +132,8 @@ def run_tasks(
         search that read it once and asks for new points only).
     runner : Runner, optional
         With ``jobs=1``, the instances to run on, left open for the caller's next call (default:
-        new ones, freed at the end).
+        an idle runner of this process, :func:`mobman.studies.pool.take_runner`, given back at
+        the end).
 
     Returns
     -------
@@ -147,14 +149,17 @@ def run_tasks(
     try:
         if scheduler is None and jobs <= 1:
             own = runner is None
-            if own:
-                runner = local_runner(fmus, options)
+            if own:  # the exact run's instances, as the first of two threads would take them
+                runner = take_runner(fmus, options)
             try:
                 for task in todo:
                     out.keep(run_task(runner, task, nominal, options), done, bar)
-            finally:
+            except BaseException:
                 if own:
                     runner.close()
+                raise
+            if own:
+                give_back(runner, fmus, options)
         elif scheduler is None and threaded():
             _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar)
         else:
@@ -185,6 +190,31 @@ def threaded():
     if asked not in ("", "threads", "processes"):
         raise ValueError(f"${WORKERS} is {asked!r}: threads or processes")
     return asked != "processes" and library_path() is not None
+
+
+def exact_run(fmus=None, step=1e-3, platform="diff", jobs=1, scheduler=None):
+    """:func:`mobman.studies.pool.exact_run`, the runs of a study on ``jobs`` threads of this
+    process loading their instances meanwhile (:func:`mobman.studies.pool.load_ahead`).
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
+    step : float
+        The communication step (s).
+    platform : {"diff", "car"}
+        The loop.
+    jobs, scheduler
+        The study's, as for :func:`run_tasks`.
+
+    Returns
+    -------
+    figures : dict
+    torques : numpy.ndarray
+    """
+    if scheduler is None and jobs > 1 and threaded():
+        pool.load_ahead(fmus, {"step": step, "platform": platform}, jobs)
+    return pool.exact_run(fmus, step, platform)
 
 
 def _run_on_threads(todo, nominal, options, jobs, fmus, done, out, bar):

@@ -18,8 +18,7 @@ import numpy as np
 
 from mobman.core.docstrings import STUDY_RESULT, parameters
 from mobman.scenario.facts import nominal_parameters, parameter_names
-from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.pool import exact_run
+from mobman.studies.cluster import exact_run, figures, run_tasks
 from mobman.studies.runner import refuse_unless_runs_fit
 
 #: The half-width of the box of relative errors.
@@ -192,7 +191,7 @@ def study(
     check_second_order(method, second_order)
     names = parameter_names(fmus, platform)
     x = sample(method, samples, seed, names, second_order)
-    _, torques = exact_run(fmus, step, platform)
+    _, torques = exact_run(fmus, step, platform, jobs, scheduler)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     tasks = [(f"{method} {i}", dict(zip(names, map(float, row), strict=True))) for i, row in enumerate(x)]
     if progress:

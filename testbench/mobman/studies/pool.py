@@ -4,6 +4,7 @@ once per thread, and a search's many small studies once in all (as a dask worker
 runners)."""
 
 import atexit
+import collections
 import threading
 
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
@@ -11,9 +12,11 @@ from mobman.studies.runner import exact_run as _exact_run
 from mobman.studies.runner import local_runner
 from mobman.studies.workers import files_key
 
-#: Idle runners by what they run (the FMU files as they are, the step).
+#: Idle runners by what they run (the FMU files as they are, the step), and how many more are
+#: being loaded (:func:`load_ahead`).
 _IDLE = {}
-_LOCK = threading.Lock()
+_LOADING = collections.Counter()
+_LOCK = threading.Condition()
 _REGISTERED = []
 
 
@@ -37,13 +40,62 @@ def take_runner(fmus, options):
     -------
     mobman.studies.runner.Runner
     """
+    key = _key(fmus, options)
     with _LOCK:
-        idle = _IDLE.get(_key(fmus, options))
+        # One on its way is sooner than a new one.
+        _LOCK.wait_for(lambda: _IDLE.get(key) or not _LOADING[key])
+        idle = _IDLE.get(key)
         if idle:
             return idle.pop()
-        if not _REGISTERED:
-            _REGISTERED.append(atexit.register(close_idle))
+        _register()
     return local_runner(fmus, options)
+
+
+def _register():
+    if not _REGISTERED:
+        _REGISTERED.append(atexit.register(close_idle))
+
+
+def load_ahead(fmus, options, count):
+    """Loads runners for ``options``' loop on threads of their own until ``count`` are idle or
+    on their way, each given back idle when its instances are ready: a study's threads then
+    start on loaded instances (the exact run a study starts with goes on meanwhile).
+
+    A runner that fails to load is dropped: the thread that would have taken it loads its own
+    and meets the error itself.
+
+    Parameters
+    ----------
+    fmus : str, path-like or dict, optional
+        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
+    options : dict
+        The step, edition and platform (as for :func:`mobman.studies.cluster.run_tasks`).
+    count : int
+        How many runners the study's threads take.
+    """
+    key = _key(fmus, options)
+    with _LOCK:
+        more = count - len(_IDLE.get(key, ())) - _LOADING[key]
+        _LOADING[key] += max(more, 0)
+        _register()
+
+    def load():
+        runner = None
+        try:
+            runner = local_runner(fmus, options)
+            runner.load()
+        except Exception:
+            if runner is not None:
+                runner.close()
+            runner = None
+        with _LOCK:
+            _LOADING[key] -= 1
+            if runner is not None:
+                _IDLE.setdefault(key, []).append(runner)
+            _LOCK.notify_all()
+
+    for _ in range(more):
+        threading.Thread(target=load, name="mobman-load", daemon=True).start()
 
 
 def give_back(runner, fmus, options):
@@ -59,6 +111,7 @@ def give_back(runner, fmus, options):
     """
     with _LOCK:
         _IDLE.setdefault(_key(fmus, options), []).append(runner)
+        _LOCK.notify_all()
 
 
 def close_idle():

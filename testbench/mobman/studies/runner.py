@@ -41,7 +41,8 @@ class Runner:
         self.used = False
         self.overhead = []  # seconds outside the stepping loop, per run (reset + initialize)
 
-    def _ensure(self):
+    def load(self):
+        """Instantiates the FMUs now, if not yet (else the first run does)."""
         if self.instances is None:
             self.instances = self.loop.instantiate()
             self.used = False
@@ -60,7 +61,7 @@ class Runner:
         -------
         mobman.scenario.result.Result
         """
-        self._ensure()
+        self.load()
         start = time.perf_counter()
         if self.used:
             for fmu in self.instances.values():

@@ -12,7 +12,7 @@ from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.fmi.description import find_fmus
 from mobman.scenario.facts import nominal_parameters, parameter_error_set, parameter_names
 from mobman.scenario.result import FIGURES
-from mobman.studies.pool import exact_run
+from mobman.studies.cluster import exact_run
 from mobman.studies.robustness.margin import margin
 from mobman.studies.robustness.search import END_ERROR, MAX_ERROR, Evaluator, worst_case
 from mobman.studies.runner import refuse_unless_runs_fit
@@ -91,7 +91,7 @@ def study(
     refuse_unless_runs_fit(samples, 1, f"--samples {samples}", extra=2 ** len(varying))
     paths = fmus if isinstance(fmus, dict) else find_fmus(fmus, platform=platform)
     require_fmi2(paths)  # the frozen-time part linearizes the FMI 2.0 editions
-    exact_figs, torques = exact_run(fmus, step, platform)
+    exact_figs, torques = exact_run(fmus, step, platform, jobs, scheduler)
     nominal = nominal_parameters(fmus, platform)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     evaluator = Evaluator(names, nominal, options, jobs, scheduler, output, progress, fmus)

@@ -19,8 +19,7 @@ import numpy as np
 
 from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.scenario.facts import nominal_parameters, paper_relative_errors, parameter_names
-from mobman.studies.cluster import figures, run_tasks
-from mobman.studies.pool import exact_run
+from mobman.studies.cluster import exact_run, figures, run_tasks
 from mobman.studies.runner import refuse_unless_runs_fit
 
 LEVELS = (-0.05, -0.03, 0.03, 0.05)
@@ -164,7 +163,7 @@ def part(method, **options):
 
 
 def _study(parts, samples, seed, jobs, step, fmus, progress, scheduler, output, platform):
-    exact_figs, torques = exact_run(fmus, step, platform)
+    exact_figs, torques = exact_run(fmus, step, platform, jobs, scheduler)
     options = {"step": step, "reference_torques": torques, "stop_time": 8.0, "platform": platform}
     nominal = nominal_parameters(fmus, platform)
     makers = {
