@@ -26,15 +26,17 @@ def _key(fmus, options):
     return files_key(fmus, edition, platform), options.get("step", 1e-3)
 
 
-def take_runner(fmus, options):
-    """An idle runner for ``options``' loop, or a new one.
+#: The loop a runner runs, as this module's functions take it.
+LOOP = """\
+options : dict
+    The step, edition and platform (as for :func:`mobman.studies.cluster.run_tasks`).
+"""
 
-    Parameters
-    ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
-    options : dict
-        The step, edition and platform (as for :func:`mobman.studies.cluster.run_tasks`).
+
+@parameters(FMUS, LOOP)
+def take_runner(fmus, options):
+    """An idle runner for ``options``' loop, or a new one (one being loaded, if any, rather
+    than a new one).
 
     Returns
     -------
@@ -42,7 +44,6 @@ def take_runner(fmus, options):
     """
     key = _key(fmus, options)
     with _LOCK:
-        # One on its way is sooner than a new one.
         _LOCK.wait_for(lambda: _IDLE.get(key) or not _LOADING[key])
         idle = _IDLE.get(key)
         if idle:
@@ -56,6 +57,7 @@ def _register():
         _REGISTERED.append(atexit.register(close_idle))
 
 
+@parameters(FMUS, LOOP)
 def load_ahead(fmus, options, count):
     """Loads runners for ``options``' loop on threads of their own until ``count`` are idle or
     on their way, each given back idle when its instances are ready: a study's threads then
@@ -66,10 +68,6 @@ def load_ahead(fmus, options, count):
 
     Parameters
     ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
-    options : dict
-        The step, edition and platform (as for :func:`mobman.studies.cluster.run_tasks`).
     count : int
         How many runners the study's threads take.
     """
