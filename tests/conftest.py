@@ -1,6 +1,10 @@
 """Shared fixtures: the built FMUs in dist/ (FMI 2.0) and dist/fmi3/ (FMI 3.0), which
-``make fmus`` writes."""
+``make fmus`` writes, and the command line run in the test's process."""
 
+import contextlib
+import io
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -18,6 +22,42 @@ FMU_IDS = [
 
 DIST3 = DIST / "fmi3"
 EDITIONS = {2: DIST, 3: DIST3}
+
+#: The installed command, as the pages' examples (test_readme) and the process-level tests run it.
+MOBMAN = str(Path(sys.executable).parent / "mobman")
+
+
+def mobman(*args, cwd=None):
+    """``mobman *args`` in this process: the command line's ``main`` with its output captured,
+    as a ``CompletedProcess``. A process per command would start Python and import the
+    test-bench each time (test_cli: 95 s of CPU time against 49 s, 2026-12-25); what needs a
+    process of its own (the installed script, a crash, the environment) runs ``MOBMAN``.
+
+    Parameters
+    ----------
+    *args
+        The command line (each turned into a string).
+    cwd : path-like, optional
+        The working directory the command runs in.
+
+    Returns
+    -------
+    subprocess.CompletedProcess
+    """
+    from mobman.cli import main
+
+    args = [str(a) for a in args]
+    out, err = io.StringIO(), io.StringIO()
+    with (
+        contextlib.chdir(cwd or Path.cwd()),
+        contextlib.redirect_stdout(out),
+        contextlib.redirect_stderr(err),
+    ):
+        try:
+            code = main(args)
+        except SystemExit as exc:  # argparse's refusals and --help
+            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+    return subprocess.CompletedProcess([MOBMAN, *args], code, out.getvalue(), err.getvalue())
 
 
 @pytest.fixture(params=[(i, e) for e in EDITIONS for i in FMU_IDS], ids=lambda p: f"{p[0]}-fmi{p[1]}")

@@ -2,23 +2,18 @@
 
 import itertools
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from conftest import mobman
 from mobman.analysis.design import design_response
 
 # Whole runs, studies or other engines: `make test-quick` leaves these out.
 pytestmark = pytest.mark.slow
 
-MOBMAN = str(Path(sys.executable).parent / "mobman")
-
-
-def run(*args, cwd=None):
-    return subprocess.run([MOBMAN, *args], capture_output=True, text=True, timeout=600, check=False, cwd=cwd)
+run = mobman
 
 
 def test_run_writes_results_and_figures(tmp_path):

@@ -9,13 +9,11 @@ bad log gets one line.
 
 import ctypes
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from conftest import mobman
 from mobman import ClosedLoop, parameter_error_set
 from mobman.analysis.identification import identify, identify_motion, parameters, read_motion
 from mobman.analysis.identification.log import COLUMNS
@@ -25,7 +23,6 @@ from mobman.fmi.description import find_fmus
 from mobman.scenario.facts import nominal_parameters, paper_relative_errors, parameter_names
 from mobman.scenario.result import summarize
 
-MOBMAN = str(Path(sys.executable).parent / "mobman")
 PLATFORMS = ("diff", "car")
 
 
@@ -151,12 +148,6 @@ def test_the_standard_errors_cover_the_truth_about_95_percent_of_the_time(logged
     pooled = np.mean([w for ws in within.values() for w in ws])
     assert 0.88 <= pooled <= 0.99, (pooled, {n: np.mean(w) for n, w in within.items()})
     assert all(np.mean(w) >= 0.7 for w in within.values()), {n: np.mean(w) for n, w in within.items()}
-
-
-def mobman(*args, cwd=None):
-    return subprocess.run(
-        [MOBMAN, *map(str, args)], capture_output=True, text=True, timeout=300, check=False, cwd=cwd
-    )
 
 
 @pytest.mark.slow

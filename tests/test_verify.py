@@ -12,26 +12,23 @@ what.
 import json
 import re
 import struct
-import subprocess
-import sys
 import zipfile
 from pathlib import Path
 from xml.etree import ElementTree
 
 import pytest
 
-from conftest import DIST, EDITIONS, FMU_IDS, ROOT
+from conftest import DIST, EDITIONS, FMU_IDS, ROOT, mobman
 from mobman.evidence.experiment import TYPE, parse_experiment, read_csv, read_ssv
 from mobman.evidence.manifest import FOLDER, LS_DESCRIPTION, LS_NAMESPACE, MANIFEST, ROLE, read_manifest
 from mobman.evidence.verify import verify
 
-MOBMAN = str(Path(sys.executable).parent / "mobman")
 ALL_FMUS = [EDITIONS[e] / f"{i}.fmu" for e in EDITIONS for i in FMU_IDS]
 CONTROLLERS = {"mobman_controller": "parameter_error", "mobman_car_controller": "car"}
 
 
 def mobman_verify(*args):
-    return subprocess.run([MOBMAN, "verify", *map(str, args)], check=False, capture_output=True, text=True)
+    return mobman("verify", *args)
 
 
 def rewrite(source, target, change):
