@@ -9,14 +9,18 @@ FMU_IDS := mobman_plant mobman_controller mobman_trajectory mobman_car_plant mob
 RELEASE := target/release
 # `make test`'s order (ORDERED=1, see `test`): cargo's later builds wait for the packed FMUs (and
 # the ARM tools) instead of racing the cross-builds for target/, fmi-sim's build (outside
-# target/) for the FMUs too (beside the release build it made it half as fast), and the docs for
-# clippy, whose check of the dependencies `cargo doc` reuses. Empty otherwise: `make docs` alone
-# packs no FMU.
+# target/) for the FMUs too (beside the release build it made it half as fast); then what
+# pytest-platform waits for comes first: the Windows tools, clippy, the crates' docs (they reuse
+# clippy's check of the dependencies), and the Rust tests last, beside the last of pytest (run
+# last they were the 1 min 13 s pytest-platform waited on, after pytest-core had ended).
+# Empty otherwise: `make docs` alone packs no FMU.
 AFTER_FMUS = $(if $(ORDERED),| fmus)
 AFTER_ARM = $(if $(ORDERED),| fmus arm-tools)
-AFTER_LINT = $(if $(ORDERED),| fmus arm-tools lint-rust)
+AFTER_WINE = $(if $(ORDERED),| fmus arm-tools wine-tools)
+AFTER_LINT = $(if $(ORDERED),| fmus arm-tools wine-tools lint-rust)
+AFTER_DOCS = $(if $(ORDERED),| fmus arm-tools wine-tools lint-rust docs-rust)
 
-.PHONY: identification-figure docs all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: identification-figure docs docs-rust all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -183,8 +187,8 @@ $(VENV)/.installed: testbench/pyproject.toml
 ## rest back): the release build first, the Python environment beside it; then both
 ## cross-builds, and as soon as every .fmu is packed the tests that need nothing else
 ## (pytest-core) beside the remaining builds: fmi-sim's (outside target/), the ARM tools first
-## (their qemu run is the longest test), then clippy, the docs, the test harnesses, the Windows
-## tools.
+## (their qemu run is the longest test), then the Windows tools, clippy and the docs (what
+## pytest-platform needs), the Rust tests last.
 test:
 	$(MAKE) -j3 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
@@ -197,7 +201,7 @@ check:
 lint: lint-rust lint-python
 
 ## Every feature: the benchmarks (`bench`) are linted too.
-lint-rust: $(AFTER_ARM)
+lint-rust: $(AFTER_WINE)
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --all-features --release -- -D warnings
 
@@ -212,13 +216,14 @@ lint-python: venv
 ## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/. In
 ## the release profile: rustdoc then reads the dependencies' metadata that clippy's release run
 ## made, instead of checking them all once more (a third of the CPU time).
-docs: venv $(AFTER_LINT)
-	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
+docs: venv docs-rust
 	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
 	rm -rf site/rust && cp -r target/doc site/rust
+docs-rust: $(AFTER_LINT)
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
 
 # The C-ABI tests load the cdylibs, which `cargo test` alone does not rebuild.
-cargo-test: build $(AFTER_ARM)
+cargo-test: build $(AFTER_DOCS)
 	$(CARGO) test --workspace --release
 
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
