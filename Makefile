@@ -182,15 +182,16 @@ $(VENV)/.installed: testbench/pyproject.toml
 	$(VPY) -m pip install -q -e "testbench[test,docs]"
 	touch $@
 
-## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Three
-## jobs at a time, in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
+## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Four
+## jobs at a time (pytest-core, fmi-sim's build, the qemu run and cargo's chain each hold one:
+## with three, the qemu run once held the Windows tools back 3.5 min), in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
 ## rest back): the release build first, the Python environment beside it; then both
 ## cross-builds, and as soon as every .fmu is packed the tests that need nothing else
 ## (pytest-core) beside the remaining builds: fmi-sim's (outside target/), the ARM tools first
 ## (their qemu run is the longest test), then the Windows tools, clippy and the docs (what
 ## pytest-platform needs), the Rust tests last.
 test:
-	$(MAKE) -j3 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
+	$(MAKE) -j4 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
 
 ## What a contributor runs before every commit, on a tree built once: formatting, lints, the
