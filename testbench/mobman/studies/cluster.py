@@ -13,6 +13,7 @@ import logging
 import os
 import threading
 
+from mobman.core.docstrings import FMUS, PLATFORM, parameters
 from mobman.studies import pool
 from mobman.studies.output import _bar, _Output, read_output
 from mobman.studies.pool import close_idle, give_back, take_runner
@@ -192,18 +193,15 @@ def threaded():
     return asked != "processes" and library_path() is not None
 
 
+@parameters(FMUS, PLATFORM)
 def exact_run(fmus=None, step=1e-3, platform="diff", jobs=1, scheduler=None):
     """:func:`mobman.studies.pool.exact_run`, the runs of a study on ``jobs`` threads of this
     process loading their instances meanwhile (:func:`mobman.studies.pool.load_ahead`).
 
     Parameters
     ----------
-    fmus : str, path-like or dict, optional
-        The FMUs (see :func:`mobman.fmi.description.fmu_dir`).
     step : float
         The communication step (s).
-    platform : {"diff", "car"}
-        The loop.
     jobs, scheduler
         The study's, as for :func:`run_tasks`.
 
