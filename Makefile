@@ -230,8 +230,9 @@ cargo-test: build $(AFTER_DOCS)
 ## pytest on two workers (pytest-xdist; a module's tests on one worker, which keeps its
 ## fixtures), in three parts by what they need built: the FMUs and SSPs alone (pytest-core),
 ## the ARM test tools (pytest-arm: qemu, one process), and the Windows tools, fmi-sim, the
-## wheel and the site (pytest-platform). Each lists its slowest tests, where the time goes.
-PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope
+## wheel and the site (pytest-platform). Each lists its slowest tests, where the time goes; the
+## longest modules start first (tests/conftest.py, LONGEST), so that both workers end together.
+PYTEST := cd tests && ../$(VPY) -m pytest -q -n 2 --dist loadscope --no-loadscope-reorder
 PLATFORM_TESTS := test_windows.py test_importers.py test_wheel.py test_site.py test_compat.py
 pytest: pytest-core pytest-arm pytest-platform
 pytest-core: ssp

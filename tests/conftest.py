@@ -23,6 +23,31 @@ FMU_IDS = [
 DIST3 = DIST / "fmi3"
 EDITIONS = {2: DIST, 3: DIST3}
 
+#: The modules that keep one worker longest (seconds of one worker, quiet, 2026-12-25: readme
+#: 67, robustness 64, cli 41, studies 37, report 30, identify 27, verify 15; of
+#: pytest-platform's, wheel 57, windows 25, site 20), longest first: the Makefile's pytest runs
+#: them first (``--no-loadscope-reorder``; pytest-xdist would order by the count of tests), so
+#: that the two workers end together; ordered by count, test_report's one test ran alone for
+#: the last 30 s.
+LONGEST = (
+    "test_readme.py",
+    "test_robustness.py",
+    "test_wheel.py",
+    "test_cli.py",
+    "test_studies.py",
+    "test_report.py",
+    "test_identify.py",
+    "test_windows.py",
+    "test_site.py",
+    "test_verify.py",
+)
+
+
+def pytest_collection_modifyitems(items):
+    """The longest modules first, the others after them as collected."""
+    rank = {name: i for i, name in enumerate(LONGEST)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(rank)))
+
 #: The installed command, as the pages' examples (test_readme) and the process-level tests run it.
 MOBMAN = str(Path(sys.executable).parent / "mobman")
 

@@ -4,14 +4,12 @@ and the page's images load in a real browser (headless Chromium, Debian's `chrom
 import re
 import shutil
 import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 
-pytestmark = pytest.mark.slow
+from conftest import mobman
 
-MOBMAN = str(Path(sys.executable).parent / "mobman")
+pytestmark = pytest.mark.slow
 
 
 def loaded_images(page):
@@ -41,17 +39,9 @@ def loaded_images(page):
 
 def test_report_marks_every_check_and_its_images_load(tmp_path):
     # A robustness study of a sub-box (issue 23): the page shows what `mobman robustness` wrote.
-    study = [MOBMAN, "robustness", "--vary", "m_0,r", "--samples", "4", "--out", str(tmp_path / "robustness")]
-    r = subprocess.run(study, capture_output=True, text=True, timeout=900, check=False)
+    r = mobman("robustness", "--vary", "m_0,r", "--samples", "4", "--out", tmp_path / "robustness")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    shown = ["--robustness", str(tmp_path / "robustness" / "robustness.json")]
-    r = subprocess.run(
-        [MOBMAN, "report", "--out", str(tmp_path), *shown],
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
+    r = mobman("report", "--out", tmp_path, "--robustness", tmp_path / "robustness" / "robustness.json")
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     page = tmp_path / "report.html"
     text = page.read_text()
