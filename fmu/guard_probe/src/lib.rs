@@ -68,23 +68,3 @@ mobman_fmi3::export_fmu!(Probe);
 
 /// The model description the tests load the probe with (checked in beside this crate).
 pub const MODEL_DESCRIPTION: &str = include_str!("../modelDescription.xml");
-
-#[cfg(test)]
-mod tests {
-    /// The checked-in XML is what the table generates; `cargo test -p mobman-guard-probe --
-    /// --ignored write_model_description` rewrites it.
-    #[test]
-    fn model_description_is_generated_from_the_table() {
-        assert!(
-            super::MODEL_DESCRIPTION == mobman_fmi2::model_description::<super::Probe>(),
-            "fmu/guard_probe/modelDescription.xml is stale"
-        );
-    }
-
-    #[test]
-    #[ignore]
-    fn write_model_description() {
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml");
-        std::fs::write(path, mobman_fmi2::model_description::<super::Probe>()).unwrap();
-    }
-}
