@@ -48,6 +48,7 @@ def pytest_collection_modifyitems(items):
     rank = {name: i for i, name in enumerate(LONGEST)}
     items.sort(key=lambda item: rank.get(item.path.name, len(rank)))
 
+
 #: The installed command, as the pages' examples (test_readme) and the process-level tests run it.
 MOBMAN = str(Path(sys.executable).parent / "mobman")
 
