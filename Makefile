@@ -20,7 +20,7 @@ AFTER_WINE = $(if $(ORDERED),| fmus arm-tools wine-tools)
 AFTER_LINT = $(if $(ORDERED),| fmus arm-tools wine-tools lint-rust)
 AFTER_DOCS = $(if $(ORDERED),| fmus arm-tools wine-tools lint-rust docs-rust)
 
-.PHONY: identification-figure docs docs-rust all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
+.PHONY: identification-figure docs docs-site docs-rust all demo demo-fmus build fmus fmus-win fmus-arm fmus-cross ssp model-descriptions drawings test check lint lint-python lint-rust cargo-test pytest pytest-core pytest-arm pytest-platform pytest-quick valgrind bench fuzz references test-quick windows-toolchain wine-tools arm-toolchain arm-tools importer-tools compat wheel venv clean
 
 all: demo
 
@@ -182,16 +182,17 @@ $(VENV)/.installed: testbench/pyproject.toml
 	$(VPY) -m pip install -q -e "testbench[test,docs]"
 	touch $@
 
-## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Four
-## jobs at a time (pytest-core, fmi-sim's build, the qemu run and cargo's chain each hold one:
-## with three, the qemu run once held the Windows tools back 3.5 min), in this order (cargo runs one build at a time in target/, ORDERED=1 holds the
-## rest back): the release build first, the Python environment beside it; then both
-## cross-builds, and as soon as every .fmu is packed the tests that need nothing else
-## (pytest-core) beside the remaining builds: fmi-sim's (outside target/), the ARM tools first
-## (their qemu run is the longest test), then the Windows tools, clippy and the docs (what
-## pytest-platform needs), the Rust tests last.
+## Everything CI runs: formatting, lints, Rust tests, FMU checks from Python, valgrind. Five
+## jobs at a time (pytest-core, fmi-sim's build, the qemu run, Sphinx and cargo's chain each
+## hold one: with three, the qemu run once held the Windows tools back 3.5 min), in this order
+## (cargo runs one build at a time in target/, ORDERED=1 holds the rest back): the release
+## build first, the Python environment beside it; then both cross-builds, and as soon as every
+## .fmu is packed the tests that need nothing else (pytest-core) beside the remaining builds:
+## fmi-sim's (outside target/), the ARM tools first (their qemu run is the longest test), then
+## Sphinx beside the Windows tools, clippy and `cargo doc` (what pytest-platform needs), the
+## Rust tests last.
 test:
-	$(MAKE) -j4 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
+	$(MAKE) -j5 ORDERED=1 importer-tools pytest-core pytest-arm cargo-test pytest-platform lint valgrind
 
 
 ## What a contributor runs before every commit, on a tree built once: formatting, lints, the
@@ -216,10 +217,13 @@ lint-python: venv
 ## The documentation site: Sphinx from docs/ (the reference generated from the code), warnings as
 ## errors, offline, into site/; the Rust crates' pages (cargo doc) beside it in site/rust/. In
 ## the release profile: rustdoc then reads the dependencies' metadata that clippy's release run
-## made, instead of checking them all once more (a third of the CPU time).
-docs: venv docs-rust
-	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
+## made, instead of checking them all once more (a third of the CPU time). Sphinx alone is
+## `docs-site`: in `make test` it runs beside the builds once the ARM tools are built, instead
+## of after `cargo doc` at the end of cargo's chain (where pytest-platform waited 90 s for it).
+docs: docs-site docs-rust
 	rm -rf site/rust && cp -r target/doc site/rust
+docs-site: venv $(AFTER_ARM)
+	$(VPY) -m sphinx -E -b html -W --keep-going -q docs site
 docs-rust: $(AFTER_LINT)
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --release --no-deps --workspace -q
 

@@ -120,17 +120,12 @@ def test_every_command_with_json_names_the_function_whose_result_it_writes(built
 
 def test_the_keys_of_a_runs_json_are_documented(built, tmp_path):
     import json
-    import subprocess
+
+    from conftest import mobman
 
     out = tmp_path / "run.json"
-    mobman = str(ROOT / ".venv" / "bin" / "mobman")
     for extra in ([], ["--platform", "car"]):
-        r = subprocess.run(
-            [mobman, "run", *extra, "--stop", "0.1", "--out", str(tmp_path), "--json", str(out)],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
+        r = mobman("run", *extra, "--stop", "0.1", "--out", tmp_path, "--json", out)
         assert r.returncode == 0, r.stderr
         page = text(built / "reference" / "generated" / "api" / "mobman.scenario.runs.html")
         missing = [key for key in json.loads(out.read_text()) if key not in page]

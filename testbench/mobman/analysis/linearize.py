@@ -129,9 +129,18 @@ class Linearizer:
         self._ctl.exitInitializationMode()
 
     def _jacobian(self, fmu, vr, unknowns, knowns):
-        u = [vr[n] for n in unknowns]
-        cols = [fmu.getDirectionalDerivative(u, [vr[k]], [1.0]) for k in knowns]
-        return np.array(cols, dtype=float).T.reshape(len(unknowns), len(knowns))
+        # One column per call into arrays made once (fmpy's getDirectionalDerivative makes
+        # four per call: 0.6 of a car loop linearization's 1.1 s in it, 89,000 calls); its
+        # fmi2GetDirectionalDerivative still checks the status.
+        u = (ctypes.c_uint * len(unknowns))(*(vr[n] for n in unknowns))
+        known, seed = (ctypes.c_uint * 1)(), (ctypes.c_double * 1)(1.0)
+        column = (ctypes.c_double * len(unknowns))()
+        out = np.empty((len(unknowns), len(knowns)))
+        for j, k in enumerate(knowns):
+            known[0] = vr[k]
+            fmu.fmi2GetDirectionalDerivative(fmu.component, u, len(u), known, 1, seed, column)
+            out[:, j] = column
+        return out
 
     def _at(self, x, tau):
         self._me.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
