@@ -25,10 +25,10 @@ EDITIONS = {2: DIST, 3: DIST3}
 
 #: The modules that keep one worker longest (seconds of one worker, quiet, 2026-12-25: readme
 #: 67, robustness 64, cli 41, studies 37, report 30, identify 27, verify 15; of
-#: pytest-platform's, wheel 57, windows 25, site 20), longest first: the Makefile's pytest runs
-#: them first (``--no-loadscope-reorder``; pytest-xdist would order by the count of tests), so
-#: that the two workers end together; ordered by count, test_report's one test ran alone for
-#: the last 30 s.
+#: pytest-platform's, in `make test`: wheel 57-85, windows 21-26 for its Wine run, site 11-20),
+#: longest first: the Makefile's pytest runs them first (``--no-loadscope-reorder``;
+#: pytest-xdist would order by the count of tests), so that the two workers end together;
+#: ordered by count, test_report's one test ran alone for the last 30 s.
 LONGEST = (
     "test_readme.py",
     "test_robustness.py",
