@@ -67,8 +67,7 @@ def test_runners_loaded_ahead_are_the_ones_the_threads_take(tmp_path):
     first, second = pool.take_runner(None, options), pool.take_runner(None, options)
     try:
         assert first is not second and first.instances is not None and second.instances is not None
-        pool.load_ahead(None, options, 0)  # enough are on their way or idle: nothing more loads
-        assert not pool._LOADING[pool._key(None, options)]
+        assert not pool._LOADING[pool._key(None, options)]  # both loads counted down as they ended
     finally:
         pool.give_back(first, None, options)
         pool.give_back(second, None, options)

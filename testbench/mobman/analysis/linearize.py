@@ -31,7 +31,7 @@ from pathlib import Path
 import control
 import numpy as np
 from fmpy import extract
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real, fmi2ValueReference
 
 from mobman.fmi.description import find_fmus, read_description
 
@@ -132,9 +132,9 @@ class Linearizer:
         # One column per call into arrays made once (fmpy's getDirectionalDerivative makes
         # four per call: 0.6 of a car loop linearization's 1.1 s in it, 89,000 calls); its
         # fmi2GetDirectionalDerivative still checks the status.
-        u = (ctypes.c_uint * len(unknowns))(*(vr[n] for n in unknowns))
-        known, seed = (ctypes.c_uint * 1)(), (ctypes.c_double * 1)(1.0)
-        column = (ctypes.c_double * len(unknowns))()
+        u = (fmi2ValueReference * len(unknowns))(*(vr[n] for n in unknowns))
+        known, seed = (fmi2ValueReference * 1)(), (fmi2Real * 1)(1.0)
+        column = (fmi2Real * len(unknowns))()
         out = np.empty((len(unknowns), len(knowns)))
         for j, k in enumerate(knowns):
             known[0] = vr[k]
